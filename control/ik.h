@@ -1,0 +1,32 @@
+// Inverse kinematics for a tool position, solved with NLopt (SLSQP).
+//
+// Minimises |p_BT(q) - p_target|^2 + w |q - q_seed|^2 within the joint limits,
+// from q_seed; the small pull towards the seed picks the nearest of the many
+// solutions of a redundant arm. Thread-safe (no shared state).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "control/kinematic_chain.h"
+#include "lang/status.h"
+
+namespace els {
+
+struct IkOptions {
+  double tolerance_m = 1e-4;    // success: position error at most this
+  double seed_weight = 1e-4;    // w above, per rad^2
+  int max_evaluations = 2000;
+};
+
+struct IkSolution {
+  Eigen::VectorXd q;
+  double error_m = 0;   // |p_BT(q) - p_target|
+  int evaluations = 0;
+};
+
+/// The joint angles, or FailedPrecondition naming the target and the closest
+/// approach when the target is out of reach.
+StatusOr<IkSolution> SolvePositionIk(const KinematicChain& chain, const Eigen::Vector3d& p_target,
+                                     const Eigen::VectorXd& q_seed, const IkOptions& options = {});
+
+}  // namespace els

@@ -1,0 +1,39 @@
+#include "control/kinematic_chain.h"
+
+#include "lang/demand.h"
+
+namespace els {
+
+KinematicChain::KinematicChain(std::vector<RevoluteJoint> joints, const Eigen::Isometry3d& X_LT)
+    : joints_(std::move(joints)), X_LT_(X_LT) {
+  for (RevoluteJoint& j : joints_) {
+    ELS_DEMAND(j.axis.norm() > 0, j.axis.transpose());
+    j.axis.normalize();
+  }
+}
+
+Eigen::Isometry3d KinematicChain::ForwardKinematics(const Eigen::VectorXd& q) const {
+  ELS_DEMAND(q.size() == dof(), q.size(), dof());
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < dof(); ++i)
+    X = X * joints_[i].X_PJ * Eigen::AngleAxisd(q[i], joints_[i].axis);
+  return X * X_LT_;
+}
+
+Eigen::Matrix3Xd KinematicChain::PositionJacobian(const Eigen::VectorXd& q) const {
+  ELS_DEMAND(q.size() == dof(), q.size(), dof());
+  std::vector<Eigen::Vector3d> origins, axes;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < dof(); ++i) {
+    X = X * joints_[i].X_PJ;
+    origins.push_back(X.translation());
+    axes.push_back(X.linear() * joints_[i].axis);
+    X = X * Eigen::AngleAxisd(q[i], joints_[i].axis);
+  }
+  const Eigen::Vector3d p = (X * X_LT_).translation();
+  Eigen::Matrix3Xd J(3, dof());
+  for (int i = 0; i < dof(); ++i) J.col(i) = axes[i].cross(p - origins[i]);
+  return J;
+}
+
+}  // namespace els

@@ -1,0 +1,39 @@
+// KinematicChain: a serial chain of revolute joints (as a URDF describes an
+// arm), with forward kinematics and the positional Jacobian.
+//
+// Joint i sits at X_PJ (its pose in the previous joint's frame, before it
+// turns) and turns by q[i] about its unit `axis`. A value type; thread-safe
+// for concurrent reads.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace els {
+
+struct RevoluteJoint {
+  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double lower_rad = -3.14159;
+  double upper_rad = 3.14159;
+};
+
+class KinematicChain {
+ public:
+  /// `X_LT`: the tool frame in the last joint's frame.
+  KinematicChain(std::vector<RevoluteJoint> joints, const Eigen::Isometry3d& X_LT);
+
+  int dof() const { return static_cast<int>(joints_.size()); }
+  const std::vector<RevoluteJoint>& joints() const { return joints_; }
+
+  /// X_BT: the tool frame in the chain's base frame at joint angles q.
+  Eigen::Isometry3d ForwardKinematics(const Eigen::VectorXd& q) const;
+  /// d p_BT / d q, 3 x dof.
+  Eigen::Matrix3Xd PositionJacobian(const Eigen::VectorXd& q) const;
+
+ private:
+  std::vector<RevoluteJoint> joints_;
+  Eigen::Isometry3d X_LT_;
+};
+
+}  // namespace els

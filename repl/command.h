@@ -1,0 +1,57 @@
+// Internal to repl/: the command table and what a handler fills in.
+//
+// Each command is one row: its name (one or two words), its positional
+// arguments and flags, a one-line summary and its handler. help, "did you
+// mean", completion and argument checking all read this table.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "repl/args.h"
+#include "repl/session.h"
+
+namespace els {
+
+/// What a command prints: text lines, and the same facts as JSON fields.
+class Reply {
+ public:
+  void Line(std::string text) { lines_.push_back(std::move(text)); }
+  nlohmann::json& data() { return data_; }
+  const std::vector<std::string>& lines() const { return lines_; }
+
+ private:
+  std::vector<std::string> lines_;
+  nlohmann::json data_ = nlohmann::json::object();
+};
+
+using Handler = Status (*)(Session& session, const Args& args, Reply& reply);
+
+struct Command {
+  std::string_view name;        // "scene generate"
+  std::string_view positional;  // "FILE", "[COMMAND]", "" (for usage)
+  int min_positional = 0;
+  int max_positional = 0;
+  std::vector<FlagSpec> flags;
+  std::string_view summary;
+  Handler handler;
+};
+
+/// Every command, in the order help lists them.
+std::span<const Command> Commands();
+
+/// "scene generate [--objects N] [--seed S]".
+std::string Usage(const Command& command);
+
+// Rows contributed by each file of handlers.
+void AddSessionCommands(std::vector<Command>& table);
+void AddSceneCommands(std::vector<Command>& table);
+void AddRenderCommands(std::vector<Command>& table);
+
+/// printf into a std::string.
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
+}  // namespace els

@@ -1,0 +1,31 @@
+// LineEditor: interactive line input with history and completion (libedit).
+//
+// History is read from and appended to one file. Completion asks a
+// callback for the words that complete the text before the cursor. One
+// LineEditor per process (libedit's readline interface is global).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace els {
+
+class LineEditor {
+ public:
+  using Completer = std::function<std::vector<std::string>(std::string_view line_prefix)>;
+
+  LineEditor(std::string history_path, Completer completer);
+  ~LineEditor();
+
+  /// The next line without its newline, or nullopt at end of input (Ctrl-D).
+  /// Ctrl-C while typing discards the line and returns an empty one.
+  std::optional<std::string> Read(const std::string& prompt);
+
+ private:
+  std::string history_path_;
+};
+
+}  // namespace els

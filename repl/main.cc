@@ -1,0 +1,108 @@
+// els: the embodied language shell. A thin loop over a Session.
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "repl/line_editor.h"
+#include "repl/session.h"
+
+namespace {
+
+constexpr char kUsage[] =
+    "usage: els [--json] [--keep-going] [-c COMMANDS] [SCRIPT.els]\n"
+    "\n"
+    "With no SCRIPT and no -c, reads commands from the terminal (line editing,\n"
+    "history in ~/.els_history or $ELS_HISTORY, Tab completes) or from piped input.\n"
+    "\n"
+    "  -c COMMANDS    run COMMANDS (';' or newlines between them), then exit\n"
+    "  --json         print one JSON object per command\n"
+    "  --keep-going   in a script, go on after a failed command (exit code still 1)\n"
+    "  --version      print the version\n"
+    "  --help         print this help\n"
+    "\n"
+    "Scripts stop at the first failed command with FILE:LINE: and exit code 1.\n"
+    "Type \"help\" in the shell for its commands.\n";
+
+void OnInterrupt(int) { els::Session::Interrupt(); }
+
+void PrintLine(std::FILE* f, std::string_view s) {
+  std::fwrite(s.data(), 1, s.size(), f);
+  std::fputc('\n', f);
+  std::fflush(f);
+}
+
+int Interactive(els::Session& session) {
+  const char* env = std::getenv("ELS_HISTORY");
+  const char* home = std::getenv("HOME");
+  std::string history = env ? env : home ? std::string(home) + "/.els_history" : "";
+  els::LineEditor editor(history, [&](std::string_view prefix) { return session.Complete(prefix); });
+  std::printf("els %s: the embodied language shell. Type \"help\" for the commands, Ctrl-D to leave.\n",
+              ELS_VERSION);
+  while (!session.quit_requested()) {
+    std::optional<std::string> line = editor.Read("els> ");
+    if (!line) break;
+    (void)session.Run(*line);  // errors are printed; the session goes on
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  els::SessionOptions options;
+  std::string commands, script;
+  bool have_commands = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--json") {
+      options.json = true;
+    } else if (arg == "--keep-going") {
+      options.keep_going = true;
+    } else if (arg == "-c") {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "els: -c needs COMMANDS\n%s", kUsage);
+        return 2;
+      }
+      commands = argv[++i];
+      have_commands = true;
+    } else if (arg == "--version") {
+      std::printf("els %s\n", ELS_VERSION);
+      return 0;
+    } else if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (!arg.empty() && arg[0] == '-') {
+      std::fprintf(stderr, "els: unknown option \"%s\"\n%s", arg.c_str(), kUsage);
+      return 2;
+    } else if (script.empty()) {
+      script = arg;
+    } else {
+      std::fprintf(stderr, "els: one script at a time (got \"%s\" and \"%s\")\n", script.c_str(), arg.c_str());
+      return 2;
+    }
+  }
+  options.out = [](std::string_view s) { PrintLine(stdout, s); };
+  options.err = [](std::string_view s) { PrintLine(stderr, s); };
+
+  struct sigaction action = {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+
+  els::Session session(options);
+  if (have_commands) return session.RunScript(commands, "-c").ok() ? 0 : 1;
+  if (!script.empty()) {
+    els::Status s = session.RunFile(script);
+    if (!s.ok() && s.code() == els::StatusCode::kNotFound) std::fprintf(stderr, "els: %s\n", s.message().c_str());
+    return s.ok() ? 0 : 1;
+  }
+  if (isatty(STDIN_FILENO)) return Interactive(session);
+  std::ostringstream input;
+  input << std::cin.rdbuf();
+  return session.RunScript(input.str(), "<stdin>").ok() ? 0 : 1;
+}

@@ -1,0 +1,109 @@
+// render, snapshot
+#include <set>
+
+#include "lang/file.h"
+#include "repl/command.h"
+#include "vision/image_io.h"
+#include "vision/renderer.h"
+#include "vision/snapshot.h"
+
+namespace els {
+namespace {
+
+StatusOr<View> ParseView(const Args& args, const std::string& text) {
+  StatusOr<std::pair<double, double>> pair = ParsePair(text);
+  if (!pair.ok()) return args.Error("--view: " + pair.status().message());
+  const View view{pair->first, pair->second};
+  Status s = CheckView(view);
+  if (!s.ok()) return args.Error("view \"" + text + "\": " + s.message());
+  return view;
+}
+
+StatusOr<std::pair<int, int>> ImageSize(const Args& args, const char* fallback) {
+  ELS_ASSIGN_OR_RETURN(text, args.Text("--size", fallback));
+  StatusOr<std::pair<int, int>> size = ParseSize(text, kMaxRenderSide);
+  if (!size.ok()) return args.Error("--size " + size.status().message());
+  return *size;
+}
+
+Status RenderCommand(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(prefix, args.Text("--output", ""));
+  ELS_ASSIGN_OR_RETURN(view_text, args.Text("--view", "0,30"));
+  ELS_ASSIGN_OR_RETURN(view, ParseView(args, view_text));
+  ELS_ASSIGN_OR_RETURN(size, ImageSize(args, "320x240"));
+  const Framing framing = FrameScene(session.scene(), static_cast<double>(size.first) / size.second);
+  ELS_ASSIGN_OR_RETURN(distance, args.Number("--distance", framing.distance_m, 0.5, 100));
+  const Camera camera = CameraForView(view, framing.target, distance, size.first, size.second);
+  ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
+  Frame frame;
+  ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
+  const std::string rgb = prefix + "_rgb.png", depth = prefix + "_depth.png",
+                    mask = prefix + "_mask.png", cam = prefix + "_camera.json";
+  ELS_RETURN_IF_ERROR(WriteRgbPng(frame.rgb, rgb));
+  ELS_RETURN_IF_ERROR(WriteDepthPng(frame.depth, depth));
+  ELS_RETURN_IF_ERROR(WriteMaskPng(frame.mask, mask));
+  ELS_RETURN_IF_ERROR(WriteFile(cam, CameraToJson(camera, kDepthScale)));
+  std::set<int> visible;
+  for (uint8_t id : frame.mask.pixels)
+    if (id != 0) visible.insert(id);
+  reply.Line(Format("wrote %s, %s, %s, %s", rgb.c_str(), depth.c_str(), mask.c_str(), cam.c_str()));
+  reply.Line(Format("%dx%d, view %g,%g, distance %.2f m; %zu of %zu objects visible", size.first, size.second,
+                    view.azimuth_deg, view.elevation_deg, distance, visible.size(), session.scene().size()));
+  reply.data()["files"] = {rgb, depth, mask, cam};
+  reply.data()["width"] = size.first;
+  reply.data()["height"] = size.second;
+  reply.data()["view"] = {view.azimuth_deg, view.elevation_deg};
+  reply.data()["distance_m"] = distance;
+  reply.data()["visible"] = std::vector<int>(visible.begin(), visible.end());
+  return Status::Ok();
+}
+
+Status Snapshot(Session& session, const Args& args, Reply& reply) {
+  const std::string& path = args.positional()[0];
+  std::vector<std::string> texts = args.Values("--views");
+  if (texts.empty()) texts = {"0,30", "90,30", "180,30", "270,30"};
+  std::vector<View> views;
+  for (const std::string& t : texts) {
+    ELS_ASSIGN_OR_RETURN(view, ParseView(args, t));
+    views.push_back(view);
+  }
+  ELS_ASSIGN_OR_RETURN(size, ImageSize(args, "320x240"));
+  const Framing framing = FrameScene(session.scene(), static_cast<double>(size.first) / size.second);
+  ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
+  std::vector<ImageRgb8> tiles;
+  std::vector<std::string> labels;
+  Frame frame;
+  for (const View& view : views) {
+    if (Session::interrupted()) return Interrupted();
+    const Camera camera = CameraForView(view, framing.target, framing.distance_m, size.first, size.second);
+    ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
+    tiles.push_back(frame.rgb);
+    labels.push_back(Format("az %g el %g", view.azimuth_deg, view.elevation_deg));
+  }
+  const ImageRgb8 sheet = ContactSheet(tiles, labels);
+  ELS_RETURN_IF_ERROR(WriteRgbPng(sheet, path));
+  reply.Line(Format("wrote %s (%zu view%s, %dx%d)", path.c_str(), views.size(), views.size() == 1 ? "" : "s",
+                    sheet.width, sheet.height));
+  reply.data()["path"] = path;
+  reply.data()["views"] = texts;
+  reply.data()["width"] = sheet.width;
+  reply.data()["height"] = sheet.height;
+  return Status::Ok();
+}
+
+}  // namespace
+
+void AddRenderCommands(std::vector<Command>& t) {
+  t.push_back({"render", "", 0, 0,
+               {{"--output", "-o", "PREFIX", "write PREFIX_rgb.png, _depth.png (mm), _mask.png, _camera.json", true},
+                {"--view", "", "AZ,EL", "azimuth and elevation in degrees (default 0,30)"},
+                {"--size", "", "WxH", "image size in pixels (default 320x240)"},
+                {"--distance", "", "M", "camera distance from the scene centre (default: fit)"}},
+               "render the scene off-screen (OSMesa): colour, depth, instance mask, camera", RenderCommand});
+  t.push_back({"snapshot", "FILE", 1, 1,
+               {{"--views", "", "AZ,EL ...", "views to show (default 0,30 90,30 180,30 270,30)"},
+                {"--size", "", "WxH", "size of each view (default 320x240)"}},
+               "write one PNG with several labelled views of the scene", Snapshot});
+}
+
+}  // namespace els

@@ -1,0 +1,215 @@
+#include "repl/session.h"
+
+#include <cstdarg>
+#include <cstdio>
+
+#include "lang/file.h"
+#include "lang/suggest.h"
+#include "repl/command.h"
+#include "vision/renderer.h"
+
+namespace els {
+
+std::atomic<bool> Session::interrupted_{false};
+
+std::string Format(const char* format, ...) {
+  char buffer[512];
+  va_list args;
+  va_start(args, format);
+  const int n = std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
+  if (n < static_cast<int>(sizeof buffer)) return std::string(buffer, n > 0 ? n : 0);
+  std::string big(static_cast<size_t>(n) + 1, '\0');
+  va_start(args, format);
+  std::vsnprintf(big.data(), big.size(), format, args);
+  va_end(args);
+  big.resize(static_cast<size_t>(n));
+  return big;
+}
+
+std::span<const Command> Commands() {
+  static const std::vector<Command> table = [] {
+    std::vector<Command> t;
+    AddSessionCommands(t);
+    AddSceneCommands(t);
+    AddRenderCommands(t);
+    return t;
+  }();
+  return table;
+}
+
+std::string Usage(const Command& c) {
+  std::string usage(c.name);
+  if (!c.positional.empty()) usage.append(" ").append(c.positional);
+  for (const FlagSpec& f : c.flags) {
+    usage.append(f.required ? " " : " [").append(f.alias.empty() ? f.name : f.alias);
+    if (!f.value.empty()) usage.append(" ").append(f.value);
+    if (!f.required) usage.append("]");
+  }
+  return usage;
+}
+
+namespace {
+
+std::vector<std::string> Names() {
+  std::vector<std::string> names;
+  for (const Command& c : Commands()) names.emplace_back(c.name);
+  return names;
+}
+
+// The row whose name is the longest match of the leading words, and how
+// many words it took; or an error with suggestions.
+StatusOr<std::pair<const Command*, size_t>> Find(const std::vector<std::string>& words) {
+  for (size_t n : {2, 1}) {
+    if (words.size() < n) continue;
+    std::string name = words[0];
+    if (n == 2) name += " " + words[1];
+    for (const Command& c : Commands())
+      if (c.name == name) return std::pair<const Command*, size_t>(&c, n);
+  }
+  // A known group ("scene") with an unknown sub-command?
+  std::vector<std::string> group;
+  for (const Command& c : Commands())
+    if (c.name.starts_with(words[0] + " ")) group.emplace_back(c.name);
+  if (!group.empty()) {
+    if (words.size() < 2)
+      return InvalidArgument("\"" + words[0] + "\" needs a sub-command; see \"help " + words[0] + "\"");
+    const std::string typed = words[0] + " " + words[1];
+    return InvalidArgument("unknown command \"" + typed + "\"" + DidYouMean(typed, group));
+  }
+  const std::vector<std::string> names = Names();
+  return InvalidArgument("unknown command \"" + words[0] + "\"" + DidYouMean(words[0], names) +
+                         "; type \"help\" for the list");
+}
+
+}  // namespace
+
+Session::Session(SessionOptions options) : options_(std::move(options)) {
+  if (!options_.out) options_.out = [](std::string_view) {};
+  if (!options_.err) options_.err = [](std::string_view) {};
+}
+
+Session::~Session() = default;
+
+StatusOr<Renderer*> Session::renderer() {
+  if (!renderer_) {
+    ELS_ASSIGN_OR_RETURN(created, Renderer::Create());
+    renderer_ = std::move(created);
+  }
+  return renderer_.get();
+}
+
+void Session::ReportError(std::string_view command, const Status& status, std::string_view where) {
+  const std::string message = where.empty() ? "error: " + status.message()
+                                            : std::string(where) + ": " + status.message();
+  if (options_.json) {
+    nlohmann::json j;
+    j["command"] = command;
+    j["ok"] = false;
+    j["error"] = status.message();
+    if (!where.empty()) j["where"] = where;
+    options_.out(j.dump());
+  }
+  options_.err(message);
+}
+
+Status Session::Run(std::string_view line, std::string_view where) {
+  StatusOr<std::vector<std::vector<std::string>>> commands = SplitCommands(line);
+  if (!commands.ok()) {
+    ReportError("", commands.status(), where);
+    return commands.status();
+  }
+  for (const std::vector<std::string>& words : *commands) {
+    Status s = RunCommand(words, where);
+    if (!s.ok()) return s;
+    if (quit_) break;
+  }
+  return Status::Ok();
+}
+
+Status Session::RunCommand(const std::vector<std::string>& words, std::string_view where) {
+  interrupted_.store(false);
+  StatusOr<std::pair<const Command*, size_t>> found = Find(words);
+  if (!found.ok()) {
+    ReportError(words[0], found.status(), where);
+    return found.status();
+  }
+  const Command& command = *found->first;
+  const std::vector<std::string> rest(words.begin() + static_cast<long>(found->second), words.end());
+  Status status;
+  Reply reply;
+  StatusOr<Args> args = Args::Parse(command.name, rest, command.flags);
+  if (!args.ok()) {
+    status = args.status();
+  } else {
+    const int n = static_cast<int>(args->positional().size());
+    if (n < command.min_positional || n > command.max_positional) {
+      status = InvalidArgument(std::string(command.name) + ": expected " +
+                               (command.max_positional == 0 ? std::string("no arguments")
+                                                            : "arguments " + std::string(command.positional)) +
+                               ", got " + std::to_string(n) + "; usage: " + Usage(command));
+    } else {
+      status = command.handler(*this, *args, reply);
+      const std::string prefix = std::string(command.name) + ":";
+      if (!status.ok() && !status.message().starts_with(prefix))
+        status = Status(status.code(), prefix + " " + status.message());
+    }
+  }
+  if (!status.ok()) {
+    ReportError(command.name, status, where);
+    return status;
+  }
+  if (options_.json) {
+    nlohmann::json j;
+    j["command"] = command.name;
+    j["ok"] = true;
+    for (auto& [key, value] : reply.data().items()) j[key] = value;
+    options_.out(j.dump());
+  } else {
+    for (const std::string& line : reply.lines()) options_.out(line);
+  }
+  return Status::Ok();
+}
+
+Status Session::RunScript(std::string_view text, const std::string& name) {
+  ++source_depth_;
+  Status first;
+  size_t line_number = 0;
+  size_t start = 0;
+  while (!quit_) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string where = name + ":" + std::to_string(line_number);
+    Status s = Run(line, where);
+    if (!s.ok()) {
+      if (first.ok()) first = Status(s.code(), where);
+      if (!options_.keep_going || s.code() == StatusCode::kInterrupted) break;
+    }
+    if (end == text.size()) break;
+    start = end + 1;
+  }
+  --source_depth_;
+  return first;
+}
+
+Status Session::RunFile(const std::string& path) {
+  ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
+  return RunScript(text, path);
+}
+
+std::vector<std::string> Session::Complete(std::string_view prefix) const {
+  std::vector<std::string> words;
+  for (const Command& c : Commands()) {
+    if (!c.name.starts_with(prefix)) continue;
+    // Complete up to the end of the next word only.
+    const size_t space = c.name.find(' ', prefix.size());
+    std::string word(c.name.substr(0, space));
+    if (words.empty() || words.back() != word) words.push_back(word);
+  }
+  return words;
+}
+
+}  // namespace els

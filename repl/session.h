@@ -1,0 +1,81 @@
+// Session: all the state of one els shell, and the commands that change it.
+//
+// The REPL, batch scripts and tests all drive a Session the same way: one
+// line at a time through Run(). Output goes through the injected sinks, so
+// nothing here touches stdout. The renderer is created on first use (startup
+// stays fast). Not thread-safe; Interrupt() alone may be called from a signal
+// handler.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang/status.h"
+#include "world/scene.h"
+
+namespace els {
+
+class Renderer;
+
+struct SessionOptions {
+  bool json = false;        // one JSON object per command instead of text
+  bool keep_going = false;  // scripts go on after a failed command
+  std::function<void(std::string_view)> out;  // command output, whole lines
+  std::function<void(std::string_view)> err;  // error messages, whole lines
+};
+
+class Session {
+ public:
+  explicit Session(SessionOptions options);
+  ~Session();
+
+  /// Runs the commands on one line. `where` ("file:12") prefixes errors; an
+  /// empty `where` means interactive. In JSON mode each command prints one
+  /// object, errors included. Returns the first failure.
+  Status Run(std::string_view line, std::string_view where = "");
+
+  /// Runs a script line by line; stops at the first failure unless
+  /// keep_going. Errors are printed as "NAME:LINE: message" when they happen;
+  /// the returned Status, OK only if every command succeeded, holds just
+  /// "NAME:LINE" of the first failure.
+  Status RunScript(std::string_view text, const std::string& name);
+  Status RunFile(const std::string& path);
+
+  /// Words that complete `prefix` at the start of a line (command names).
+  std::vector<std::string> Complete(std::string_view line_prefix) const;
+
+  /// Asks the running command to stop soon; async-signal-safe.
+  static void Interrupt() { interrupted_.store(true); }
+  static bool interrupted() { return interrupted_.load(); }
+  bool quit_requested() const { return quit_; }
+
+  // State, for the command handlers and tests.
+  const Scene& scene() const { return scene_; }
+  void set_scene(Scene scene) { scene_ = std::move(scene); }
+  uint64_t seed() const { return seed_; }
+  void set_seed(uint64_t seed) { seed_ = seed; }
+  void request_quit() { quit_ = true; }
+  bool json() const { return options_.json; }
+  /// The renderer, created on first call.
+  StatusOr<Renderer*> renderer();
+  int source_depth() const { return source_depth_; }
+
+ private:
+  Status RunCommand(const std::vector<std::string>& words, std::string_view where);
+  void ReportError(std::string_view command, const Status& status, std::string_view where);
+
+  SessionOptions options_;
+  Scene scene_;
+  uint64_t seed_ = 0;
+  bool quit_ = false;
+  int source_depth_ = 0;
+  std::unique_ptr<Renderer> renderer_;
+  static std::atomic<bool> interrupted_;
+};
+
+}  // namespace els

@@ -1,0 +1,108 @@
+// help, set, source, quit.
+#include "lang/file.h"
+#include "lang/suggest.h"
+#include "repl/command.h"
+
+namespace els {
+namespace {
+
+Status Help(Session& session, const Args& args, Reply& reply) {
+  if (args.positional().empty()) {
+    size_t width = 0;
+    for (const Command& c : Commands()) width = std::max(width, c.name.size());
+    nlohmann::json list = nlohmann::json::array();
+    for (const Command& c : Commands()) {
+      reply.Line(Format("  %-*s  %.*s", static_cast<int>(width), std::string(c.name).c_str(),
+                        static_cast<int>(c.summary.size()), c.summary.data()));
+      list.push_back({{"name", c.name}, {"usage", Usage(c)}, {"summary", c.summary}});
+    }
+    reply.Line("Type \"help COMMAND\" for its arguments; a line may hold several commands split by ';'.");
+    reply.data()["commands"] = std::move(list);
+    return Status::Ok();
+  }
+  std::string topic;
+  for (const std::string& w : args.positional()) topic += (topic.empty() ? "" : " ") + w;
+  std::vector<std::string> names, group;
+  for (const Command& c : Commands()) {
+    names.emplace_back(c.name);
+    if (c.name.starts_with(topic + " ")) group.emplace_back(c.name);
+  }
+  for (const Command& c : Commands()) {
+    if (c.name != topic) continue;
+    reply.Line("usage: " + Usage(c));
+    reply.Line("  " + std::string(c.summary));
+    nlohmann::json flags = nlohmann::json::array();
+    for (const FlagSpec& f : c.flags) {
+      std::string left(f.name);
+      if (!f.alias.empty()) left = std::string(f.alias) + ", " + left;
+      if (!f.value.empty()) left.append(" ").append(f.value);
+      reply.Line(Format("  %-22s %.*s", left.c_str(), static_cast<int>(f.help.size()), f.help.data()));
+      flags.push_back({{"name", f.name}, {"value", f.value}, {"help", f.help}});
+    }
+    reply.data()["name"] = c.name;
+    reply.data()["usage"] = Usage(c);
+    reply.data()["summary"] = c.summary;
+    reply.data()["flags"] = std::move(flags);
+    return Status::Ok();
+  }
+  if (!group.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const Command& c : Commands()) {
+      if (!c.name.starts_with(topic + " ")) continue;
+      reply.Line("  " + Usage(c));
+      reply.Line("      " + std::string(c.summary));
+      list.push_back({{"name", c.name}, {"usage", Usage(c)}, {"summary", c.summary}});
+    }
+    reply.data()["commands"] = std::move(list);
+    return Status::Ok();
+  }
+  return args.Error("no command \"" + topic + "\"" + DidYouMean(topic, names));
+}
+
+Status Set(Session& session, const Args& args, Reply& reply) {
+  const std::vector<std::string>& p = args.positional();
+  if (p.empty()) {
+    reply.Line("seed " + std::to_string(session.seed()));
+    reply.data()["seed"] = session.seed();
+    return Status::Ok();
+  }
+  const std::vector<std::string> settings = {"seed"};
+  if (p[0] != "seed") return args.Error("unknown setting \"" + p[0] + "\"" + DidYouMean(p[0], settings));
+  if (p.size() != 2) return args.Error("usage: set seed N");
+  std::optional<long long> seed = ParseInt(p[1]);
+  if (!seed || *seed < 0) return args.Error("seed expects a non-negative integer, got \"" + p[1] + "\"");
+  session.set_seed(static_cast<uint64_t>(*seed));
+  reply.Line("seed " + std::to_string(session.seed()));
+  reply.data()["seed"] = session.seed();
+  return Status::Ok();
+}
+
+Status Source(Session& session, const Args& args, Reply& reply) {
+  constexpr int kMaxDepth = 16;
+  const std::string& path = args.positional()[0];
+  if (session.source_depth() >= kMaxDepth)
+    return args.Error("scripts nest deeper than " + std::to_string(kMaxDepth) + " (does " + path +
+                      " source itself?)");
+  ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
+  Status s = session.RunScript(text, path);
+  // The failing command has reported itself; say where the script stopped.
+  if (!s.ok()) return Status(s.code(), "source: " + path + " stopped at " + s.message());
+  return Status::Ok();
+}
+
+Status Quit(Session& session, const Args& args, Reply& reply) {
+  session.request_quit();
+  return Status::Ok();
+}
+
+}  // namespace
+
+void AddSessionCommands(std::vector<Command>& t) {
+  t.push_back({"help", "[COMMAND]", 0, 2, {}, "list the commands, or show how to use one", Help});
+  t.push_back({"set", "[seed N]", 0, 2, {}, "show the settings, or set one (seed: of every random step)", Set});
+  t.push_back({"source", "FILE", 1, 1, {}, "run the commands of a script file in this session", Source});
+  t.push_back({"quit", "", 0, 0, {}, "leave the shell (also: exit, Ctrl-D)", Quit});
+  t.push_back({"exit", "", 0, 0, {}, "leave the shell", Quit});
+}
+
+}  // namespace els

@@ -1,0 +1,392 @@
+#include "vision/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace els {
+namespace {
+
+constexpr double kNear = 0.05, kFar = 200.0;
+constexpr float kGroundHalfSide = 50.0f;
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 world_from_model;
+uniform mat3 normal_to_world;
+uniform mat4 camera_from_world;
+uniform mat4 clip_from_camera;
+out vec3 p_W;
+out vec3 n_W;
+out float depth;
+void main() {
+  vec4 p = world_from_model * vec4(position, 1.0);
+  vec4 p_C = camera_from_world * p;
+  p_W = p.xyz;
+  n_W = normal_to_world * normal;
+  depth = p_C.z;
+  gl_Position = clip_from_camera * p_C;
+}
+)";
+
+const char* kFragmentShader = R"(#version 330 core
+in vec3 p_W;
+in vec3 n_W;
+in float depth;
+uniform vec3 base_color;
+uniform int metal;
+uniform float instance;
+uniform vec3 eye_W;
+layout(location = 0) out vec4 color_and_id;
+layout(location = 1) out float depth_out;
+const vec3 kKey = normalize(vec3(-0.4, -0.5, 0.8));
+const vec3 kFill = normalize(vec3(0.6, -0.2, 0.4));
+void main() {
+  vec3 n = normalize(n_W);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(eye_W - p_W);
+  float key = max(dot(n, kKey), 0.0);
+  float fill = max(dot(n, kFill), 0.0);
+  vec3 h = normalize(kKey + v);
+  float ndoth = max(dot(n, h), 0.0);
+  vec3 c;
+  if (metal == 1) {
+    vec3 r = reflect(-v, n);
+    float sky = clamp(0.5 + 0.5 * r.z, 0.0, 1.0);
+    vec3 env = mix(vec3(0.25), vec3(0.95), sky);
+    c = base_color * (0.15 + 0.35 * key + 0.1 * fill) + base_color * env * 0.45
+        + vec3(1.0) * pow(ndoth, 80.0) * 0.9;
+  } else {
+    c = base_color * (0.3 + 0.6 * key + 0.2 * fill) + vec3(1.0) * pow(ndoth, 8.0) * 0.04;
+  }
+  color_and_id = vec4(clamp(c, 0.0, 1.0), instance);
+  depth_out = depth;
+}
+)";
+
+struct Vertex {
+  float p[3];
+  float n[3];
+};
+
+struct Range {
+  GLint first = 0;
+  GLsizei count = 0;
+};
+
+void Push(std::vector<Vertex>& v, const Eigen::Vector3f& p, const Eigen::Vector3f& n) {
+  v.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}});
+}
+
+// Two triangles a b c, a c d (counter-clockwise seen from outside).
+void Quad(std::vector<Vertex>& v, const Eigen::Vector3f (&p)[4], const Eigen::Vector3f (&n)[4]) {
+  for (int k : {0, 1, 2, 0, 2, 3}) Push(v, p[k], n[k]);
+}
+
+// Unit meshes span [-1, 1]^3 and are scaled by the object's half-extents.
+void Cube(std::vector<Vertex>& v) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float sign : {-1.0f, 1.0f}) {
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      n[axis] = sign;
+      Eigen::Vector3f a = Eigen::Vector3f::Zero(), b = Eigen::Vector3f::Zero();
+      a[(axis + 1) % 3] = 1;
+      b[(axis + 2) % 3] = 1;
+      if (sign < 0) std::swap(a, b);
+      const Eigen::Vector3f p[4] = {n - a - b, n + a - b, n + a + b, n - a + b};
+      const Eigen::Vector3f ns[4] = {n, n, n, n};
+      Quad(v, p, ns);
+    }
+  }
+}
+
+// A surface of revolution about z: profile(t) gives (radius, z, normal radial, normal z).
+template <typename Profile>
+void Revolve(std::vector<Vertex>& v, int rings, int segments, Profile profile) {
+  for (int i = 0; i < rings; ++i) {
+    const Eigen::Vector4f a = profile(static_cast<float>(i) / rings);
+    const Eigen::Vector4f b = profile(static_cast<float>(i + 1) / rings);
+    for (int j = 0; j < segments; ++j) {
+      const float t0 = 2 * std::numbers::pi_v<float> * j / segments;
+      const float t1 = 2 * std::numbers::pi_v<float> * (j + 1) / segments;
+      auto point = [](const Eigen::Vector4f& q, float t) {
+        return Eigen::Vector3f(q[0] * std::cos(t), q[0] * std::sin(t), q[1]);
+      };
+      auto normal = [](const Eigen::Vector4f& q, float t) {
+        return Eigen::Vector3f(q[2] * std::cos(t), q[2] * std::sin(t), q[3]);
+      };
+      const Eigen::Vector3f p[4] = {point(a, t0), point(b, t0), point(b, t1), point(a, t1)};
+      const Eigen::Vector3f n[4] = {normal(a, t0), normal(b, t0), normal(b, t1), normal(a, t1)};
+      Quad(v, p, n);
+    }
+  }
+}
+
+void Sphere(std::vector<Vertex>& v) {
+  Revolve(v, 24, 48, [](float t) {  // from the bottom pole to the top
+    const float theta = std::numbers::pi_v<float> * (1 - t);
+    return Eigen::Vector4f(std::sin(theta), std::cos(theta), std::sin(theta), std::cos(theta));
+  });
+}
+
+void Cylinder(std::vector<Vertex>& v) {
+  Revolve(v, 1, 48, [](float t) { return Eigen::Vector4f(1, -1 + 2 * t, 1, 0); });
+  Revolve(v, 1, 48, [](float t) { return Eigen::Vector4f(1 - t, 1, 0, 1); });    // top cap
+  Revolve(v, 1, 48, [](float t) { return Eigen::Vector4f(t, -1, 0, -1); });      // bottom cap
+}
+
+// A hemispherical shell: scaled by (r, r, r/2) it is a hemisphere of radius
+// r, rim up. Unit-space normals are chosen so the scaled normal is radial.
+void Bowl(std::vector<Vertex>& v) {
+  Revolve(v, 12, 48, [](float t) {
+    const float theta = std::numbers::pi_v<float> / 2 * t;
+    return Eigen::Vector4f(std::sin(theta), 1 - 2 * std::cos(theta), std::sin(theta), -std::cos(theta) / 2);
+  });
+}
+
+void Ground(std::vector<Vertex>& v) {
+  const float s = kGroundHalfSide;
+  const Eigen::Vector3f p[4] = {{-s, -s, 0}, {s, -s, 0}, {s, s, 0}, {-s, s, 0}};
+  const Eigen::Vector3f up(0, 0, 1);
+  const Eigen::Vector3f n[4] = {up, up, up, up};
+  Quad(v, p, n);
+}
+
+Eigen::Matrix4f ClipFromCamera(const Camera& c) {
+  // OpenCV camera axes in, GL clip coordinates out. Window rows grow with v,
+  // so glReadPixels returns rows top-down; a GL pixel centre sits at +0.5.
+  const double w = c.width, h = c.height;
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 0) = 2 * c.fx / w;
+  m(0, 2) = 2 * (c.cx + 0.5) / w - 1;
+  m(1, 1) = 2 * c.fy / h;
+  m(1, 2) = 2 * (c.cy + 0.5) / h - 1;
+  m(2, 2) = (kFar + kNear) / (kFar - kNear);
+  m(2, 3) = -2 * kFar * kNear / (kFar - kNear);
+  m(3, 2) = 1;
+  return m.cast<float>();
+}
+
+GLuint Compile(GLenum type, const char* source, std::string& log) {
+  GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char text[2048];
+    glGetShaderInfoLog(shader, sizeof text, nullptr, text);
+    log = text;
+  }
+  return shader;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> dummy = std::vector<unsigned char>(4);  // the default framebuffer
+  std::string name;
+  GLuint program = 0, vao = 0, vbo = 0;
+  GLuint fbo = 0, color_rb = 0, depth_rb = 0, zbuffer_rb = 0;
+  int fbo_width = 0, fbo_height = 0;
+  Range meshes[4];  // by Shape
+  Range ground;
+  GLint u_model, u_normal, u_view, u_clip, u_color, u_metal, u_instance, u_eye;
+  std::vector<uint8_t> rgba;
+
+  ~Impl() {
+    if (context == nullptr) return;
+    if (fbo) glDeleteFramebuffers(1, &fbo);
+    GLuint rbs[3] = {color_rb, depth_rb, zbuffer_rb};
+    glDeleteRenderbuffers(3, rbs);
+    if (vbo) glDeleteBuffers(1, &vbo);
+    if (vao) glDeleteVertexArrays(1, &vao);
+    if (program) glDeleteProgram(program);
+    OSMesaDestroyContext(context);
+  }
+
+  Status Init() {
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                           OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    context = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (context == nullptr) return Internal("OSMesa could not create an OpenGL 3.3 core context");
+    if (!OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
+      return Internal("OSMesa could not make its context current");
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    name = renderer ? renderer : "(none)";
+    if (name.find("llvmpipe") == std::string::npos)
+      return Internal("OSMesa answered with renderer \"" + name +
+                      "\"; els renders with Mesa's llvmpipe (check LIBGL_ALWAYS_SOFTWARE and GALLIUM_DRIVER)");
+    std::string log;
+    const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader, log);
+    const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader, log);
+    if (!log.empty()) return Internal("shader compilation failed: " + log);
+    program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint linked = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &linked);
+    if (!linked) return Internal("shader program failed to link");
+    u_model = glGetUniformLocation(program, "world_from_model");
+    u_normal = glGetUniformLocation(program, "normal_to_world");
+    u_view = glGetUniformLocation(program, "camera_from_world");
+    u_clip = glGetUniformLocation(program, "clip_from_camera");
+    u_color = glGetUniformLocation(program, "base_color");
+    u_metal = glGetUniformLocation(program, "metal");
+    u_instance = glGetUniformLocation(program, "instance");
+    u_eye = glGetUniformLocation(program, "eye_W");
+
+    std::vector<Vertex> vertices;
+    auto add = [&](void (*build)(std::vector<Vertex>&)) {
+      Range r;
+      r.first = static_cast<GLint>(vertices.size());
+      build(vertices);
+      r.count = static_cast<GLsizei>(vertices.size() - r.first);
+      return r;
+    };
+    meshes[static_cast<int>(Shape::kCube)] = add(Cube);
+    meshes[static_cast<int>(Shape::kSphere)] = add(Sphere);
+    meshes[static_cast<int>(Shape::kCylinder)] = add(Cylinder);
+    meshes[static_cast<int>(Shape::kBowl)] = add(Bowl);
+    ground = add(Ground);
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, n)));
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CW);  // the projection flips v, and with it the winding
+    return glGetError() == GL_NO_ERROR ? Status::Ok() : Internal("OpenGL set-up failed");
+  }
+
+  Status Resize(int width, int height) {
+    if (width == fbo_width && height == fbo_height) return Status::Ok();
+    if (fbo == 0) {
+      glGenFramebuffers(1, &fbo);
+      glGenRenderbuffers(1, &color_rb);
+      glGenRenderbuffers(1, &depth_rb);
+      glGenRenderbuffers(1, &zbuffer_rb);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_R32F, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, depth_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, zbuffer_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, zbuffer_rb);
+    const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, buffers);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      return Internal("OpenGL framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
+                      " is incomplete");
+    fbo_width = width;
+    fbo_height = height;
+    return Status::Ok();
+  }
+
+  void Draw(const Range& range, const Eigen::Matrix4f& model, const Eigen::Vector3f& color,
+            bool is_metal, float instance) {
+    const Eigen::Matrix3f normal = model.topLeftCorner<3, 3>().inverse().transpose();
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
+    glUniformMatrix3fv(u_normal, 1, GL_FALSE, normal.data());
+    glUniform3fv(u_color, 1, color.data());
+    glUniform1i(u_metal, is_metal ? 1 : 0);
+    glUniform1f(u_instance, instance);
+    glDrawArrays(GL_TRIANGLES, range.first, range.count);
+  }
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+StatusOr<std::unique_ptr<Renderer>> Renderer::Create() {
+  auto impl = std::make_unique<Impl>();
+  ELS_RETURN_IF_ERROR(impl->Init());
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+const std::string& Renderer::name() const { return impl_->name; }
+
+Status Renderer::Render(const Scene& scene, const Camera& camera, Frame& frame) {
+  if (camera.width < 1 || camera.height < 1 || camera.width > kMaxRenderSide ||
+      camera.height > kMaxRenderSide)
+    return InvalidArgument("image size must be from 1x1 to " + std::to_string(kMaxRenderSide) + "x" +
+                           std::to_string(kMaxRenderSide) + ", got " + std::to_string(camera.width) +
+                           "x" + std::to_string(camera.height));
+  if (scene.size() > 255)
+    return InvalidArgument("an 8-bit mask holds at most 255 objects; the scene has " +
+                           std::to_string(scene.size()));
+  Impl& s = *impl_;
+  if (!OSMesaMakeCurrent(s.context, s.dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
+    return Internal("OSMesa could not make its context current");
+  ELS_RETURN_IF_ERROR(s.Resize(camera.width, camera.height));
+  glViewport(0, 0, camera.width, camera.height);
+  const float sky[4] = {0.78f, 0.80f, 0.84f, 0.0f};
+  const float no_depth[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, sky);
+  glClearBufferfv(GL_COLOR, 1, no_depth);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glUseProgram(s.program);
+  const Eigen::Matrix4f view = camera.X_WC.inverse().matrix().cast<float>();
+  const Eigen::Matrix4f clip = ClipFromCamera(camera);
+  const Eigen::Vector3f eye = camera.X_WC.translation().cast<float>();
+  glUniformMatrix4fv(s.u_view, 1, GL_FALSE, view.data());
+  glUniformMatrix4fv(s.u_clip, 1, GL_FALSE, clip.data());
+  glUniform3fv(s.u_eye, 1, eye.data());
+
+  s.Draw(s.ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f(0.55f, 0.55f, 0.55f), false, 0);
+  for (size_t i = 0; i < scene.size(); ++i) {
+    const Object& o = scene.object(i);
+    Eigen::Affine3d model = Eigen::Translation3d(o.box.center) *
+                            Eigen::AngleAxisd(o.box.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                            Eigen::Scaling(o.box.half_extents);
+    const Eigen::Vector3f color = Rgb(o.color).cast<float>() / 255.0f;
+    s.Draw(s.meshes[static_cast<int>(o.shape)], model.matrix().cast<float>(), color,
+           o.material == Material::kMetal, static_cast<float>(i + 1) / 255.0f);
+  }
+
+  const int w = camera.width, h = camera.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  s.rgba.resize(n * 4);
+  frame.camera = camera;
+  if (frame.rgb.width != w || frame.rgb.height != h) {
+    frame.rgb = ImageRgb8(w, h, 3);
+    frame.depth = ImageDepth(w, h, 1);
+    frame.mask = ImageMask(w, h, 1);
+  }
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, s.rgba.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, frame.depth.pixels.data());
+  if (glGetError() != GL_NO_ERROR) return Internal("OpenGL read-back failed");
+  for (size_t i = 0; i < n; ++i) {
+    frame.rgb.pixels[3 * i + 0] = s.rgba[4 * i + 0];
+    frame.rgb.pixels[3 * i + 1] = s.rgba[4 * i + 1];
+    frame.rgb.pixels[3 * i + 2] = s.rgba[4 * i + 2];
+    frame.mask.pixels[i] = s.rgba[4 * i + 3];
+  }
+  return Status::Ok();
+}
+
+}  // namespace els

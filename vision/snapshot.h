@@ -1,0 +1,28 @@
+// Contact sheets: several rendered views of a scene in one labelled image.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lang/status.h"
+#include "vision/camera.h"
+#include "vision/image.h"
+#include "vision/renderer.h"
+#include "world/scene.h"
+
+namespace els {
+
+/// Camera distance at which a view of `scene` frames all of its objects
+/// (with a margin), and the point it looks at: the centre of the objects'
+/// footprint on the ground, or the origin for an empty scene.
+struct Framing {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double distance_m = 0;
+};
+Framing FrameScene(const Scene& scene, double aspect);
+
+/// Tiles of equal size in a grid of ceil(sqrt(n)) columns, each with its
+/// label written in its top-left corner.
+ImageRgb8 ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels);
+
+}  // namespace els

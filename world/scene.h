@@ -1,0 +1,50 @@
+// Scene: the objects on the ground plane, each with CLEVR attributes and a box.
+//
+// A value type; copying a Scene copies its objects. Not thread-safe for
+// concurrent mutation.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "world/attributes.h"
+#include "world/box.h"
+
+namespace els {
+
+struct Object {
+  Shape shape = Shape::kCube;
+  Color color = Color::kGray;
+  SizeClass size = SizeClass::kSmall;
+  Material material = Material::kRubber;
+  Box box;
+
+  /// "large red metal cube".
+  std::string Description() const;
+  bool operator==(const Object&) const = default;
+};
+
+/// An object of the given attributes resting on the ground at (x, y).
+Object MakeObject(Shape shape, Color color, SizeClass size, Material material, double x_m,
+                  double y_m, double yaw_rad);
+
+class Scene {
+ public:
+  Scene() = default;
+  explicit Scene(std::vector<Object> objects) : objects_(std::move(objects)) {}
+
+  const std::vector<Object>& objects() const { return objects_; }
+  size_t size() const { return objects_.size(); }
+  bool empty() const { return objects_.empty(); }
+  const Object& object(size_t i) const { return objects_[i]; }
+
+  void Add(Object object) { objects_.push_back(std::move(object)); }
+  void SetBox(size_t i, const Box& box) { objects_[i].box = box; }
+
+  bool operator==(const Scene&) const = default;
+
+ private:
+  std::vector<Object> objects_;
+};
+
+}  // namespace els

@@ -1,0 +1,93 @@
+#include "world/scene_json.h"
+
+#include "lang/file.h"
+#include "world/json_reader.h"
+
+namespace els {
+namespace {
+
+using json_reader::Json;
+using json_reader::Node;
+
+Json Array(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+StatusOr<Eigen::Vector3d> Vector3(const Node& object, const std::string& field) {
+  ELS_ASSIGN_OR_RETURN(node, object.Field(field));
+  ELS_ASSIGN_OR_RETURN(values, node.Numbers(3));
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+StatusOr<Object> ReadObject(const Node& node) {
+  Object o;
+  ELS_ASSIGN_OR_RETURN(shape, node.Field("shape"));
+  ELS_ASSIGN_OR_RETURN(color, node.Field("color"));
+  ELS_ASSIGN_OR_RETURN(size, node.Field("size"));
+  ELS_ASSIGN_OR_RETURN(material, node.Field("material"));
+  ELS_ASSIGN_OR_RETURN(s, shape.Enumerated<Shape>(ShapeNames(), ParseShape));
+  ELS_ASSIGN_OR_RETURN(c, color.Enumerated<Color>(ColorNames(), ParseColor));
+  ELS_ASSIGN_OR_RETURN(z, size.Enumerated<SizeClass>(SizeNames(), ParseSize));
+  ELS_ASSIGN_OR_RETURN(m, material.Enumerated<Material>(MaterialNames(), ParseMaterial));
+  o.shape = s;
+  o.color = c;
+  o.size = z;
+  o.material = m;
+  ELS_ASSIGN_OR_RETURN(center, Vector3(node, "center"));
+  ELS_ASSIGN_OR_RETURN(half, Vector3(node, "half_extents"));
+  ELS_ASSIGN_OR_RETURN(yaw_node, node.Field("yaw_rad"));
+  ELS_ASSIGN_OR_RETURN(yaw, yaw_node.Number());
+  if ((half.array() <= 0).any()) {
+    ELS_ASSIGN_OR_RETURN(half_node, node.Field("half_extents"));
+    return half_node.Error("half-extents must be positive");
+  }
+  o.box = {center, half, yaw};
+  return o;
+}
+
+}  // namespace
+
+std::string SceneToJson(const Scene& scene) {
+  Json objects = Json::array();
+  for (const Object& o : scene.objects()) {
+    Json j;
+    j["shape"] = Name(o.shape);
+    j["color"] = Name(o.color);
+    j["size"] = Name(o.size);
+    j["material"] = Name(o.material);
+    j["center"] = Array(o.box.center);
+    j["half_extents"] = Array(o.box.half_extents);
+    j["yaw_rad"] = o.box.yaw_rad;
+    objects.push_back(std::move(j));
+  }
+  Json doc;
+  doc["format"] = "els-scene";
+  doc["version"] = 1;
+  doc["objects"] = std::move(objects);
+  return doc.dump(1) + "\n";
+}
+
+StatusOr<Scene> SceneFromJson(std::string_view text, const std::string& source) {
+  ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
+  const Node root(doc, source, "");
+  ELS_ASSIGN_OR_RETURN(format_node, root.Field("format"));
+  ELS_ASSIGN_OR_RETURN(format, format_node.String());
+  if (format != "els-scene") return format_node.Error("expected \"els-scene\", got \"" + format + "\"");
+  ELS_ASSIGN_OR_RETURN(objects, root.Field("objects"));
+  ELS_ASSIGN_OR_RETURN(n, objects.ArraySize());
+  Scene scene;
+  for (size_t i = 0; i < n; ++i) {
+    ELS_ASSIGN_OR_RETURN(object, ReadObject(objects.At(i)));
+    scene.Add(std::move(object));
+  }
+  return scene;
+}
+
+Status SaveScene(const Scene& scene, const std::string& path) {
+  return WriteFile(path, SceneToJson(scene));
+}
+
+StatusOr<Scene> LoadScene(const std::string& path) {
+  ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
+  return SceneFromJson(text, path);
+}
+
+}  // namespace els
