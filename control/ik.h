@@ -1,8 +1,9 @@
 // Inverse kinematics for a tool position, solved with NLopt (SLSQP).
 //
-// Minimises |p_BT(q) - p_target|^2 + w |q - q_seed|^2 within the joint limits,
-// from q_seed; the small pull towards the seed picks the nearest of the many
-// solutions of a redundant arm. Thread-safe (no shared state).
+// Minimises |p_BT(q) - p_target|^2 within the joint limits, starting from
+// q_seed: a local method, so a redundant arm ends near the seed's posture.
+// When that start falls into a local minimum, it starts again from seeded
+// random postures (deterministic). Thread-safe (no shared state).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,8 +15,8 @@ namespace els {
 
 struct IkOptions {
   double tolerance_m = 1e-4;    // success: position error at most this
-  double seed_weight = 1e-4;    // w above, per rad^2
-  int max_evaluations = 2000;
+  int max_evaluations = 2000;   // per start
+  int restarts = 8;             // further starts if the seed's fails
 };
 
 struct IkSolution {

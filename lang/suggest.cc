@@ -7,19 +7,24 @@
 namespace els {
 
 int EditDistance(std::string_view a, std::string_view b) {
+  // Optimal string alignment: insertions, deletions, substitutions and
+  // transpositions of neighbours ("rde" -> "red") each cost one.
   auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
-  std::vector<int> row(b.size() + 1);
-  std::iota(row.begin(), row.end(), 0);
+  const size_t m = b.size();
+  std::vector<int> before(m + 1), previous(m + 1), row(m + 1);
+  std::iota(previous.begin(), previous.end(), 0);
   for (size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
     row[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      int substitute = diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
-      diagonal = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitute});
+    for (size_t j = 1; j <= m; ++j) {
+      const int cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      row[j] = std::min({previous[j] + 1, row[j - 1] + 1, previous[j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+        row[j] = std::min(row[j], before[j - 2] + 1);
     }
+    std::swap(before, previous);
+    std::swap(previous, row);
   }
-  return row[b.size()];
+  return previous[m];
 }
 
 std::vector<std::string> Closest(std::string_view word, std::span<const std::string> candidates,
@@ -39,7 +44,10 @@ std::vector<std::string> Closest(std::string_view word, std::span<const std::str
 }
 
 std::string DidYouMean(std::string_view word, std::span<const std::string> candidates) {
-  std::vector<std::string> near = Closest(word, candidates, 2);
+  return DidYouMeanText(Closest(word, candidates, 2));
+}
+
+std::string DidYouMeanText(std::span<const std::string> near) {
   if (near.empty()) return "";
   std::string text = " (did you mean \"" + near[0] + "\"";
   if (near.size() > 1) text += " or \"" + near[1] + "\"";

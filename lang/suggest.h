@@ -19,8 +19,11 @@ int EditDistance(std::string_view a, std::string_view b);
 std::vector<std::string> Closest(std::string_view word, std::span<const std::string> candidates,
                                  size_t max_results = 3);
 
-/// " (did you mean "x"?)" or " (did you mean "x" or "y"?)", or "" when
-/// nothing is close.
+/// " (did you mean "x"?)" or " (did you mean "x" or "y"?)" for the first
+/// two suggestions, or "" when there are none.
+std::string DidYouMeanText(std::span<const std::string> suggestions);
+
+/// DidYouMeanText of the candidates closest to `word`.
 std::string DidYouMean(std::string_view word, std::span<const std::string> candidates);
 
 }  // namespace els

@@ -74,8 +74,12 @@ StatusOr<std::pair<const Command*, size_t>> Find(const std::vector<std::string>&
   if (!group.empty()) {
     if (words.size() < 2)
       return InvalidArgument("\"" + words[0] + "\" needs a sub-command; see \"help " + words[0] + "\"");
-    const std::string typed = words[0] + " " + words[1];
-    return InvalidArgument("unknown command \"" + typed + "\"" + DidYouMean(typed, group));
+    // Suggest by the sub-command word alone: "scene lod" is near "load", not "show".
+    std::vector<std::string> subs;
+    for (const std::string& g : group) subs.push_back(g.substr(words[0].size() + 1));
+    std::vector<std::string> near = Closest(words[1], subs, 2);
+    for (std::string& n : near) n = words[0] + " " + n;
+    return InvalidArgument("unknown command \"" + words[0] + " " + words[1] + "\"" + DidYouMeanText(near));
   }
   const std::vector<std::string> names = Names();
   return InvalidArgument("unknown command \"" + words[0] + "\"" + DidYouMean(words[0], names) +
@@ -206,9 +210,10 @@ std::vector<std::string> Session::Complete(std::string_view prefix) const {
     if (!c.name.starts_with(prefix)) continue;
     // Complete up to the end of the next word only.
     const size_t space = c.name.find(' ', prefix.size());
-    std::string word(c.name.substr(0, space));
-    if (words.empty() || words.back() != word) words.push_back(word);
+    words.emplace_back(c.name.substr(0, space));
   }
+  std::sort(words.begin(), words.end());
+  words.erase(std::unique(words.begin(), words.end()), words.end());
   return words;
 }
 

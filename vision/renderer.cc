@@ -106,7 +106,9 @@ void Cube(std::vector<Vertex>& v) {
   }
 }
 
-// A surface of revolution about z: profile(t) gives (radius, z, normal radial, normal z).
+// A surface of revolution about z: profile(t) gives (radius, z, normal radial,
+// normal z); quads wind counter-clockwise seen from the side the normal faces
+// when the profile runs upwards or inwards.
 template <typename Profile>
 void Revolve(std::vector<Vertex>& v, int rings, int segments, Profile profile) {
   for (int i = 0; i < rings; ++i) {
@@ -121,8 +123,8 @@ void Revolve(std::vector<Vertex>& v, int rings, int segments, Profile profile) {
       auto normal = [](const Eigen::Vector4f& q, float t) {
         return Eigen::Vector3f(q[2] * std::cos(t), q[2] * std::sin(t), q[3]);
       };
-      const Eigen::Vector3f p[4] = {point(a, t0), point(b, t0), point(b, t1), point(a, t1)};
-      const Eigen::Vector3f n[4] = {normal(a, t0), normal(b, t0), normal(b, t1), normal(a, t1)};
+      const Eigen::Vector3f p[4] = {point(a, t0), point(a, t1), point(b, t1), point(b, t0)};
+      const Eigen::Vector3f n[4] = {normal(a, t0), normal(a, t1), normal(b, t1), normal(b, t0)};
       Quad(v, p, n);
     }
   }

@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Gmpzf.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 #include <CGAL/Surface_mesh.h>
@@ -92,6 +93,7 @@ double IntersectionVolume(const Box& a, const Box& b) {
   CGAL::Surface_mesh<Kernel::Point_3> hull;
   CGAL::halfspace_intersection_3(planes.begin(), planes.end(), hull,
                                  boost::make_optional(Kernel::Point_3(p.x(), p.y(), p.z())));
+  CGAL::Polygon_mesh_processing::triangulate_faces(hull);  // volume() needs triangles
   return CGAL::to_double(CGAL::Polygon_mesh_processing::volume(hull));
 }
 

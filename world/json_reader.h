@@ -29,9 +29,11 @@ inline StatusOr<Json> Parse(std::string_view text, const std::string& source) {
         ++column;
       }
     }
+    // e.what() reads "[json.exception.parse_error.101] parse error at line
+    // 3, column 15: syntax error while parsing value - unexpected '}'; ...".
     std::string what = e.what();
-    const size_t colon = what.rfind(": ");
-    if (colon != std::string::npos) what = what.substr(colon + 2);
+    const size_t dash = what.find(" - ");
+    if (dash != std::string::npos) what = what.substr(dash + 3);
     return Corrupt(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
                    ": JSON syntax error: " + what);
   }

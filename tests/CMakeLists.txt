@@ -1,0 +1,46 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per library, its sources mirroring the library's folder.
+function(els_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+els_test(lang_tests lang/file_test.cc lang/status_test.cc lang/suggest_test.cc)
+target_link_libraries(lang_tests PRIVATE els_lang)
+
+els_test(world_tests
+  world/attributes_test.cc world/box_test.cc world/clevr_test.cc world/generator_test.cc
+  world/intersection_test.cc world/physics_test.cc world/scene_json_test.cc)
+target_link_libraries(world_tests PRIVATE els_world)
+
+els_test(vision_tests
+  vision/camera_test.cc vision/image_io_test.cc vision/renderer_test.cc vision/snapshot_test.cc)
+target_link_libraries(vision_tests PRIVATE els_vision nlohmann_json::nlohmann_json)
+
+els_test(control_tests control/ik_test.cc control/kinematic_chain_test.cc)
+target_link_libraries(control_tests PRIVATE els_control)
+
+els_test(repl_tests repl/args_test.cc repl/session_test.cc)
+target_link_libraries(repl_tests PRIVATE els_repl nlohmann_json::nlohmann_json)
+
+# Transcript tests: .els scripts carrying their expected output as FileCheck
+# lines, run by LLVM's lit.
+find_program(LIT_PY lit.py PATHS /usr/lib/llvm-14/build/utils/lit NO_DEFAULT_PATH REQUIRED)
+find_program(FILECHECK FileCheck PATHS /usr/lib/llvm-14/bin NO_DEFAULT_PATH REQUIRED)
+find_program(SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME transcripts
+  COMMAND ${SYSTEM_PYTHON} ${LIT_PY} -sv
+    --param els=$<TARGET_FILE:els> --param filecheck=${FILECHECK}
+    ${CMAKE_CURRENT_SOURCE_DIR}/transcripts)
+set_tests_properties(transcripts PROPERTIES LABELS transcript)
+
+if(ELS_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(els_bench bench/els_bench.cc)
+  target_link_libraries(els_bench PRIVATE els_repl benchmark::benchmark)
+  target_include_directories(els_bench PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

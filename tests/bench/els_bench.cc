@@ -1,0 +1,70 @@
+// Benchmarks: scene generation, rendering, PNG encoding, command dispatch.
+// Startup to prompt is timed by scripts/bench (a whole process).
+#include <benchmark/benchmark.h>
+
+#include "repl/session.h"
+#include "vision/image_io.h"
+#include "vision/renderer.h"
+#include "world/generator.h"
+#include "world/intersection.h"
+
+namespace els {
+namespace {
+
+void BM_GenerateScene10(benchmark::State& state) {
+  GeneratorOptions options;
+  options.num_objects = 10;
+  uint64_t seed = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(GenerateScene(options, seed++));
+}
+BENCHMARK(BM_GenerateScene10)->Unit(benchmark::kMillisecond);
+
+void BM_CgalInterpenetration(benchmark::State& state) {
+  const Box a{{0, 0, 0.5}, {0.5, 0.5, 0.5}, 0.3}, b{{0.6, 0.2, 0.5}, {0.4, 0.4, 0.4}, 1.0};
+  for (auto _ : state) benchmark::DoNotOptimize(Interpenetrate(a, b));
+}
+BENCHMARK(BM_CgalInterpenetration)->Unit(benchmark::kMicrosecond);
+
+void BM_CgalIntersectionVolume(benchmark::State& state) {
+  const Box a{{0, 0, 0.5}, {0.5, 0.5, 0.5}, 0.3}, b{{0.6, 0.2, 0.5}, {0.4, 0.4, 0.4}, 1.0};
+  for (auto _ : state) benchmark::DoNotOptimize(IntersectionVolume(a, b));
+}
+BENCHMARK(BM_CgalIntersectionVolume)->Unit(benchmark::kMicrosecond);
+
+Scene SixObjects() {
+  GeneratorOptions options;
+  options.num_objects = 6;
+  return GenerateScene(options, 7).value();
+}
+
+void BM_Render256(benchmark::State& state) {
+  std::unique_ptr<Renderer> renderer = Renderer::Create().value();
+  const Scene scene = SixObjects();
+  const Camera camera = CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 256, 256);
+  Frame frame;
+  for (auto _ : state) {
+    if (!renderer->Render(scene, camera, frame).ok()) state.SkipWithError("render failed");
+  }
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Render256)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_EncodePng256(benchmark::State& state) {
+  std::unique_ptr<Renderer> renderer = Renderer::Create().value();
+  Frame frame;
+  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 256, 256), frame);
+  for (auto _ : state) benchmark::DoNotOptimize(EncodeRgbPng(frame.rgb));
+}
+BENCHMARK(BM_EncodePng256)->Unit(benchmark::kMillisecond);
+
+void BM_SessionShow(benchmark::State& state) {
+  Session session(SessionOptions{});
+  (void)session.Run("scene generate --seed 3");
+  for (auto _ : state) benchmark::DoNotOptimize(session.Run("scene show"));
+}
+BENCHMARK(BM_SessionShow)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace els
+
+BENCHMARK_MAIN();

@@ -1,0 +1,111 @@
+#include "repl/session.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+namespace els {
+namespace {
+
+struct Captured {
+  std::vector<std::string> out, err;
+  Session session;
+  explicit Captured(bool json = false, bool keep_going = false)
+      : session(SessionOptions{json, keep_going, [this](std::string_view s) { out.emplace_back(s); },
+                               [this](std::string_view s) { err.emplace_back(s); }}) {}
+};
+
+TEST(SessionTest, GenerateThenShowListsTheObjects) {
+  Captured c;
+  ASSERT_TRUE(c.session.Run("scene generate --objects 3 --seed 4; scene show").ok());
+  EXPECT_EQ(c.session.scene().size(), 3u);
+  ASSERT_EQ(c.out.size(), 6u);
+  EXPECT_EQ(c.out[0], "generated 3 objects (seed 4)");
+  EXPECT_EQ(c.out[1], "3 objects (metres, degrees; x right, y behind, z up)");
+  EXPECT_TRUE(c.err.empty());
+}
+
+TEST(SessionTest, UnknownCommandSuggestsAndKeepsTheScene) {
+  Captured c;
+  ASSERT_TRUE(c.session.Run("scene generate --seed 1").ok());
+  const Scene before = c.session.scene();
+  const Status s = c.session.Run("scene genrate --objects 2");
+  EXPECT_FALSE(s.ok());
+  ASSERT_EQ(c.err.size(), 1u);
+  EXPECT_EQ(c.err[0], "error: unknown command \"scene genrate\" (did you mean \"scene generate\"?)");
+  EXPECT_EQ(c.session.scene(), before);
+  EXPECT_FALSE(c.session.Run("scene generate --objects 0").ok());
+  EXPECT_EQ(c.err[1], "error: scene generate: --objects expects an integer from 1 to 20, got \"0\"");
+  EXPECT_EQ(c.session.scene(), before);
+}
+
+TEST(SessionTest, ScriptsStopAtTheFirstErrorWithFileAndLine) {
+  Captured c;
+  const Status s = c.session.RunScript("set seed 3\n# a comment\nscene lod x.json\nscene generate\n", "t.els");
+  EXPECT_EQ(s.message(), "t.els:3");
+  ASSERT_EQ(c.err.size(), 1u);
+  EXPECT_EQ(c.err[0], "t.els:3: unknown command \"scene lod\" (did you mean \"scene load\"?)");
+  EXPECT_TRUE(c.session.scene().empty()) << "line 4 must not run";
+}
+
+TEST(SessionTest, KeepGoingRunsEveryLineButStillFails) {
+  Captured c(false, true);
+  const Status s = c.session.RunScript("bogus\nscene generate --seed 2 --objects 2\n", "t.els");
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(c.session.scene().size(), 2u);
+}
+
+TEST(SessionTest, JsonModePrintsOneObjectPerCommand) {
+  Captured c(true);
+  EXPECT_TRUE(c.session.Run("scene generate --seed 1 --objects 2").ok());
+  EXPECT_FALSE(c.session.Run("scene load /nonexistent.json").ok());
+  ASSERT_EQ(c.out.size(), 2u);
+  const nlohmann::json ok = nlohmann::json::parse(c.out[0]);
+  EXPECT_EQ(ok["command"], "scene generate");
+  EXPECT_EQ(ok["ok"], true);
+  EXPECT_EQ(ok["objects"].size(), 2u);
+  EXPECT_EQ(ok["seed"], 1);
+  const nlohmann::json bad = nlohmann::json::parse(c.out[1]);
+  EXPECT_EQ(bad["ok"], false);
+  EXPECT_EQ(bad["error"], "scene load: /nonexistent.json: cannot open: No such file or directory");
+}
+
+TEST(SessionTest, SameSeedSameOutput) {
+  Captured a, b;
+  ASSERT_TRUE(a.session.Run("set seed 9; scene generate; scene show").ok());
+  ASSERT_TRUE(b.session.Run("set seed 9; scene generate; scene show").ok());
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(SessionTest, CompletesCommandNamesWordByWord) {
+  Captured c;
+  EXPECT_EQ(c.session.Complete("sc"), (std::vector<std::string>{"scene"}));
+  EXPECT_EQ(c.session.Complete("scene s"), (std::vector<std::string>{"scene save", "scene settle", "scene show"}));
+  EXPECT_EQ(c.session.Complete("sn"), (std::vector<std::string>{"snapshot"}));
+}
+
+TEST(SessionTest, InterruptStopsALongCommandAndKeepsTheScene) {
+  Captured c;
+  ASSERT_TRUE(c.session.Run("scene generate --seed 1").ok());
+  const Scene before = c.session.scene();
+  std::atomic<bool> done{false};
+  std::thread presser([&] {
+    while (!done) {  // like a user holding Ctrl-C until the command gives up
+      Session::Interrupt();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  const Status s = c.session.Run("scene settle --seconds 60");
+  done = true;
+  presser.join();
+  EXPECT_EQ(s.code(), StatusCode::kInterrupted);
+  EXPECT_EQ(c.err.back(), "error: scene settle: interrupted");
+  EXPECT_EQ(c.session.scene(), before);
+  EXPECT_TRUE(c.session.Run("scene show").ok()) << "the session goes on";
+}
+
+}  // namespace
+}  // namespace els

@@ -1,0 +1,143 @@
+#include "vision/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "world/generator.h"
+
+namespace els {
+namespace {
+
+Renderer& TheRenderer() {
+  static std::unique_ptr<Renderer> renderer = [] {
+    StatusOr<std::unique_ptr<Renderer>> r = Renderer::Create();
+    EXPECT_TRUE(r.ok()) << r.status().message();
+    return r.ok() ? std::move(r).value() : nullptr;
+  }();
+  return *renderer;
+}
+
+// Distance along the ray o + t d to the box, or infinity (slab method).
+double HitBox(const Box& box, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(box.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d ol = R.transpose() * (o - box.center), dl = R.transpose() * d;
+  double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double a = (-box.half_extents[k] - ol[k]) / dl[k], b = (box.half_extents[k] - ol[k]) / dl[k];
+    t0 = std::max(t0, std::min(a, b));
+    t1 = std::min(t1, std::max(a, b));
+  }
+  return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
+}
+
+TEST(RendererTest, IsLlvmpipe) { EXPECT_NE(TheRenderer().name().find("llvmpipe"), std::string::npos); }
+
+TEST(RendererTest, DepthAndMaskMatchRayCastingOfTheBoxes) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, -1.2, 0.5, 0.4));
+  scene.Add(MakeObject(Shape::kCube, Color::kBlue, SizeClass::kSmall, Material::kMetal, 1.0, -0.8, 1.1));
+  scene.Add(MakeObject(Shape::kCube, Color::kGreen, SizeClass::kLarge, Material::kMetal, 0.6, 2.0, -0.3));
+  for (const View view : {View{0, 30}, View{135, 12}, View{250, 60}}) {
+    const Camera camera = CameraForView(view, Eigen::Vector3d(0, 0.5, 0), 9, 160, 120);
+    Frame frame;
+    ASSERT_TRUE(TheRenderer().Render(scene, camera, frame).ok());
+    int agree = 0, checked = 0;
+    double worst_depth_error = 0;
+    for (int v = 0; v < camera.height; ++v) {
+      for (int u = 0; u < camera.width; ++u) {
+        const Eigen::Vector3d d_C((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1);
+        const Eigen::Vector3d o = camera.X_WC.translation(), d = camera.X_WC.linear() * d_C;
+        double best = d.z() < 0 ? -o.z() / d.z() : std::numeric_limits<double>::infinity();  // ground
+        int id = 0;
+        for (size_t i = 0; i < scene.size(); ++i) {
+          const double t = HitBox(scene.object(i).box, o, d);
+          if (t < best) {
+            best = t;
+            id = static_cast<int>(i) + 1;
+          }
+        }
+        ++checked;
+        if (frame.mask.at(u, v) == id) ++agree;
+        if (frame.mask.at(u, v) == id && std::isfinite(best) && best < 60)
+          worst_depth_error = std::max(worst_depth_error, std::abs(frame.depth.at(u, v) - best));
+      }
+    }
+    // Only pixels on silhouette edges may disagree.
+    EXPECT_GT(agree, checked * 0.99) << "view " << view.azimuth_deg;
+    EXPECT_LT(worst_depth_error, 0.003) << "view " << view.azimuth_deg;
+  }
+}
+
+TEST(RendererTest, EveryVisibleObjectIsInTheMask) {
+  GeneratorOptions options;
+  options.num_objects = 6;
+  StatusOr<Scene> scene = GenerateScene(options, 11);
+  ASSERT_TRUE(scene.ok());
+  const Camera camera = CameraForView({0, 60}, Eigen::Vector3d::Zero(), 14, 256, 256);
+  Frame frame;
+  ASSERT_TRUE(TheRenderer().Render(*scene, camera, frame).ok());
+  std::set<int> ids(frame.mask.pixels.begin(), frame.mask.pixels.end());
+  EXPECT_EQ(ids, (std::set<int>{0, 1, 2, 3, 4, 5, 6}));
+  // Each object's mask pixels carry its colour family: the object's hue.
+  for (size_t i = 0; i < scene->size(); ++i) {
+    const Eigen::Vector3i rgb = Rgb(scene->object(i).color);
+    if (rgb.maxCoeff() - rgb.minCoeff() < 60) continue;  // gray has no hue
+    int dominant_matches = 0, count = 0;
+    int want_channel;
+    rgb.maxCoeff(&want_channel);
+    for (int y = 0; y < frame.mask.height; ++y) {
+      for (int x = 0; x < frame.mask.width; ++x) {
+        if (frame.mask.at(x, y) != static_cast<int>(i) + 1) continue;
+        ++count;
+        const Eigen::Vector3i p(frame.rgb.at(x, y, 0), frame.rgb.at(x, y, 1), frame.rgb.at(x, y, 2));
+        int channel;
+        p.maxCoeff(&channel);
+        if (p[channel] == p[want_channel]) ++dominant_matches;
+      }
+    }
+    EXPECT_GT(dominant_matches, count * 0.8) << scene->object(i).Description();
+  }
+}
+
+TEST(RendererTest, MetalShinesAndRubberDoesNot) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kSphere, Color::kRed, SizeClass::kLarge, Material::kMetal, -1, 0, 0));
+  scene.Add(MakeObject(Shape::kSphere, Color::kRed, SizeClass::kLarge, Material::kRubber, 1, 0, 0));
+  const Camera camera = CameraForView({0, 30}, Eigen::Vector3d(0, 0, 0.5), 7, 200, 150);
+  Frame frame;
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, frame).ok());
+  int highlights[3] = {0, 0, 0};
+  for (int y = 0; y < frame.mask.height; ++y)
+    for (int x = 0; x < frame.mask.width; ++x)
+      if (std::min({frame.rgb.at(x, y, 0), frame.rgb.at(x, y, 1), frame.rgb.at(x, y, 2)}) > 220)
+        ++highlights[frame.mask.at(x, y)];
+  EXPECT_GT(highlights[1], 5) << "metal sphere shows a white highlight";
+  EXPECT_EQ(highlights[2], 0) << "rubber sphere is matte";
+}
+
+TEST(RendererTest, SameInputSamePixels) {
+  GeneratorOptions options;
+  StatusOr<Scene> scene = GenerateScene(options, 5);
+  ASSERT_TRUE(scene.ok());
+  const Camera camera = CameraForView({40, 20}, Eigen::Vector3d::Zero(), 12, 128, 96);
+  Frame a, b;
+  ASSERT_TRUE(TheRenderer().Render(*scene, camera, a).ok());
+  ASSERT_TRUE(TheRenderer().Render(Scene(), camera, b).ok());  // something else in between
+  ASSERT_TRUE(TheRenderer().Render(*scene, camera, b).ok());
+  EXPECT_EQ(a.rgb.pixels, b.rgb.pixels);
+  EXPECT_EQ(a.depth.pixels, b.depth.pixels);
+  EXPECT_EQ(a.mask.pixels, b.mask.pixels);
+}
+
+TEST(RendererTest, RejectsBadSizes) {
+  Camera camera = CameraForView({0, 30}, Eigen::Vector3d::Zero(), 10, 0, 0);
+  Frame frame;
+  const Status s = TheRenderer().Render(Scene(), camera, frame);
+  EXPECT_EQ(s.message(), "image size must be from 1x1 to 4096x4096, got 0x0");
+}
+
+}  // namespace
+}  // namespace els
