@@ -7,3 +7,4 @@ target_link_libraries(els_repl
 add_executable(els main.cc)
 target_link_libraries(els PRIVATE els_repl)
 target_compile_definitions(els PRIVATE ELS_VERSION="${PROJECT_VERSION}")
+set_target_properties(els PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -189,8 +189,8 @@ StatusOr<std::pair<int, int>> ParseSize(std::string_view text, int max) {
     h = ParseInt(text.substr(x + 1));
   }
   if (!w || !h || *w < 1 || *h < 1 || *w > max || *h > max)
-    return InvalidArgument("expected WIDTHxHEIGHT with each from 1 to " + std::to_string(max) +
-                           ", got " + Quote(text));
+    return InvalidArgument("WIDTHxHEIGHT with each from 1 to " + std::to_string(max) + ", got " +
+                           Quote(text));
   return std::pair<int, int>(static_cast<int>(*w), static_cast<int>(*h));
 }
 
@@ -201,7 +201,7 @@ StatusOr<std::pair<double, double>> ParsePair(std::string_view text) {
     a = ParseNumber(text.substr(0, comma));
     b = ParseNumber(text.substr(comma + 1));
   }
-  if (!a || !b) return InvalidArgument("expected AZIMUTH,ELEVATION in degrees, got " + Quote(text));
+  if (!a || !b) return InvalidArgument("AZIMUTH,ELEVATION in degrees, got " + Quote(text));
   return std::pair<double, double>(*a, *b);
 }
 

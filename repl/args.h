@@ -58,9 +58,10 @@ class Args {
   std::vector<std::pair<std::string, std::vector<std::string>>> flags_;
 };
 
-/// "320x240" into width and height, each in [1, max].
+/// "320x240" into width and height, each in [1, max]. Error messages say
+/// what was expected ("WIDTHxHEIGHT with ...") for the caller to prefix.
 StatusOr<std::pair<int, int>> ParseSize(std::string_view text, int max);
-/// "30,40" into two numbers.
+/// "30,40" into two numbers; errors as for ParseSize.
 StatusOr<std::pair<double, double>> ParsePair(std::string_view text);
 /// A whole decimal integer, or nullopt.
 std::optional<long long> ParseInt(std::string_view text);

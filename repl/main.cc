@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "lang/file.h"
 #include "repl/line_editor.h"
 #include "repl/session.h"
 
@@ -97,9 +98,12 @@ int main(int argc, char** argv) {
   els::Session session(options);
   if (have_commands) return session.RunScript(commands, "-c").ok() ? 0 : 1;
   if (!script.empty()) {
-    els::Status s = session.RunFile(script);
-    if (!s.ok() && s.code() == els::StatusCode::kNotFound) std::fprintf(stderr, "els: %s\n", s.message().c_str());
-    return s.ok() ? 0 : 1;
+    els::StatusOr<std::string> text = els::ReadFile(script);
+    if (!text.ok()) {
+      std::fprintf(stderr, "els: %s\n", text.status().message().c_str());
+      return 1;
+    }
+    return session.RunScript(*text, script).ok() ? 0 : 1;
   }
   if (isatty(STDIN_FILENO)) return Interactive(session);
   std::ostringstream input;

@@ -10,9 +10,9 @@
 namespace els {
 namespace {
 
-StatusOr<View> ParseView(const Args& args, const std::string& text) {
+StatusOr<View> ParseView(const Args& args, const char* flag, const std::string& text) {
   StatusOr<std::pair<double, double>> pair = ParsePair(text);
-  if (!pair.ok()) return args.Error("--view: " + pair.status().message());
+  if (!pair.ok()) return args.Error(std::string(flag) + " expects " + pair.status().message());
   const View view{pair->first, pair->second};
   Status s = CheckView(view);
   if (!s.ok()) return args.Error("view \"" + text + "\": " + s.message());
@@ -22,14 +22,14 @@ StatusOr<View> ParseView(const Args& args, const std::string& text) {
 StatusOr<std::pair<int, int>> ImageSize(const Args& args, const char* fallback) {
   ELS_ASSIGN_OR_RETURN(text, args.Text("--size", fallback));
   StatusOr<std::pair<int, int>> size = ParseSize(text, kMaxRenderSide);
-  if (!size.ok()) return args.Error("--size " + size.status().message());
+  if (!size.ok()) return args.Error("--size expects " + size.status().message());
   return *size;
 }
 
 Status RenderCommand(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(prefix, args.Text("--output", ""));
   ELS_ASSIGN_OR_RETURN(view_text, args.Text("--view", "0,30"));
-  ELS_ASSIGN_OR_RETURN(view, ParseView(args, view_text));
+  ELS_ASSIGN_OR_RETURN(view, ParseView(args, "--view", view_text));
   ELS_ASSIGN_OR_RETURN(size, ImageSize(args, "320x240"));
   const Framing framing = FrameScene(session.scene(), static_cast<double>(size.first) / size.second);
   ELS_ASSIGN_OR_RETURN(distance, args.Number("--distance", framing.distance_m, 0.5, 100));
@@ -64,7 +64,7 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
   if (texts.empty()) texts = {"0,30", "90,30", "180,30", "270,30"};
   std::vector<View> views;
   for (const std::string& t : texts) {
-    ELS_ASSIGN_OR_RETURN(view, ParseView(args, t));
+    ELS_ASSIGN_OR_RETURN(view, ParseView(args, "--views", t));
     views.push_back(view);
   }
   ELS_ASSIGN_OR_RETURN(size, ImageSize(args, "320x240"));

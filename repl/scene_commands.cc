@@ -14,6 +14,16 @@ namespace {
 
 double Degrees(double rad) { return rad * 180 / std::numbers::pi; }
 
+// Yaw for display, in (-180, 180].
+double YawDegrees(double rad) {
+  const double d = std::remainder(Degrees(rad), 360.0);
+  return d == -180 ? 180 : d;
+}
+
+std::string Count(size_t n, const char* noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 nlohmann::json SceneData(const Scene& scene) {
   return nlohmann::json::parse(SceneToJson(scene))["objects"];
 }
@@ -33,7 +43,7 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(scene, GenerateScene(options, static_cast<uint64_t>(seed)));
   session.set_scene(scene);
   reply.data()["seed"] = seed;
-  Summarize(session.scene(), reply, Format("generated %d objects (seed %lld)", options.num_objects, seed));
+  Summarize(session.scene(), reply, Format("generated %s (seed %lld)", Count(scene.size(), "object").c_str(), seed));
   return Status::Ok();
 }
 
@@ -44,15 +54,14 @@ Status Show(Session& session, const Args& args, Reply& reply) {
     reply.Line("the scene is empty; try \"scene generate\" or \"scene load FILE\"");
     return Status::Ok();
   }
-  reply.Line(Format("%zu object%s (metres, degrees; x right, y behind, z up)", scene.size(),
-                    scene.size() == 1 ? "" : "s"));
+  reply.Line(Count(scene.size(), "object") + " (metres, degrees; x right, y behind, z up)");
   reply.Line("  #  size   color   material shape       x       y       z     yaw   half-extents");
   for (size_t i = 0; i < scene.size(); ++i) {
     const Object& o = scene.object(i);
     const Box& b = o.box;
     reply.Line(Format("%3zu  %-6s %-7s %-8s %-8s %7.3f %7.3f %7.3f %7.1f   %.3f %.3f %.3f", i + 1,
                       Name(o.size).data(), Name(o.color).data(), Name(o.material).data(),
-                      Name(o.shape).data(), b.center.x(), b.center.y(), b.center.z(), Degrees(b.yaw_rad),
+                      Name(o.shape).data(), b.center.x(), b.center.y(), b.center.z(), YawDegrees(b.yaw_rad),
                       b.half_extents.x(), b.half_extents.y(), b.half_extents.z()));
   }
   return Status::Ok();
@@ -67,7 +76,7 @@ Status Clear(Session& session, const Args& args, Reply& reply) {
 Status Save(Session& session, const Args& args, Reply& reply) {
   const std::string& path = args.positional()[0];
   ELS_RETURN_IF_ERROR(SaveScene(session.scene(), path));
-  reply.Line(Format("saved %zu objects to %s", session.scene().size(), path.c_str()));
+  reply.Line("saved " + Count(session.scene().size(), "object") + " to " + path);
   reply.data()["path"] = path;
   reply.data()["count"] = session.scene().size();
   return Status::Ok();
@@ -78,7 +87,7 @@ Status Load(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(scene, LoadScene(path));
   session.set_scene(std::move(scene));
   reply.data()["path"] = path;
-  Summarize(session.scene(), reply, Format("loaded %zu objects from %s", session.scene().size(), path.c_str()));
+  Summarize(session.scene(), reply, "loaded " + Count(session.scene().size(), "object") + " from " + path);
   return Status::Ok();
 }
 
@@ -90,7 +99,7 @@ Status ImportClevr(Session& session, const Args& args, Reply& reply) {
   reply.data()["path"] = path;
   reply.data()["index"] = index;
   Summarize(session.scene(), reply,
-            Format("imported %zu objects from %s, scene %lld", session.scene().size(), path.c_str(), index));
+            Format("imported %s from %s, scene %lld", Count(session.scene().size(), "object").c_str(), path.c_str(), index));
   return Status::Ok();
 }
 
@@ -108,7 +117,7 @@ Status Check(Session& session, const Args& args, Reply& reply) {
       pairs.push_back({{"a", i + 1}, {"b", j + 1}, {"volume_m3", volume}, {"depth_m", depth}});
     }
   }
-  if (pairs.empty()) reply.Line(Format("no interpenetration among %zu objects", scene.size()));
+  if (pairs.empty()) reply.Line("no interpenetration among " + Count(scene.size(), "object"));
   reply.data()["interpenetrating"] = std::move(pairs);
   return Status::Ok();
 }

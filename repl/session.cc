@@ -199,11 +199,6 @@ Status Session::RunScript(std::string_view text, const std::string& name) {
   return first;
 }
 
-Status Session::RunFile(const std::string& path) {
-  ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
-  return RunScript(text, path);
-}
-
 std::vector<std::string> Session::Complete(std::string_view prefix) const {
   std::vector<std::string> words;
   for (const Command& c : Commands()) {

@@ -44,7 +44,6 @@ class Session {
   /// the returned Status, OK only if every command succeeded, holds just
   /// "NAME:LINE" of the first failure.
   Status RunScript(std::string_view text, const std::string& name);
-  Status RunFile(const std::string& path);
 
   /// Words that complete `prefix` at the start of a line (command names).
   std::vector<std::string> Complete(std::string_view line_prefix) const;

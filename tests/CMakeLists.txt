@@ -34,7 +34,7 @@ find_program(FILECHECK FileCheck PATHS /usr/lib/llvm-14/bin NO_DEFAULT_PATH REQU
 find_program(SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME transcripts
   COMMAND ${SYSTEM_PYTHON} ${LIT_PY} -sv
-    --param els=$<TARGET_FILE:els> --param filecheck=${FILECHECK}
+    --param els=$<TARGET_FILE:els> --param filecheck=${FILECHECK} --param build=${CMAKE_BINARY_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/transcripts)
 set_tests_properties(transcripts PROPERTIES LABELS transcript)
 

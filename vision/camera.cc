@@ -1,6 +1,7 @@
 #include "vision/camera.h"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -19,8 +20,11 @@ Eigen::Vector3d Camera::Project(const Eigen::Vector3d& p_W) const {
 
 Status CheckView(const View& view) {
   if (!(view.elevation_deg >= 0 && view.elevation_deg < 90))
-    return InvalidArgument("elevation must be in [0, 90) degrees, got " +
-                           std::to_string(view.elevation_deg));
+  {
+    char text[80];
+    std::snprintf(text, sizeof text, "elevation must be in [0, 90) degrees, got %g", view.elevation_deg);
+    return InvalidArgument(text);
+  }
   if (!std::isfinite(view.azimuth_deg)) return InvalidArgument("azimuth must be a finite number");
   return Status::Ok();
 }

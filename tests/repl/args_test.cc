@@ -62,7 +62,7 @@ TEST(ArgsTest, ErrorsNameTheFlagAndTheValue) {
 TEST(ArgsTest, SizesPairsAndNumbers) {
   EXPECT_EQ(*ParseSize("320x240", 4096), std::make_pair(320, 240));
   EXPECT_EQ(ParseSize("0x0", 4096).status().message(),
-            "expected WIDTHxHEIGHT with each from 1 to 4096, got \"0x0\"");
+            "WIDTHxHEIGHT with each from 1 to 4096, got \"0x0\"");
   EXPECT_FALSE(ParseSize("320", 4096).ok());
   EXPECT_FALSE(ParseSize("5000x10", 4096).ok());
   EXPECT_EQ(*ParsePair("-30.5,20"), std::make_pair(-30.5, 20.0));
