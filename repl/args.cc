@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "lang/quote.h"
 #include "lang/suggest.h"
 
 namespace els {
@@ -12,8 +13,6 @@ namespace {
 bool IsFlag(std::string_view word) {
   return word.size() >= 2 && word[0] == '-' && (std::isalpha(static_cast<unsigned char>(word[1])) || word[1] == '-');
 }
-
-std::string Quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 }  // namespace
 

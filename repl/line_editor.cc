@@ -44,16 +44,18 @@ LineEditor::LineEditor(std::string history_path, Completer completer)
   if (!history_path_.empty()) read_history(history_path_.c_str());
 }
 
-LineEditor::~LineEditor() {
-  if (!history_path_.empty()) write_history(history_path_.c_str());
-}
+LineEditor::~LineEditor() = default;
 
 std::optional<std::string> LineEditor::Read(const std::string& prompt) {
   char* line = readline(prompt.c_str());
   if (line == nullptr) return std::nullopt;
   std::string text(line);
   std::free(line);
-  if (!text.empty()) add_history(text.c_str());
+  if (!text.empty()) {
+    add_history(text.c_str());
+    // Save at once (at most 1000 lines), so that a crash or a kill loses nothing.
+    if (!history_path_.empty()) write_history(history_path_.c_str());
+  }
   return text;
 }
 

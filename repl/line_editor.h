@@ -20,8 +20,8 @@ class LineEditor {
   LineEditor(std::string history_path, Completer completer);
   ~LineEditor();
 
-  /// The next line without its newline, or nullopt at end of input (Ctrl-D).
-  /// Ctrl-C while typing discards the line and returns an empty one.
+  /// The next line without its newline, or nullopt at end of input (Ctrl-D)
+  /// or when a signal (Ctrl-C) interrupts the typing.
   std::optional<std::string> Read(const std::string& prompt);
 
  private:

@@ -46,6 +46,11 @@ int Interactive(els::Session& session) {
               ELS_VERSION);
   while (!session.quit_requested()) {
     std::optional<std::string> line = editor.Read("els> ");
+    if (!line && els::Session::interrupted()) {  // Ctrl-C at the prompt: a fresh line
+      els::Session::ClearInterrupt();
+      std::printf("\n");
+      continue;
+    }
     if (!line) break;
     (void)session.Run(*line);  // errors are printed; the session goes on
   }

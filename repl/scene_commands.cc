@@ -157,7 +157,7 @@ Status Settle(Session& session, const Args& args, Reply& reply) {
 
 void AddSceneCommands(std::vector<Command>& t) {
   t.push_back({"scene generate", "", 0, 0,
-               {{"--objects", "", "N", "how many objects, 1 to 20 (default 6)"},
+               {{"--objects", "", "N", "how many objects, 1 to 10 (default 6)"},
                 {"--seed", "", "S", "random seed (default: the session's, see \"set seed\")"}},
                "make a random CLEVR-like scene (CLEVR's placement rules, CGAL-checked)", Generate});
   t.push_back({"scene show", "", 0, 0, {}, "list the objects: attributes, position, yaw, box", Show});

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "lang/file.h"
+#include "lang/quote.h"
 #include "lang/suggest.h"
 #include "repl/command.h"
 #include "vision/renderer.h"
@@ -73,16 +74,16 @@ StatusOr<std::pair<const Command*, size_t>> Find(const std::vector<std::string>&
     if (c.name.starts_with(words[0] + " ")) group.emplace_back(c.name);
   if (!group.empty()) {
     if (words.size() < 2)
-      return InvalidArgument("\"" + words[0] + "\" needs a sub-command; see \"help " + words[0] + "\"");
+      return InvalidArgument(Quote(words[0]) + " needs a sub-command; see \"help " + words[0] + "\"");
     // Suggest by the sub-command word alone: "scene lod" is near "load", not "show".
     std::vector<std::string> subs;
     for (const std::string& g : group) subs.push_back(g.substr(words[0].size() + 1));
     std::vector<std::string> near = Closest(words[1], subs, 2);
     for (std::string& n : near) n = words[0] + " " + n;
-    return InvalidArgument("unknown command \"" + words[0] + " " + words[1] + "\"" + DidYouMeanText(near));
+    return InvalidArgument("unknown command " + Quote(words[0] + " " + words[1]) + DidYouMeanText(near));
   }
   const std::vector<std::string> names = Names();
-  return InvalidArgument("unknown command \"" + words[0] + "\"" + DidYouMean(words[0], names) +
+  return InvalidArgument("unknown command " + Quote(words[0]) + DidYouMean(words[0], names) +
                          "; type \"help\" for the list");
 }
 
@@ -132,7 +133,7 @@ Status Session::Run(std::string_view line, std::string_view where) {
 }
 
 Status Session::RunCommand(const std::vector<std::string>& words, std::string_view where) {
-  interrupted_.store(false);
+  ClearInterrupt();
   StatusOr<std::pair<const Command*, size_t>> found = Find(words);
   if (!found.ok()) {
     ReportError(words[0], found.status(), where);

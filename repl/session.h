@@ -51,6 +51,7 @@ class Session {
   /// Asks the running command to stop soon; async-signal-safe.
   static void Interrupt() { interrupted_.store(true); }
   static bool interrupted() { return interrupted_.load(); }
+  static void ClearInterrupt() { interrupted_.store(false); }
   bool quit_requested() const { return quit_; }
 
   // State, for the command handlers and tests.

@@ -9,7 +9,7 @@ function(els_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-els_test(lang_tests lang/file_test.cc lang/status_test.cc lang/suggest_test.cc)
+els_test(lang_tests lang/file_test.cc lang/quote_test.cc lang/status_test.cc lang/suggest_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)
 
 els_test(world_tests

@@ -28,7 +28,7 @@ struct GeneratorOptions {
   std::function<bool()> interrupted;  // polled between attempts; may be empty
 };
 
-inline constexpr int kMaxObjects = 20;
+inline constexpr int kMaxObjects = 10;  // CLEVR's most; more rarely fit its rules
 
 StatusOr<Scene> GenerateScene(const GeneratorOptions& options, uint64_t seed);
 

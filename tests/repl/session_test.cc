@@ -38,7 +38,7 @@ TEST(SessionTest, UnknownCommandSuggestsAndKeepsTheScene) {
   EXPECT_EQ(c.err[0], "error: unknown command \"scene genrate\" (did you mean \"scene generate\"?)");
   EXPECT_EQ(c.session.scene(), before);
   EXPECT_FALSE(c.session.Run("scene generate --objects 0").ok());
-  EXPECT_EQ(c.err[1], "error: scene generate: --objects expects an integer from 1 to 20, got \"0\"");
+  EXPECT_EQ(c.err[1], "error: scene generate: --objects expects an integer from 1 to 10, got \"0\"");
   EXPECT_EQ(c.session.scene(), before);
 }
 

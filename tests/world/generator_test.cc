@@ -48,17 +48,17 @@ TEST(GeneratorTest, RejectsCountsOutOfRange) {
   options.num_objects = 0;
   StatusOr<Scene> s = GenerateScene(options, 1);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.status().message(), "number of objects must be from 1 to 20, got 0");
+  EXPECT_EQ(s.status().message(), "number of objects must be from 1 to 10, got 0");
 }
 
 TEST(GeneratorTest, GivesUpWithAClearMessageWhenObjectsCannotFit) {
   GeneratorOptions options;
-  options.num_objects = 20;
+  options.num_objects = 10;
   options.half_width_m = 1.0;
   options.max_restarts = 5;
   StatusOr<Scene> s = GenerateScene(options, 1);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.status().message(), "could not place 20 objects in 5 attempts; ask for fewer objects");
+  EXPECT_EQ(s.status().message(), "could not place 10 objects in 5 attempts; ask for fewer objects");
 }
 
 TEST(GeneratorTest, StopsWhenInterrupted) {
