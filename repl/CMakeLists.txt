@@ -5,6 +5,7 @@ target_link_libraries(els_repl
   PRIVATE nlohmann_json::nlohmann_json PkgConfig::LIBEDIT)
 
 add_executable(els main.cc)
-target_link_libraries(els PRIVATE els_repl)
+# OpenCV and OSMesa come in libels_media.so, loaded on first use.
+target_link_libraries(els PRIVATE els_repl els_media_loader)
 target_compile_definitions(els PRIVATE ELS_VERSION="${PROJECT_VERSION}")
 set_target_properties(els PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

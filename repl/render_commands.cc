@@ -80,7 +80,7 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     tiles.push_back(frame.rgb);
     labels.push_back(Format("az %g el %g", view.azimuth_deg, view.elevation_deg));
   }
-  const ImageRgb8 sheet = ContactSheet(tiles, labels);
+  ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, labels));
   ELS_RETURN_IF_ERROR(WriteRgbPng(sheet, path));
   reply.Line(Format("wrote %s (%zu view%s, %dx%d)", path.c_str(), views.size(), views.size() == 1 ? "" : "s",
                     sheet.width, sheet.height));

@@ -98,7 +98,7 @@ Session::~Session() = default;
 
 StatusOr<Renderer*> Session::renderer() {
   if (!renderer_) {
-    ELS_ASSIGN_OR_RETURN(created, Renderer::Create());
+    ELS_ASSIGN_OR_RETURN(created, CreateRenderer());
     renderer_ = std::move(created);
   }
   return renderer_.get();

@@ -19,13 +19,13 @@ target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
   vision/camera_test.cc vision/image_io_test.cc vision/renderer_test.cc vision/snapshot_test.cc)
-target_link_libraries(vision_tests PRIVATE els_vision nlohmann_json::nlohmann_json)
+target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 
 els_test(control_tests control/ik_test.cc control/kinematic_chain_test.cc)
 target_link_libraries(control_tests PRIVATE els_control)
 
 els_test(repl_tests repl/args_test.cc repl/session_test.cc)
-target_link_libraries(repl_tests PRIVATE els_repl nlohmann_json::nlohmann_json)
+target_link_libraries(repl_tests PRIVATE els_repl els_media_static nlohmann_json::nlohmann_json)
 
 # Transcript tests: .els scripts carrying their expected output as FileCheck
 # lines, run by LLVM's lit.
@@ -41,6 +41,6 @@ set_tests_properties(transcripts PROPERTIES LABELS transcript)
 if(ELS_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(els_bench bench/els_bench.cc)
-  target_link_libraries(els_bench PRIVATE els_repl benchmark::benchmark)
+  target_link_libraries(els_bench PRIVATE els_repl els_media_static benchmark::benchmark)
   target_include_directories(els_bench PRIVATE ${PROJECT_SOURCE_DIR})
 endif()

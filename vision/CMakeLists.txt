@@ -1,4 +1,27 @@
-add_library(els_vision STATIC camera.cc image_io.cc renderer.cc snapshot.cc)
+# Cameras and framing: no third-party library beyond Eigen.
+add_library(els_vision STATIC camera.cc snapshot.cc)
 target_link_libraries(els_vision
   PUBLIC els_world els_lang Eigen3::Eigen
-  PRIVATE els_opencv PkgConfig::OSMESA nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json)
+
+# Everything that touches OpenCV or OSMesa (see media.h), compiled once and
+# used two ways: linked directly (els_media_static: tests, benchmarks) or as
+# the module libels_media.so that els loads on first use (els_media_loader).
+add_library(els_media_objects OBJECT contact_sheet.cc image_io.cc renderer.cc)
+target_link_libraries(els_media_objects PUBLIC els_vision PRIVATE els_opencv PkgConfig::OSMESA)
+set_target_properties(els_media_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(els_media_static STATIC $<TARGET_OBJECTS:els_media_objects>)
+target_link_libraries(els_media_static PUBLIC els_vision PRIVATE els_opencv PkgConfig::OSMESA)
+
+add_library(els_media MODULE media_module.cc $<TARGET_OBJECTS:els_media_objects>)
+target_link_libraries(els_media PRIVATE els_vision els_opencv PkgConfig::OSMESA)
+set_target_properties(els_media PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# Only els_media_api is exported; the module binds to its own copies of ours.
+target_link_options(els_media PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+
+add_library(els_media_loader STATIC media_loader.cc)
+target_link_libraries(els_media_loader PUBLIC els_vision PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(els_media_loader els_media)

@@ -191,10 +191,21 @@ GLuint Compile(GLenum type, const char* source, std::string& log) {
 
 }  // namespace
 
-struct Renderer::Impl {
+class OsMesaRenderer final : public Renderer {
+ public:
+  Status Init();
+  Status Render(const Scene& scene, const Camera& camera, Frame& frame) override;
+  const std::string& name() const override { return renderer_name; }
+  ~OsMesaRenderer() override;
+
+ private:
+  Status Resize(int width, int height);
+  void Draw(const Range& range, const Eigen::Matrix4f& model, const Eigen::Vector3f& color, bool is_metal,
+            float instance);
+
   OSMesaContext context = nullptr;
   std::vector<unsigned char> dummy = std::vector<unsigned char>(4);  // the default framebuffer
-  std::string name;
+  std::string renderer_name;
   GLuint program = 0, vao = 0, vbo = 0;
   GLuint fbo = 0, color_rb = 0, depth_rb = 0, zbuffer_rb = 0;
   int fbo_width = 0, fbo_height = 0;
@@ -202,8 +213,9 @@ struct Renderer::Impl {
   Range ground;
   GLint u_model, u_normal, u_view, u_clip, u_color, u_metal, u_instance, u_eye;
   std::vector<uint8_t> rgba;
+};
 
-  ~Impl() {
+OsMesaRenderer::~OsMesaRenderer() {
     if (context == nullptr) return;
     if (fbo) glDeleteFramebuffers(1, &fbo);
     GLuint rbs[3] = {color_rb, depth_rb, zbuffer_rb};
@@ -212,9 +224,9 @@ struct Renderer::Impl {
     if (vao) glDeleteVertexArrays(1, &vao);
     if (program) glDeleteProgram(program);
     OSMesaDestroyContext(context);
-  }
+}
 
-  Status Init() {
+Status OsMesaRenderer::Init() {
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
@@ -223,9 +235,9 @@ struct Renderer::Impl {
     if (!OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
       return Internal("OSMesa could not make its context current");
     const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    name = renderer ? renderer : "(none)";
-    if (name.find("llvmpipe") == std::string::npos)
-      return Internal("OSMesa answered with renderer \"" + name +
+    renderer_name = renderer ? renderer : "(none)";
+    if (renderer_name.find("llvmpipe") == std::string::npos)
+      return Internal("OSMesa answered with renderer \"" + renderer_name +
                       "\"; els renders with Mesa's llvmpipe (check LIBGL_ALWAYS_SOFTWARE and GALLIUM_DRIVER)");
     std::string log;
     const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader, log);
@@ -276,9 +288,9 @@ struct Renderer::Impl {
     glDisable(GL_CULL_FACE);
     glFrontFace(GL_CW);  // the projection flips v, and with it the winding
     return glGetError() == GL_NO_ERROR ? Status::Ok() : Internal("OpenGL set-up failed");
-  }
+}
 
-  Status Resize(int width, int height) {
+Status OsMesaRenderer::Resize(int width, int height) {
     if (width == fbo_width && height == fbo_height) return Status::Ok();
     if (fbo == 0) {
       glGenFramebuffers(1, &fbo);
@@ -304,10 +316,10 @@ struct Renderer::Impl {
     fbo_width = width;
     fbo_height = height;
     return Status::Ok();
-  }
+}
 
-  void Draw(const Range& range, const Eigen::Matrix4f& model, const Eigen::Vector3f& color,
-            bool is_metal, float instance) {
+void OsMesaRenderer::Draw(const Range& range, const Eigen::Matrix4f& model, const Eigen::Vector3f& color,
+                          bool is_metal, float instance) {
     const Eigen::Matrix3f normal = model.topLeftCorner<3, 3>().inverse().transpose();
     glUniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
     glUniformMatrix3fv(u_normal, 1, GL_FALSE, normal.data());
@@ -315,21 +327,9 @@ struct Renderer::Impl {
     glUniform1i(u_metal, is_metal ? 1 : 0);
     glUniform1f(u_instance, instance);
     glDrawArrays(GL_TRIANGLES, range.first, range.count);
-  }
-};
-
-Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-Renderer::~Renderer() = default;
-
-StatusOr<std::unique_ptr<Renderer>> Renderer::Create() {
-  auto impl = std::make_unique<Impl>();
-  ELS_RETURN_IF_ERROR(impl->Init());
-  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-const std::string& Renderer::name() const { return impl_->name; }
-
-Status Renderer::Render(const Scene& scene, const Camera& camera, Frame& frame) {
+Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& frame) {
   if (camera.width < 1 || camera.height < 1 || camera.width > kMaxRenderSide ||
       camera.height > kMaxRenderSide)
     return InvalidArgument("image size must be from 1x1 to " + std::to_string(kMaxRenderSide) + "x" +
@@ -338,38 +338,37 @@ Status Renderer::Render(const Scene& scene, const Camera& camera, Frame& frame) 
   if (scene.size() > 255)
     return InvalidArgument("an 8-bit mask holds at most 255 objects; the scene has " +
                            std::to_string(scene.size()));
-  Impl& s = *impl_;
-  if (!OSMesaMakeCurrent(s.context, s.dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
+  if (!OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
     return Internal("OSMesa could not make its context current");
-  ELS_RETURN_IF_ERROR(s.Resize(camera.width, camera.height));
+  ELS_RETURN_IF_ERROR(Resize(camera.width, camera.height));
   glViewport(0, 0, camera.width, camera.height);
   const float sky[4] = {0.78f, 0.80f, 0.84f, 0.0f};
   const float no_depth[4] = {0, 0, 0, 0};
   glClearBufferfv(GL_COLOR, 0, sky);
   glClearBufferfv(GL_COLOR, 1, no_depth);
   glClear(GL_DEPTH_BUFFER_BIT);
-  glUseProgram(s.program);
+  glUseProgram(program);
   const Eigen::Matrix4f view = camera.X_WC.inverse().matrix().cast<float>();
   const Eigen::Matrix4f clip = ClipFromCamera(camera);
   const Eigen::Vector3f eye = camera.X_WC.translation().cast<float>();
-  glUniformMatrix4fv(s.u_view, 1, GL_FALSE, view.data());
-  glUniformMatrix4fv(s.u_clip, 1, GL_FALSE, clip.data());
-  glUniform3fv(s.u_eye, 1, eye.data());
+  glUniformMatrix4fv(u_view, 1, GL_FALSE, view.data());
+  glUniformMatrix4fv(u_clip, 1, GL_FALSE, clip.data());
+  glUniform3fv(u_eye, 1, eye.data());
 
-  s.Draw(s.ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f(0.55f, 0.55f, 0.55f), false, 0);
+  Draw(ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f(0.55f, 0.55f, 0.55f), false, 0);
   for (size_t i = 0; i < scene.size(); ++i) {
     const Object& o = scene.object(i);
     Eigen::Affine3d model = Eigen::Translation3d(o.box.center) *
                             Eigen::AngleAxisd(o.box.yaw_rad, Eigen::Vector3d::UnitZ()) *
                             Eigen::Scaling(o.box.half_extents);
     const Eigen::Vector3f color = Rgb(o.color).cast<float>() / 255.0f;
-    s.Draw(s.meshes[static_cast<int>(o.shape)], model.matrix().cast<float>(), color,
+    Draw(meshes[static_cast<int>(o.shape)], model.matrix().cast<float>(), color,
            o.material == Material::kMetal, static_cast<float>(i + 1) / 255.0f);
   }
 
   const int w = camera.width, h = camera.height;
   const size_t n = static_cast<size_t>(w) * h;
-  s.rgba.resize(n * 4);
+  rgba.resize(n * 4);
   frame.camera = camera;
   if (frame.rgb.width != w || frame.rgb.height != h) {
     frame.rgb = ImageRgb8(w, h, 3);
@@ -378,17 +377,23 @@ Status Renderer::Render(const Scene& scene, const Camera& camera, Frame& frame) 
   }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, s.rgba.data());
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, frame.depth.pixels.data());
   if (glGetError() != GL_NO_ERROR) return Internal("OpenGL read-back failed");
   for (size_t i = 0; i < n; ++i) {
-    frame.rgb.pixels[3 * i + 0] = s.rgba[4 * i + 0];
-    frame.rgb.pixels[3 * i + 1] = s.rgba[4 * i + 1];
-    frame.rgb.pixels[3 * i + 2] = s.rgba[4 * i + 2];
-    frame.mask.pixels[i] = s.rgba[4 * i + 3];
+    frame.rgb.pixels[3 * i + 0] = rgba[4 * i + 0];
+    frame.rgb.pixels[3 * i + 1] = rgba[4 * i + 1];
+    frame.rgb.pixels[3 * i + 2] = rgba[4 * i + 2];
+    frame.mask.pixels[i] = rgba[4 * i + 3];
   }
   return Status::Ok();
+}
+
+StatusOr<std::unique_ptr<Renderer>> CreateRenderer() {
+  auto renderer = std::make_unique<OsMesaRenderer>();
+  ELS_RETURN_IF_ERROR(renderer->Init());
+  return std::unique_ptr<Renderer>(std::move(renderer));
 }
 
 }  // namespace els

@@ -28,21 +28,16 @@ inline constexpr int kMaxRenderSide = 4096;
 
 class Renderer {
  public:
-  static StatusOr<std::unique_ptr<Renderer>> Create();
-  ~Renderer();
-  Renderer(const Renderer&) = delete;
-  Renderer& operator=(const Renderer&) = delete;
+  virtual ~Renderer() = default;
 
   /// Renders `scene` seen by `camera` into `frame`, reusing its buffers.
-  Status Render(const Scene& scene, const Camera& camera, Frame& frame);
+  virtual Status Render(const Scene& scene, const Camera& camera, Frame& frame) = 0;
 
   /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
-  const std::string& name() const;
-
- private:
-  struct Impl;
-  explicit Renderer(std::unique_ptr<Impl> impl);
-  std::unique_ptr<Impl> impl_;
+  virtual const std::string& name() const = 0;
 };
+
+/// A new OSMesa context and its GL resources.
+StatusOr<std::unique_ptr<Renderer>> CreateRenderer();
 
 }  // namespace els

@@ -7,7 +7,6 @@
 #include "lang/status.h"
 #include "vision/camera.h"
 #include "vision/image.h"
-#include "vision/renderer.h"
 #include "world/scene.h"
 
 namespace els {
@@ -22,7 +21,7 @@ struct Framing {
 Framing FrameScene(const Scene& scene, double aspect);
 
 /// Tiles of equal size in a grid of ceil(sqrt(n)) columns, each with its
-/// label written in its top-left corner.
-ImageRgb8 ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels);
+/// label written in its top-left corner (OpenCV).
+StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels);
 
 }  // namespace els

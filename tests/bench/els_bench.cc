@@ -38,7 +38,7 @@ Scene SixObjects() {
 }
 
 void BM_Render256(benchmark::State& state) {
-  std::unique_ptr<Renderer> renderer = Renderer::Create().value();
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
   const Scene scene = SixObjects();
   const Camera camera = CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 256, 256);
   Frame frame;
@@ -50,7 +50,7 @@ void BM_Render256(benchmark::State& state) {
 BENCHMARK(BM_Render256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_EncodePng256(benchmark::State& state) {
-  std::unique_ptr<Renderer> renderer = Renderer::Create().value();
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
   Frame frame;
   (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 256, 256), frame);
   for (auto _ : state) benchmark::DoNotOptimize(EncodeRgbPng(frame.rgb));

@@ -13,7 +13,7 @@ namespace {
 
 Renderer& TheRenderer() {
   static std::unique_ptr<Renderer> renderer = [] {
-    StatusOr<std::unique_ptr<Renderer>> r = Renderer::Create();
+    StatusOr<std::unique_ptr<Renderer>> r = CreateRenderer();
     EXPECT_TRUE(r.ok()) << r.status().message();
     return r.ok() ? std::move(r).value() : nullptr;
   }();

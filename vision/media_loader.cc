@@ -1,0 +1,59 @@
+// The OpenCV and OSMesa functions of vision/, forwarded to libels_media.so,
+// which is loaded beside the executable on first use (see media.h).
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <climits>
+
+#include "vision/image_io.h"
+#include "vision/media.h"
+#include "vision/snapshot.h"
+
+namespace els {
+namespace {
+
+StatusOr<const MediaApi*> Load() {
+  char exe[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n <= 0) return Internal("cannot find the running executable (/proc/self/exe)");
+  std::string path(exe, static_cast<size_t>(n));
+  path = path.substr(0, path.rfind('/') + 1) + "libels_media.so";
+  void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (module == nullptr)
+    return Internal("cannot load the rendering and image module: " + std::string(dlerror()));
+  auto entry = reinterpret_cast<const MediaApi* (*)()>(dlsym(module, "els_media_api"));
+  if (entry == nullptr) return Internal(path + " has no els_media_api: " + std::string(dlerror()));
+  const MediaApi* api = entry();
+  if (api->version != kMediaApiVersion || api->size != sizeof(MediaApi))
+    return Internal(path + " was built from other sources than this els; rebuild both");
+  return api;  // never unloaded: renderers it made live until exit
+}
+
+// Loaded once, on the first call; a failure is reported by every call.
+const StatusOr<const MediaApi*>& Api() {
+  static const StatusOr<const MediaApi*> api = Load();
+  return api;
+}
+
+}  // namespace
+
+#define ELS_FORWARD(call)                      \
+  const auto& api = Api();                     \
+  if (!api.ok()) return api.status();          \
+  return (*api)->call
+
+StatusOr<std::unique_ptr<Renderer>> CreateRenderer() { ELS_FORWARD(create_renderer()); }
+Status WriteRgbPng(const ImageRgb8& image, const std::string& path) { ELS_FORWARD(write_rgb_png(image, path)); }
+Status WriteDepthPng(const ImageDepth& depth, const std::string& path, double scale) {
+  ELS_FORWARD(write_depth_png(depth, path, scale));
+}
+Status WriteMaskPng(const ImageMask& mask, const std::string& path) { ELS_FORWARD(write_mask_png(mask, path)); }
+StatusOr<ImageRgb8> ReadRgbPng(const std::string& path) { ELS_FORWARD(read_rgb_png(path)); }
+StatusOr<ImageDepth> ReadDepthPng(const std::string& path, double scale) { ELS_FORWARD(read_depth_png(path, scale)); }
+StatusOr<ImageMask> ReadMaskPng(const std::string& path) { ELS_FORWARD(read_mask_png(path)); }
+StatusOr<std::string> EncodeRgbPng(const ImageRgb8& image) { ELS_FORWARD(encode_rgb_png(image)); }
+StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels) {
+  ELS_FORWARD(contact_sheet(tiles, labels));
+}
+
+}  // namespace els

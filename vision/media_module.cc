@@ -1,0 +1,13 @@
+// The entry point of libels_media.so (see media.h).
+#include "vision/media.h"
+
+#include "vision/image_io.h"
+#include "vision/snapshot.h"
+
+extern "C" __attribute__((visibility("default"))) const els::MediaApi* els_media_api() {
+  static const els::MediaApi api = {
+      els::kMediaApiVersion, sizeof(els::MediaApi), els::CreateRenderer, els::WriteRgbPng,
+      els::WriteDepthPng,    els::WriteMaskPng,     els::ReadRgbPng,     els::ReadDepthPng,
+      els::ReadMaskPng,      els::EncodeRgbPng,     els::ContactSheet};
+  return &api;
+}
