@@ -49,10 +49,7 @@ double Radius(SizeClass size) { return size == SizeClass::kLarge ? 0.7 : 0.35; }
 Eigen::Vector3d HalfExtents(Shape shape, SizeClass size) {
   const double r = Radius(size);
   switch (shape) {
-    case Shape::kCube: {
-      const double h = r / std::sqrt(2.0);
-      return {h, h, h};
-    }
+    case Shape::kCube:
     case Shape::kSphere:
     case Shape::kCylinder:
       return {r, r, r};

@@ -41,8 +41,9 @@ Eigen::Vector3i Rgb(Color color);
 double Radius(SizeClass size);
 
 /// Half-extents (x, y, z) of the object's box before yaw, in metres: a cube
-/// has half-side r/sqrt(2) (as CLEVR scales it), a sphere and a cylinder
-/// radius r and half-height r, a bowl radius r and half-height r/2.
+/// has half-side r, a sphere and a cylinder radius r and half-height r (as in
+/// CLEVR's renders: its depth maps put cube faces r from the centre), a bowl
+/// radius r and half-height r/2.
 Eigen::Vector3d HalfExtents(Shape shape, SizeClass size);
 
 }  // namespace els

@@ -22,7 +22,7 @@ TEST(AttributesTest, ClevrColoursAndSizes) {
 }
 
 TEST(AttributesTest, HalfExtentsFollowClevrScaling) {
-  EXPECT_NEAR(HalfExtents(Shape::kCube, SizeClass::kLarge).x(), 0.7 / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(HalfExtents(Shape::kCube, SizeClass::kLarge), Eigen::Vector3d(0.7, 0.7, 0.7));
   EXPECT_EQ(HalfExtents(Shape::kSphere, SizeClass::kSmall), Eigen::Vector3d(0.35, 0.35, 0.35));
   EXPECT_EQ(HalfExtents(Shape::kBowl, SizeClass::kLarge), Eigen::Vector3d(0.7, 0.7, 0.35));
 }

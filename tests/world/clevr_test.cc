@@ -32,7 +32,7 @@ TEST(ClevrTest, TurnsClevrBehindOntoPlusY) {
   EXPECT_EQ(scene->object(0).shape, Shape::kCube);
   EXPECT_EQ(scene->object(1).material, Material::kMetal);
   // Objects stand on the ground; distances from the origin are kept.
-  EXPECT_NEAR(scene->object(0).box.center.z(), 0.7 / std::sqrt(2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(scene->object(0).box.center.z(), 0.7);
   EXPECT_NEAR(scene->object(0).box.center.head<2>().norm(), std::sqrt(2.0), 1e-9);
 }
 
