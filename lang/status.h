@@ -22,6 +22,7 @@ enum class StatusCode {
   kCorrupt,          // a file exists but its contents are malformed
   kFailedPrecondition,  // the session is not in a state to do this
   kInterrupted,      // the user pressed Ctrl-C
+  kIncomplete,       // the input stops where more is expected (a trailing "and")
   kInternal,         // a third-party library failed unexpectedly
 };
 

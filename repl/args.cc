@@ -31,13 +31,20 @@ bool EndsInsideQuote(std::string_view line) {
   return quoted;
 }
 
-StatusOr<std::vector<std::vector<std::string>>> SplitCommands(std::string_view line) {
-  std::vector<std::vector<std::string>> commands(1);
+StatusOr<std::vector<CommandLine>> SplitCommands(std::string_view line) {
+  std::vector<CommandLine> commands(1);
+  size_t text_start = 0;
+  auto end_text = [&](size_t end) {
+    std::string_view t = line.substr(text_start, end - text_start);
+    while (!t.empty() && std::isspace(static_cast<unsigned char>(t.front()))) t.remove_prefix(1);
+    while (!t.empty() && std::isspace(static_cast<unsigned char>(t.back()))) t.remove_suffix(1);
+    commands.back().text = t;
+  };
   std::string word;
   bool in_word = false, quoted = false;
   size_t quote_column = 0;
   auto end_word = [&] {
-    if (in_word) commands.back().push_back(std::move(word));
+    if (in_word) commands.back().words.push_back(std::move(word));
     word.clear();
     in_word = false;
   };
@@ -56,9 +63,14 @@ StatusOr<std::vector<std::vector<std::string>>> SplitCommands(std::string_view l
       in_word = true;
       quote_column = i + 1;
     } else if (c == '#') {
+      end_word();
+      end_text(i);
+      text_start = line.size();
       break;
     } else if (c == ';') {
       end_word();
+      end_text(i);
+      text_start = i + 1;
       commands.emplace_back();
     } else if (std::isspace(static_cast<unsigned char>(c))) {
       end_word();
@@ -69,7 +81,8 @@ StatusOr<std::vector<std::vector<std::string>>> SplitCommands(std::string_view l
   }
   if (quoted) return InvalidArgument("unterminated quote that opens at column " + std::to_string(quote_column));
   end_word();
-  std::erase_if(commands, [](const auto& words) { return words.empty(); });
+  if (text_start < line.size()) end_text(line.size());
+  std::erase_if(commands, [](const CommandLine& c) { return c.words.empty(); });
   return commands;
 }
 
@@ -84,10 +97,8 @@ StatusOr<Args> Args::Parse(std::string_view command, const std::vector<std::stri
     if (!IsFlag(w)) {
       if (current != nullptr && !current->value.empty()) {
         args.flags_.back().second.push_back(w);
-      } else if (current == nullptr) {
-        args.positional_.push_back(w);
       } else {
-        return args.Error(std::string(current->name) + " takes no value, got " + Quote(w));
+        args.positional_.push_back(w);  // after a switch, words are positional again
       }
       continue;
     }
@@ -108,6 +119,13 @@ StatusOr<Args> Args::Parse(std::string_view command, const std::vector<std::stri
   for (const FlagSpec& f : flags)
     if (f.required && !args.Has(f.name))
       return args.Error("needs " + std::string(f.alias.empty() ? f.name : f.alias) + " " + std::string(f.value));
+  return args;
+}
+
+StatusOr<Args> Args::Utterance(std::string_view text) {
+  Args args;
+  args.command_ = "utterance";
+  args.positional_.emplace_back(text);
   return args;
 }
 

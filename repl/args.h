@@ -4,7 +4,8 @@
 // Words are separated by blanks; double quotes group a word ("a b", with \"
 // and \\ escapes); outside quotes ';' ends a command and '#' starts a
 // comment. A flag is a word that starts with '-' and a letter; it takes the
-// words after it up to the next flag. Errors name the flag and the value.
+// words after it up to the next flag (a switch takes none). Errors name the
+// flag and the value.
 #pragma once
 
 #include <optional>
@@ -16,9 +17,15 @@
 
 namespace els {
 
-/// The commands of one line, each as its words (empty commands dropped).
-/// Fails on an unterminated quote.
-StatusOr<std::vector<std::vector<std::string>>> SplitCommands(std::string_view line);
+/// One command of a line: its text (without the comment, trimmed) and words.
+struct CommandLine {
+  std::string text;
+  std::vector<std::string> words;
+};
+
+/// The commands of one line (empty ones dropped). Fails on an unterminated
+/// quote.
+StatusOr<std::vector<CommandLine>> SplitCommands(std::string_view line);
 
 /// True when `line` ends inside a double-quoted word (more input is needed).
 bool EndsInsideQuote(std::string_view line);
@@ -46,6 +53,9 @@ class Args {
   StatusOr<std::string> Text(std::string_view flag, std::string fallback) const;
   /// All values of the flag (a flag may take several), empty when absent.
   std::vector<std::string> Values(std::string_view flag) const;
+
+  /// The arguments of a typed utterance: its whole text as one positional.
+  static StatusOr<Args> Utterance(std::string_view text);
 
   /// Messages that start "COMMAND: ".
   Status Error(std::string_view message) const;

@@ -47,9 +47,18 @@ std::span<const Command> Commands();
 std::string Usage(const Command& command);
 
 // Rows contributed by each file of handlers.
+void AddLangCommands(std::vector<Command>& table);
 void AddSessionCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);
 void AddRenderCommands(std::vector<Command>& table);
+
+/// A line that starts with no command name but with a word of the lexicon
+/// (or "(" of a written tree) is an utterance.
+bool IsUtteranceStart(std::string_view first_word);
+/// The row that runs a typed utterance; its argument is the whole text.
+const Command& UtteranceCommand();
+/// True when the utterance stops where more must follow.
+bool IsIncompleteUtterance(std::string_view text);
 
 /// printf into a std::string.
 std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));

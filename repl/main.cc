@@ -44,15 +44,23 @@ int Interactive(els::Session& session) {
   els::LineEditor editor(history, [&](std::string_view prefix) { return session.Complete(prefix); });
   std::printf("els %s: the embodied language shell. Type \"help\" for the commands, Ctrl-D to leave.\n",
               ELS_VERSION);
+  std::string pending;  // lines typed so far of an incomplete input
   while (!session.quit_requested()) {
-    std::optional<std::string> line = editor.Read("els> ");
+    std::optional<std::string> line = editor.Read(pending.empty() ? "els> " : "...> ");
     if (!line && els::Session::interrupted()) {  // Ctrl-C at the prompt: a fresh line
       els::Session::ClearInterrupt();
+      pending.clear();
       std::printf("\n");
       continue;
     }
     if (!line) break;
-    (void)session.Run(*line);  // errors are printed; the session goes on
+    std::string text = pending.empty() ? *line : pending + "\n" + *line;
+    if (session.NeedsMore(text)) {  // an open quote, a trailing "and", ...
+      pending = std::move(text);
+      continue;
+    }
+    pending.clear();
+    (void)session.Run(text);  // errors are printed; the session goes on
   }
   return 0;
 }

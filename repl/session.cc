@@ -32,6 +32,7 @@ std::span<const Command> Commands() {
   static const std::vector<Command> table = [] {
     std::vector<Command> t;
     AddSessionCommands(t);
+    AddLangCommands(t);
     AddSceneCommands(t);
     AddRenderCommands(t);
     return t;
@@ -119,31 +120,33 @@ void Session::ReportError(std::string_view command, const Status& status, std::s
 }
 
 Status Session::Run(std::string_view line, std::string_view where) {
-  StatusOr<std::vector<std::vector<std::string>>> commands = SplitCommands(line);
+  StatusOr<std::vector<CommandLine>> commands = SplitCommands(line);
   if (!commands.ok()) {
     ReportError("", commands.status(), where);
     return commands.status();
   }
-  for (const std::vector<std::string>& words : *commands) {
-    Status s = RunCommand(words, where);
+  for (const CommandLine& command : *commands) {
+    Status s = RunCommand(command, where);
     if (!s.ok()) return s;
     if (quit_) break;
   }
   return Status::Ok();
 }
 
-Status Session::RunCommand(const std::vector<std::string>& words, std::string_view where) {
+Status Session::RunCommand(const CommandLine& line, std::string_view where) {
   ClearInterrupt();
+  const std::vector<std::string>& words = line.words;
   StatusOr<std::pair<const Command*, size_t>> found = Find(words);
-  if (!found.ok()) {
+  const bool utterance = !found.ok() && IsUtteranceStart(words[0]);
+  if (!found.ok() && !utterance) {
     ReportError(words[0], found.status(), where);
     return found.status();
   }
-  const Command& command = *found->first;
-  const std::vector<std::string> rest(words.begin() + static_cast<long>(found->second), words.end());
+  const Command& command = utterance ? UtteranceCommand() : *found->first;
+  const std::vector<std::string> rest(words.begin() + (utterance ? 0 : static_cast<long>(found->second)), words.end());
   Status status;
   Reply reply;
-  StatusOr<Args> args = Args::Parse(command.name, rest, command.flags);
+  StatusOr<Args> args = utterance ? Args::Utterance(line.text) : Args::Parse(command.name, rest, command.flags);
   if (!args.ok()) {
     status = args.status();
   } else {
@@ -198,6 +201,23 @@ Status Session::RunScript(std::string_view text, const std::string& name) {
   }
   --source_depth_;
   return first;
+}
+
+bool Session::NeedsMore(std::string_view text) const {
+  if (EndsInsideQuote(text)) return true;
+  StatusOr<std::vector<CommandLine>> commands = SplitCommands(text);
+  if (!commands.ok() || commands->empty()) return false;
+  const CommandLine& last = commands->back();
+  std::string utterance;
+  if (last.words[0] == "parse") {
+    for (size_t i = 1; i < last.words.size(); ++i)
+      if (!last.words[i].starts_with("--")) utterance += (utterance.empty() ? "" : " ") + last.words[i];
+  } else if (!Find(last.words).ok() && IsUtteranceStart(last.words[0])) {
+    utterance = last.text;
+  } else {
+    return false;
+  }
+  return IsIncompleteUtterance(utterance);
 }
 
 std::vector<std::string> Session::Complete(std::string_view prefix) const {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "lang/status.h"
+#include "repl/args.h"
 #include "world/scene.h"
 
 namespace els {
@@ -45,6 +46,11 @@ class Session {
   /// "NAME:LINE" of the first failure.
   Status RunScript(std::string_view text, const std::string& name);
 
+  /// True when `text` stops where more must follow: inside a quote, or an
+  /// utterance (typed, or after "parse") that ends after "and", "a red", ...
+  /// The REPL then asks for a continuation line.
+  bool NeedsMore(std::string_view text) const;
+
   /// Words that complete `prefix` at the start of a line (command names).
   std::vector<std::string> Complete(std::string_view line_prefix) const;
 
@@ -66,7 +72,7 @@ class Session {
   int source_depth() const { return source_depth_; }
 
  private:
-  Status RunCommand(const std::vector<std::string>& words, std::string_view where);
+  Status RunCommand(const CommandLine& line, std::string_view where);
   void ReportError(std::string_view command, const Status& status, std::string_view where);
 
   SessionOptions options_;

@@ -8,14 +8,16 @@ namespace {
 using Words = std::vector<std::string>;
 
 TEST(SplitCommandsTest, QuotesSemicolonsAndComments) {
-  StatusOr<std::vector<Words>> c = SplitCommands(R"(scene load "my scene.json"; scene show # comment ; not run)");
+  StatusOr<std::vector<CommandLine>> c = SplitCommands(R"(scene load "my scene.json"; scene show # comment ; not run)");
   ASSERT_TRUE(c.ok());
   ASSERT_EQ(c->size(), 2u);
-  EXPECT_EQ((*c)[0], (Words{"scene", "load", "my scene.json"}));
-  EXPECT_EQ((*c)[1], (Words{"scene", "show"}));
-  StatusOr<std::vector<Words>> q = SplitCommands(R"(say "a \"b\" ; # c" "")");
+  EXPECT_EQ((*c)[0].words, (Words{"scene", "load", "my scene.json"}));
+  EXPECT_EQ((*c)[0].text, R"(scene load "my scene.json")");
+  EXPECT_EQ((*c)[1].words, (Words{"scene", "show"}));
+  EXPECT_EQ((*c)[1].text, "scene show");
+  StatusOr<std::vector<CommandLine>> q = SplitCommands(R"(say "a \"b\" ; # c" "")");
   ASSERT_TRUE(q.ok());
-  EXPECT_EQ((*q)[0], (Words{"say", "a \"b\" ; # c", ""}));
+  EXPECT_EQ((*q)[0].words, (Words{"say", "a \"b\" ; # c", ""}));
   EXPECT_TRUE(SplitCommands("  ;; # only a comment")->empty());
 }
 
@@ -45,7 +47,7 @@ TEST(ArgsTest, ErrorsNameTheFlagAndTheValue) {
   EXPECT_EQ(Args::Parse("cmd", {"--objets", "3"}, kFlags).status().message(),
             "cmd: unknown flag \"--objets\" (did you mean \"--objects\"?)");
   EXPECT_EQ(Args::Parse("cmd", {"--objects"}, kFlags).status().message(), "cmd: --objects expects N");
-  EXPECT_EQ(Args::Parse("cmd", {"--fast", "x"}, kFlags).status().message(), "cmd: --fast takes no value, got \"x\"");
+  EXPECT_EQ(Args::Parse("cmd", {"--fast", "x"}, kFlags)->positional(), Words{"x"});  // a switch takes no value
   EXPECT_EQ(Args::Parse("cmd", {"--objects", "1", "--objects", "2"}, kFlags).status().message(),
             "cmd: --objects is given twice");
   EXPECT_EQ(Args::Parse("cmd", {"-x"}, {}).status().message(), "cmd: takes no flags, got \"-x\"");

@@ -1,0 +1,105 @@
+// DependencyTree: what an utterance says, as words with heads and as the
+// objects and spatial relations it mentions.
+//
+// Three views of one parse, all filled by the parser:
+//  - words: every token with its head word and Universal Dependencies
+//    relation (what CoNLL-U shows);
+//  - mentions: the noun phrases, each resolved to an object (a definite
+//    "the red cube" that matches an earlier mention refers back to it);
+//  - relations: canonical spatial relations between two mentions, each a
+//    modifier of a noun phrase, a predicate of a clause ("X is left of Y"),
+//    or an instruction's goal.
+// A plain value type.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace els {
+
+enum class UtteranceKind { kDescription, kReferringExpression, kInstruction };
+
+/// "description", "refexp", "instruction".
+std::string_view Name(UtteranceKind kind);
+
+/// What a noun phrase says of its object; an empty field is unconstrained
+/// (shape "" for "object" / "thing").
+struct Attributes {
+  std::string shape, color, size, material;
+
+  /// "large red cube", "object" when nothing is said.
+  std::string Describe() const;
+  bool operator==(const Attributes&) const = default;
+};
+
+struct Word {
+  std::string form;     // as typed, lower-cased
+  int column = 0;       // 1-based character column in the input, 0 if made up
+  int head = -1;        // index of the head word, -1 for the root
+  std::string deprel;   // UD relation: root, det, amod, nsubj, cop, case, fixed, nmod, obj, obl, conj, cc, punct
+  std::string upos;     // UD part of speech: DET, ADJ, NOUN, AUX, VERB, ADP, CCONJ, PUNCT
+  bool operator==(const Word&) const = default;
+};
+
+struct Mention {
+  int object = -1;          // index into objects
+  bool definite = false;    // "the" (true) or "a"/"an" (false)
+  Attributes attributes;
+  std::vector<int> words;   // determiner, adjectives, noun
+  int noun = -1;            // the noun's word index (the phrase's head)
+  std::vector<int> modifiers;  // relations that modify this phrase, in order
+  bool operator==(const Mention&) const = default;
+};
+
+enum class RelationRole { kModifier, kPredicate, kGoal };
+
+struct Relation {
+  std::string name;         // canonical: left, right, front, behind, left-behind, ...
+  int subject = -1;         // mention that is `name` of ...
+  int object = -1;          // ... this mention
+  RelationRole role = RelationRole::kModifier;
+  std::vector<int> words;   // the words of the relation phrase
+  bool operator==(const Relation&) const = default;
+};
+
+/// One sentence-like part of a description: a subject noun phrase and, after
+/// a copula, its predicate relations; or a lone noun phrase with modifiers.
+struct Clause {
+  int subject = -1;         // mention
+  int copula = -1;          // the word "is" / "are", or -1
+  std::vector<int> predicates;  // relations, in order
+  bool operator==(const Clause&) const = default;
+};
+
+struct ObjectEntry {
+  Attributes attributes;    // the union of what its mentions say
+  std::vector<int> mentions;
+  bool operator==(const ObjectEntry&) const = default;
+};
+
+struct DependencyTree {
+  UtteranceKind kind = UtteranceKind::kDescription;
+  std::vector<Word> words;
+  std::vector<Mention> mentions;
+  std::vector<Relation> relations;
+  std::vector<ObjectEntry> objects;
+  std::vector<Clause> clauses;  // description: its clauses; refexp: one, copula-free
+  std::string verb;             // instruction: put, place, move or set
+  int target = -1;              // instruction: the mention to move; refexp: the referent
+  int goal = -1;                // instruction: the goal relation
+
+  bool operator==(const DependencyTree&) const = default;
+};
+
+/// Fills every word's head, deprel and upos from the tree's phrases: det and
+/// amod under the noun; a relation phrase's first word is the case marker of
+/// its noun, the others "fixed" on it; a modifying phrase's noun is nmod of
+/// the noun it modifies; a copula clause is headed by its first predicate's
+/// noun (nsubj, cop; further predicates conj); clauses after the first are
+/// conj of the first; an instruction's verb is the root with obj and obl;
+/// "and" (cc) and punctuation go with the conjunct that follows them, a
+/// final full stop with the root.
+void AssignDependencies(DependencyTree& tree);
+
+}  // namespace els

@@ -1,0 +1,409 @@
+#include "lang/parser.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "lang/lexicon.h"
+#include "lang/quote.h"
+#include "lang/suggest.h"
+
+namespace els {
+namespace {
+
+struct Token {
+  std::string form;
+  int column;  // 1-based, in characters
+  Lexeme lexeme;
+};
+
+bool IsWordByte(unsigned char c) { return std::isalnum(c) || c >= 0x80 || c == '\''; }
+
+// Characters (UTF-8 code points) before byte `i`, plus one.
+int ColumnOf(std::string_view text, size_t i) {
+  int column = 1;
+  for (size_t k = 0; k < i; ++k)
+    if ((static_cast<unsigned char>(text[k]) & 0xC0) != 0x80) ++column;
+  return column;
+}
+
+class Parser {
+ public:
+  explicit Parser(std::string_view text) : text_(text) {}
+
+  StatusOr<DependencyTree> Parse() {
+    ELS_RETURN_IF_ERROR(Tokenize());
+    if (tokens_.empty()) return Incomplete(1, "empty utterance: expected a noun phrase such as \"a red cube\"");
+    for (const Token& t : tokens_) {
+      Word w;
+      w.form = t.form;
+      w.column = t.column;
+      tree_.words.push_back(std::move(w));
+    }
+    if (At(WordClass::kVerb)) {
+      ELS_RETURN_IF_ERROR(Instruction());
+    } else {
+      ELS_RETURN_IF_ERROR(Clauses());
+    }
+    ELS_RETURN_IF_ERROR(Resolve());
+    AssignDependencies(tree_);
+    return std::move(tree_);
+  }
+
+ private:
+  // --- tokens -------------------------------------------------------------
+  Status Tokenize() {
+    size_t i = 0;
+    while (i < text_.size()) {
+      const auto c = static_cast<unsigned char>(text_[i]);
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+        ++i;
+      } else if (c == ',' || c == '.') {
+        Add(std::string(1, static_cast<char>(c)), i);
+        ++i;
+      } else if (IsWordByte(c)) {
+        size_t j = i;
+        while (j < text_.size() && (IsWordByte(static_cast<unsigned char>(text_[j])) || text_[j] == '-')) ++j;
+        // "left-behind" is "left behind".
+        size_t start = i;
+        for (size_t k = i; k <= j; ++k) {
+          if (k == j || text_[k] == '-') {
+            if (k > start) ELS_RETURN_IF_ERROR(AddWord(start, k));
+            start = k + 1;
+          }
+        }
+        i = j;
+      } else {
+        return Error(ColumnOf(text_, i), "unexpected character " + Quote(text_.substr(i, 1)));
+      }
+      if (tokens_.size() > 16 * static_cast<size_t>(kMaxMentions))
+        return Error(tokens_.back().column, "utterance too long: at most " +
+                                                std::to_string(16 * kMaxMentions) + " words");
+    }
+    return Status::Ok();
+  }
+
+  Status AddWord(size_t begin, size_t end) {
+    std::string form(text_.substr(begin, end - begin));
+    for (char& ch : form) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (!LookUp(form)) {
+      return Error(ColumnOf(text_, begin),
+                   "unknown word " + Quote(text_.substr(begin, end - begin)) + DidYouMean(form, KnownWords()));
+    }
+    Add(std::move(form), begin);
+    return Status::Ok();
+  }
+
+  void Add(std::string form, size_t byte) {
+    const Lexeme lexeme = *LookUp(form);
+    tokens_.push_back({std::move(form), ColumnOf(text_, byte), lexeme});
+  }
+
+  // --- helpers ------------------------------------------------------------
+  bool AtEnd() const { return pos_ >= tokens_.size(); }
+  bool At(WordClass c, size_t ahead = 0) const {
+    return pos_ + ahead < tokens_.size() && tokens_[pos_ + ahead].lexeme.word_class == c;
+  }
+  std::optional<std::pair<std::string_view, size_t>> RelationAt(size_t at) const {
+    if (at >= tokens_.size()) return std::nullopt;
+    std::vector<std::string> forms;
+    for (size_t k = at; k < tokens_.size() && k < at + 5; ++k) forms.push_back(tokens_[k].form);
+    return MatchRelation(forms);
+  }
+  // How many words join a next relation to the previous one: "and", ",",
+  // ", and" before a relation phrase; 0 when no relation follows that way.
+  size_t Joiner() const {
+    size_t n = 0;
+    if (At(WordClass::kComma)) ++n;
+    if (At(WordClass::kAnd, n)) ++n;
+    return n > 0 && RelationAt(pos_ + n) ? n : 0;
+  }
+
+  int Column() const { return AtEnd() ? ColumnOf(text_, text_.size()) : tokens_[pos_].column; }
+  std::string Previous() const { return pos_ == 0 ? "" : tokens_[pos_ - 1].form; }
+
+  Status Error(int column, std::string_view message) const {
+    return InvalidArgument(PointAt(text_, column, message));
+  }
+  Status Incomplete(int column, std::string_view message) const {
+    return Status(StatusCode::kIncomplete, PointAt(text_, column, message));
+  }
+  // An error at the current token, or kIncomplete at the end of input.
+  Status Expected(const std::string& what) const {
+    if (AtEnd()) return Incomplete(Column(), "expected " + what + " after " + Quote(Previous()));
+    return Error(Column(), "expected " + what + ", got " + Quote(tokens_[pos_].form));
+  }
+
+  // --- grammar ------------------------------------------------------------
+  // NP := determiner (colour | size | material)* noun
+  StatusOr<int> NounPhrase() {
+    if (static_cast<int>(tree_.mentions.size()) >= kMaxMentions)
+      return Error(Column(), "too many noun phrases: at most " + std::to_string(kMaxMentions));
+    if (!At(WordClass::kDeterminer)) return Expected("a noun phrase such as \"a red cube\"");
+    Mention m;
+    m.definite = tokens_[pos_].lexeme.meaning == "the";
+    m.words.push_back(static_cast<int>(pos_++));
+    while (At(WordClass::kColor) || At(WordClass::kSize) || At(WordClass::kMaterial)) {
+      const Token& t = tokens_[pos_];
+      std::string& slot = t.lexeme.word_class == WordClass::kColor  ? m.attributes.color
+                          : t.lexeme.word_class == WordClass::kSize ? m.attributes.size
+                                                                    : m.attributes.material;
+      if (!slot.empty() && slot != t.lexeme.meaning)
+        return Error(t.column, "a second " + std::string(t.lexeme.word_class == WordClass::kColor  ? "colour"
+                                                          : t.lexeme.word_class == WordClass::kSize ? "size"
+                                                                                                    : "material") +
+                                   " " + Quote(t.form) + " in one noun phrase (already " + Quote(slot) + ")");
+      slot = t.lexeme.meaning;
+      m.words.push_back(static_cast<int>(pos_++));
+    }
+    if (!At(WordClass::kNoun)) return Expected("a noun (cube, sphere, cylinder, bowl or object)");
+    const std::string_view shape = tokens_[pos_].lexeme.meaning;
+    m.attributes.shape = shape == "object" ? "" : std::string(shape);
+    m.noun = static_cast<int>(pos_);
+    m.words.push_back(static_cast<int>(pos_++));
+    tree_.mentions.push_back(std::move(m));
+    return static_cast<int>(tree_.mentions.size()) - 1;
+  }
+
+  // A relation phrase and its noun phrase (with that phrase's own modifiers),
+  // related to `subject`. Returns the relation's index.
+  StatusOr<int> RelatedPhrase(int subject, RelationRole role, int depth) {
+    std::optional<std::pair<std::string_view, size_t>> rel = RelationAt(pos_);
+    if (!rel) return Expected("a relation such as \"left of\", \"behind\" or \"in\"");
+    Relation r;
+    r.name = rel->first;
+    r.subject = subject;
+    r.role = role;
+    for (size_t k = 0; k < rel->second; ++k) r.words.push_back(static_cast<int>(pos_++));
+    ELS_ASSIGN_OR_RETURN(object, NounPhrase());
+    r.object = object;
+    tree_.relations.push_back(std::move(r));
+    const int index = static_cast<int>(tree_.relations.size()) - 1;
+    ELS_RETURN_IF_ERROR(Modifiers(object, depth + 1));
+    return index;
+  }
+
+  // Relation phrases that modify `mention`: the nearest noun phrase takes a
+  // relation; "and" or a comma before one goes back to the previous head.
+  Status Modifiers(int mention, int depth) {
+    if (depth > kMaxMentions) return Error(Column(), "relations nest too deeply");
+    while (true) {
+      const size_t joiner = tree_.mentions[mention].modifiers.empty() ? 0 : Joiner();
+      if (joiner == 0 && !RelationAt(pos_)) return Status::Ok();
+      pos_ += joiner;
+      ELS_ASSIGN_OR_RETURN(r, RelatedPhrase(mention, RelationRole::kModifier, depth));
+      tree_.mentions[mention].modifiers.push_back(r);
+    }
+  }
+
+  // Clause := NP modifiers [copula relation NP ((and | ,) relation NP)*]
+  Status ClauseAt(Clause& clause) {
+    ELS_ASSIGN_OR_RETURN(subject, NounPhrase());
+    clause.subject = subject;
+    ELS_RETURN_IF_ERROR(Modifiers(subject, 0));
+    if (!At(WordClass::kCopula)) return Status::Ok();
+    clause.copula = static_cast<int>(pos_++);
+    while (true) {
+      ELS_ASSIGN_OR_RETURN(r, RelatedPhrase(subject, RelationRole::kPredicate, 0));
+      clause.predicates.push_back(r);
+      const size_t joiner = Joiner();
+      if (joiner == 0) return Status::Ok();
+      pos_ += joiner;
+    }
+  }
+
+  Status Clauses() {
+    while (true) {
+      Clause clause;
+      ELS_RETURN_IF_ERROR(ClauseAt(clause));
+      tree_.clauses.push_back(std::move(clause));
+      if (AtEnd()) break;
+      // Between clauses: ",", "and", ", and" or "."; a full stop may end it all.
+      bool separated = false;
+      while (At(WordClass::kComma) || At(WordClass::kAnd) || At(WordClass::kPeriod)) {
+        const bool period = At(WordClass::kPeriod);
+        ++pos_;
+        separated = true;
+        if (period) break;
+      }
+      if (AtEnd()) {
+        if (tokens_[pos_ - 1].lexeme.word_class == WordClass::kPeriod) break;
+        return Expected("a noun phrase such as \"a red cube\"");
+      }
+      if (!separated) return Expected("\",\", \"and\" or \".\" between clauses");
+    }
+    bool copula = false;
+    for (const Clause& c : tree_.clauses) copula = copula || c.copula >= 0;
+    const bool indefinite = !tree_.mentions[tree_.clauses[0].subject].definite;
+    if (copula || indefinite) {
+      tree_.kind = UtteranceKind::kDescription;
+      return Status::Ok();
+    }
+    tree_.kind = UtteranceKind::kReferringExpression;
+    if (tree_.clauses.size() > 1) {
+      const int second = tree_.mentions[tree_.clauses[1].subject].words[0];
+      return Error(tree_.words[second].column,
+                   "a referring expression names one object; this starts another (a description "
+                   "introduces its objects with \"a\")");
+    }
+    tree_.target = tree_.clauses[0].subject;
+    return Status::Ok();
+  }
+
+  // Instruction := verb NP modifiers; the last relation of the NP itself is the goal.
+  Status Instruction() {
+    tree_.kind = UtteranceKind::kInstruction;
+    tree_.verb = tokens_[pos_++].lexeme.meaning;
+    ELS_ASSIGN_OR_RETURN(target, NounPhrase());
+    ELS_RETURN_IF_ERROR(Modifiers(target, 0));
+    Mention& m = tree_.mentions[target];
+    if (m.modifiers.empty()) return Expected("where to " + tree_.verb + " it: a relation such as \"left of\"");
+    tree_.target = target;
+    tree_.goal = m.modifiers.back();
+    m.modifiers.pop_back();
+    tree_.relations[tree_.goal].role = RelationRole::kGoal;
+    if (At(WordClass::kPeriod)) ++pos_;
+    if (!AtEnd()) return Error(Column(), "unexpected " + Quote(tokens_[pos_].form) + " after the instruction");
+    return Status::Ok();
+  }
+
+  Status Resolve() { return ResolveObjects(tree_, tree_.kind == UtteranceKind::kDescription, text_); }
+
+  std::string_view text_;
+  std::vector<Token> tokens_;
+  size_t pos_ = 0;
+  DependencyTree tree_;
+};
+
+}  // namespace
+
+namespace {
+
+bool Fits(const Attributes& object, const Attributes& mention, bool exact) {
+  auto fits = [&](const std::string& o, const std::string& m) { return m.empty() || o == m || (!exact && o.empty()); };
+  return fits(object.shape, mention.shape) && fits(object.color, mention.color) && fits(object.size, mention.size) &&
+         fits(object.material, mention.material);
+}
+
+void Merge(Attributes& into, const Attributes& from) {
+  for (auto [a, b] : {std::pair{&into.shape, &from.shape}, {&into.color, &from.color}, {&into.size, &from.size},
+                      {&into.material, &from.material}})
+    if (a->empty()) *a = *b;
+}
+
+std::string PhraseOf(const DependencyTree& t, const Mention& m) {
+  std::string s;
+  for (int w : m.words) s += (s.empty() ? "" : " ") + t.words[w].form;
+  return s;
+}
+
+}  // namespace
+
+Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view text) {
+  tree.objects.clear();
+  for (size_t i = 0; i < tree.mentions.size(); ++i) {
+    Mention& m = tree.mentions[i];
+    int object = -1;
+    if (refer_back && m.definite) {
+      std::vector<int> exact, loose;
+      for (size_t o = 0; o < tree.objects.size(); ++o) {
+        if (Fits(tree.objects[o].attributes, m.attributes, true)) exact.push_back(static_cast<int>(o));
+        if (Fits(tree.objects[o].attributes, m.attributes, false)) loose.push_back(static_cast<int>(o));
+      }
+      const std::vector<int>& found = exact.empty() ? loose : exact;
+      const int column = tree.words[m.words[0]].column;
+      const std::string phrase = Quote(PhraseOf(tree, m));
+      if (found.empty())
+        return InvalidArgument(PointAt(text, column, phrase + " refers back to no earlier object; introduce it with \"a\" (\"a " +
+                               m.attributes.Describe() + "\")"));
+      if (found.size() > 1)
+        return InvalidArgument(PointAt(text, column, phrase + " is ambiguous: it could be object " + std::to_string(found[0] + 1) +
+                               " (" + tree.objects[found[0]].attributes.Describe() + ") or object " +
+                               std::to_string(found[1] + 1) + " (" + tree.objects[found[1]].attributes.Describe() +
+                               "); say which"));
+      object = found[0];
+    }
+    if (object < 0) {
+      tree.objects.emplace_back();
+      object = static_cast<int>(tree.objects.size()) - 1;
+    }
+    m.object = object;
+    Merge(tree.objects[object].attributes, m.attributes);
+    tree.objects[object].mentions.push_back(static_cast<int>(i));
+  }
+  return Status::Ok();
+}
+
+std::string PointAt(std::string_view text, int column, std::string_view message) {
+  // A window of at most 60 characters around the column.
+  std::vector<size_t> starts;  // byte offset of each character
+  for (size_t i = 0; i < text.size(); ++i)
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
+  const int n = static_cast<int>(starts.size());
+  const int first = std::max(0, std::min(column - 1 - 30, n - 60));
+  const int last = std::min(n, first + 60);
+  std::string shown;
+  for (int c = first; c < last; ++c) {
+    const size_t b = starts[c], e = c + 1 < n ? starts[c + 1] : text.size();
+    for (size_t k = b; k < e; ++k) {
+      const auto u = static_cast<unsigned char>(text[k]);
+      shown += (u < 0x20 || u == 0x7f) ? ' ' : text[k];  // control characters would break the caret
+    }
+  }
+  std::string out = "column " + std::to_string(column) + ": " + std::string(message) + "\n  ";
+  out += (first > 0 ? "..." : "") + shown + (last < n ? "..." : "");
+  out += "\n  " + std::string((first > 0 ? 3 : 0) + std::max(0, column - 1 - first), ' ') + "^";
+  return out;
+}
+
+StatusOr<DependencyTree> ParseUtterance(std::string_view text) {
+  if (text.size() > kMaxUtteranceBytes)
+    return InvalidArgument("utterance too long: " + std::to_string(text.size()) + " bytes, at most " +
+                           std::to_string(kMaxUtteranceBytes));
+  return Parser(text).Parse();
+}
+
+std::vector<DependencyTree> AlternativeReadings(const DependencyTree& tree, size_t limit) {
+  std::vector<DependencyTree> readings = {tree};
+  // Relations in word order; predicates and goals are fixed.
+  std::vector<int> order(tree.relations.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return tree.relations[a].words[0] < tree.relations[b].words[0]; });
+  std::vector<int> subject(tree.relations.size());
+  auto emit = [&] {
+    DependencyTree t = tree;
+    for (Mention& m : t.mentions) m.modifiers.clear();
+    for (int r : order) {
+      t.relations[r].subject = subject[r];
+      if (t.relations[r].role == RelationRole::kModifier) t.mentions[subject[r]].modifiers.push_back(r);
+    }
+    if (t.mentions != tree.mentions) {
+      AssignDependencies(t);
+      readings.push_back(std::move(t));
+    }
+  };
+  // `open`: the noun phrases a next modifier may attach to, outermost first.
+  auto search = [&](auto&& self, size_t k, std::vector<int> open) -> void {
+    if (readings.size() >= limit) return;
+    if (k == order.size()) return emit();
+    const Relation& r = tree.relations[order[k]];
+    if (r.role != RelationRole::kModifier || std::find(open.begin(), open.end(), r.subject) == open.end()) {
+      // A predicate, a goal or a new chain: only its object stays open (and
+      // a new chain's subject).
+      subject[order[k]] = r.subject;
+      if (r.role == RelationRole::kModifier) return self(self, k + 1, {r.subject, r.object});
+      self(self, k + 1, {r.object});
+      return;
+    }
+    for (size_t i = open.size(); i-- > 0;) {  // nearest first
+      subject[order[k]] = open[i];
+      std::vector<int> next(open.begin(), open.begin() + static_cast<long>(i) + 1);
+      next.push_back(r.object);
+      self(self, k + 1, next);
+    }
+  };
+  search(search, 0, {});
+  return readings;
+}
+
+}  // namespace els
