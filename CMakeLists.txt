@@ -16,6 +16,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(ELS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ELS_TESTS "Build unit tests" ON)
 option(ELS_BENCH "Build benchmarks" ON)
+option(ELS_FUZZ "Build the parser fuzzer (needs clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

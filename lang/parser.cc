@@ -313,8 +313,8 @@ Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view te
       const int column = tree.words[m.words[0]].column;
       const std::string phrase = Quote(PhraseOf(tree, m));
       if (found.empty())
-        return InvalidArgument(PointAt(text, column, phrase + " refers back to no earlier object; introduce it with \"a\" (\"a " +
-                               m.attributes.Describe() + "\")"));
+        return InvalidArgument(PointAt(text, column, phrase + " refers back to no earlier object; introduce it with \"a\" (" +
+                                                         Quote("a" + PhraseOf(tree, m).substr(3)) + ")"));
       if (found.size() > 1)
         return InvalidArgument(PointAt(text, column, phrase + " is ambiguous: it could be object " + std::to_string(found[0] + 1) +
                                " (" + tree.objects[found[0]].attributes.Describe() + ") or object " +

@@ -52,7 +52,7 @@ class Reader {
           ELS_ASSIGN_OR_RETURN(subject, Np());
           clause.subject = subject;
         } else {
-          return Error("expected \"is\" or \"np\", got " + Quote(head));
+          return AtomError("expected \"is\" or \"np\", got " + Quote(head));
         }
         tree_.clauses.push_back(clause);
       }
@@ -66,7 +66,7 @@ class Reader {
       tree_.kind = UtteranceKind::kInstruction;
       ELS_ASSIGN_OR_RETURN(verb, Atom("a verb: put, place, move or set"));
       std::optional<Lexeme> lexeme = LookUp(verb);
-      if (!lexeme || lexeme->word_class != WordClass::kVerb) return Error("expected put, place, move or set, got " + Quote(verb));
+      if (!lexeme || lexeme->word_class != WordClass::kVerb) return AtomError("expected put, place, move or set, got " + Quote(verb));
       tree_.verb = verb;
       Emit(verb, column_of_last_);
       ELS_ASSIGN_OR_RETURN(target, Np());
@@ -74,7 +74,7 @@ class Reader {
       ELS_ASSIGN_OR_RETURN(goal, Related(target, RelationRole::kGoal));
       tree_.goal = goal;
     } else {
-      return Error("expected description, refexp or instruction, got " + Quote(kind));
+      return AtomError("expected description, refexp or instruction, got " + Quote(kind));
     }
     ELS_RETURN_IF_ERROR(Close());
     SkipSpace();
@@ -96,6 +96,10 @@ class Reader {
   Status Error(std::string_view message) const {
     return pos_ >= text_.size() ? Status(StatusCode::kIncomplete, PointAt(text_, Column(), message))
                                 : InvalidArgument(PointAt(text_, Column(), message));
+  }
+  // An error about the atom just read.
+  Status AtomError(std::string_view message) const {
+    return InvalidArgument(PointAt(text_, column_of_last_, message));
   }
   Status Open() {
     if (Peek() != '(') return Error("expected \"(\"");
@@ -130,23 +134,24 @@ class Reader {
     if (static_cast<int>(tree_.mentions.size()) >= kMaxMentions) return Error("too many noun phrases");
     ELS_RETURN_IF_ERROR(Open());
     ELS_ASSIGN_OR_RETURN(np, Atom("\"np\""));
-    if (np != "np") return Error("expected \"np\", got " + Quote(np));
+    if (np != "np") return AtomError("expected \"np\", got " + Quote(np));
     ELS_ASSIGN_OR_RETURN(id_text, Atom("the object's number"));
-    int id = 0;
-    for (char c : id_text) id = std::isdigit(static_cast<unsigned char>(c)) && id < 1000 ? id * 10 + (c - '0') : -1;
-    if (id < 1) return Error("expected the object's number (1, 2, ...), got " + Quote(id_text));
+    int id = id_text.size() <= 4 ? 0 : -1;
+    for (char c : id_text)
+      if (id >= 0) id = std::isdigit(static_cast<unsigned char>(c)) ? id * 10 + (c - '0') : -1;
+    if (id < 1) return AtomError("expected the object's number (1, 2, ...), got " + Quote(id_text));
     if (id > static_cast<int>(tree_.objects.size()) + 1)
-      return Error("objects are numbered in order of first mention: expected at most " +
+      return AtomError("objects are numbered in order of first mention: expected at most " +
                    std::to_string(tree_.objects.size() + 1) + ", got " + std::to_string(id));
     Mention m;
     while (Peek() != '(' && Peek() != ')' && Peek() != '\0') {
       ELS_ASSIGN_OR_RETURN(word, Atom("a word"));
       std::optional<Lexeme> lexeme = LookUp(word);
-      if (!lexeme) return Error("unknown word " + Quote(word) + DidYouMean(word, KnownWords()));
+      if (!lexeme) return AtomError("unknown word " + Quote(word) + DidYouMean(word, KnownWords()));
       const WordClass c = lexeme->word_class;
       const bool first = m.words.empty();
-      if (first != (c == WordClass::kDeterminer)) return Error("a noun phrase starts with its determiner, once");
-      if (m.noun >= 0) return Error("the noun ends the noun phrase, got " + Quote(word) + " after it");
+      if (first != (c == WordClass::kDeterminer)) return AtomError("a noun phrase starts with its determiner, once");
+      if (m.noun >= 0) return AtomError("the noun ends the noun phrase, got " + Quote(word) + " after it");
       std::string* slot = c == WordClass::kColor ? &m.attributes.color : c == WordClass::kSize ? &m.attributes.size
                          : c == WordClass::kMaterial ? &m.attributes.material : nullptr;
       const int w = Emit(word, column_of_last_);
@@ -159,7 +164,7 @@ class Reader {
         m.noun = w;
         m.attributes.shape = lexeme->meaning == "object" ? "" : std::string(lexeme->meaning);
       } else {
-        return Error("expected a determiner, adjective or noun, got " + Quote(word));
+        return AtomError("expected a determiner, adjective or noun, got " + Quote(word));
       }
     }
     if (m.noun < 0) return Error("expected a noun to end the noun phrase");
@@ -182,7 +187,7 @@ class Reader {
     ELS_ASSIGN_OR_RETURN(name, Atom("a relation"));
     bool known = false;
     for (const std::string& n : RelationNames()) known = known || n == name;
-    if (!known) return Error("unknown relation " + Quote(name) + DidYouMean(name, RelationNames()));
+    if (!known) return AtomError("unknown relation " + Quote(name) + DidYouMean(name, RelationNames()));
     Relation r;
     r.name = name;
     r.subject = subject;

@@ -9,8 +9,11 @@ function(els_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-els_test(lang_tests lang/file_test.cc lang/quote_test.cc lang/status_test.cc lang/suggest_test.cc)
+els_test(lang_tests
+  lang/conllu_test.cc lang/file_test.cc lang/parser_test.cc lang/quote_test.cc lang/status_test.cc
+  lang/suggest_test.cc lang/tree_text_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)
+target_compile_definitions(lang_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(world_tests
   world/attributes_test.cc world/box_test.cc world/clevr_test.cc world/generator_test.cc
@@ -39,6 +42,15 @@ add_test(NAME transcripts
     --param els=$<TARGET_FILE:els> --param filecheck=${FILECHECK} --param build=${CMAKE_BINARY_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/transcripts)
 set_tests_properties(transcripts PROPERTIES LABELS transcript)
+
+# The parser fuzzer: clang's libFuzzer (configure with clang++ and ELS_FUZZ).
+if(ELS_FUZZ)
+  add_executable(parse_fuzzer fuzz/parse_fuzzer.cc)
+  target_link_libraries(parse_fuzzer PRIVATE els_lang)
+  target_include_directories(parse_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()
 
 if(ELS_BENCH)
   find_package(benchmark REQUIRED)

@@ -2,6 +2,7 @@
 // Startup to prompt is timed by scripts/bench (a whole process).
 #include <benchmark/benchmark.h>
 
+#include "lang/parser.h"
 #include "repl/session.h"
 #include "vision/image_io.h"
 #include "vision/renderer.h"
@@ -56,6 +57,22 @@ void BM_EncodePng256(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(EncodeRgbPng(frame.rgb));
 }
 BENCHMARK(BM_EncodePng256)->Unit(benchmark::kMillisecond);
+
+// 30 words: the yardstick for a typed description.
+void BM_Parse30Words(benchmark::State& state) {
+  const char* text =
+      "a large red metal cube is to the left of a small blue rubber sphere and behind a green cylinder, "
+      "the green cylinder is right of the small blue sphere";
+  for (auto _ : state) benchmark::DoNotOptimize(ParseUtterance(text));
+}
+BENCHMARK(BM_Parse30Words)->Unit(benchmark::kMicrosecond);
+
+void BM_SessionParseCommand(benchmark::State& state) {
+  Session session(SessionOptions{});
+  for (auto _ : state)
+    benchmark::DoNotOptimize(session.Run("parse a large red metal cube is to the left of a small blue rubber sphere"));
+}
+BENCHMARK(BM_SessionParseCommand)->Unit(benchmark::kMicrosecond);
 
 void BM_SessionShow(benchmark::State& state) {
   Session session(SessionOptions{});

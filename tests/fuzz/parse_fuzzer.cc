@@ -1,0 +1,28 @@
+// libFuzzer target for the three readers of lang/: typed utterances, the
+// canonical tree text and CoNLL-U. Besides crashes, leaks and hangs it checks
+// the round trips: a parsed tree written as canonical text or CoNLL-U reads
+// back to the same canonical text.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "lang/conllu.h"
+#include "lang/parser.h"
+#include "lang/tree_text.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  els::StatusOr<els::DependencyTree> tree = els::ParseUtterance(text);
+  if (tree.ok()) {
+    const std::string canonical = els::TreeToText(*tree);
+    els::StatusOr<els::DependencyTree> back = els::TreeFromText(canonical);
+    if (!back.ok() || els::TreeToText(*back) != canonical) __builtin_trap();
+    els::StatusOr<els::DependencyTree> conllu = els::TreeFromConllu(els::TreeToConllu(*tree, text));
+    if (!conllu.ok() || els::TreeToText(*conllu) != canonical) __builtin_trap();
+    for (const els::DependencyTree& reading : els::AlternativeReadings(*tree, 4))
+      if (els::TreeFromText(els::TreeToText(reading)).status().code() == els::StatusCode::kInternal) __builtin_trap();
+  }
+  (void)els::TreeFromText(text);
+  (void)els::TreeFromConllu(text);
+  return 0;
+}

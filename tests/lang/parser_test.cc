@@ -1,0 +1,247 @@
+#include "lang/parser.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "lang/lexicon.h"
+#include "lang/tree_text.h"
+
+namespace els {
+namespace {
+
+struct Case {
+  const char* utterance;
+  const char* tree;  // canonical text, written by hand
+};
+
+class ParserTreeTest : public testing::TestWithParam<Case> {};
+
+TEST_P(ParserTreeTest, GivesTheExactTree) {
+  StatusOr<DependencyTree> tree = ParseUtterance(GetParam().utterance);
+  ASSERT_TRUE(tree.ok()) << tree.status().message();
+  EXPECT_EQ(TreeToText(*tree), GetParam().tree);
+  // The canonical text reads back to itself.
+  StatusOr<DependencyTree> back = TreeFromText(TreeToText(*tree));
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(TreeToText(*back), GetParam().tree);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Utterances, ParserTreeTest,
+    testing::Values(
+        // Descriptions: clauses by comma, "and", full stop; several relations per subject.
+        Case{"a red cube is in front of a blue cylinder and in front of a red sphere, the blue cylinder is in front "
+             "of the red sphere.",
+             "(description\n  (is (np 1 a red cube) (front (np 2 a blue cylinder)) (front (np 3 a red sphere)))\n"
+             "  (is (np 2 the blue cylinder) (front (np 3 the red sphere))))"},
+        Case{"a cube is left of a ball. the ball is behind a bowl", 
+             "(description\n  (is (np 1 a cube) (left (np 2 a ball)))\n  (is (np 2 the ball) (behind (np 3 a bowl))))"},
+        Case{"a cube is left of a ball and a bowl is right of the cube",
+             "(description\n  (is (np 1 a cube) (left (np 2 a ball)))\n  (is (np 3 a bowl) (right (np 1 the cube))))"},
+        Case{"a cube is left of a ball, and behind a bowl",
+             "(description\n  (is (np 1 a cube) (left (np 2 a ball)) (behind (np 3 a bowl))))"},
+        // Every relation form.
+        Case{"a cube is to the left of a ball", "(description\n  (is (np 1 a cube) (left (np 2 a ball))))"},
+        Case{"a cube is to the right of a ball", "(description\n  (is (np 1 a cube) (right (np 2 a ball))))"},
+        Case{"a cube is right of a ball", "(description\n  (is (np 1 a cube) (right (np 2 a ball))))"},
+        Case{"a cube is behind a ball", "(description\n  (is (np 1 a cube) (behind (np 2 a ball))))"},
+        Case{"a cube is left behind a ball", "(description\n  (is (np 1 a cube) (left-behind (np 2 a ball))))"},
+        Case{"a cube is left-behind a ball", "(description\n  (is (np 1 a cube) (left-behind (np 2 a ball))))"},
+        Case{"a cube is right behind a ball", "(description\n  (is (np 1 a cube) (right-behind (np 2 a ball))))"},
+        Case{"a cube is left in front of a ball", "(description\n  (is (np 1 a cube) (left-front (np 2 a ball))))"},
+        Case{"a cube is left-front of a ball", "(description\n  (is (np 1 a cube) (left-front (np 2 a ball))))"},
+        Case{"a cube is right in front of a ball", "(description\n  (is (np 1 a cube) (right-front (np 2 a ball))))"},
+        Case{"a cube is right-front of a ball", "(description\n  (is (np 1 a cube) (right-front (np 2 a ball))))"},
+        Case{"a cube is in a bowl", "(description\n  (is (np 1 a cube) (in (np 2 a bowl))))"},
+        Case{"a cube is inside a bowl", "(description\n  (is (np 1 a cube) (in (np 2 a bowl))))"},
+        Case{"a cube is inside of a bowl", "(description\n  (is (np 1 a cube) (in (np 2 a bowl))))"},
+        Case{"a cube is on a ball", "(description\n  (is (np 1 a cube) (on (np 2 a ball))))"},
+        Case{"a cube is on top of a ball", "(description\n  (is (np 1 a cube) (on (np 2 a ball))))"},
+        // Paraphrases of adjectives and nouns; any adjective order; plurals; capitals.
+        Case{"A big grey shiny block is left of a tiny matte ball",
+             "(description\n  (is (np 1 a big grey shiny block) (left (np 2 a tiny matte ball))))"},
+        Case{"a metallic large cyan thing is behind an object",
+             "(description\n  (is (np 1 a metallic large cyan thing) (behind (np 2 an object))))"},
+        // Without a copula: relations of the subject, joined by "and".
+        Case{"a red cube left of a blue sphere and in front of a green cylinder",
+             "(description\n  (np 1 a red cube (left (np 2 a blue sphere)) (front (np 3 a green cylinder))))"},
+        Case{"a red cube", "(description\n  (np 1 a red cube))"},
+        // Referring expressions: nested modifiers, nearest attachment.
+        Case{"the blue cube to the right of the yellow sphere behind the green cylinder",
+             "(refexp (np 1 the blue cube (right (np 2 the yellow sphere (behind (np 3 the green cylinder))))))"},
+        Case{"the cube left of the ball and behind the bowl",
+             "(refexp (np 1 the cube (left (np 2 the ball)) (behind (np 3 the bowl))))"},
+        Case{"the cube", "(refexp (np 1 the cube))"},
+        // Instructions.
+        Case{"put the red cube to the left of the green bowl",
+             "(instruction put (np 1 the red cube) (left (np 2 the green bowl)))"},
+        Case{"place the cube in the bowl", "(instruction place (np 1 the cube) (in (np 2 the bowl)))"},
+        Case{"move the small sphere behind the cylinder.",
+             "(instruction move (np 1 the small sphere) (behind (np 2 the cylinder)))"},
+        Case{"set the ball on top of the cube left of the bowl",
+             "(instruction set (np 1 the ball) (on (np 2 the cube (left (np 3 the bowl)))))"},
+        Case{"put the cube behind the ball into the bowl",
+             "(instruction put (np 1 the cube) (behind (np 2 the ball (in (np 3 the bowl)))))"},
+        // Eight objects in one description.
+        Case{"a cube is left of a ball, a bowl is behind the ball, a cylinder is right of the bowl, a red cube is in "
+             "front of the cylinder, a blue ball is left of the red cube, a green bowl is behind the blue ball, "
+             "a small cylinder is right of the green bowl",
+             "(description\n  (is (np 1 a cube) (left (np 2 a ball)))\n  (is (np 3 a bowl) (behind (np 2 the ball)))\n"
+             "  (is (np 4 a cylinder) (right (np 3 the bowl)))\n  (is (np 5 a red cube) (front (np 4 the cylinder)))\n"
+             "  (is (np 6 a blue ball) (left (np 5 the red cube)))\n  (is (np 7 a green bowl) (behind (np 6 the blue ball)))\n"
+             "  (is (np 8 a small cylinder) (right (np 7 the green bowl))))"}));
+
+TEST(ParserTest, CoReferenceJoinsMentionsOfOneObject) {
+  StatusOr<DependencyTree> t = ParseUtterance("a red cube is left of a ball, the cube is behind a bowl");
+  ASSERT_TRUE(t.ok()) << t.status().message();
+  ASSERT_EQ(t->objects.size(), 3u);
+  EXPECT_EQ(t->objects[0].mentions, (std::vector<int>{0, 2}));
+  EXPECT_EQ(t->objects[0].attributes.Describe(), "red cube");
+  EXPECT_EQ(t->relations.size(), 2u);
+  EXPECT_EQ(t->mentions[t->relations[1].subject].object, 0);
+  // Refexps and instructions name scene objects: no phrase refers back.
+  StatusOr<DependencyTree> r = ParseUtterance("the cube left of the cube");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->objects.size(), 2u);
+}
+
+TEST(ParserTest, MoreSpecificMentionPicksItsObject) {
+  StatusOr<DependencyTree> t = ParseUtterance("a red cube is left of a cube, the red cube is behind a ball");
+  ASSERT_TRUE(t.ok()) << t.status().message();
+  EXPECT_EQ(t->mentions[2].object, 0);
+}
+
+TEST(ParserTest, DependenciesFollowUniversalDependencies) {
+  StatusOr<DependencyTree> t = ParseUtterance("put the red cube to the left of the green bowl");
+  ASSERT_TRUE(t.ok());
+  std::vector<std::string> got;
+  for (const Word& w : t->words) got.push_back(w.form + "/" + std::to_string(w.head + 1) + "/" + w.deprel);
+  EXPECT_EQ(got, (std::vector<std::string>{"put/0/root", "the/4/det", "red/4/amod", "cube/1/obj", "to/11/case",
+                                           "the/5/fixed", "left/5/fixed", "of/5/fixed", "the/11/det", "green/11/amod",
+                                           "bowl/1/obl"}));
+}
+
+struct ErrorCase {
+  const char* utterance;
+  const char* message;
+  StatusCode code;
+};
+
+class ParserErrorTest : public testing::TestWithParam<ErrorCase> {};
+
+TEST_P(ParserErrorTest, SaysWhereAndWhat) {
+  StatusOr<DependencyTree> tree = ParseUtterance(GetParam().utterance);
+  ASSERT_FALSE(tree.ok());
+  EXPECT_EQ(tree.status().message(), GetParam().message);
+  EXPECT_EQ(tree.status().code(), GetParam().code);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Errors, ParserErrorTest,
+    testing::Values(
+        ErrorCase{"a red cyliner", "column 7: unknown word \"cyliner\" (did you mean \"cylinder\" or \"cylinders\"?)\n"
+                                   "  a red cyliner\n        ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"a red cube is left of a blue sphere and", 
+                  "column 40: expected a noun phrase such as \"a red cube\" after \"and\"\n"
+                  "  a red cube is left of a blue sphere and\n                                         ^",
+                  StatusCode::kIncomplete},
+        ErrorCase{"a red", "column 6: expected a noun (cube, sphere, cylinder, bowl or object) after \"red\"\n  a red\n       ^",
+                  StatusCode::kIncomplete},
+        ErrorCase{"", "column 1: empty utterance: expected a noun phrase such as \"a red cube\"\n  \n  ^",
+                  StatusCode::kIncomplete},
+        ErrorCase{"a cube is a ball", "column 11: expected a relation such as \"left of\", \"behind\" or \"in\", got \"a\"\n"
+                                      "  a cube is a ball\n            ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"a cube is left of a ball, the cube is behind the bowl",
+                  "column 46: \"the bowl\" refers back to no earlier object; introduce it with \"a\" (\"a bowl\")\n"
+                  "  a cube is left of a ball, the cube is behind the bowl\n                                               ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"a cube is left of a cube, the cube is behind a ball",
+                  "column 27: \"the cube\" is ambiguous: it could be object 1 (cube) or object 2 (cube); say which\n"
+                  "  a cube is left of a cube, the cube is behind a ball\n                            ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"the red blue cube", "column 9: a second colour \"blue\" in one noun phrase (already \"red\")\n"
+                                       "  the red blue cube\n          ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"the cube! ", "column 9: unexpected character \"!\"\n  the cube! \n          ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"the cube, the ball", "column 11: a referring expression names one object; this starts another "
+                                        "(a description introduces its objects with \"a\")\n"
+                                        "  the cube, the ball\n            ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"put the cube", "column 13: expected where to put it: a relation such as \"left of\" after \"cube\"\n"
+                                  "  put the cube\n              ^",
+                  StatusCode::kIncomplete},
+        ErrorCase{"a cube a ball", "column 8: expected \",\", \"and\" or \".\" between clauses, got \"a\"\n"
+                                   "  a cube a ball\n         ^",
+                  StatusCode::kInvalidArgument},
+        ErrorCase{"a würfel", "column 3: unknown word \"würfel\"\n  a würfel\n    ^", StatusCode::kInvalidArgument},
+        ErrorCase{"a cube\x01", "column 7: unexpected character \"\\x01\"\n  a cube \n        ^",
+                  StatusCode::kInvalidArgument}));
+
+TEST(ParserTest, LongInputIsCutInTheMessage) {
+  std::string text;
+  for (int i = 0; i < 10; ++i) text += "the cube left of ";
+  text += "the cyl";
+  StatusOr<DependencyTree> t = ParseUtterance(text);
+  ASSERT_FALSE(t.ok());
+  const std::string& m = t.status().message();
+  EXPECT_EQ(m.substr(0, 28), "column 175: unknown word \"cy");
+  EXPECT_NE(m.find("\n  ..."), std::string::npos);
+  EXPECT_LT(m.size(), 250u);
+}
+
+TEST(ParserTest, HugeInputFailsCleanly) {
+  std::string text;
+  while (text.size() < 100000) text += "the cube left of ";
+  StatusOr<DependencyTree> t = ParseUtterance(text);
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.status().message().substr(0, t.status().message().find('\n')),
+            "column 4353: utterance too long: at most 1024 words");
+  EXPECT_FALSE(ParseUtterance(std::string(2 << 20, 'a')).ok());
+}
+
+TEST(ParserTest, ReadingsListEveryProjectiveAttachment) {
+  StatusOr<DependencyTree> t = ParseUtterance("the cube left of the ball behind the bowl");
+  ASSERT_TRUE(t.ok());
+  const std::vector<DependencyTree> readings = AlternativeReadings(*t);
+  ASSERT_EQ(readings.size(), 2u);
+  EXPECT_EQ(TreeToText(readings[0]), TreeToText(*t));
+  EXPECT_EQ(TreeToText(readings[1]), "(refexp (np 1 the cube (left (np 2 the ball)) (behind (np 3 the bowl))))");
+  StatusOr<DependencyTree> four = ParseUtterance("the cube left of the ball behind the bowl in front of the sphere");
+  EXPECT_EQ(AlternativeReadings(*four).size(), 5u);  // Catalan(3)
+}
+
+// The public affordability set: every description parses into its 3 objects,
+// 3 relations, and one mention per determiner.
+TEST(ParserTest, AffordDevDescriptionsAllParse) {
+  const char* env = std::getenv("ELS_EVAL_DIR");
+  const std::string path = std::string(env ? env : ELS_SOURCE_DIR "/../shared/eval") + "/afford_dev.tsv";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  std::ifstream in(path);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    const std::string text = line.substr(line.find('\t') + 1);
+    StatusOr<DependencyTree> t = ParseUtterance(text);
+    ASSERT_TRUE(t.ok()) << text << "\n" << t.status().message();
+    EXPECT_EQ(t->kind, UtteranceKind::kDescription);
+    EXPECT_EQ(t->objects.size(), 3u) << text;
+    EXPECT_EQ(t->relations.size(), 3u) << text;
+    size_t determiners = 0;
+    for (size_t at = 0; (at = text.find(' ', at)) != std::string::npos; ++at) {
+      determiners += text.compare(at, 3, " a ") == 0 || text.compare(at, 5, " the ") == 0;
+      determiners -= text.compare(at, 8, " to the ") == 0;  // "to the left of" has no determiner
+    }
+    determiners += text.starts_with("a ") || text.starts_with("the ");
+    EXPECT_EQ(t->mentions.size(), determiners) << text;
+    ++n;
+  }
+  EXPECT_EQ(n, 40);
+}
+
+}  // namespace
+}  // namespace els
