@@ -44,7 +44,7 @@ constexpr Entry kEntries[] = {
     {"onto", WordClass::kRelation, "onto"},   {"top", WordClass::kRelation, "top"},
     {"of", WordClass::kRelation, "of"},       {"to", WordClass::kRelation, "to"},
     {"and", WordClass::kAnd, "and"},          {",", WordClass::kComma, ","},
-    {".", WordClass::kPeriod, "."},           {"there", WordClass::kThere, "there"},
+    {".", WordClass::kPeriod, "."},
 };
 
 struct Pattern {

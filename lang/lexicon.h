@@ -27,7 +27,6 @@ enum class WordClass {
   kAnd,
   kComma,
   kPeriod,
-  kThere,       // "there is a red cube"
 };
 
 struct Lexeme {

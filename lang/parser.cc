@@ -218,13 +218,14 @@ class Parser {
       tree_.clauses.push_back(std::move(clause));
       if (AtEnd()) break;
       // Between clauses: ",", "and", ", and" or "."; a full stop may end it all.
-      bool separated = false;
-      while (At(WordClass::kComma) || At(WordClass::kAnd) || At(WordClass::kPeriod)) {
-        const bool period = At(WordClass::kPeriod);
+      const size_t before = pos_;
+      if (At(WordClass::kPeriod)) {
         ++pos_;
-        separated = true;
-        if (period) break;
+      } else {
+        if (At(WordClass::kComma)) ++pos_;
+        if (At(WordClass::kAnd)) ++pos_;
       }
+      const bool separated = pos_ > before;
       if (AtEnd()) {
         if (tokens_[pos_ - 1].lexeme.word_class == WordClass::kPeriod) break;
         return Expected("a noun phrase such as \"a red cube\"");
