@@ -57,7 +57,9 @@ void AddRenderCommands(std::vector<Command>& table);
 bool IsUtteranceStart(std::string_view first_word);
 /// The row that runs a typed utterance; its argument is the whole text.
 const Command& UtteranceCommand();
-/// True when the utterance stops where more must follow.
+/// True when the text parses as an utterance; when it stops where more
+/// must follow.
+bool IsUtterance(std::string_view text);
 bool IsIncompleteUtterance(std::string_view text);
 
 /// printf into a std::string.

@@ -155,6 +155,8 @@ const Command& UtteranceCommand() {
   return row;
 }
 
+bool IsUtterance(std::string_view text) { return ReadTree(text).ok(); }
+
 bool IsIncompleteUtterance(std::string_view text) {
   return ReadTree(text).status().code() == StatusCode::kIncomplete;
 }

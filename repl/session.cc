@@ -137,7 +137,10 @@ Status Session::RunCommand(const CommandLine& line, std::string_view where) {
   ClearInterrupt();
   const std::vector<std::string>& words = line.words;
   StatusOr<std::pair<const Command*, size_t>> found = Find(words);
-  const bool utterance = !found.ok() && IsUtteranceStart(words[0]);
+  // "set" is a command and an instruction verb: a line that parses as an
+  // utterance is one.
+  const bool utterance =
+      IsUtteranceStart(words[0]) && (!found.ok() || IsUtterance(line.text));
   if (!found.ok() && !utterance) {
     ReportError(words[0], found.status(), where);
     return found.status();
@@ -212,7 +215,7 @@ bool Session::NeedsMore(std::string_view text) const {
   if (last.words[0] == "parse") {
     for (size_t i = 1; i < last.words.size(); ++i)
       if (!last.words[i].starts_with("--")) utterance += (utterance.empty() ? "" : " ") + last.words[i];
-  } else if (!Find(last.words).ok() && IsUtteranceStart(last.words[0])) {
+  } else if (IsUtteranceStart(last.words[0])) {
     utterance = last.text;
   } else {
     return false;

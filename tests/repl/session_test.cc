@@ -80,6 +80,27 @@ TEST(SessionTest, SameSeedSameOutput) {
   EXPECT_EQ(a.out, b.out);
 }
 
+TEST(SessionTest, IncompleteInputAsksForMore) {
+  Captured c;
+  EXPECT_TRUE(c.session.NeedsMore("parse \"a red"));
+  EXPECT_TRUE(c.session.NeedsMore("a red cube is left of a ball and"));
+  EXPECT_TRUE(c.session.NeedsMore("parse the cube left of"));
+  EXPECT_TRUE(c.session.NeedsMore("set the ball on"));
+  EXPECT_FALSE(c.session.NeedsMore("a red cube is left of a ball"));
+  EXPECT_FALSE(c.session.NeedsMore("a red cyliner and"));  // an error, not a continuation
+  EXPECT_FALSE(c.session.NeedsMore("scene show"));
+  EXPECT_FALSE(c.session.NeedsMore("set seed"));
+}
+
+TEST(SessionTest, UtterancesRunWithoutACommand) {
+  Captured c;
+  ASSERT_TRUE(c.session.Run("set the ball on the cube; set seed 4").ok());
+  EXPECT_EQ(c.out[0], "(instruction set (np 1 the ball) (on (np 2 the cube)))");
+  EXPECT_EQ(c.session.seed(), 4u);
+  EXPECT_FALSE(c.session.Run("the cube is").ok());
+  EXPECT_EQ(c.err.back().substr(0, 24), "error: utterance: column");
+}
+
 TEST(SessionTest, CompletesCommandNamesWordByWord) {
   Captured c;
   EXPECT_EQ(c.session.Complete("sc"), (std::vector<std::string>{"scene"}));
