@@ -243,10 +243,9 @@ class Builder {
       tree_.mentions[i].object = id;
       ObjectEntry& o = tree_.objects[id];
       o.mentions.push_back(static_cast<int>(i));
-      const Attributes& a = tree_.mentions[i].attributes;
-      for (auto [into, from] : {std::pair{&o.attributes.shape, &a.shape}, {&o.attributes.color, &a.color},
-                                {&o.attributes.size, &a.size}, {&o.attributes.material, &a.material}})
-        if (into->empty()) *into = *from;
+      if (auto conflict = o.attributes.Absorb(tree_.mentions[i].attributes))
+        return Error(tree_.mentions[i].noun, "object " + std::to_string(id + 1) + " is " + conflict->first +
+                                                 " in one mention and " + conflict->second + " in another");
     }
     return Status::Ok();
   }

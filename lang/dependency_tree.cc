@@ -18,6 +18,19 @@ std::string Attributes::Describe() const {
   return s + (shape.empty() ? "object" : shape);
 }
 
+std::optional<std::pair<std::string, std::string>> Attributes::Absorb(const Attributes& other) {
+  std::optional<std::pair<std::string, std::string>> conflict;
+  for (auto [mine, theirs] : {std::pair{&shape, &other.shape}, {&color, &other.color}, {&size, &other.size},
+                              {&material, &other.material}}) {
+    if (mine->empty()) {
+      *mine = *theirs;
+    } else if (!theirs->empty() && *mine != *theirs && !conflict) {
+      conflict.emplace(*mine, *theirs);
+    }
+  }
+  return conflict;
+}
+
 namespace {
 
 void Set(DependencyTree& t, int word, int head, const char* deprel, const char* upos) {

@@ -12,6 +12,7 @@
 // A plain value type.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +31,10 @@ struct Attributes {
 
   /// "large red cube", "object" when nothing is said.
   std::string Describe() const;
+  /// Takes what `other` says where this says nothing. Where both say
+  /// something different, keeps this and returns the two values ("red",
+  /// "blue"); else nullopt.
+  std::optional<std::pair<std::string, std::string>> Absorb(const Attributes& other);
   bool operator==(const Attributes&) const = default;
 };
 

@@ -285,12 +285,6 @@ bool Fits(const Attributes& object, const Attributes& mention, bool exact) {
          fits(object.material, mention.material);
 }
 
-void Merge(Attributes& into, const Attributes& from) {
-  for (auto [a, b] : {std::pair{&into.shape, &from.shape}, {&into.color, &from.color}, {&into.size, &from.size},
-                      {&into.material, &from.material}})
-    if (a->empty()) *a = *b;
-}
-
 std::string PhraseOf(const DependencyTree& t, const Mention& m) {
   std::string s;
   for (int w : m.words) s += (s.empty() ? "" : " ") + t.words[w].form;
@@ -328,7 +322,7 @@ Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view te
       object = static_cast<int>(tree.objects.size()) - 1;
     }
     m.object = object;
-    Merge(tree.objects[object].attributes, m.attributes);
+    tree.objects[object].attributes.Absorb(m.attributes);  // it fits: no conflict
     tree.objects[object].mentions.push_back(static_cast<int>(i));
   }
   return Status::Ok();

@@ -205,16 +205,10 @@ class Reader {
     for (size_t o = 0; o < tree_.objects.size(); ++o) {
       Attributes& a = tree_.objects[o].attributes;
       for (int mi : tree_.objects[o].mentions) {
-        const Attributes& m = tree_.mentions[mi].attributes;
-        for (auto [into, from] : {std::pair{&a.shape, &m.shape}, {&a.color, &m.color}, {&a.size, &m.size},
-                                  {&a.material, &m.material}}) {
-          if (from->empty()) continue;
-          if (!into->empty() && *into != *from) {
-            pos_ = static_cast<size_t>(tree_.words[tree_.mentions[mi].words[0]].column - 1);
-            return InvalidArgument(PointAt(text_, Column(), "object " + std::to_string(o + 1) + " is " + *into +
-                                                                " in one mention and " + *from + " in another"));
-          }
-          *into = *from;
+        if (auto conflict = a.Absorb(tree_.mentions[mi].attributes)) {
+          const int column = tree_.words[tree_.mentions[mi].words[0]].column;
+          return InvalidArgument(PointAt(text_, column, "object " + std::to_string(o + 1) + " is " + conflict->first +
+                                                            " in one mention and " + conflict->second + " in another"));
         }
       }
     }
