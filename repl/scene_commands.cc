@@ -2,11 +2,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "lang/lexicon.h"
 #include "repl/command.h"
 #include "world/clevr.h"
 #include "world/generator.h"
 #include "world/intersection.h"
 #include "world/physics.h"
+#include "world/relations.h"
 #include "world/scene_json.h"
 
 namespace els {
@@ -122,6 +124,29 @@ Status Check(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
+Status Relations(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(margin, args.Number("--margin", kRelationMargin, 0, 10));
+  const Scene& scene = session.scene();
+  nlohmann::json all = nlohmann::json::array();
+  for (size_t i = 0; i < scene.size(); ++i) {
+    std::string line = Format("%3zu %-28s", i + 1, scene.object(i).Description().c_str());
+    for (const std::string& name : RelationNames()) {
+      std::string objects;
+      for (size_t j = 0; j < scene.size(); ++j) {
+        if (j == i || !Holds(name, scene.object(i), scene.object(j), margin)) continue;
+        objects += " " + std::to_string(j + 1);
+        all.push_back({{"subject", i + 1}, {"object", j + 1}, {"name", name}});
+      }
+      if (!objects.empty()) line += "  " + name + objects;
+    }
+    reply.Line(line);
+  }
+  if (scene.empty()) reply.Line("the scene is empty");
+  reply.data()["margin_m"] = margin;
+  reply.data()["relations"] = std::move(all);
+  return Status::Ok();
+}
+
 Status Settle(Session& session, const Args& args, Reply& reply) {
   SettleOptions options;
   ELS_ASSIGN_OR_RETURN(seconds, args.Number("--seconds", 2.0, 0.01, 60));
@@ -168,6 +193,10 @@ void AddSceneCommands(std::vector<Command>& t) {
                {{"--index", "", "I", "which scene of the file's \"scenes\" array (default 0)"}},
                "read a scene from an official CLEVR scenes JSON file", ImportClevr});
   t.push_back({"scene check", "", 0, 0, {}, "list pairs of objects that interpenetrate (exact, CGAL)", Check});
+  t.push_back({"scene relations", "", 0, 0,
+               {{"--margin", "", "M", "how far past the other a centre must be, metres (default 0.2)"}},
+               "list which spatial relations hold between the objects (\"1 left 2\": 1 is left of 2)",
+               Relations});
   t.push_back({"scene settle", "", 0, 0,
                {{"--seconds", "", "T", "simulated time, 0.01 to 60 (default 2)"}},
                "let the objects fall and come to rest under gravity (Bullet)", Settle});
