@@ -47,6 +47,7 @@ std::span<const Command> Commands();
 std::string Usage(const Command& command);
 
 // Rows contributed by each file of handlers.
+void AddDatasetCommands(std::vector<Command>& table);
 void AddLangCommands(std::vector<Command>& table);
 void AddSessionCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);

@@ -102,6 +102,12 @@ int main(int argc, char** argv) {
   }
   options.out = [](std::string_view s) { PrintLine(stdout, s); };
   options.err = [](std::string_view s) { PrintLine(stderr, s); };
+  if (isatty(STDERR_FILENO)) {
+    options.progress_bar = [](std::string_view s) {  // redraw one line; "" ends it
+      std::fprintf(stderr, s.empty() ? "\r\x1b[K" : "\r\x1b[K%.*s", static_cast<int>(s.size()), s.data());
+      std::fflush(stderr);
+    };
+  }
 
   struct sigaction action = {};
   action.sa_handler = OnInterrupt;

@@ -35,6 +35,7 @@ std::span<const Command> Commands() {
     AddLangCommands(t);
     AddSceneCommands(t);
     AddRenderCommands(t);
+    AddDatasetCommands(t);
     return t;
   }();
   return table;
@@ -103,6 +104,20 @@ StatusOr<Renderer*> Session::renderer() {
     renderer_ = std::move(created);
   }
   return renderer_.get();
+}
+
+void Session::Progress(std::string_view what, int done, int total) {
+  if (options_.progress_bar) {
+    const int width = 30, filled = total > 0 ? width * done / total : width;
+    options_.progress_bar(Format("[%s%s] %d/%d %.*s", std::string(filled, '#').c_str(),
+                                 std::string(width - filled, '.').c_str(), done, total,
+                                 static_cast<int>(what.size()), what.data()));
+    if (done == total) options_.progress_bar("");
+    return;
+  }
+  if (options_.json || total <= 0) return;
+  if (done == total || 10 * done / total != 10 * (done - 1) / total)
+    options_.out(Format("%d/%d %.*s", done, total, static_cast<int>(what.size()), what.data()));
 }
 
 void Session::ReportError(std::string_view command, const Status& status, std::string_view where) {

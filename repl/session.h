@@ -28,6 +28,9 @@ struct SessionOptions {
   bool keep_going = false;  // scripts go on after a failed command
   std::function<void(std::string_view)> out;  // command output, whole lines
   std::function<void(std::string_view)> err;  // error messages, whole lines
+  // Redraws one status line (a terminal's progress bar); without it, long
+  // commands print plain progress lines to `out` instead (not in JSON mode).
+  std::function<void(std::string_view)> progress_bar;
 };
 
 class Session {
@@ -70,6 +73,9 @@ class Session {
   /// The renderer, created on first call.
   StatusOr<Renderer*> renderer();
   int source_depth() const { return source_depth_; }
+  /// Reports progress `done` of `total` of a long command: every step on a
+  /// progress bar, else a plain line at each tenth.
+  void Progress(std::string_view what, int done, int total);
 
  private:
   Status RunCommand(const CommandLine& line, std::string_view where);

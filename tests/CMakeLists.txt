@@ -21,7 +21,8 @@ els_test(world_tests
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
-  vision/camera_test.cc vision/clevr_public_test.cc vision/image_io_test.cc vision/renderer_test.cc
+  vision/camera_test.cc vision/clevr_public_test.cc vision/dataset_test.cc vision/image_io_test.cc
+  vision/renderer_test.cc
   vision/snapshot_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 target_compile_definitions(vision_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,71 @@
+// dataset generate
+#include <cmath>
+
+#include "repl/command.h"
+#include "vision/dataset.h"
+
+namespace els {
+namespace {
+
+Status Generate(Session& session, const Args& args, Reply& reply) {
+  const std::string& dir = args.positional()[0];
+  DatasetOptions o;
+  ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1200, 1, 1000000));
+  o.scenes = static_cast<int>(scenes);
+  o.train = static_cast<int>(std::lround(2.0 * o.scenes / 3));
+  ELS_ASSIGN_OR_RETURN(views, args.Text("--views", "12x4"));
+  StatusOr<std::pair<int, int>> grid = ParseSize(views, 360);
+  if (!grid.ok() || grid->second > 4)
+    return args.Error("--views expects AZIMUTHSxELEVATIONS, from 1x1 to 360x4, got \"" + views + "\"");
+  o.azimuths = grid->first;
+  o.elevations = grid->second;
+  ELS_ASSIGN_OR_RETURN(size_text, args.Text("--size", "128x128"));
+  StatusOr<std::pair<int, int>> size = ParseSize(size_text, 4096);
+  if (!size.ok()) return args.Error("--size expects " + size.status().message());
+  o.width = size->first;
+  o.height = size->second;
+  ELS_ASSIGN_OR_RETURN(descriptions, args.Int("--descriptions", 4, 0, 100));
+  o.descriptions = static_cast<int>(descriptions);
+  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
+                                      std::numeric_limits<long long>::max()));
+  o.seed = static_cast<uint64_t>(seed);
+  ELS_ASSIGN_OR_RETURN(shard_text, args.Text("--shard", "0/1"));
+  const size_t slash = shard_text.find('/');
+  std::optional<long long> k, n;
+  if (slash != std::string::npos) {
+    k = ParseInt(std::string_view(shard_text).substr(0, slash));
+    n = ParseInt(std::string_view(shard_text).substr(slash + 1));
+  }
+  if (!k || !n || *n < 1 || *n > 10000 || *k < 0 || *k >= *n)
+    return args.Error("--shard expects K/N with 0 <= K < N, got \"" + shard_text + "\"");
+  o.shard = static_cast<int>(*k);
+  o.shards = static_cast<int>(*n);
+  o.progress = [&](int done, int total) { session.Progress("scenes", done, total); };
+  o.interrupted = [] { return Session::interrupted(); };
+  ELS_ASSIGN_OR_RETURN(summary, GenerateDataset(dir, o));
+  reply.Line(Format("wrote %d scene%s to %s (%d views, %d descriptions); scenes 0-%d are train/, %d-%d test/",
+                    summary.scenes, summary.scenes == 1 ? "" : "s", dir.c_str(), summary.views, summary.descriptions,
+                    o.train - 1, o.train, o.scenes - 1));
+  reply.data()["dir"] = dir;
+  reply.data()["scenes"] = summary.scenes;
+  reply.data()["views"] = summary.views;
+  reply.data()["descriptions"] = summary.descriptions;
+  reply.data()["train"] = o.train;
+  reply.data()["test"] = o.scenes - o.train;
+  return Status::Ok();
+}
+
+}  // namespace
+
+void AddDatasetCommands(std::vector<Command>& t) {
+  t.push_back({"dataset generate", "DIR", 1, 1,
+               {{"--scenes", "", "N", "how many scenes; the first two thirds train (default 1200)"},
+                {"--views", "", "AxE", "azimuths (from 0, evenly) x elevations (12 20 40 60) (default 12x4)"},
+                {"--size", "", "WxH", "image size (default 128x128)"},
+                {"--descriptions", "", "D", "two-object descriptions per scene (default 4)"},
+                {"--seed", "", "S", "random seed (default: the session's)"},
+                {"--shard", "", "K/N", "make only scenes s with s % N == K (default 0/1)"}},
+               "write rendered scenes and true descriptions to train and test on", Generate});
+}
+
+}  // namespace els

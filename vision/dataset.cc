@@ -1,0 +1,111 @@
+#include "vision/dataset.h"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "lang/file.h"
+#include "lang/lexicon.h"
+#include "lang/parser.h"
+#include "lang/tree_text.h"
+#include "vision/camera.h"
+#include "vision/image_io.h"
+#include "vision/renderer.h"
+#include "vision/snapshot.h"
+#include "world/generator.h"
+#include "world/random.h"
+#include "world/relations.h"
+#include "world/scene_json.h"
+
+namespace els {
+namespace {
+
+Status MakeDirectory(const std::string& path) {
+  std::error_code error;
+  std::filesystem::create_directories(path, error);
+  if (error) return IoError(InFile(path, "cannot create the directory: " + error.message()));
+  return Status::Ok();
+}
+
+// splitmix64: scene seeds that differ in every bit from one dataset seed.
+uint64_t SceneSeed(uint64_t seed, int scene) {
+  uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (static_cast<uint64_t>(scene) + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::string NounPhrase(const Object& o) { return "a " + o.Description(); }
+
+// Up to `count` descriptions of pairs, each with one relation that holds.
+StatusOr<nlohmann::json> Descriptions(const Scene& scene, int count, Rng& rng) {
+  nlohmann::json list = nlohmann::json::array();
+  if (scene.size() < 2) return list;
+  for (int k = 0; k < count; ++k) {
+    const int i = rng.Index(static_cast<int>(scene.size()));
+    int j = rng.Index(static_cast<int>(scene.size()) - 1);
+    if (j >= i) ++j;
+    const std::vector<std::string> holding = RelationsBetween(scene, i, j);
+    if (holding.empty()) continue;
+    const std::string& relation = holding[rng.Index(static_cast<int>(holding.size()))];
+    const std::string text = NounPhrase(scene.object(i)) + " is " + std::string(RelationPhrase(relation)) + " " +
+                             NounPhrase(scene.object(j)) + ".";
+    ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(text));
+    list.push_back({{"text", text}, {"tree", TreeToText(tree)}, {"subject", i + 1}, {"object", j + 1},
+                    {"relation", relation}});
+  }
+  return list;
+}
+
+}  // namespace
+
+StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOptions& o) {
+  if (o.scenes < 1 || o.train < 0 || o.train > o.scenes)
+    return InvalidArgument("a dataset needs at least one scene and at most as many training scenes as scenes");
+  if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
+    return InvalidArgument("shard " + std::to_string(o.shard) + " of " + std::to_string(o.shards) + " does not exist");
+  ELS_RETURN_IF_ERROR(MakeDirectory(dir));
+  ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/train"));
+  ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/test"));
+  ELS_ASSIGN_OR_RETURN(renderer, CreateRenderer());
+  DatasetSummary summary;
+  Frame frame;
+  const int total = (o.scenes - o.shard + o.shards - 1) / o.shards;
+  for (int s = o.shard; s < o.scenes; s += o.shards) {
+    const uint64_t seed = SceneSeed(o.seed, s);
+    Rng rng(seed);
+    GeneratorOptions generator;
+    generator.num_objects = 3 + rng.Index(kMaxObjects - 2);  // CLEVR's 3 to 10
+    ELS_ASSIGN_OR_RETURN(scene, GenerateScene(generator, seed));
+    char name[32];
+    std::snprintf(name, sizeof name, "/%06d", s);
+    const std::string scene_dir = dir + (s < o.train ? "/train" : "/test") + name;
+    ELS_RETURN_IF_ERROR(MakeDirectory(scene_dir));
+    ELS_RETURN_IF_ERROR(SaveScene(scene, scene_dir + "/scene.json"));
+    ELS_ASSIGN_OR_RETURN(descriptions, Descriptions(scene, o.descriptions, rng));
+    ELS_RETURN_IF_ERROR(WriteFile(scene_dir + "/descriptions.json", descriptions.dump(1) + "\n"));
+    summary.descriptions += static_cast<int>(descriptions.size());
+    const Framing framing = FrameScene(scene, static_cast<double>(o.width) / o.height);
+    for (int e = 0; e < o.elevations; ++e) {
+      for (int a = 0; a < o.azimuths; ++a) {
+        if (o.interrupted && o.interrupted()) return Interrupted();
+        const View view{360.0 * a / o.azimuths, kDatasetElevations[e]};
+        const Camera camera = CameraForView(view, framing.target, framing.distance_m, o.width, o.height);
+        ELS_RETURN_IF_ERROR(renderer->Render(scene, camera, frame));
+        char stem[48];
+        std::snprintf(stem, sizeof stem, "/az%03d_el%02d_", static_cast<int>(std::lround(view.azimuth_deg)),
+                      static_cast<int>(view.elevation_deg));
+        const std::string prefix = scene_dir + stem;
+        ELS_RETURN_IF_ERROR(WriteRgbPng(frame.rgb, prefix + "rgb.png"));
+        ELS_RETURN_IF_ERROR(WriteDepthPng(frame.depth, prefix + "depth.png"));
+        ELS_RETURN_IF_ERROR(WriteMaskPng(frame.mask, prefix + "mask.png"));
+        ELS_RETURN_IF_ERROR(WriteFile(prefix + "camera.json", CameraToJson(camera, kDepthScale)));
+        ++summary.views;
+      }
+    }
+    ++summary.scenes;
+    if (o.progress) o.progress(summary.scenes, total);
+  }
+  return summary;
+}
+
+}  // namespace els

@@ -1,0 +1,45 @@
+// Training and test data: CLEVR-like scenes rendered from many views, with
+// descriptions of the relations that truly hold.
+//
+// Scene s of a dataset of N is made from its own seed (the dataset's seed
+// and s), so every shard of a sharded run writes exactly the files one run
+// would. Scenes 0 .. train-1 go to DIR/train/, the rest to DIR/test/; scene
+// s lives in DIR/SPLIT/NNNNNN/:
+//   scene.json                      the els scene (world/scene_json.h)
+//   descriptions.json               [{"text", "tree", "subject", "object", "relation"}]
+//   azAAA_elEE_{rgb,depth,mask}.png and azAAA_elEE_camera.json, one set per view
+// A description names two objects ("a small red metal cube is left of a
+// large blue rubber sphere.", the paper's training condition) and one
+// relation that holds between them by world/relations.h.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "lang/status.h"
+
+namespace els {
+
+struct DatasetOptions {
+  int scenes = 1200;             // in all
+  int train = 800;               // the first `train` scenes are training scenes
+  int azimuths = 12;             // evenly spaced from 0 degrees
+  int elevations = 4;            // the first of 12, 20, 40, 60 degrees
+  int width = 128, height = 128;
+  int descriptions = 4;          // per scene
+  int shard = 0, shards = 1;     // this run makes scenes s with s % shards == shard
+  uint64_t seed = 0;
+  std::function<void(int done, int total)> progress;  // after each scene; may be empty
+  std::function<bool()> interrupted;                  // polled between views; may be empty
+};
+
+struct DatasetSummary {
+  int scenes = 0, views = 0, descriptions = 0;  // written by this run
+};
+
+inline constexpr double kDatasetElevations[] = {12, 20, 40, 60};
+
+StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOptions& options);
+
+}  // namespace els
