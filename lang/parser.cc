@@ -21,14 +21,31 @@ bool IsWordByte(unsigned char c) { return std::isalnum(c) || c >= 0x80 || c == '
 // Characters (UTF-8 code points) before byte `i`, plus one.
 int ColumnOf(std::string_view text, size_t i) {
   int column = 1;
-  for (size_t k = 0; k < i; ++k)
+  for (size_t k = 0; k < i && k < text.size(); ++k)
     if ((static_cast<unsigned char>(text[k]) & 0xC0) != 0x80) ++column;
   return column;
 }
 
+// ColumnOf for increasing byte offsets, in linear time overall.
+class Columns {
+ public:
+  explicit Columns(std::string_view text) : text_(text) {}
+  int At(size_t i) {
+    if (i < byte_) byte_ = 0, column_ = 1;
+    for (; byte_ < i && byte_ < text_.size(); ++byte_)
+      if ((static_cast<unsigned char>(text_[byte_]) & 0xC0) != 0x80) ++column_;
+    return column_;
+  }
+
+ private:
+  std::string_view text_;
+  size_t byte_ = 0;
+  int column_ = 1;
+};
+
 class Parser {
  public:
-  explicit Parser(std::string_view text) : text_(text) {}
+  explicit Parser(std::string_view text) : text_(text), columns_(text) {}
 
   StatusOr<DependencyTree> Parse() {
     ELS_RETURN_IF_ERROR(Tokenize());
@@ -73,7 +90,7 @@ class Parser {
         }
         i = j;
       } else {
-        return Error(ColumnOf(text_, i), "unexpected character " + Quote(text_.substr(i, 1)));
+        return Error(columns_.At(i), "unexpected character " + Quote(text_.substr(i, 1)));
       }
       if (tokens_.size() > 16 * static_cast<size_t>(kMaxMentions))
         return Error(tokens_.back().column, "utterance too long: at most " +
@@ -86,7 +103,7 @@ class Parser {
     std::string form(text_.substr(begin, end - begin));
     for (char& ch : form) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (!LookUp(form)) {
-      return Error(ColumnOf(text_, begin),
+      return Error(columns_.At(begin),
                    "unknown word " + Quote(text_.substr(begin, end - begin)) + DidYouMean(form, KnownWords()));
     }
     Add(std::move(form), begin);
@@ -95,7 +112,8 @@ class Parser {
 
   void Add(std::string form, size_t byte) {
     const Lexeme lexeme = *LookUp(form);
-    tokens_.push_back({std::move(form), ColumnOf(text_, byte), lexeme});
+    forms_.push_back(form);
+    tokens_.push_back({std::move(form), columns_.At(byte), lexeme});
   }
 
   // --- helpers ------------------------------------------------------------
@@ -105,9 +123,7 @@ class Parser {
   }
   std::optional<std::pair<std::string_view, size_t>> RelationAt(size_t at) const {
     if (at >= tokens_.size()) return std::nullopt;
-    std::vector<std::string> forms;
-    for (size_t k = at; k < tokens_.size() && k < at + 5; ++k) forms.push_back(tokens_[k].form);
-    return MatchRelation(forms);
+    return MatchRelation(std::span<const std::string>(forms_).subspan(at, std::min<size_t>(5, forms_.size() - at)));
   }
   // How many words join a next relation to the previous one: "and", ",",
   // ", and" before a relation phrase; 0 when no relation follows that way.
@@ -270,7 +286,9 @@ class Parser {
   Status Resolve() { return ResolveObjects(tree_, tree_.kind == UtteranceKind::kDescription, text_); }
 
   std::string_view text_;
+  Columns columns_;
   std::vector<Token> tokens_;
+  std::vector<std::string> forms_;  // the tokens' forms, for relation matching
   size_t pos_ = 0;
   DependencyTree tree_;
 };
