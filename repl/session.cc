@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "lang/file.h"
+#include "lang/lexicon.h"
 #include "lang/quote.h"
 #include "lang/suggest.h"
 #include "repl/command.h"
@@ -245,6 +246,15 @@ std::vector<std::string> Session::Complete(std::string_view prefix) const {
     // Complete up to the end of the next word only.
     const size_t space = c.name.find(' ', prefix.size());
     words.emplace_back(c.name.substr(0, space));
+  }
+  // In an utterance (or after "parse"), complete words of the lexicon.
+  const size_t last_space = prefix.rfind(' ');
+  const std::string_view first = prefix.substr(0, prefix.find(' '));
+  if (words.empty() && last_space != std::string_view::npos &&
+      (first == "parse" || (IsUtteranceStart(first) && first != "set"))) {
+    const std::string_view stem = prefix.substr(last_space + 1);
+    for (const std::string& w : KnownWords())
+      if (w.starts_with(stem) && w.size() > 1) words.push_back(std::string(prefix.substr(0, last_space + 1)) + w);
   }
   std::sort(words.begin(), words.end());
   words.erase(std::unique(words.begin(), words.end()), words.end());

@@ -54,7 +54,8 @@ class Session {
   /// The REPL then asks for a continuation line.
   bool NeedsMore(std::string_view text) const;
 
-  /// Words that complete `prefix` at the start of a line (command names).
+  /// Whole lines that complete `line_prefix` up to the end of its next word:
+  /// command names, and in an utterance the words of the lexicon.
   std::vector<std::string> Complete(std::string_view line_prefix) const;
 
   /// Asks the running command to stop soon; async-signal-safe.

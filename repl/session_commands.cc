@@ -17,6 +17,7 @@ Status Help(Session& session, const Args& args, Reply& reply) {
       list.push_back({{"name", c.name}, {"usage", Usage(c)}, {"summary", c.summary}});
     }
     reply.Line("Type \"help COMMAND\" for its arguments; a line may hold several commands split by ';'.");
+    reply.Line("A line that starts with no command is an utterance (\"a red cube is left of a ball\"); see \"help parse\".");
     reply.data()["commands"] = std::move(list);
     return Status::Ok();
   }
