@@ -5,6 +5,7 @@
 // same numbers with any standard library. Not thread-safe; one per task.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -19,6 +20,11 @@ class Rng {
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
   /// Uniform integer in [0, n), n > 0.
   int Index(int n) { return static_cast<int>(Uniform() * n); }
+  /// Standard normal (Box-Muller; one of each pair is used).
+  double Normal() {
+    const double u = 1.0 - Uniform(), v = Uniform();
+    return std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
+  }
 
  private:
   std::mt19937_64 engine_;
