@@ -50,6 +50,7 @@ std::string Usage(const Command& command);
 void AddDatasetCommands(std::vector<Command>& table);
 void AddLangCommands(std::vector<Command>& table);
 void AddSessionCommands(std::vector<Command>& table);
+void AddWhereCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);
 void AddRenderCommands(std::vector<Command>& table);
 

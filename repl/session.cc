@@ -9,6 +9,7 @@
 #include "lang/suggest.h"
 #include "repl/command.h"
 #include "vision/renderer.h"
+#include "world/where_model.h"
 
 namespace els {
 
@@ -37,6 +38,7 @@ std::span<const Command> Commands() {
     AddSceneCommands(t);
     AddRenderCommands(t);
     AddDatasetCommands(t);
+    AddWhereCommands(t);
     return t;
   }();
   return table;
@@ -105,6 +107,19 @@ StatusOr<Renderer*> Session::renderer() {
     renderer_ = std::move(created);
   }
   return renderer_.get();
+}
+
+StatusOr<const WhereModel*> Session::where_model() {
+  if (!where_model_) {
+    const char* env = std::getenv("ELS_MODELS");
+    const std::string path = std::string(env ? env : ELS_MODELS_DIR) + "/where.json";
+    StatusOr<std::string> text = ReadFile(path);
+    if (!text.ok())
+      return Status(text.status().code(), text.status().message() + " (scripts/train-models builds it)");
+    ELS_ASSIGN_OR_RETURN(model, WhereModel::FromJson(*text, path));
+    where_model_ = std::make_unique<WhereModel>(std::move(model));
+  }
+  return where_model_.get();
 }
 
 void Session::Progress(std::string_view what, int done, int total) {

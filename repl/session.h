@@ -22,6 +22,7 @@
 namespace els {
 
 class Renderer;
+class WhereModel;
 
 struct SessionOptions {
   bool json = false;        // one JSON object per command instead of text
@@ -73,6 +74,9 @@ class Session {
   bool json() const { return options_.json; }
   /// The renderer, created on first call.
   StatusOr<Renderer*> renderer();
+  /// The where model, read on first call from $ELS_MODELS/where.json (by
+  /// default the models/ folder of the source tree).
+  StatusOr<const WhereModel*> where_model();
   int source_depth() const { return source_depth_; }
   /// Reports progress `done` of `total` of a long command: every step on a
   /// progress bar, else a plain line at each tenth.
@@ -88,6 +92,7 @@ class Session {
   bool quit_ = false;
   int source_depth_ = 0;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<WhereModel> where_model_;
   static std::atomic<bool> interrupted_;
 };
 

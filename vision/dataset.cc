@@ -75,7 +75,15 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
     Rng rng(seed);
     GeneratorOptions generator;
     generator.num_objects = 3 + rng.Index(kMaxObjects - 2);  // CLEVR's 3 to 10
-    ELS_ASSIGN_OR_RETURN(scene, GenerateScene(generator, seed));
+    generator.interrupted = o.interrupted;
+    // Ten objects do not always fit CLEVR's rules: then the next seeds.
+    StatusOr<Scene> generated = GenerateScene(generator, seed);
+    for (int attempt = 1; !generated.ok() && generated.status().code() == StatusCode::kFailedPrecondition &&
+                          attempt < 20;
+         ++attempt)
+      generated = GenerateScene(generator, SceneSeed(seed, attempt));
+    if (!generated.ok()) return generated.status();
+    const Scene& scene = *generated;
     char name[32];
     std::snprintf(name, sizeof name, "/%06d", s);
     const std::string scene_dir = dir + (s < o.train ? "/train" : "/test") + name;

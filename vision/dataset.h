@@ -2,8 +2,9 @@
 // descriptions of the relations that truly hold.
 //
 // Scene s of a dataset of N is made from its own seed (the dataset's seed
-// and s), so every shard of a sharded run writes exactly the files one run
-// would. Scenes 0 .. train-1 go to DIR/train/, the rest to DIR/test/; scene
+// and s; seeds derived from it if its objects do not fit), so every shard of
+// a sharded run writes exactly the files one run would. A scene has 3 to 10
+// objects. Scenes 0 .. train-1 go to DIR/train/, the rest to DIR/test/; scene
 // s lives in DIR/SPLIT/NNNNNN/:
 //   scene.json                      the els scene (world/scene_json.h)
 //   descriptions.json               [{"text", "tree", "subject", "object", "relation"}]
