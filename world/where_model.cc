@@ -267,18 +267,25 @@ StatusOr<std::vector<WhereExample>> LoadWhereExamples(const std::string& split_d
   if (error) return NotFound(InFile(split_dir, "cannot list: " + error.message()));
   if (files.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
   std::sort(files.begin(), files.end());
-  const auto names = RelationNames();
   std::vector<WhereExample> examples;
   for (const std::string& path : files) {
     ELS_ASSIGN_OR_RETURN(scene, LoadScene(path));
-    for (size_t i = 0; i < scene.size(); ++i) {
-      for (size_t j = 0; j < scene.size(); ++j) {
-        if (i == j) continue;
-        WhereExample e{scene.object(i).box, scene.object(j).box, 0};
-        for (size_t r = 0; r < names.size(); ++r)
-          if (Holds(names[r], scene.object(i), scene.object(j))) e.holds |= 1u << r;
-        examples.push_back(e);
-      }
+    const std::vector<WhereExample> pairs = PairExamples(scene);
+    examples.insert(examples.end(), pairs.begin(), pairs.end());
+  }
+  return examples;
+}
+
+std::vector<WhereExample> PairExamples(const Scene& scene) {
+  const auto names = RelationNames();
+  std::vector<WhereExample> examples;
+  for (size_t i = 0; i < scene.size(); ++i) {
+    for (size_t j = 0; j < scene.size(); ++j) {
+      if (i == j) continue;
+      WhereExample e{scene.object(i).box, scene.object(j).box, 0};
+      for (size_t r = 0; r < names.size(); ++r)
+        if (Holds(names[r], scene.object(i), scene.object(j))) e.holds |= 1u << r;
+      examples.push_back(e);
     }
   }
   return examples;

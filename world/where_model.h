@@ -24,6 +24,7 @@
 #include "lang/status.h"
 #include "world/box.h"
 #include "world/random.h"
+#include "world/scene.h"
 
 namespace els {
 
@@ -75,6 +76,10 @@ class WhereModel {
 
   std::vector<std::optional<Learned>> relations_;  // by RelationNames() index
 };
+
+/// The examples of every ordered pair of objects of `scene`, labelled by the
+/// relation rule (world/relations.h).
+std::vector<WhereExample> PairExamples(const Scene& scene);
 
 /// The examples of every ordered pair of the scenes (scene.json) found in
 /// the folders directly below `split_dir` (a dataset's train/ or test/).

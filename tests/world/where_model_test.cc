@@ -10,22 +10,14 @@ namespace els {
 namespace {
 
 std::vector<WhereExample> Examples(uint64_t first_seed, int scenes) {
-  const auto names = RelationNames();
   std::vector<WhereExample> examples;
   for (int s = 0; s < scenes; ++s) {
     GeneratorOptions options;
     options.num_objects = 3 + s % 8;
     const StatusOr<Scene> generated = GenerateScene(options, first_seed + s);
     if (!generated.ok()) continue;  // too many objects for this seed
-    const Scene& scene = *generated;
-    for (size_t i = 0; i < scene.size(); ++i)
-      for (size_t j = 0; j < scene.size(); ++j) {
-        if (i == j) continue;
-        WhereExample e{scene.object(i).box, scene.object(j).box, 0};
-        for (size_t r = 0; r < names.size(); ++r)
-          if (Holds(names[r], scene.object(i), scene.object(j))) e.holds |= 1u << r;
-        examples.push_back(e);
-      }
+    const std::vector<WhereExample> pairs = PairExamples(*generated);
+    examples.insert(examples.end(), pairs.begin(), pairs.end());
   }
   return examples;
 }
