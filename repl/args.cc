@@ -95,10 +95,13 @@ StatusOr<Args> Args::Parse(std::string_view command, const std::vector<std::stri
   const FlagSpec* current = nullptr;  // the flag that takes the next values
   for (const std::string& w : words) {
     if (!IsFlag(w)) {
-      if (current != nullptr && !current->value.empty()) {
+      // A flag takes one value, or all up to the next flag if its value
+      // ends in "..."; a switch takes none. Other words are positional.
+      const bool many = current != nullptr && current->value.ends_with("...");
+      if (current != nullptr && !current->value.empty() && (many || args.flags_.back().second.empty())) {
         args.flags_.back().second.push_back(w);
       } else {
-        args.positional_.push_back(w);  // after a switch, words are positional again
+        args.positional_.push_back(w);
       }
       continue;
     }

@@ -3,9 +3,10 @@
 //
 // Words are separated by blanks; double quotes group a word ("a b", with \"
 // and \\ escapes); outside quotes ';' ends a command and '#' starts a
-// comment. A flag is a word that starts with '-' and a letter; it takes the
-// words after it up to the next flag (a switch takes none). Errors name the
-// flag and the value.
+// comment. A flag is a word that starts with '-' and a letter; it takes one
+// value (all words up to the next flag if its value reads "... ..."; a
+// switch takes none), and other words are positional wherever they stand.
+// Errors name the flag and the value.
 #pragma once
 
 #include <optional>
@@ -33,7 +34,7 @@ bool EndsInsideQuote(std::string_view line);
 struct FlagSpec {
   std::string_view name;      // "--objects"
   std::string_view alias;     // "-o", or empty
-  std::string_view value;     // "N", "AZ,EL ...", or empty for a switch
+  std::string_view value;     // "N"; "AZ,EL ..." for several; empty for a switch
   std::string_view help;      // one line
   bool required = false;
 };

@@ -54,6 +54,9 @@ void AddWhereCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);
 void AddRenderCommands(std::vector<Command>& table);
 
+/// The objects of `scene` as a table (and JSON), as "scene show" prints them.
+void ShowScene(const Scene& scene, Reply& reply);
+
 /// A line that starts with no command name but with a word of the lexicon
 /// (or "(" of a written tree) is an utterance.
 bool IsUtteranceStart(std::string_view first_word);

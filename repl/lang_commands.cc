@@ -7,6 +7,7 @@
 #include "lang/parser.h"
 #include "lang/tree_text.h"
 #include "repl/command.h"
+#include "world/imagination.h"
 
 namespace els {
 namespace {
@@ -126,13 +127,50 @@ Status Parse(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
+// Imagines a description into the session's scene; prints it.
+Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ImagineOptions options;
+  options.seed = seed;
+  ELS_ASSIGN_OR_RETURN(imagined, Imagine(tree, *where, options));
+  session.set_scene(imagined.scene);
+  Reply scene;
+  ShowScene(session.scene(), scene);
+  reply.Line(Format("imagined %zu object%s (%d offset%s drawn from G_S)", imagined.scene.size(),
+                    imagined.scene.size() == 1 ? "" : "s", imagined.samples, imagined.samples == 1 ? "" : "s"));
+  if (imagined.crowded > 0)
+    reply.Line(Format("%d object%s still overlap%s another after %d tries", imagined.crowded,
+                      imagined.crowded == 1 ? "" : "s", imagined.crowded == 1 ? "s" : "", options.max_tries));
+  for (const std::string& line : scene.lines()) reply.Line(line);
+  reply.data()["scene"] = scene.data()["objects"];
+  reply.data()["samples"] = imagined.samples;
+  reply.data()["crowded"] = imagined.crowded;
+  return Status::Ok();
+}
+
+Status ImagineCommand(Session& session, const Args& args, Reply& reply) {
+  std::string text;
+  for (const std::string& w : args.positional()) text += (text.empty() ? "" : " ") + w;
+  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
+                                      std::numeric_limits<long long>::max()));
+  StatusOr<DependencyTree> tree = ReadTree(text);
+  if (!tree.ok()) return Status(tree.status().code(), "imagine: " + tree.status().message());
+  return ImagineTree(session, *tree, static_cast<uint64_t>(seed), reply);
+}
+
 Status Utterance(Session& session, const Args& args, Reply& reply) {
   const std::string& text = args.positional()[0];
   StatusOr<DependencyTree> tree = ReadTree(text);
   if (!tree.ok()) return Status(tree.status().code(), "utterance: " + tree.status().message());
+  if (tree->kind == UtteranceKind::kDescription) {
+    ELS_RETURN_IF_ERROR(ImagineTree(session, *tree, session.seed(), reply));
+    reply.Line("judging whether the description is affordable is not built yet");
+    reply.data()["not_built"] = "afford";
+    return Status::Ok();
+  }
   Show(*tree, reply);
   static const char* kMissing[] = {
-      "imagining and judging descriptions is not built yet; this is the tree it will use",
+      "",
       "grounding referring expressions is not built yet; this is the tree it will use",
       "following instructions with the arm is not built yet; this is the tree it will use"};
   const char* missing = kMissing[static_cast<int>(tree->kind)];
@@ -162,6 +200,9 @@ bool IsIncompleteUtterance(std::string_view text) {
 }
 
 void AddLangCommands(std::vector<Command>& t) {
+  t.push_back({"imagine", "TEXT", 1, 1000, {{"--seed", "", "S", "random seed (default: the session's)"}},
+               "draw a description's objects into a 3D canvas (G_S offsets, CGAL IoU); it becomes the scene",
+               ImagineCommand});
   t.push_back({"parse", "[TEXT]", 0, 1000,
                {{"--conllu", "", "", "print CoNLL-U (Universal Dependencies) instead of the tree"},
                 {"--attachments", "", "", "also list every reading of where the relations attach"},

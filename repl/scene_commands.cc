@@ -50,22 +50,7 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
 }
 
 Status Show(Session& session, const Args& args, Reply& reply) {
-  const Scene& scene = session.scene();
-  reply.data()["objects"] = SceneData(scene);
-  if (scene.empty()) {
-    reply.Line("the scene is empty; try \"scene generate\" or \"scene load FILE\"");
-    return Status::Ok();
-  }
-  reply.Line(Count(scene.size(), "object") + " (metres, degrees; x right, y behind, z up)");
-  reply.Line("  #  size   color   material shape       x       y       z     yaw   half-extents");
-  for (size_t i = 0; i < scene.size(); ++i) {
-    const Object& o = scene.object(i);
-    const Box& b = o.box;
-    reply.Line(Format("%3zu  %-6s %-7s %-8s %-8s %7.3f %7.3f %7.3f %7.1f   %.3f %.3f %.3f", i + 1,
-                      Name(o.size).data(), Name(o.color).data(), Name(o.material).data(),
-                      Name(o.shape).data(), b.center.x(), b.center.y(), b.center.z(), YawDegrees(b.yaw_rad),
-                      b.half_extents.x(), b.half_extents.y(), b.half_extents.z()));
-  }
+  ShowScene(session.scene(), reply);
   return Status::Ok();
 }
 
@@ -179,6 +164,24 @@ Status Settle(Session& session, const Args& args, Reply& reply) {
 }
 
 }  // namespace
+
+void ShowScene(const Scene& scene, Reply& reply) {
+  reply.data()["objects"] = SceneData(scene);
+  if (scene.empty()) {
+    reply.Line("the scene is empty; try \"scene generate\" or \"scene load FILE\"");
+    return;
+  }
+  reply.Line(Count(scene.size(), "object") + " (metres, degrees; x right, y behind, z up)");
+  reply.Line("  #  size   color   material shape       x       y       z     yaw   half-extents");
+  for (size_t i = 0; i < scene.size(); ++i) {
+    const Object& o = scene.object(i);
+    const Box& b = o.box;
+    reply.Line(Format("%3zu  %-6s %-7s %-8s %-8s %7.3f %7.3f %7.3f %7.1f   %.3f %.3f %.3f", i + 1,
+                      Name(o.size).data(), Name(o.color).data(), Name(o.material).data(), Name(o.shape).data(),
+                      b.center.x(), b.center.y(), b.center.z(), YawDegrees(b.yaw_rad), b.half_extents.x(),
+                      b.half_extents.y(), b.half_extents.z()));
+  }
+}
 
 void AddSceneCommands(std::vector<Command>& t) {
   t.push_back({"scene generate", "", 0, 0,

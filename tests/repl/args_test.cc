@@ -56,7 +56,8 @@ TEST(ArgsTest, ErrorsNameTheFlagAndTheValue) {
   EXPECT_EQ(many->Int("--objects", 6, 1, 20).status().message(),
             "cmd: --objects expects an integer from 1 to 20, got \"many\"");
   StatusOr<Args> two = Args::Parse("cmd", {"--objects", "1", "2"}, kFlags);
-  EXPECT_EQ(two->Int("--objects", 6, 1, 20).status().message(), "cmd: --objects takes one value, got 2");
+  EXPECT_EQ(*two->Int("--objects", 6, 1, 20), 1);
+  EXPECT_EQ(two->positional(), Words{"2"});  // a flag takes one value; the rest is positional
   std::vector<FlagSpec> required = {{"--output", "-o", "PREFIX", "where", true}};
   EXPECT_EQ(Args::Parse("render", {}, required).status().message(), "render: needs -o PREFIX");
 }
