@@ -7,6 +7,7 @@
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "world/generator.h"
+#include "world/imagination.h"
 #include "world/intersection.h"
 
 namespace els {
@@ -73,6 +74,28 @@ void BM_SessionParseCommand(benchmark::State& state) {
     benchmark::DoNotOptimize(session.Run("parse a large red metal cube is to the left of a small blue rubber sphere"));
 }
 BENCHMARK(BM_SessionParseCommand)->Unit(benchmark::kMicrosecond);
+
+// imagine: a 4-object description, with a where model trained here.
+void BM_Imagine4(benchmark::State& state) {
+  std::vector<WhereExample> examples;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    GeneratorOptions options;
+    const std::vector<WhereExample> pairs = PairExamples(GenerateScene(options, seed).value());
+    examples.insert(examples.end(), pairs.begin(), pairs.end());
+  }
+  WhereTrainingOptions training;
+  training.max_examples = 2000;
+  const WhereModel model = WhereModel::Train(examples, training).value();
+  const DependencyTree tree =
+      ParseUtterance("a red cube is left of a blue sphere, a green cylinder is behind the blue sphere, "
+                     "a yellow cube is right of the green cylinder").value();
+  ImagineOptions options;
+  for (auto _ : state) {
+    ++options.seed;
+    benchmark::DoNotOptimize(Imagine(tree, model, options));
+  }
+}
+BENCHMARK(BM_Imagine4)->Unit(benchmark::kMillisecond);
 
 void BM_SessionShow(benchmark::State& state) {
   Session session(SessionOptions{});
