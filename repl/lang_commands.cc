@@ -7,6 +7,7 @@
 #include "lang/parser.h"
 #include "lang/tree_text.h"
 #include "repl/command.h"
+#include "world/affordance.h"
 #include "world/imagination.h"
 
 namespace els {
@@ -158,6 +159,95 @@ Status ImagineCommand(Session& session, const Args& args, Reply& reply) {
   return ImagineTree(session, *tree, static_cast<uint64_t>(seed), reply);
 }
 
+std::string RelationText(const DependencyTree& t, int r) {
+  const Relation& rel = t.relations[r];
+  return t.objects[t.mentions[rel.subject].object].attributes.Describe() + " " + std::string(RelationPhrase(rel.name)) +
+         " " + t.objects[t.mentions[rel.object].object].attributes.Describe();
+}
+
+// The affordability of each `label<TAB>description` line of FILE.
+Status AffordEval(Session& session, const std::string& path, const AffordOptions& options, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
+  int right = 0, total = 0, line_number = 0;
+  size_t start = 0;
+  nlohmann::json wrong = nlohmann::json::array();
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    ++line_number;
+    if (line.empty()) continue;
+    const size_t tab = line.find('\t');
+    const std::string label = line.substr(0, tab);
+    if (tab == std::string::npos || (label != "affordable" && label != "impossible"))
+      return Corrupt(path + ":" + std::to_string(line_number) + ": expected affordable|impossible TAB description");
+    StatusOr<DependencyTree> tree = ParseUtterance(line.substr(tab + 1));
+    if (!tree.ok()) return Status(tree.status().code(), path + ":" + std::to_string(line_number) + ": " + tree.status().message());
+    if (Session::interrupted()) return Interrupted();
+    ELS_ASSIGN_OR_RETURN(judged, Afford(*tree, *where, options));
+    ++total;
+    if (judged.affordable == (label == "affordable")) {
+      ++right;
+    } else {
+      reply.Line(Format("%s:%d: judged %s, labelled %s", path.c_str(), line_number,
+                        judged.affordable ? "affordable" : "impossible", label.c_str()));
+      wrong.push_back(line_number);
+    }
+  }
+  reply.Line(Format("3D affordability: %d of %d right (%.1f%%) on %s", right, total, total ? 100.0 * right / total : 0.0,
+                    path.c_str()));
+  reply.data()["right"] = right;
+  reply.data()["total"] = total;
+  reply.data()["wrong_lines"] = std::move(wrong);
+  return Status::Ok();
+}
+
+Status AffordCommand(Session& session, const Args& args, Reply& reply) {
+  AffordOptions options;
+  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
+                                      std::numeric_limits<long long>::max()));
+  options.seed = static_cast<uint64_t>(seed);
+  ELS_ASSIGN_OR_RETURN(tries, args.Int("--tries", options.max_tries, 1, 100000));
+  options.max_tries = static_cast<int>(tries);
+  ELS_ASSIGN_OR_RETURN(eval, args.Text("--eval", ""));
+  std::string text;
+  for (const std::string& w : args.positional()) text += (text.empty() ? "" : " ") + w;
+  if (!eval.empty()) {
+    if (!text.empty()) return args.Error("takes either a description or --eval FILE, not both");
+    return AffordEval(session, eval, options, reply);
+  }
+  if (text.empty()) return args.Error("needs a description, or --eval FILE");
+  StatusOr<DependencyTree> tree = ReadTree(text);
+  if (!tree.ok()) return Status(tree.status().code(), "afford: " + tree.status().message());
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ELS_ASSIGN_OR_RETURN(judged, Afford(*tree, *where, options));
+  reply.data()["affordable"] = judged.affordable;
+  reply.data()["tries"] = judged.tries;
+  if (judged.affordable) {
+    reply.Line(Format("affordable: canvas %d of at most %d satisfies all %zu relations", judged.tries, options.max_tries,
+                      tree->relations.size()));
+  } else {
+    reply.Line(Format("impossible: no canvas of %d satisfies all %zu relations (the best satisfies %d)", judged.tries,
+                      tree->relations.size(), judged.best_satisfied));
+    nlohmann::json conflict = nlohmann::json::array();
+    reply.Line("these relations conflict:");
+    for (int r : judged.conflict) {
+      reply.Line("  " + RelationText(*tree, r));
+      conflict.push_back(RelationText(*tree, r));
+    }
+    reply.data()["conflict"] = std::move(conflict);
+  }
+  session.set_scene(judged.best);
+  Reply scene;
+  ShowScene(session.scene(), scene);
+  reply.Line(judged.affordable ? "the canvas (now the scene):" : "the best canvas (now the scene):");
+  for (const std::string& line : scene.lines()) reply.Line(line);
+  reply.data()["scene"] = scene.data()["objects"];
+  return Status::Ok();
+}
+
 Status Utterance(Session& session, const Args& args, Reply& reply) {
   const std::string& text = args.positional()[0];
   StatusOr<DependencyTree> tree = ReadTree(text);
@@ -200,6 +290,12 @@ bool IsIncompleteUtterance(std::string_view text) {
 }
 
 void AddLangCommands(std::vector<Command>& t) {
+  t.push_back({"afford", "[TEXT]", 0, 1000,
+               {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
+                {"--eval", "", "FILE", "judge each \"label<TAB>description\" line of FILE; print the accuracy"},
+                {"--seed", "", "S", "random seed (default: the session's)"}},
+               "judge whether a description can hold (3D, D_S checks); name the relations that conflict",
+               AffordCommand});
   t.push_back({"imagine", "TEXT", 1, 1000, {{"--seed", "", "S", "random seed (default: the session's)"}},
                "draw a description's objects into a 3D canvas (G_S offsets, CGAL IoU); it becomes the scene",
                ImagineCommand});

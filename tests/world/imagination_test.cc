@@ -6,25 +6,12 @@
 #include "world/generator.h"
 #include "world/intersection.h"
 #include "world/relations.h"
+#include "tests/world/test_where_model.h"
 
 namespace els {
 namespace {
 
-const WhereModel& Model() {
-  static const WhereModel model = [] {
-    std::vector<WhereExample> examples;
-    for (uint64_t seed = 0; seed < 40; ++seed) {
-      GeneratorOptions options;
-      options.num_objects = 6;
-      const std::vector<WhereExample> pairs = PairExamples(GenerateScene(options, seed).value());
-      examples.insert(examples.end(), pairs.begin(), pairs.end());
-    }
-    WhereTrainingOptions training;
-    training.max_examples = 2000;
-    return WhereModel::Train(examples, training).value();
-  }();
-  return model;
-}
+const WhereModel& Model() { return TestWhereModel(); }
 
 // Seven objects in a chain: longer than any training description (two).
 constexpr char kChain[] =

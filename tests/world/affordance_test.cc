@@ -1,0 +1,51 @@
+#include "world/affordance.h"
+
+#include <gtest/gtest.h>
+
+#include "lang/parser.h"
+#include "tests/world/test_where_model.h"
+
+namespace els {
+namespace {
+
+StatusOr<Affordance> Judge(const char* text, uint64_t seed = 0) {
+  AffordOptions options;
+  options.seed = seed;
+  return Afford(ParseUtterance(text).value(), TestWhereModel(), options);
+}
+
+TEST(AffordanceTest, ConsistentDescriptionsAreAffordable) {
+  for (const char* text : {"a cube is left of a ball",
+                           "a cube is left of a ball and behind a bowl, the ball is right of the bowl",
+                           "a red cube is left behind a blue ball, a green cylinder is right of the blue ball, "
+                           "the green cylinder is right of the red cube"}) {
+    StatusOr<Affordance> a = Judge(text);
+    ASSERT_TRUE(a.ok()) << a.status().message();
+    EXPECT_TRUE(a->affordable) << text;
+    EXPECT_TRUE(a->conflict.empty());
+  }
+}
+
+TEST(AffordanceTest, ContradictionsAreImpossibleAndTheConflictIsMinimal) {
+  // Relation 0 (the ball is behind the bowl) is not part of the cycle on x.
+  StatusOr<Affordance> a = Judge(
+      "a ball is behind a bowl, a cube is left of the ball, the ball is left of a cylinder, the cylinder is left of "
+      "the cube");
+  ASSERT_TRUE(a.ok()) << a.status().message();
+  EXPECT_FALSE(a->affordable);
+  EXPECT_EQ(a->tries, 200);
+  EXPECT_EQ(a->conflict, (std::vector<int>{1, 2, 3}));
+  StatusOr<Affordance> b = Judge("a cube is left of a ball, the ball is left of the cube");
+  ASSERT_TRUE(b.ok());
+  EXPECT_FALSE(b->affordable);
+  EXPECT_EQ(b->conflict, (std::vector<int>{0, 1}));
+}
+
+TEST(AffordanceTest, SameSeedSameVerdictAndCanvas) {
+  const char* text = "a cube is left of a ball and behind a bowl, the ball is right of the bowl";
+  EXPECT_EQ(Judge(text, 3)->best, Judge(text, 3)->best);
+  EXPECT_EQ(Judge(text, 3)->tries, Judge(text, 3)->tries);
+}
+
+}  // namespace
+}  // namespace els

@@ -1,0 +1,84 @@
+#include "world/affordance.h"
+
+#include "world/intersection.h"
+
+namespace els {
+namespace {
+
+// How many of `relations` (indices into tree.relations) the canvas satisfies
+// by D_S, or -1 if it has overlapping boxes.
+StatusOr<int> Satisfied(const DependencyTree& tree, const std::vector<int>& relations, const Scene& scene,
+                        const WhereModel& where, double min_probability) {
+  for (size_t i = 0; i < scene.size(); ++i)
+    for (size_t j = i + 1; j < scene.size(); ++j)
+      if (Iou3d(scene.object(i).box, scene.object(j).box) > 0.1) return -1;
+  int satisfied = 0;
+  for (int r : relations) {
+    const Relation& rel = tree.relations[r];
+    ELS_ASSIGN_OR_RETURN(p, where.Probability(rel.name, scene.object(tree.mentions[rel.subject].object).box,
+                                              scene.object(tree.mentions[rel.object].object).box));
+    satisfied += p > min_probability;
+  }
+  return satisfied;
+}
+
+struct Search {
+  bool found = false;
+  int tries = 0;
+  Scene best;
+  int best_satisfied = -1;
+};
+
+// Draws canvases placed by the tree restricted to `relations` until one
+// satisfies all of them.
+StatusOr<Search> Sample(const DependencyTree& tree, const std::vector<int>& relations, const WhereModel& where,
+                        const AffordOptions& options) {
+  DependencyTree subset = tree;
+  subset.relations.clear();
+  for (int r : relations) subset.relations.push_back(tree.relations[r]);
+  Search search;
+  for (int t = 0; t < options.max_tries && !search.found; ++t) {
+    ImagineOptions imagine;
+    imagine.seed = options.seed * 1000003 + static_cast<uint64_t>(t);
+    ELS_ASSIGN_OR_RETURN(canvas, Imagine(subset, where, imagine));
+    ++search.tries;
+    ELS_ASSIGN_OR_RETURN(satisfied, Satisfied(tree, relations, canvas.scene, where, options.min_probability));
+    if (satisfied > search.best_satisfied) {
+      search.best_satisfied = satisfied;
+      search.best = canvas.scene;
+    }
+    search.found = satisfied == static_cast<int>(relations.size());
+  }
+  return search;
+}
+
+}  // namespace
+
+StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where, const AffordOptions& options) {
+  if (tree.kind != UtteranceKind::kDescription)
+    return InvalidArgument("only a description can be judged affordable");
+  std::vector<int> all(tree.relations.size());
+  for (size_t r = 0; r < all.size(); ++r) all[r] = static_cast<int>(r);
+  ELS_ASSIGN_OR_RETURN(search, Sample(tree, all, where, options));
+  Affordance result;
+  result.affordable = search.found;
+  result.tries = search.tries;
+  result.best = search.best;
+  result.best_satisfied = std::max(0, search.best_satisfied);
+  if (result.affordable) return result;
+  std::vector<int> conflict = all;
+  for (size_t k = 0; k < conflict.size();) {
+    std::vector<int> without = conflict;
+    without.erase(without.begin() + static_cast<long>(k));
+    ELS_ASSIGN_OR_RETURN(rest, Sample(tree, without, where, options));
+    if (!rest.found) {
+      conflict = std::move(without);  // still impossible without it: not needed
+    } else {
+      ++k;
+    }
+  }
+  result.conflict = std::move(conflict);
+  return result;
+}
+
+}  // namespace els

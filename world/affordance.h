@@ -1,0 +1,40 @@
+// Affordability: can the scene a description states exist?
+//
+// A canvas is imagined (world/imagination.h): each object placed by its first
+// relation to an object already placed. Every stated relation is then
+// checked with the where classifier D_S (probability above 0.5), and no two
+// boxes may overlap by a 3D IoU above 0.1. Canvases are drawn again, up to
+// `max_tries`; the description is affordable as soon as one satisfies
+// everything, impossible when none does. For an impossible one, a minimal
+// conflicting subset of the stated relations is found by deletion: drop each
+// relation in turn and keep it dropped while the rest stay impossible.
+// Seeded and deterministic.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lang/dependency_tree.h"
+#include "lang/status.h"
+#include "world/imagination.h"
+#include "world/where_model.h"
+
+namespace els {
+
+struct AffordOptions {
+  int max_tries = 200;   // canvases per judgement
+  double min_probability = 0.5;
+  uint64_t seed = 0;
+};
+
+struct Affordance {
+  bool affordable = false;
+  int tries = 0;                 // canvases drawn for the verdict
+  Scene best;                    // the canvas that satisfied most relations
+  int best_satisfied = 0;
+  std::vector<int> conflict;     // impossible: a minimal conflicting subset (relation indices)
+};
+
+StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where, const AffordOptions& options);
+
+}  // namespace els
