@@ -7,6 +7,7 @@
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "world/generator.h"
+#include "world/affordance.h"
 #include "world/imagination.h"
 #include "world/intersection.h"
 
@@ -75,27 +76,49 @@ void BM_SessionParseCommand(benchmark::State& state) {
 }
 BENCHMARK(BM_SessionParseCommand)->Unit(benchmark::kMicrosecond);
 
-// imagine: a 4-object description, with a where model trained here.
+// A where model trained here, once.
+const WhereModel& BenchWhereModel() {
+  static const WhereModel model = [] {
+    std::vector<WhereExample> examples;
+    for (uint64_t seed = 0; seed < 40; ++seed) {
+      GeneratorOptions options;
+      const std::vector<WhereExample> pairs = PairExamples(GenerateScene(options, seed).value());
+      examples.insert(examples.end(), pairs.begin(), pairs.end());
+    }
+    WhereTrainingOptions training;
+    training.max_examples = 2000;
+    return WhereModel::Train(examples, training).value();
+  }();
+  return model;
+}
+
+constexpr char kFourObjects[] =
+    "a red cube is left of a blue sphere, a green cylinder is behind the blue sphere, "
+    "a yellow cube is right of the green cylinder";
+
 void BM_Imagine4(benchmark::State& state) {
-  std::vector<WhereExample> examples;
-  for (uint64_t seed = 0; seed < 40; ++seed) {
-    GeneratorOptions options;
-    const std::vector<WhereExample> pairs = PairExamples(GenerateScene(options, seed).value());
-    examples.insert(examples.end(), pairs.begin(), pairs.end());
-  }
-  WhereTrainingOptions training;
-  training.max_examples = 2000;
-  const WhereModel model = WhereModel::Train(examples, training).value();
-  const DependencyTree tree =
-      ParseUtterance("a red cube is left of a blue sphere, a green cylinder is behind the blue sphere, "
-                     "a yellow cube is right of the green cylinder").value();
+  const DependencyTree tree = ParseUtterance(kFourObjects).value();
   ImagineOptions options;
   for (auto _ : state) {
     ++options.seed;
-    benchmark::DoNotOptimize(Imagine(tree, model, options));
+    benchmark::DoNotOptimize(Imagine(tree, BenchWhereModel(), options));
   }
 }
 BENCHMARK(BM_Imagine4)->Unit(benchmark::kMillisecond);
+
+// afford on 4 objects: an affordable description, and an impossible one
+// (200 canvases, then the search for a minimal conflict).
+void BM_Afford4(benchmark::State& state) {
+  const DependencyTree tree = ParseUtterance(state.range(0) ? kFourObjects
+      : "a red cube is left of a blue sphere, the blue sphere is left of a green cylinder, "
+        "the green cylinder is left of the red cube, a yellow cube is behind the red cube").value();
+  AffordOptions options;
+  for (auto _ : state) {
+    ++options.seed;
+    benchmark::DoNotOptimize(Afford(tree, BenchWhereModel(), options));
+  }
+}
+BENCHMARK(BM_Afford4)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_SessionShow(benchmark::State& state) {
   Session session(SessionOptions{});
