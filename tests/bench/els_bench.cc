@@ -7,6 +7,7 @@
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "world/generator.h"
+#include "tests/world/test_where_model.h"
 #include "world/affordance.h"
 #include "world/imagination.h"
 #include "world/intersection.h"
@@ -76,21 +77,7 @@ void BM_SessionParseCommand(benchmark::State& state) {
 }
 BENCHMARK(BM_SessionParseCommand)->Unit(benchmark::kMicrosecond);
 
-// A where model trained here, once.
-const WhereModel& BenchWhereModel() {
-  static const WhereModel model = [] {
-    std::vector<WhereExample> examples;
-    for (uint64_t seed = 0; seed < 40; ++seed) {
-      GeneratorOptions options;
-      const std::vector<WhereExample> pairs = PairExamples(GenerateScene(options, seed).value());
-      examples.insert(examples.end(), pairs.begin(), pairs.end());
-    }
-    WhereTrainingOptions training;
-    training.max_examples = 2000;
-    return WhereModel::Train(examples, training).value();
-  }();
-  return model;
-}
+const WhereModel& BenchWhereModel() { return TestWhereModel(); }
 
 constexpr char kFourObjects[] =
     "a red cube is left of a blue sphere, a green cylinder is behind the blue sphere, "
@@ -98,10 +85,11 @@ constexpr char kFourObjects[] =
 
 void BM_Imagine4(benchmark::State& state) {
   const DependencyTree tree = ParseUtterance(kFourObjects).value();
+  const WhereModel& model = BenchWhereModel();  // trained before the clock starts
   ImagineOptions options;
   for (auto _ : state) {
     ++options.seed;
-    benchmark::DoNotOptimize(Imagine(tree, BenchWhereModel(), options));
+    benchmark::DoNotOptimize(Imagine(tree, model, options));
   }
 }
 BENCHMARK(BM_Imagine4)->Unit(benchmark::kMillisecond);
@@ -112,10 +100,11 @@ void BM_Afford4(benchmark::State& state) {
   const DependencyTree tree = ParseUtterance(state.range(0) ? kFourObjects
       : "a red cube is left of a blue sphere, the blue sphere is left of a green cylinder, "
         "the green cylinder is left of the red cube, a yellow cube is behind the red cube").value();
+  const WhereModel& model = BenchWhereModel();  // trained before the clock starts
   AffordOptions options;
   for (auto _ : state) {
     ++options.seed;
-    benchmark::DoNotOptimize(Afford(tree, BenchWhereModel(), options));
+    benchmark::DoNotOptimize(Afford(tree, model, options));
   }
 }
 BENCHMARK(BM_Afford4)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
