@@ -54,8 +54,9 @@ void AddWhereCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);
 void AddRenderCommands(std::vector<Command>& table);
 
-/// The objects of `scene` as a table (and JSON), as "scene show" prints them.
-void ShowScene(const Scene& scene, Reply& reply);
+/// The objects of `scene` as a table, as "scene show" prints them, and as
+/// JSON under `key`.
+void ShowScene(const Scene& scene, Reply& reply, const char* key = "objects");
 
 /// A line that starts with no command name but with a word of the lexicon
 /// (or "(" of a written tree) is an utterance.
@@ -66,6 +67,13 @@ const Command& UtteranceCommand();
 /// must follow.
 bool IsUtterance(std::string_view text);
 bool IsIncompleteUtterance(std::string_view text);
+
+/// --seed S, or the session's seed ("set seed").
+StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args);
+/// --size WxH (each side 1..4096), or `fallback`.
+StatusOr<std::pair<int, int>> SizeFlag(const Args& args, const char* fallback);
+/// The positional words joined by spaces (a typed utterance).
+std::string JoinedPositional(const Args& args);
 
 /// printf into a std::string.
 std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));

@@ -19,16 +19,13 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
     return args.Error("--views expects AZIMUTHSxELEVATIONS, from 1x1 to 360x4, got \"" + views + "\"");
   o.azimuths = grid->first;
   o.elevations = grid->second;
-  ELS_ASSIGN_OR_RETURN(size_text, args.Text("--size", "128x128"));
-  StatusOr<std::pair<int, int>> size = ParseSize(size_text, 4096);
-  if (!size.ok()) return args.Error("--size expects " + size.status().message());
-  o.width = size->first;
-  o.height = size->second;
+  ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "128x128"));
+  o.width = size.first;
+  o.height = size.second;
   ELS_ASSIGN_OR_RETURN(descriptions, args.Int("--descriptions", 4, 0, 100));
   o.descriptions = static_cast<int>(descriptions);
-  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
-                                      std::numeric_limits<long long>::max()));
-  o.seed = static_cast<uint64_t>(seed);
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  o.seed = seed;
   ELS_ASSIGN_OR_RETURN(shard_text, args.Text("--shard", "0/1"));
   const size_t slash = shard_text.find('/');
   std::optional<long long> k, n;

@@ -86,8 +86,7 @@ void Show(const DependencyTree& t, Reply& reply) {
 }
 
 Status Parse(Session& session, const Args& args, Reply& reply) {
-  std::string text;
-  for (const std::string& w : args.positional()) text += (text.empty() ? "" : " ") + w;
+  std::string text = JoinedPositional(args);
   ELS_ASSIGN_OR_RETURN(file, args.Text("--file", ""));
   if (!file.empty()) {
     if (!text.empty()) return args.Error("takes either text or --file, not both");
@@ -135,28 +134,22 @@ Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, 
   options.seed = seed;
   ELS_ASSIGN_OR_RETURN(imagined, Imagine(tree, *where, options));
   session.set_scene(imagined.scene);
-  Reply scene;
-  ShowScene(session.scene(), scene);
   reply.Line(Format("imagined %zu object%s (%d offset%s drawn from G_S)", imagined.scene.size(),
                     imagined.scene.size() == 1 ? "" : "s", imagined.samples, imagined.samples == 1 ? "" : "s"));
   if (imagined.crowded > 0)
     reply.Line(Format("%d object%s still overlap%s another after %d tries", imagined.crowded,
                       imagined.crowded == 1 ? "" : "s", imagined.crowded == 1 ? "s" : "", options.max_tries));
-  for (const std::string& line : scene.lines()) reply.Line(line);
-  reply.data()["scene"] = scene.data()["objects"];
+  ShowScene(session.scene(), reply, "scene");
   reply.data()["samples"] = imagined.samples;
   reply.data()["crowded"] = imagined.crowded;
   return Status::Ok();
 }
 
 Status ImagineCommand(Session& session, const Args& args, Reply& reply) {
-  std::string text;
-  for (const std::string& w : args.positional()) text += (text.empty() ? "" : " ") + w;
-  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
-                                      std::numeric_limits<long long>::max()));
-  StatusOr<DependencyTree> tree = ReadTree(text);
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  StatusOr<DependencyTree> tree = ReadTree(JoinedPositional(args));
   if (!tree.ok()) return Status(tree.status().code(), "imagine: " + tree.status().message());
-  return ImagineTree(session, *tree, static_cast<uint64_t>(seed), reply);
+  return ImagineTree(session, *tree, seed, reply);
 }
 
 std::string RelationText(const DependencyTree& t, int r) {
@@ -206,14 +199,12 @@ Status AffordEval(Session& session, const std::string& path, const AffordOptions
 
 Status AffordCommand(Session& session, const Args& args, Reply& reply) {
   AffordOptions options;
-  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
-                                      std::numeric_limits<long long>::max()));
-  options.seed = static_cast<uint64_t>(seed);
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  options.seed = seed;
   ELS_ASSIGN_OR_RETURN(tries, args.Int("--tries", options.max_tries, 1, 100000));
   options.max_tries = static_cast<int>(tries);
   ELS_ASSIGN_OR_RETURN(eval, args.Text("--eval", ""));
-  std::string text;
-  for (const std::string& w : args.positional()) text += (text.empty() ? "" : " ") + w;
+  const std::string text = JoinedPositional(args);
   if (!eval.empty()) {
     if (!text.empty()) return args.Error("takes either a description or --eval FILE, not both");
     return AffordEval(session, eval, options, reply);
@@ -234,17 +225,15 @@ Status AffordCommand(Session& session, const Args& args, Reply& reply) {
     nlohmann::json conflict = nlohmann::json::array();
     reply.Line("these relations conflict:");
     for (int r : judged.conflict) {
-      reply.Line("  " + RelationText(*tree, r));
-      conflict.push_back(RelationText(*tree, r));
+      const std::string words = RelationText(*tree, r);
+      reply.Line("  " + words);
+      conflict.push_back(words);
     }
     reply.data()["conflict"] = std::move(conflict);
   }
   session.set_scene(judged.best);
-  Reply scene;
-  ShowScene(session.scene(), scene);
   reply.Line(judged.affordable ? "the canvas (now the scene):" : "the best canvas (now the scene):");
-  for (const std::string& line : scene.lines()) reply.Line(line);
-  reply.data()["scene"] = scene.data()["objects"];
+  ShowScene(session.scene(), reply, "scene");
   return Status::Ok();
 }
 

@@ -19,18 +19,11 @@ StatusOr<View> ParseView(const Args& args, const char* flag, const std::string& 
   return view;
 }
 
-StatusOr<std::pair<int, int>> ImageSize(const Args& args, const char* fallback) {
-  ELS_ASSIGN_OR_RETURN(text, args.Text("--size", fallback));
-  StatusOr<std::pair<int, int>> size = ParseSize(text, kMaxRenderSide);
-  if (!size.ok()) return args.Error("--size expects " + size.status().message());
-  return *size;
-}
-
 Status RenderCommand(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(prefix, args.Text("--output", ""));
   ELS_ASSIGN_OR_RETURN(view_text, args.Text("--view", "0,30"));
   ELS_ASSIGN_OR_RETURN(view, ParseView(args, "--view", view_text));
-  ELS_ASSIGN_OR_RETURN(size, ImageSize(args, "320x240"));
+  ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "320x240"));
   const Framing framing = FrameScene(session.scene(), static_cast<double>(size.first) / size.second);
   ELS_ASSIGN_OR_RETURN(distance, args.Number("--distance", framing.distance_m, 0.5, 100));
   const Camera camera = CameraForView(view, framing.target, distance, size.first, size.second);
@@ -67,7 +60,7 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     ELS_ASSIGN_OR_RETURN(view, ParseView(args, "--views", t));
     views.push_back(view);
   }
-  ELS_ASSIGN_OR_RETURN(size, ImageSize(args, "320x240"));
+  ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "320x240"));
   const Framing framing = FrameScene(session.scene(), static_cast<double>(size.first) / size.second);
   ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
   std::vector<ImageRgb8> tiles;
@@ -92,6 +85,13 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
 }
 
 }  // namespace
+
+StatusOr<std::pair<int, int>> SizeFlag(const Args& args, const char* fallback) {
+  ELS_ASSIGN_OR_RETURN(text, args.Text("--size", fallback));
+  StatusOr<std::pair<int, int>> size = ParseSize(text, kMaxRenderSide);
+  if (!size.ok()) return args.Error("--size expects " + size.status().message());
+  return *size;
+}
 
 void AddRenderCommands(std::vector<Command>& t) {
   t.push_back({"render", "", 0, 0,

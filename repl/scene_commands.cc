@@ -38,14 +38,14 @@ void Summarize(const Scene& scene, Reply& reply, const std::string& what) {
 Status Generate(Session& session, const Args& args, Reply& reply) {
   GeneratorOptions options;
   ELS_ASSIGN_OR_RETURN(n, args.Int("--objects", 6, 1, kMaxObjects));
-  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
-                                      std::numeric_limits<long long>::max()));
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
   options.num_objects = static_cast<int>(n);
   options.interrupted = [] { return Session::interrupted(); };
-  ELS_ASSIGN_OR_RETURN(scene, GenerateScene(options, static_cast<uint64_t>(seed)));
+  ELS_ASSIGN_OR_RETURN(scene, GenerateScene(options, seed));
   session.set_scene(scene);
   reply.data()["seed"] = seed;
-  Summarize(session.scene(), reply, Format("generated %s (seed %lld)", Count(scene.size(), "object").c_str(), seed));
+  Summarize(session.scene(), reply, Format("generated %s (seed %llu)", Count(scene.size(), "object").c_str(),
+                                                 static_cast<unsigned long long>(seed)));
   return Status::Ok();
 }
 
@@ -165,8 +165,8 @@ Status Settle(Session& session, const Args& args, Reply& reply) {
 
 }  // namespace
 
-void ShowScene(const Scene& scene, Reply& reply) {
-  reply.data()["objects"] = SceneData(scene);
+void ShowScene(const Scene& scene, Reply& reply, const char* key) {
+  reply.data()[key] = SceneData(scene);
   if (scene.empty()) {
     reply.Line("the scene is empty; try \"scene generate\" or \"scene load FILE\"");
     return;

@@ -98,6 +98,18 @@ Status Quit(Session& session, const Args& args, Reply& reply) {
 
 }  // namespace
 
+StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args) {
+  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
+                                      std::numeric_limits<long long>::max()));
+  return static_cast<uint64_t>(seed);
+}
+
+std::string JoinedPositional(const Args& args) {
+  std::string text;
+  for (const std::string& w : args.positional()) text += (text.empty() ? "" : " ") + w;
+  return text;
+}
+
 void AddSessionCommands(std::vector<Command>& t) {
   t.push_back({"help", "[COMMAND]", 0, 2, {}, "list the commands, or show how to use one", Help});
   t.push_back({"set", "[seed N]", 0, 2, {}, "show the settings, or set one (seed: of every random step)", Set});

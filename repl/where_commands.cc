@@ -35,11 +35,10 @@ nlohmann::json Evaluate(const WhereModel& model, const std::vector<WhereExample>
 Status TrainWhere(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
   ELS_ASSIGN_OR_RETURN(output, args.Text("--output", "where.json"));
-  ELS_ASSIGN_OR_RETURN(seed, args.Int("--seed", static_cast<long long>(session.seed()), 0,
-                                      std::numeric_limits<long long>::max()));
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
   ELS_ASSIGN_OR_RETURN(train, LoadWhereExamples(data + "/train"));
   WhereTrainingOptions options;
-  options.seed = static_cast<uint64_t>(seed);
+  options.seed = seed;
   ELS_ASSIGN_OR_RETURN(model, WhereModel::Train(train, options));
   std::string learned;
   for (const std::string& name : RelationNames())

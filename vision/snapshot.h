@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "lang/status.h"
-#include "vision/camera.h"
 #include "vision/image.h"
 #include "world/scene.h"
 

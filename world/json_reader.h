@@ -63,6 +63,14 @@ class Node {
 
   bool Has(const std::string& name) const { return json_.is_object() && json_.contains(name); }
 
+  /// OK when this object's "format" field is `expected` ("els-scene").
+  Status ExpectFormat(const std::string& expected) const {
+    ELS_ASSIGN_OR_RETURN(node, Field("format"));
+    ELS_ASSIGN_OR_RETURN(format, node.String());
+    if (format != expected) return node.Error("expected \"" + expected + "\", got \"" + format + "\"");
+    return Status::Ok();
+  }
+
   StatusOr<size_t> ArraySize() const {
     if (!json_.is_array()) return Error("expected an array, got " + TypeName());
     return json_.size();

@@ -68,9 +68,7 @@ std::string SceneToJson(const Scene& scene) {
 StatusOr<Scene> SceneFromJson(std::string_view text, const std::string& source) {
   ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
   const Node root(doc, source, "");
-  ELS_ASSIGN_OR_RETURN(format_node, root.Field("format"));
-  ELS_ASSIGN_OR_RETURN(format, format_node.String());
-  if (format != "els-scene") return format_node.Error("expected \"els-scene\", got \"" + format + "\"");
+  ELS_RETURN_IF_ERROR(root.ExpectFormat("els-scene"));
   ELS_ASSIGN_OR_RETURN(objects, root.Field("objects"));
   ELS_ASSIGN_OR_RETURN(n, objects.ArraySize());
   Scene scene;

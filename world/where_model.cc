@@ -200,9 +200,7 @@ StatusOr<WhereModel> WhereModel::FromJson(std::string_view text, const std::stri
   using json_reader::Node;
   ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
   const Node root(doc, source, "");
-  ELS_ASSIGN_OR_RETURN(format_node, root.Field("format"));
-  ELS_ASSIGN_OR_RETURN(format, format_node.String());
-  if (format != "els-where") return format_node.Error("expected \"els-where\", got \"" + format + "\"");
+  ELS_RETURN_IF_ERROR(root.ExpectFormat("els-where"));
   ELS_ASSIGN_OR_RETURN(relations, root.Field("relations"));
   if (!relations.json().is_object()) return relations.Error("expected an object");
   WhereModel model;
