@@ -197,6 +197,33 @@ Status AffordEval(Session& session, const std::string& path, const AffordOptions
   return Status::Ok();
 }
 
+// Judges a description; the (best) canvas becomes the scene.
+Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptions& options, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ELS_ASSIGN_OR_RETURN(judged, Afford(tree, *where, options));
+  reply.data()["affordable"] = judged.affordable;
+  reply.data()["tries"] = judged.tries;
+  if (judged.affordable) {
+    reply.Line(Format("affordable: canvas %d of at most %d satisfies all %zu relations", judged.tries, options.max_tries,
+                      tree.relations.size()));
+  } else {
+    reply.Line(Format("impossible: no canvas of %d satisfies all %zu relations (the best satisfies %d)", judged.tries,
+                      tree.relations.size(), judged.best_satisfied));
+    nlohmann::json conflict = nlohmann::json::array();
+    reply.Line("these relations conflict:");
+    for (int r : judged.conflict) {
+      const std::string words = RelationText(tree, r);
+      reply.Line("  " + words);
+      conflict.push_back(words);
+    }
+    reply.data()["conflict"] = std::move(conflict);
+  }
+  session.set_scene(judged.best);
+  reply.Line(judged.affordable ? "the canvas (now the scene):" : "the best canvas (now the scene):");
+  ShowScene(session.scene(), reply, "scene");
+  return Status::Ok();
+}
+
 Status AffordCommand(Session& session, const Args& args, Reply& reply) {
   AffordOptions options;
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
@@ -212,47 +239,22 @@ Status AffordCommand(Session& session, const Args& args, Reply& reply) {
   if (text.empty()) return args.Error("needs a description, or --eval FILE");
   StatusOr<DependencyTree> tree = ReadTree(text);
   if (!tree.ok()) return Status(tree.status().code(), "afford: " + tree.status().message());
-  ELS_ASSIGN_OR_RETURN(where, session.where_model());
-  ELS_ASSIGN_OR_RETURN(judged, Afford(*tree, *where, options));
-  reply.data()["affordable"] = judged.affordable;
-  reply.data()["tries"] = judged.tries;
-  if (judged.affordable) {
-    reply.Line(Format("affordable: canvas %d of at most %d satisfies all %zu relations", judged.tries, options.max_tries,
-                      tree->relations.size()));
-  } else {
-    reply.Line(Format("impossible: no canvas of %d satisfies all %zu relations (the best satisfies %d)", judged.tries,
-                      tree->relations.size(), judged.best_satisfied));
-    nlohmann::json conflict = nlohmann::json::array();
-    reply.Line("these relations conflict:");
-    for (int r : judged.conflict) {
-      const std::string words = RelationText(*tree, r);
-      reply.Line("  " + words);
-      conflict.push_back(words);
-    }
-    reply.data()["conflict"] = std::move(conflict);
-  }
-  session.set_scene(judged.best);
-  reply.Line(judged.affordable ? "the canvas (now the scene):" : "the best canvas (now the scene):");
-  ShowScene(session.scene(), reply, "scene");
-  return Status::Ok();
+  return JudgeTree(session, *tree, options, reply);
 }
 
 Status Utterance(Session& session, const Args& args, Reply& reply) {
   const std::string& text = args.positional()[0];
   StatusOr<DependencyTree> tree = ReadTree(text);
   if (!tree.ok()) return Status(tree.status().code(), "utterance: " + tree.status().message());
-  if (tree->kind == UtteranceKind::kDescription) {
-    ELS_RETURN_IF_ERROR(ImagineTree(session, *tree, session.seed(), reply));
-    reply.Line("judging whether the description is affordable is not built yet");
-    reply.data()["not_built"] = "afford";
-    return Status::Ok();
+  if (tree->kind == UtteranceKind::kDescription) {  // imagined and judged
+    AffordOptions options;
+    options.seed = session.seed();
+    return JudgeTree(session, *tree, options, reply);
   }
   Show(*tree, reply);
-  static const char* kMissing[] = {
-      "",
-      "grounding referring expressions is not built yet; this is the tree it will use",
-      "following instructions with the arm is not built yet; this is the tree it will use"};
-  const char* missing = kMissing[static_cast<int>(tree->kind)];
+  const char* missing = tree->kind == UtteranceKind::kReferringExpression
+                            ? "grounding referring expressions is not built yet; this is the tree it will use"
+                            : "following instructions with the arm is not built yet; this is the tree it will use";
   reply.Line(missing);
   reply.data()["not_built"] = missing;
   return Status::Ok();
