@@ -11,7 +11,7 @@ StatusOr<int> Satisfied(const DependencyTree& tree, const std::vector<int>& rela
                         const WhereModel& where, double min_probability) {
   for (size_t i = 0; i < scene.size(); ++i)
     for (size_t j = i + 1; j < scene.size(); ++j)
-      if (Iou3d(scene.object(i).box, scene.object(j).box) > 0.1) return -1;
+      if (IouAbove(scene.object(i).box, scene.object(j).box, 0.1)) return -1;
   int satisfied = 0;
   for (int r : relations) {
     const Relation& rel = tree.relations[r];

@@ -57,7 +57,7 @@ StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& wher
       o.box.center = {p.x(), p.y(), o.box.half_extents.z()};  // on the ground
       clear = true;
       for (const Object& placed : result.scene.objects())
-        if (Iou3d(o.box, placed.box) > options.max_iou) clear = false;
+        if (IouAbove(o.box, placed.box, options.max_iou)) clear = false;
     }
     if (!clear) ++result.crowded;
     result.scene.Add(o);

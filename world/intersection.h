@@ -4,8 +4,9 @@
 // touch (a face on a face, as objects side by side on the ground) do not. The
 // test solves a linear program for the deepest point of the intersection in
 // exact arithmetic; a depth under 1e-9 m counts as touching, since box planes
-// come from rounded cosines. Each call costs some 100 us: cull with
-// BoundingRadius() first (the functions here do). Thread-safe.
+// come from rounded cosines. An exact test costs some 100 us, so each
+// function first culls with bounding spheres and separating axes (well under
+// a microsecond) and runs CGAL only for boxes that may overlap. Thread-safe.
 #pragma once
 
 #include "world/box.h"
@@ -24,5 +25,9 @@ double IntersectionVolume(const Box& a, const Box& b);
 
 /// Intersection over union of the two volumes, in [0, 1].
 double Iou3d(const Box& a, const Box& b);
+
+/// Iou3d(a, b) > threshold, deciding most pairs by a cheap upper bound on the
+/// intersection volume; the exact volume only when the bound cannot.
+bool IouAbove(const Box& a, const Box& b, double threshold);
 
 }  // namespace els

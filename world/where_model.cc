@@ -62,10 +62,8 @@ StatusOr<WhereModel> WhereModel::Train(std::span<const WhereExample> all, const 
 
     // D_S: 9 -> 16 tanh -> sigmoid, full-batch Adam on cross-entropy.
     Classifier c;
-    c.w1 = Eigen::MatrixXd(kHidden, kFeatures);
     for (int k = 0; k < c.w1.size(); ++k) c.w1.data()[k] = rng.Uniform(-1, 1);
-    c.b1 = Eigen::VectorXd::Zero(kHidden);
-    c.w2 = Eigen::VectorXd(kHidden);
+    c.b1.setZero();
     for (int k = 0; k < kHidden; ++k) c.w2[k] = rng.Uniform(-1, 1);
     Eigen::MatrixXd m1 = Eigen::MatrixXd::Zero(kHidden, kFeatures), v1 = m1;
     Eigen::VectorXd mb1 = Eigen::VectorXd::Zero(kHidden), vb1 = mb1, m2 = mb1, v2 = mb1;
@@ -154,7 +152,7 @@ bool WhereModel::Knows(std::string_view relation) const { return Find(relation) 
 StatusOr<double> WhereModel::Probability(std::string_view relation, const Box& subject, const Box& object) const {
   const Learned* l = Find(relation);
   if (l == nullptr) return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");
-  const Eigen::VectorXd h = (l->classifier.w1 * Features(subject, object) + l->classifier.b1).array().tanh();
+  const Eigen::Matrix<double, kHidden, 1> h = (l->classifier.w1 * Features(subject, object) + l->classifier.b1).array().tanh();
   return Sigmoid(l->classifier.w2.dot(h) + l->classifier.b2);
 }
 
@@ -218,7 +216,6 @@ StatusOr<WhereModel> WhereModel::FromJson(std::string_view text, const std::stri
     ELS_ASSIGN_OR_RETURN(w1, classifier.Field("w1"));
     ELS_ASSIGN_OR_RETURN(rows, w1.ArraySize());
     if (rows != kHidden) return w1.Error("expected " + std::to_string(kHidden) + " rows");
-    l.classifier.w1 = Eigen::MatrixXd(kHidden, kFeatures);
     for (int i = 0; i < kHidden; ++i) {
       ELS_ASSIGN_OR_RETURN(row, numbers(w1.At(static_cast<size_t>(i)), kFeatures));
       l.classifier.w1.row(i) = row.transpose();

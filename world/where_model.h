@@ -59,9 +59,8 @@ class WhereModel {
 
  private:
   struct Classifier {
-    Eigen::MatrixXd w1;  // 16 x 9
-    Eigen::VectorXd b1;  // 16
-    Eigen::VectorXd w2;  // 16
+    Eigen::Matrix<double, 16, 9> w1;
+    Eigen::Matrix<double, 16, 1> b1, w2;
     double b2 = 0;
   };
   struct Mixture {

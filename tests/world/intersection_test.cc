@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "world/random.h"
+
 namespace els {
 namespace {
 
@@ -43,6 +45,31 @@ TEST(IntersectionTest, ContainedBoxSharesItsWholeVolume) {
 TEST(IntersectionTest, IdenticalBoxesHaveIouOne) {
   const Box b{{1, -2, 0.3}, {0.4, 0.7, 0.3}, 0.8};
   EXPECT_NEAR(Iou3d(b, b), 1.0, 1e-9);
+}
+
+TEST(IntersectionTest, AThinSliverStillHasItsVolume) {
+  EXPECT_NEAR(IntersectionVolume(Unit(0, 0, 0), Unit(1 - 1e-7, 0, 0)), 1e-7, 1e-12);
+  // Stacked 1e-7 deep: the footprint overlap (a unit-tall prism) times 1e-7.
+  const double prism = IntersectionVolume(Unit(0, 0, 0), Unit(0, 0, 0, 0.4));
+  EXPECT_NEAR(IntersectionVolume(Unit(0, 0, 0), Unit(0, 0, 1 - 1e-7, 0.4)), prism * 1e-7, 1e-12);
+}
+
+TEST(IntersectionTest, IouAboveAgreesWithTheExactIou) {
+  Rng rng(7);
+  int exact_above = 0;
+  for (int i = 0; i < 2000; ++i) {
+    auto random_box = [&rng] {
+      return Box{{rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(0.1, 0.8)},
+                 {rng.Uniform(0.1, 0.8), rng.Uniform(0.1, 0.8), rng.Uniform(0.1, 0.8)}, rng.Uniform(-3.2, 3.2)};
+    };
+    const Box a = random_box(), b = random_box();
+    for (double threshold : {0.0, 0.1, 0.3}) {
+      const bool above = Iou3d(a, b) > threshold;
+      exact_above += above;
+      ASSERT_EQ(IouAbove(a, b, threshold), above) << i << " at " << threshold;
+    }
+  }
+  EXPECT_GT(exact_above, 500);  // the pairs do overlap often
 }
 
 }  // namespace
