@@ -1,25 +1,51 @@
 #include "world/affordance.h"
 
+#include <optional>
+
 #include "world/intersection.h"
+#include "world/physics.h"
+#include "world/relations.h"
 
 namespace els {
 namespace {
 
 // How many of `relations` (indices into tree.relations) the canvas satisfies
-// by D_S, or -1 if it has overlapping boxes.
+// -- directions by D_S, "in" and "on" by the relation rule -- or -1 if two
+// boxes overlap (an object and its container excepted).
 StatusOr<int> Satisfied(const DependencyTree& tree, const std::vector<int>& relations, const Scene& scene,
                         const WhereModel& where, double min_probability) {
   for (size_t i = 0; i < scene.size(); ++i)
     for (size_t j = i + 1; j < scene.size(); ++j)
-      if (IouAbove(scene.object(i).box, scene.object(j).box, 0.1)) return -1;
+      if (!Contains(tree, static_cast<int>(i), static_cast<int>(j)) &&
+          !Contains(tree, static_cast<int>(j), static_cast<int>(i)) &&
+          IouAbove(scene.object(i).box, scene.object(j).box, 0.1))
+        return -1;
   int satisfied = 0;
   for (int r : relations) {
     const Relation& rel = tree.relations[r];
-    ELS_ASSIGN_OR_RETURN(p, where.Probability(rel.name, scene.object(tree.mentions[rel.subject].object).box,
-                                              scene.object(tree.mentions[rel.object].object).box));
+    const Object& subject = scene.object(tree.mentions[rel.subject].object);
+    const Object& object = scene.object(tree.mentions[rel.object].object);
+    if (IsStacking(rel.name)) {
+      satisfied += Holds(rel.name, subject, object);
+      continue;
+    }
+    ELS_ASSIGN_OR_RETURN(p, where.Probability(rel.name, subject.box, object.box));
     satisfied += p > min_probability;
   }
   return satisfied;
+}
+
+// The canvas after a short Bullet simulation, or nothing if it is still
+// moving: what rests in or on another object must stay there (a cube on a
+// sphere falls).
+StatusOr<std::optional<Scene>> Settled(const Scene& scene) {
+  SettleOptions options;
+  options.seconds = 2;
+  ELS_ASSIGN_OR_RETURN(settled, Settle(scene, options));
+  if (!settled.at_rest()) return std::optional<Scene>();
+  Scene result = scene;
+  for (size_t i = 0; i < scene.size(); ++i) result.SetBox(i, settled.objects[i].box);
+  return std::optional<Scene>(std::move(result));
 }
 
 struct Search {
@@ -35,7 +61,11 @@ StatusOr<Search> Sample(const DependencyTree& tree, const std::vector<int>& rela
                         const AffordOptions& options) {
   DependencyTree subset = tree;
   subset.relations.clear();
-  for (int r : relations) subset.relations.push_back(tree.relations[r]);
+  bool stacks = false;
+  for (int r : relations) {
+    subset.relations.push_back(tree.relations[r]);
+    stacks |= IsStacking(tree.relations[r].name);
+  }
   Search search;
   for (int t = 0; t < options.max_tries && !search.found; ++t) {
     ImagineOptions imagine;
@@ -43,6 +73,15 @@ StatusOr<Search> Sample(const DependencyTree& tree, const std::vector<int>& rela
     ELS_ASSIGN_OR_RETURN(canvas, Imagine(subset, where, imagine));
     ++search.tries;
     ELS_ASSIGN_OR_RETURN(satisfied, Satisfied(tree, relations, canvas.scene, where, options.min_probability));
+    if (satisfied == static_cast<int>(relations.size()) && stacks) {
+      ELS_ASSIGN_OR_RETURN(settled, Settled(canvas.scene));
+      satisfied = 0;
+      if (settled) {
+        canvas.scene = std::move(*settled);
+        ELS_ASSIGN_OR_RETURN(still, Satisfied(tree, relations, canvas.scene, where, options.min_probability));
+        satisfied = still;
+      }
+    }
     if (satisfied > search.best_satisfied) {
       search.best_satisfied = satisfied;
       search.best = canvas.scene;

@@ -1,9 +1,12 @@
 // Affordability: can the scene a description states exist?
 //
 // A canvas is imagined (world/imagination.h): each object placed by its first
-// relation to an object already placed. Every stated relation is then
-// checked with the where classifier D_S (probability above 0.5), and no two
-// boxes may overlap by a 3D IoU above 0.1. Canvases are drawn again, up to
+// relation to an object already placed. Every stated direction is then
+// checked with the where classifier D_S (probability above 0.5), "in" and
+// "on" with the relation rule (world/relations.h), and no two boxes may
+// overlap by a 3D IoU above 0.1 (an object in a bowl excepted). A canvas
+// with "in" or "on" that passes is then simulated for 2 s with Bullet and
+// checked again as it settled: a stack must stand and be at rest. Canvases are drawn again, up to
 // `max_tries`; the description is affordable as soon as one satisfies
 // everything, impossible when none does. For an impossible one, a minimal
 // conflicting subset of the stated relations is found by deletion: drop each

@@ -46,4 +46,8 @@ double Radius(SizeClass size);
 /// radius r and half-height r/2.
 Eigen::Vector3d HalfExtents(Shape shape, SizeClass size);
 
+/// A bowl's wall and floor thickness as a fraction of its radius (its
+/// physical shape, world/physics.h: a floor disc and a ring of walls).
+inline constexpr double kBowlWall = 0.1;
+
 }  // namespace els

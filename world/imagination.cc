@@ -1,5 +1,7 @@
 #include "world/imagination.h"
 
+#include <cmath>
+
 #include "world/intersection.h"
 #include "world/random.h"
 
@@ -12,23 +14,77 @@ Enum Pick(const std::string& name, std::optional<Enum> (*parse)(std::string_view
   return static_cast<Enum>(rng.Index(count));
 }
 
-// Where object k goes: an offset from a placed object by a stated relation.
+int SubjectOf(const DependencyTree& t, const Relation& r) { return t.mentions[r.subject].object; }
+int ObjectOf(const DependencyTree& t, const Relation& r) { return t.mentions[r.object].object; }
+
+// The order objects are drawn in: first-mention order, except that a support
+// or container goes before what rests on or in it (as far as that is
+// possible: a cycle keeps first-mention order).
+std::vector<int> DrawingOrder(const DependencyTree& tree) {
+  const int n = static_cast<int>(tree.objects.size());
+  std::vector<bool> drawn(static_cast<size_t>(n), false);
+  std::vector<int> order;
+  while (static_cast<int>(order.size()) < n) {
+    int next = -1;
+    for (int k = 0; k < n && next < 0; ++k) {
+      if (drawn[k]) continue;
+      bool waits = false;
+      for (const Relation& r : tree.relations)
+        waits |= IsStacking(r.name) && SubjectOf(tree, r) == k && !drawn[ObjectOf(tree, r)] && ObjectOf(tree, r) != k;
+      if (!waits) next = k;
+    }
+    if (next < 0)
+      for (int k = n - 1; k >= 0; --k)
+        if (!drawn[k]) next = k;
+    drawn[next] = true;
+    order.push_back(next);
+  }
+  return order;
+}
+
+// Where object k goes: relative to a drawn object by a stated relation.
 struct Anchor {
   const Relation* relation = nullptr;
-  int placed = -1;    // the placed object
+  int drawn = -1;       // the drawn object
   bool subject = true;  // k is the relation's subject (else its object)
 };
 
-Anchor FindAnchor(const DependencyTree& tree, int k) {
+// Resting on or in a drawn object comes first; then the first relation to a
+// drawn object. A container is never drawn around what is already drawn.
+Anchor FindAnchor(const DependencyTree& tree, int k, const std::vector<bool>& drawn) {
+  for (const Relation& r : tree.relations)
+    if (IsStacking(r.name) && SubjectOf(tree, r) == k && drawn[ObjectOf(tree, r)]) return {&r, ObjectOf(tree, r), true};
   for (const Relation& r : tree.relations) {
-    const int s = tree.mentions[r.subject].object, o = tree.mentions[r.object].object;
-    if (s == k && o < k) return {&r, o, true};
-    if (o == k && s < k) return {&r, s, false};
+    if (IsStacking(r.name)) continue;
+    const int s = SubjectOf(tree, r), o = ObjectOf(tree, r);
+    if (s == k && drawn[o]) return {&r, o, true};
+    if (o == k && drawn[s]) return {&r, s, false};
   }
   return {};
 }
 
+// A place for `o` resting in or on `support`: near its centre (a seeded
+// offset, never quite zero, that keeps the footprint inside a bowl's wall), its bottom on the
+// bowl's floor or on the support's top.
+Eigen::Vector3d Rest(const Object& o, const Object& support, bool in, Rng& rng) {
+  const Eigen::Vector3d& h = support.box.half_extents;
+  const double reach = o.shape == Shape::kCube ? o.box.half_extents.head<2>().norm() : o.box.half_extents.x();
+  const double slack = in ? std::max(0.0, (1 - kBowlWall) * h.x() - reach) : 0.25 * std::min(h.x(), reach);
+  const double angle = rng.Uniform(0, 6.283185307179586), radius = slack * std::sqrt(rng.Uniform(0.04, 1));
+  const double bottom = in ? support.box.center.z() - h.z() + kBowlWall * h.x() : support.box.center.z() + h.z();
+  return {support.box.center.x() + radius * std::cos(angle), support.box.center.y() + radius * std::sin(angle),
+          bottom + o.box.half_extents.z()};
+}
+
 }  // namespace
+
+bool IsStacking(std::string_view relation) { return relation == "in" || relation == "on"; }
+
+bool Contains(const DependencyTree& tree, int container, int k) {
+  for (const Relation& r : tree.relations)
+    if (r.name == "in" && SubjectOf(tree, r) == k && ObjectOf(tree, r) == container) return true;
+  return false;
+}
 
 StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& where, const ImagineOptions& options) {
   if (tree.kind != UtteranceKind::kDescription)
@@ -37,31 +93,41 @@ StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& wher
                                                                                              : "an instruction"));
   Rng rng(options.seed);
   Imagination result;
-  for (size_t k = 0; k < tree.objects.size(); ++k) {
+  std::vector<Object> objects(tree.objects.size());
+  std::vector<bool> drawn(tree.objects.size(), false);
+  std::vector<int> placed;  // drawn objects, in drawing order
+  for (int k : DrawingOrder(tree)) {
     const Attributes& a = tree.objects[k].attributes;
     Object o = MakeObject(Pick<Shape>(a.shape, ParseShape, 3, rng), Pick<Color>(a.color, ParseColor, 8, rng),
                           Pick<SizeClass>(a.size, ParseSize, 2, rng), Pick<Material>(a.material, ParseMaterial, 2, rng),
                           0, 0, rng.Uniform(0, 6.283185307179586));
-    const Anchor anchor = FindAnchor(tree, static_cast<int>(k));
+    const Anchor anchor = FindAnchor(tree, k, drawn);
     bool clear = false;
     for (int attempt = 0; attempt < options.max_tries && !clear; ++attempt) {
-      Eigen::Vector3d p;
-      if (anchor.relation != nullptr) {
-        ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(anchor.relation->name, rng));
-        ++result.samples;
-        p = result.scene.object(anchor.placed).box.center + (anchor.subject ? offset : Eigen::Vector3d(-offset));
+      if (anchor.relation != nullptr && IsStacking(anchor.relation->name)) {
+        o.box.center = Rest(o, objects[anchor.drawn], anchor.relation->name == "in", rng);
       } else {
-        const double spread = result.scene.empty() ? 0.5 : 3.0;
-        p = Eigen::Vector3d(rng.Uniform(-spread, spread), rng.Uniform(-spread, spread), 0);
+        Eigen::Vector3d p;
+        if (anchor.relation != nullptr) {
+          ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(anchor.relation->name, rng));
+          ++result.samples;
+          p = objects[anchor.drawn].box.center + (anchor.subject ? offset : Eigen::Vector3d(-offset));
+        } else {
+          const double spread = placed.empty() ? 0.5 : 3.0;
+          p = Eigen::Vector3d(rng.Uniform(-spread, spread), rng.Uniform(-spread, spread), 0);
+        }
+        o.box.center = {p.x(), p.y(), o.box.half_extents.z()};  // on the ground
       }
-      o.box.center = {p.x(), p.y(), o.box.half_extents.z()};  // on the ground
       clear = true;
-      for (const Object& placed : result.scene.objects())
-        if (IouAbove(o.box, placed.box, options.max_iou)) clear = false;
+      for (int j : placed)
+        if (!Contains(tree, j, k) && IouAbove(o.box, objects[j].box, options.max_iou)) clear = false;
     }
     if (!clear) ++result.crowded;
-    result.scene.Add(o);
+    objects[k] = o;
+    drawn[k] = true;
+    placed.push_back(k);
   }
+  result.scene = Scene(std::move(objects));
   return result;
 }
 

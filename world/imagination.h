@@ -1,11 +1,15 @@
 // Imagination: a description's objects drawn one at a time into a 3D canvas.
 //
-// Objects are placed in the order they are first mentioned. The first goes
+// Objects are placed in the order they are first mentioned, except that a
+// support or container goes before what rests on or in it. The first goes
 // near the origin; each next one at an offset sampled from the where
 // generator G_S for a stated relation to an object already placed (the
 // first such relation in the utterance); one related to nothing placed goes
-// anywhere in the canvas. Whenever its box overlaps a placed box by a 3D IoU
-// above `max_iou` (exact, CGAL) the offset is sampled again, up to
+// anywhere in the canvas. "in" and "on" are not learned (CLEVR scenes have
+// no bowls or stacks to learn from): an object in a bowl rests on its floor,
+// one on another on its top, each near the centre at a seeded offset.
+// Whenever a box overlaps a placed box by a 3D IoU above `max_iou` (exact,
+// CGAL; an object's own container excepted) the place is drawn again, up to
 // `max_tries` times. Attributes the description leaves open are sampled;
 // sizes are CLEVR's for the size class (the learned size model is not built).
 // Seeded and deterministic.
@@ -31,6 +35,12 @@ struct Imagination {
   int samples = 0;   // offsets drawn in all
   int crowded = 0;   // objects left overlapping after max_tries
 };
+
+/// "in" and "on": the relations placed by resting, not by G_S.
+bool IsStacking(std::string_view relation);
+
+/// Whether the tree states object k is in object `container`.
+bool Contains(const DependencyTree& tree, int container, int k);
 
 StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& where, const ImagineOptions& options);
 

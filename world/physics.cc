@@ -78,7 +78,7 @@ class World {
   // A base disc and a ring of thin walls: Bullet's primitives are convex.
   btCollisionShape* Bowl(const Eigen::Vector3d& h) {
     auto compound = std::make_unique<btCompoundShape>();
-    const double wall = 0.1 * h.x();
+    const double wall = kBowlWall * h.x();
     btCollisionShape* base = Keep(std::make_unique<btCylinderShapeZ>(btVector3(h.x() * 0.6, h.y() * 0.6, wall / 2)));
     compound->addChildShape(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -h.z() + wall / 2)), base);
     const double chord = 2 * h.x() * std::sin(std::numbers::pi / kBowlWalls);

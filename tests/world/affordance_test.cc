@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lang/parser.h"
 #include "tests/world/test_where_model.h"
 
@@ -39,6 +41,36 @@ TEST(AffordanceTest, ContradictionsAreImpossibleAndTheConflictIsMinimal) {
   ASSERT_TRUE(b.ok());
   EXPECT_FALSE(b->affordable);
   EXPECT_EQ(b->conflict, (std::vector<int>{0, 1}));
+}
+
+// "in" and "on": the rule decides containment, Bullet decides whether a stack
+// stands.
+TEST(AffordanceTest, ContainmentAndSupport) {
+  for (const char* text : {"a small cube is in a large bowl", "a small cube is on a large cube",
+                           "a large cube is on a small cylinder", "a small red cube is in a large bowl, the bowl is on a large cube",
+                           "a small sphere is in a large bowl, a cube is left of the bowl"}) {
+    StatusOr<Affordance> a = Judge(text);
+    ASSERT_TRUE(a.ok()) << a.status().message();
+    EXPECT_TRUE(a->affordable) << text;
+  }
+  for (const char* text : {"a large cube is in a small bowl", "a bowl is in a cube", "a cube is on a sphere",
+                           "a small cube is on a large sphere"}) {
+    StatusOr<Affordance> a = Judge(text);
+    ASSERT_TRUE(a.ok()) << a.status().message();
+    EXPECT_FALSE(a->affordable) << text;
+    EXPECT_EQ(a->conflict, std::vector<int>{0}) << text;
+  }
+}
+
+TEST(AffordanceTest, AnAffordableStackIsShownAsItSettled) {
+  StatusOr<Affordance> a = Judge("a small cube is in a large bowl");
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(a->affordable);
+  const Box& cube = a->best.object(0).box;
+  const Box& bowl = a->best.object(1).box;
+  EXPECT_LT((cube.center - bowl.center).head<2>().norm(), 0.7 - 0.35 * std::sqrt(2.0));
+  // On the bowl's floor (0.1 r thick), within a few millimetres of settling.
+  EXPECT_NEAR(cube.center.z(), 0.07 + 0.35, 0.01);
 }
 
 TEST(AffordanceTest, SameSeedSameVerdictAndCanvas) {

@@ -50,11 +50,24 @@ TEST(ImaginationTest, SameSeedSameCanvas) {
   EXPECT_EQ(Imagine(tree, Model(), options)->scene, Imagine(tree, Model(), options)->scene);
 }
 
-TEST(ImaginationTest, OnlyDescriptionsAndLearnedRelations) {
+TEST(ImaginationTest, OnlyDescriptions) {
   EXPECT_EQ(Imagine(ParseUtterance("the cube left of the ball").value(), Model(), {}).status().message(),
             "only a description can be imagined; this is a referring expression");
-  EXPECT_EQ(Imagine(ParseUtterance("a cube is in a bowl").value(), Model(), {}).status().message(),
-            "the where model has not learned \"in\"");
+
+}
+
+TEST(ImaginationTest, AContainerIsDrawnFirstAndWhatIsInItRestsOnItsFloor) {
+  const DependencyTree tree = ParseUtterance("a small cube is in a large bowl, a sphere is on the cube").value();
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    ImagineOptions options;
+    options.seed = seed;
+    const Imagination im = Imagine(tree, Model(), options).value();
+    ASSERT_EQ(im.scene.size(), 3u);
+    EXPECT_EQ(im.scene.object(1).shape, Shape::kBowl);
+    EXPECT_TRUE(Holds("in", im.scene.object(0), im.scene.object(1))) << seed;
+    EXPECT_TRUE(Holds("on", im.scene.object(2), im.scene.object(0))) << seed;
+    EXPECT_EQ(im.samples, 0);  // nothing here is placed by G_S
+  }
 }
 
 }  // namespace
