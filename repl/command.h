@@ -72,6 +72,12 @@ bool IsIncompleteUtterance(std::string_view text);
 StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args);
 /// --size WxH (each side 1..4096), or `fallback`.
 StatusOr<std::pair<int, int>> SizeFlag(const Args& args, const char* fallback);
+/// --space 3d|2d (default 3d): true for the 2D baseline.
+StatusOr<bool> FlatFlag(const Args& args);
+/// The --space flag's row of a command's flag table.
+inline constexpr FlagSpec kSpaceFlag{"--space", "", "3d|2d", "3d (default), or 2d: the paper's baseline in one reference view"};
+/// "1 object", "3 objects".
+std::string Count(size_t n, const char* noun);
 /// The positional words joined by spaces (a typed utterance).
 std::string JoinedPositional(const Args& args);
 

@@ -7,8 +7,10 @@
 #include "lang/parser.h"
 #include "lang/tree_text.h"
 #include "repl/command.h"
+#include "vision/flat_space.h"
 #include "world/affordance.h"
 #include "world/imagination.h"
+#include "world/relations.h"
 
 namespace els {
 namespace {
@@ -127,29 +129,86 @@ Status Parse(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
-// Imagines a description into the session's scene; prints it.
-Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(where, session.where_model());
-  ImagineOptions options;
-  options.seed = seed;
-  ELS_ASSIGN_OR_RETURN(imagined, Imagine(tree, *where, options));
-  session.set_scene(imagined.scene);
-  reply.Line(Format("imagined %zu object%s (%d offset%s drawn from G_S)", imagined.scene.size(),
-                    imagined.scene.size() == 1 ? "" : "s", imagined.samples, imagined.samples == 1 ? "" : "s"));
-  if (imagined.crowded > 0)
-    reply.Line(Format("%d object%s still overlap%s another after %d tries", imagined.crowded,
-                      imagined.crowded == 1 ? "" : "s", imagined.crowded == 1 ? "s" : "", options.max_tries));
-  ShowScene(session.scene(), reply, "scene");
-  reply.data()["samples"] = imagined.samples;
-  reply.data()["crowded"] = imagined.crowded;
+// A 2D baseline canvas: rectangles in the reference image, not a scene.
+void ShowFlat(const Scene& canvas, Reply& reply) {
+  reply.Line(Count(canvas.size(), "rectangle") +
+             " in the reference image (metres of the image plane at the origin; x right, y up)");
+  reply.Line("  #  size   color   material shape       x       y   half-width half-height");
+  nlohmann::json list = nlohmann::json::array();
+  for (size_t i = 0; i < canvas.size(); ++i) {
+    const Object& o = canvas.object(i);
+    const Box& b = o.box;
+    reply.Line(Format("%3zu  %-6s %-7s %-8s %-8s %7.3f %7.3f   %.3f %.3f", i + 1, Name(o.size).data(),
+                      Name(o.color).data(), Name(o.material).data(), Name(o.shape).data(), b.center.x(), b.center.y(),
+                      b.half_extents.x(), b.half_extents.y()));
+    list.push_back({{"description", o.Description()},
+                    {"center", {b.center.x(), b.center.y()}},
+                    {"half_extents", {b.half_extents.x(), b.half_extents.y()}}});
+  }
+  reply.data()["canvas_2d"] = std::move(list);
+}
+
+// Imagines a description into the session's scene (3D) or prints its flat
+// canvas (2D); with several samples, each from the next seed, the first
+// becomes the scene.
+Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, int samples, bool flat,
+                   Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
+  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(flat));
+  int held = 0;
+  nlohmann::json all = nlohmann::json::array();  // with several samples
+  auto collect = [&](const char* key) {
+    if (samples == 1) return;
+    all.push_back(std::move(reply.data()[key]));
+    reply.data().erase(key);
+  };
+  for (int k = 0; k < samples; ++k) {
+    if (samples > 1) reply.Line(Format("sample %d of %d (seed %llu):", k + 1, samples,
+                                       static_cast<unsigned long long>(seed + k)));
+    if (flat) {
+      ELS_ASSIGN_OR_RETURN(canvas, ImagineFlat(tree, *where, *sizes, seed + k));
+      if (k == 0) reply.Line("imagined in 2D (the scene is unchanged):");
+      ShowFlat(canvas, reply);
+      collect("canvas_2d");
+      continue;
+    }
+    ImagineOptions options;
+    options.seed = seed + k;
+    ELS_ASSIGN_OR_RETURN(imagined, Imagine(tree, *where, *sizes, options));
+    if (k == 0) session.set_scene(imagined.scene);
+    reply.Line(Format("imagined %zu object%s (%d offset%s drawn from G_S)", imagined.scene.size(),
+                      imagined.scene.size() == 1 ? "" : "s", imagined.samples, imagined.samples == 1 ? "" : "s"));
+    if (imagined.crowded > 0)
+      reply.Line(Format("%d object%s still overlap%s another after %d tries", imagined.crowded,
+                        imagined.crowded == 1 ? "" : "s", imagined.crowded == 1 ? "s" : "", options.max_tries));
+    ShowScene(imagined.scene, reply, "scene");
+    collect("scene");
+    for (const Relation& r : tree.relations)
+      held += Holds(r.name, imagined.scene.object(tree.mentions[r.subject].object),
+                    imagined.scene.object(tree.mentions[r.object].object));
+    if (samples == 1) {
+      reply.data()["samples"] = imagined.samples;
+      reply.data()["crowded"] = imagined.crowded;
+    }
+  }
+  if (samples > 1) reply.data()[flat ? "canvases_2d" : "scenes"] = std::move(all);
+  if (samples > 1 && !flat) {
+    const size_t total = tree.relations.size() * static_cast<size_t>(samples);
+    reply.Line(Format("%d samples: the rule says %d of %zu stated relations hold; the first is now the scene", samples,
+                      held, total));
+    reply.data()["relations_held"] = held;
+    reply.data()["relations_stated"] = total;
+  }
   return Status::Ok();
 }
 
 Status ImagineCommand(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
+  ELS_ASSIGN_OR_RETURN(samples, args.Int("--samples", 1, 1, 100));
   StatusOr<DependencyTree> tree = ReadTree(JoinedPositional(args));
   if (!tree.ok()) return Status(tree.status().code(), "imagine: " + tree.status().message());
-  return ImagineTree(session, *tree, seed, reply);
+  return ImagineTree(session, *tree, seed, static_cast<int>(samples), flat, reply);
 }
 
 std::string RelationText(const DependencyTree& t, int r) {
@@ -158,13 +217,24 @@ std::string RelationText(const DependencyTree& t, int r) {
          " " + t.objects[t.mentions[rel.object].object].attributes.Describe();
 }
 
-// The affordability of each `label<TAB>description` line of FILE.
-Status AffordEval(Session& session, const std::string& path, const AffordOptions& options, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+StatusOr<CanvasSpace> SpaceOf(Session& session, bool flat, const AffordOptions& options) {
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
+  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(flat));
+  return flat ? Space2d(*where, *sizes, options.min_probability) : Space3d(*where, *sizes, options.min_probability);
+}
+
+// A labelled file: one "label<TAB>description" per line.
+struct Labelled {
+  int line = 0;
+  bool affordable = false;
+  DependencyTree tree;
+};
+
+StatusOr<std::vector<Labelled>> ReadLabelled(const std::string& path) {
   ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
-  int right = 0, total = 0, line_number = 0;
+  std::vector<Labelled> items;
+  int line_number = 0;
   size_t start = 0;
-  nlohmann::json wrong = nlohmann::json::array();
   while (start < text.size()) {
     size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
@@ -178,37 +248,54 @@ Status AffordEval(Session& session, const std::string& path, const AffordOptions
       return Corrupt(path + ":" + std::to_string(line_number) + ": expected affordable|impossible TAB description");
     StatusOr<DependencyTree> tree = ParseUtterance(line.substr(tab + 1));
     if (!tree.ok()) return Status(tree.status().code(), path + ":" + std::to_string(line_number) + ": " + tree.status().message());
-    if (Session::interrupted()) return Interrupted();
-    ELS_ASSIGN_OR_RETURN(judged, Afford(*tree, *where, options));
-    ++total;
-    if (judged.affordable == (label == "affordable")) {
-      ++right;
-    } else {
-      reply.Line(Format("%s:%d: judged %s, labelled %s", path.c_str(), line_number,
-                        judged.affordable ? "affordable" : "impossible", label.c_str()));
-      wrong.push_back(line_number);
-    }
+    items.push_back({line_number, label == "affordable", std::move(*tree)});
   }
-  reply.Line(Format("3D affordability: %d of %d right (%.1f%%) on %s", right, total, total ? 100.0 * right / total : 0.0,
-                    path.c_str()));
-  reply.data()["right"] = right;
-  reply.data()["total"] = total;
-  reply.data()["wrong_lines"] = std::move(wrong);
+  return items;
+}
+
+// The affordability accuracy on a labelled file, in 3D and 2D unless
+// --space names one.
+Status AffordEval(Session& session, const std::string& path, const AffordOptions& options,
+                  const std::vector<bool>& spaces, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(items, ReadLabelled(path));
+  for (bool flat : spaces) {
+    ELS_ASSIGN_OR_RETURN(space, SpaceOf(session, flat, options));
+    const char* name = flat ? "2D" : "3D";
+    int right = 0;
+    nlohmann::json wrong = nlohmann::json::array();
+    for (const Labelled& item : items) {
+      if (Session::interrupted()) return Interrupted();
+      ELS_ASSIGN_OR_RETURN(judged, Afford(item.tree, space, options));
+      if (judged.affordable == item.affordable) {
+        ++right;
+      } else {
+        reply.Line(Format("%s:%d: %s judged %s, labelled %s", path.c_str(), item.line, name,
+                          judged.affordable ? "affordable" : "impossible", item.affordable ? "affordable" : "impossible"));
+        wrong.push_back(item.line);
+      }
+    }
+    const size_t total = items.size();
+    reply.Line(Format("%s affordability: %d of %zu right (%.1f%%) on %s", name, right, total,
+                      total ? 100.0 * right / total : 0.0, path.c_str()));
+    reply.data()[flat ? "2d" : "3d"] = {{"right", right}, {"total", total}, {"wrong_lines", std::move(wrong)}};
+  }
   return Status::Ok();
 }
 
-// Judges a description; the (best) canvas becomes the scene.
-Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptions& options, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(where, session.where_model());
-  ELS_ASSIGN_OR_RETURN(judged, Afford(tree, *where, options));
+// Judges a description; in 3D the (best) canvas becomes the scene.
+Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptions& options, bool flat,
+                 Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(space, SpaceOf(session, flat, options));
+  ELS_ASSIGN_OR_RETURN(judged, Afford(tree, space, options));
   reply.data()["affordable"] = judged.affordable;
   reply.data()["tries"] = judged.tries;
+  const char* in = flat ? " in 2D" : "";
   if (judged.affordable) {
-    reply.Line(Format("affordable: canvas %d of at most %d satisfies all %zu relations", judged.tries, options.max_tries,
-                      tree.relations.size()));
+    reply.Line(Format("affordable%s: canvas %d of at most %d satisfies all %zu relations", in, judged.tries,
+                      options.max_tries, tree.relations.size()));
   } else {
-    reply.Line(Format("impossible: no canvas of %d satisfies all %zu relations (the best satisfies %d)", judged.tries,
-                      tree.relations.size(), judged.best_satisfied));
+    reply.Line(Format("impossible%s: no canvas of %d satisfies all %zu relations (the best satisfies %d)", in,
+                      judged.tries, tree.relations.size(), judged.best_satisfied));
     nlohmann::json conflict = nlohmann::json::array();
     reply.Line("these relations conflict:");
     for (int r : judged.conflict) {
@@ -217,6 +304,11 @@ Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptio
       conflict.push_back(words);
     }
     reply.data()["conflict"] = std::move(conflict);
+  }
+  if (flat) {
+    reply.Line(judged.affordable ? "the canvas (the scene is unchanged):" : "the best canvas (the scene is unchanged):");
+    ShowFlat(judged.best, reply);
+    return Status::Ok();
   }
   session.set_scene(judged.best);
   reply.Line(judged.affordable ? "the canvas (now the scene):" : "the best canvas (now the scene):");
@@ -230,16 +322,18 @@ Status AffordCommand(Session& session, const Args& args, Reply& reply) {
   options.seed = seed;
   ELS_ASSIGN_OR_RETURN(tries, args.Int("--tries", options.max_tries, 1, 100000));
   options.max_tries = static_cast<int>(tries);
+  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
   ELS_ASSIGN_OR_RETURN(eval, args.Text("--eval", ""));
   const std::string text = JoinedPositional(args);
   if (!eval.empty()) {
     if (!text.empty()) return args.Error("takes either a description or --eval FILE, not both");
-    return AffordEval(session, eval, options, reply);
+    return AffordEval(session, eval, options, args.Has("--space") ? std::vector<bool>{flat} : std::vector<bool>{false, true},
+                      reply);
   }
   if (text.empty()) return args.Error("needs a description, or --eval FILE");
   StatusOr<DependencyTree> tree = ReadTree(text);
   if (!tree.ok()) return Status(tree.status().code(), "afford: " + tree.status().message());
-  return JudgeTree(session, *tree, options, reply);
+  return JudgeTree(session, *tree, options, flat, reply);
 }
 
 Status Utterance(Session& session, const Args& args, Reply& reply) {
@@ -249,7 +343,7 @@ Status Utterance(Session& session, const Args& args, Reply& reply) {
   if (tree->kind == UtteranceKind::kDescription) {  // imagined and judged
     AffordOptions options;
     options.seed = session.seed();
-    return JudgeTree(session, *tree, options, reply);
+    return JudgeTree(session, *tree, options, false, reply);
   }
   Show(*tree, reply);
   const char* missing = tree->kind == UtteranceKind::kReferringExpression
@@ -283,11 +377,15 @@ bool IsIncompleteUtterance(std::string_view text) {
 void AddLangCommands(std::vector<Command>& t) {
   t.push_back({"afford", "[TEXT]", 0, 1000,
                {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
-                {"--eval", "", "FILE", "judge each \"label<TAB>description\" line of FILE; print the accuracy"},
-                {"--seed", "", "S", "random seed (default: the session's)"}},
-               "judge whether a description can hold (3D, D_S checks); name the relations that conflict",
+                {"--eval", "", "FILE", "judge each \"label<TAB>description\" line of FILE; print the accuracy in 3D and 2D"},
+                {"--seed", "", "S", "random seed (default: the session's)"},
+                kSpaceFlag},
+               "judge whether a description can hold (D_S checks); name the relations that conflict",
                AffordCommand});
-  t.push_back({"imagine", "TEXT", 1, 1000, {{"--seed", "", "S", "random seed (default: the session's)"}},
+  t.push_back({"imagine", "TEXT", 1, 1000,
+               {{"--seed", "", "S", "random seed (default: the session's)"},
+                {"--samples", "", "K", "draw K canvases (seeds S, S+1, ...), 1 to 100; the first becomes the scene"},
+                kSpaceFlag},
                "draw a description's objects into a 3D canvas (G_S offsets, CGAL IoU); it becomes the scene",
                ImagineCommand});
   t.push_back({"parse", "[TEXT]", 0, 1000,

@@ -22,10 +22,6 @@ double YawDegrees(double rad) {
   return d == -180 ? 180 : d;
 }
 
-std::string Count(size_t n, const char* noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
 nlohmann::json SceneData(const Scene& scene) {
   return nlohmann::json::parse(SceneToJson(scene))["objects"];
 }

@@ -9,6 +9,7 @@
 #include "lang/suggest.h"
 #include "repl/command.h"
 #include "vision/renderer.h"
+#include "world/size_model.h"
 #include "world/where_model.h"
 
 namespace els {
@@ -109,17 +110,30 @@ StatusOr<Renderer*> Session::renderer() {
   return renderer_.get();
 }
 
-StatusOr<const WhereModel*> Session::where_model() {
-  if (!where_model_) {
+namespace {
+
+template <typename Model>
+StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string& name) {
+  if (!slot) {
     const char* env = std::getenv("ELS_MODELS");
-    const std::string path = std::string(env ? env : ELS_MODELS_DIR) + "/where.json";
+    const std::string path = std::string(env ? env : ELS_MODELS_DIR) + "/" + name;
     StatusOr<std::string> text = ReadFile(path);
     if (!text.ok())
       return Status(text.status().code(), text.status().message() + " (scripts/train-models builds it)");
-    ELS_ASSIGN_OR_RETURN(model, WhereModel::FromJson(*text, path));
-    where_model_ = std::make_unique<WhereModel>(std::move(model));
+    ELS_ASSIGN_OR_RETURN(model, Model::FromJson(*text, path));
+    slot = std::make_unique<Model>(std::move(model));
   }
-  return where_model_.get();
+  return slot.get();
+}
+
+}  // namespace
+
+StatusOr<const WhereModel*> Session::where_model(bool flat) {
+  return LoadModel(where_models_[flat], flat ? "where2d.json" : "where.json");
+}
+
+StatusOr<const SizeModel*> Session::size_model(bool flat) {
+  return LoadModel(size_models_[flat], flat ? "size2d.json" : "size.json");
 }
 
 void Session::Progress(std::string_view what, int done, int total) {

@@ -23,6 +23,7 @@ namespace els {
 
 class Renderer;
 class WhereModel;
+class SizeModel;
 
 struct SessionOptions {
   bool json = false;        // one JSON object per command instead of text
@@ -74,9 +75,11 @@ class Session {
   bool json() const { return options_.json; }
   /// The renderer, created on first call.
   StatusOr<Renderer*> renderer();
-  /// The where model, read on first call from $ELS_MODELS/where.json (by
-  /// default the models/ folder of the source tree).
-  StatusOr<const WhereModel*> where_model();
+  /// The learned models, each read on first call from $ELS_MODELS (by
+  /// default the models/ folder of the source tree): where.json and
+  /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
+  StatusOr<const WhereModel*> where_model(bool flat = false);
+  StatusOr<const SizeModel*> size_model(bool flat = false);
   int source_depth() const { return source_depth_; }
   /// Reports progress `done` of `total` of a long command: every step on a
   /// progress bar, else a plain line at each tenth.
@@ -92,7 +95,8 @@ class Session {
   bool quit_ = false;
   int source_depth_ = 0;
   std::unique_ptr<Renderer> renderer_;
-  std::unique_ptr<WhereModel> where_model_;
+  std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
+  std::unique_ptr<SizeModel> size_models_[2];
   static std::atomic<bool> interrupted_;
 };
 

@@ -104,6 +104,14 @@ StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args) {
   return static_cast<uint64_t>(seed);
 }
 
+StatusOr<bool> FlatFlag(const Args& args) {
+  ELS_ASSIGN_OR_RETURN(space, args.Text("--space", "3d"));
+  if (space != "3d" && space != "2d") return args.Error("--space takes 3d or 2d, got \"" + space + "\"");
+  return space == "2d";
+}
+
+std::string Count(size_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 std::string JoinedPositional(const Args& args) {
   std::string text;
   for (const std::string& w : args.positional()) text += (text.empty() ? "" : " ") + w;

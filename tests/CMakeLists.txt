@@ -18,11 +18,12 @@ target_compile_definitions(lang_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_D
 els_test(world_tests
   world/attributes_test.cc world/box_test.cc world/clevr_test.cc world/generator_test.cc
   world/intersection_test.cc world/physics_test.cc world/relations_test.cc world/scene_json_test.cc
-  world/affordance_test.cc world/imagination_test.cc world/where_model_test.cc)
+  world/affordance_test.cc world/imagination_test.cc world/size_model_test.cc world/where_model_test.cc)
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
-  vision/camera_test.cc vision/clevr_public_test.cc vision/dataset_test.cc vision/image_io_test.cc
+  vision/camera_test.cc vision/clevr_public_test.cc vision/dataset_test.cc vision/flat_space_test.cc
+  vision/image_io_test.cc
   vision/renderer_test.cc
   vision/snapshot_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)

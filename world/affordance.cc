@@ -57,34 +57,19 @@ struct Search {
 
 // Draws canvases placed by the tree restricted to `relations` until one
 // satisfies all of them.
-StatusOr<Search> Sample(const DependencyTree& tree, const std::vector<int>& relations, const WhereModel& where,
+StatusOr<Search> Sample(const DependencyTree& tree, const std::vector<int>& relations, const CanvasSpace& space,
                         const AffordOptions& options) {
   DependencyTree subset = tree;
   subset.relations.clear();
-  bool stacks = false;
-  for (int r : relations) {
-    subset.relations.push_back(tree.relations[r]);
-    stacks |= IsStacking(tree.relations[r].name);
-  }
+  for (int r : relations) subset.relations.push_back(tree.relations[r]);
   Search search;
   for (int t = 0; t < options.max_tries && !search.found; ++t) {
-    ImagineOptions imagine;
-    imagine.seed = options.seed * 1000003 + static_cast<uint64_t>(t);
-    ELS_ASSIGN_OR_RETURN(canvas, Imagine(subset, where, imagine));
+    ELS_ASSIGN_OR_RETURN(canvas, space.draw(subset, options.seed * 1000003 + static_cast<uint64_t>(t)));
     ++search.tries;
-    ELS_ASSIGN_OR_RETURN(satisfied, Satisfied(tree, relations, canvas.scene, where, options.min_probability));
-    if (satisfied == static_cast<int>(relations.size()) && stacks) {
-      ELS_ASSIGN_OR_RETURN(settled, Settled(canvas.scene));
-      satisfied = 0;
-      if (settled) {
-        canvas.scene = std::move(*settled);
-        ELS_ASSIGN_OR_RETURN(still, Satisfied(tree, relations, canvas.scene, where, options.min_probability));
-        satisfied = still;
-      }
-    }
+    ELS_ASSIGN_OR_RETURN(satisfied, space.check(tree, relations, canvas));
     if (satisfied > search.best_satisfied) {
       search.best_satisfied = satisfied;
-      search.best = canvas.scene;
+      search.best = canvas;
     }
     search.found = satisfied == static_cast<int>(relations.size());
   }
@@ -93,12 +78,34 @@ StatusOr<Search> Sample(const DependencyTree& tree, const std::vector<int>& rela
 
 }  // namespace
 
-StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where, const AffordOptions& options) {
+CanvasSpace Space3d(const WhereModel& where, const SizeModel& sizes, double min_probability) {
+  CanvasSpace space;
+  space.draw = [&where, &sizes](const DependencyTree& tree, uint64_t seed) -> StatusOr<Scene> {
+    ImagineOptions options;
+    options.seed = seed;
+    ELS_ASSIGN_OR_RETURN(canvas, Imagine(tree, where, sizes, options));
+    return std::move(canvas.scene);
+  };
+  space.check = [&where, min_probability](const DependencyTree& tree, const std::vector<int>& relations,
+                                          Scene& canvas) -> StatusOr<int> {
+    ELS_ASSIGN_OR_RETURN(satisfied, Satisfied(tree, relations, canvas, where, min_probability));
+    bool stacks = false;
+    for (int r : relations) stacks |= IsStacking(tree.relations[r].name);
+    if (satisfied < static_cast<int>(relations.size()) || !stacks) return satisfied;
+    ELS_ASSIGN_OR_RETURN(settled, Settled(canvas));
+    if (!settled) return 0;
+    canvas = std::move(*settled);
+    return Satisfied(tree, relations, canvas, where, min_probability);
+  };
+  return space;
+}
+
+StatusOr<Affordance> Afford(const DependencyTree& tree, const CanvasSpace& space, const AffordOptions& options) {
   if (tree.kind != UtteranceKind::kDescription)
     return InvalidArgument("only a description can be judged affordable");
   std::vector<int> all(tree.relations.size());
   for (size_t r = 0; r < all.size(); ++r) all[r] = static_cast<int>(r);
-  ELS_ASSIGN_OR_RETURN(search, Sample(tree, all, where, options));
+  ELS_ASSIGN_OR_RETURN(search, Sample(tree, all, space, options));
   Affordance result;
   result.affordable = search.found;
   result.tries = search.tries;
@@ -109,7 +116,7 @@ StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where,
   for (size_t k = 0; k < conflict.size();) {
     std::vector<int> without = conflict;
     without.erase(without.begin() + static_cast<long>(k));
-    ELS_ASSIGN_OR_RETURN(rest, Sample(tree, without, where, options));
+    ELS_ASSIGN_OR_RETURN(rest, Sample(tree, without, space, options));
     if (!rest.found) {
       conflict = std::move(without);  // still impossible without it: not needed
     } else {
@@ -118,6 +125,11 @@ StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where,
   }
   result.conflict = std::move(conflict);
   return result;
+}
+
+StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where, const SizeModel& sizes,
+                            const AffordOptions& options) {
+  return Afford(tree, Space3d(where, sizes, options.min_probability), options);
 }
 
 }  // namespace els

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "lang/dependency_tree.h"
@@ -38,6 +39,21 @@ struct Affordance {
   std::vector<int> conflict;     // impossible: a minimal conflicting subset (relation indices)
 };
 
-StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where, const AffordOptions& options);
+/// How canvases are drawn and checked: in 3D here, in the reference image
+/// for the 2D baseline (vision/flat_space.h).
+struct CanvasSpace {
+  /// A canvas of `tree` (whose relations may be a subset of the stated ones).
+  std::function<StatusOr<Scene>(const DependencyTree& tree, uint64_t seed)> draw;
+  /// How many of `relations` (indices into tree.relations) the canvas
+  /// satisfies, or -1 if it is not a valid canvas; may update the canvas.
+  std::function<StatusOr<int>(const DependencyTree& tree, const std::vector<int>& relations, Scene& canvas)> check;
+};
+
+/// The 3D canvas described above; the models must outlive it.
+CanvasSpace Space3d(const WhereModel& where, const SizeModel& sizes, double min_probability);
+
+StatusOr<Affordance> Afford(const DependencyTree& tree, const CanvasSpace& space, const AffordOptions& options);
+StatusOr<Affordance> Afford(const DependencyTree& tree, const WhereModel& where, const SizeModel& sizes,
+                            const AffordOptions& options);
 
 }  // namespace els

@@ -86,7 +86,8 @@ bool Contains(const DependencyTree& tree, int container, int k) {
   return false;
 }
 
-StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& where, const ImagineOptions& options) {
+StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& where, const SizeModel& sizes,
+                              const ImagineOptions& options) {
   if (tree.kind != UtteranceKind::kDescription)
     return InvalidArgument("only a description can be imagined; this is " + std::string(Name(tree.kind) == "refexp"
                                                                                              ? "a referring expression"
@@ -98,9 +99,11 @@ StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& wher
   std::vector<int> placed;  // drawn objects, in drawing order
   for (int k : DrawingOrder(tree)) {
     const Attributes& a = tree.objects[k].attributes;
-    Object o = MakeObject(Pick<Shape>(a.shape, ParseShape, 3, rng), Pick<Color>(a.color, ParseColor, 8, rng),
-                          Pick<SizeClass>(a.size, ParseSize, 2, rng), Pick<Material>(a.material, ParseMaterial, 2, rng),
-                          0, 0, rng.Uniform(0, 6.283185307179586));
+    const SizeDraw kind = sizes.Sample(ParseShape(a.shape), ParseSize(a.size), rng);
+    Object o{kind.shape, Pick<Color>(a.color, ParseColor, 8, rng), kind.size,
+             Pick<Material>(a.material, ParseMaterial, 2, rng), {}};
+    o.box.half_extents = kind.half_extents;
+    o.box.yaw_rad = rng.Uniform(0, 6.283185307179586);
     const Anchor anchor = FindAnchor(tree, k, drawn);
     bool clear = false;
     for (int attempt = 0; attempt < options.max_tries && !clear; ++attempt) {

@@ -10,8 +10,9 @@
 // one on another on its top, each near the centre at a seeded offset.
 // Whenever a box overlaps a placed box by a 3D IoU above `max_iou` (exact,
 // CGAL; an object's own container excepted) the place is drawn again, up to
-// `max_tries` times. Attributes the description leaves open are sampled;
-// sizes are CLEVR's for the size class (the learned size model is not built).
+// `max_tries` times. Shapes, size classes and sizes come from the learned
+// size model; colours and materials the description leaves open are drawn
+// uniformly.
 // Seeded and deterministic.
 #pragma once
 
@@ -20,6 +21,7 @@
 #include "lang/dependency_tree.h"
 #include "lang/status.h"
 #include "world/scene.h"
+#include "world/size_model.h"
 #include "world/where_model.h"
 
 namespace els {
@@ -42,6 +44,7 @@ bool IsStacking(std::string_view relation);
 /// Whether the tree states object k is in object `container`.
 bool Contains(const DependencyTree& tree, int container, int k);
 
-StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& where, const ImagineOptions& options);
+StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& where, const SizeModel& sizes,
+                              const ImagineOptions& options);
 
 }  // namespace els

@@ -1,5 +1,8 @@
 #include "world/scene_json.h"
 
+#include <algorithm>
+#include <filesystem>
+
 #include "lang/file.h"
 #include "world/json_reader.h"
 
@@ -86,6 +89,24 @@ Status SaveScene(const Scene& scene, const std::string& path) {
 StatusOr<Scene> LoadScene(const std::string& path) {
   ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
   return SceneFromJson(text, path);
+}
+
+StatusOr<std::vector<Scene>> LoadSplitScenes(const std::string& split_dir) {
+  std::error_code error;
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error)) {
+    const std::string path = (entry.path() / "scene.json").string();
+    if (std::filesystem::exists(path)) files.push_back(path);
+  }
+  if (error) return NotFound(InFile(split_dir, "cannot list: " + error.message()));
+  if (files.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
+  std::sort(files.begin(), files.end());
+  std::vector<Scene> scenes;
+  for (const std::string& path : files) {
+    ELS_ASSIGN_OR_RETURN(scene, LoadScene(path));
+    scenes.push_back(std::move(scene));
+  }
+  return scenes;
 }
 
 }  // namespace els

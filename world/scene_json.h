@@ -24,4 +24,8 @@ StatusOr<Scene> SceneFromJson(std::string_view text, const std::string& source);
 Status SaveScene(const Scene& scene, const std::string& path);
 StatusOr<Scene> LoadScene(const std::string& path);
 
+/// The scenes (scene.json) in the folders directly below `split_dir` (a
+/// dataset's train/ or test/), in the order of the folders' names.
+StatusOr<std::vector<Scene>> LoadSplitScenes(const std::string& split_dir);
+
 }  // namespace els

@@ -2,13 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
-#include "lang/file.h"
 #include "lang/lexicon.h"
 #include "world/json_reader.h"
 #include "world/relations.h"
-#include "world/scene_json.h"
 
 namespace els {
 namespace {
@@ -250,25 +247,6 @@ StatusOr<WhereModel> WhereModel::FromJson(std::string_view text, const std::stri
     model.relations_[r] = std::move(l);
   }
   return model;
-}
-
-StatusOr<std::vector<WhereExample>> LoadWhereExamples(const std::string& split_dir) {
-  std::error_code error;
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error)) {
-    const std::string path = (entry.path() / "scene.json").string();
-    if (std::filesystem::exists(path)) files.push_back(path);
-  }
-  if (error) return NotFound(InFile(split_dir, "cannot list: " + error.message()));
-  if (files.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
-  std::sort(files.begin(), files.end());
-  std::vector<WhereExample> examples;
-  for (const std::string& path : files) {
-    ELS_ASSIGN_OR_RETURN(scene, LoadScene(path));
-    const std::vector<WhereExample> pairs = PairExamples(scene);
-    examples.insert(examples.end(), pairs.begin(), pairs.end());
-  }
-  return examples;
 }
 
 std::vector<WhereExample> PairExamples(const Scene& scene) {

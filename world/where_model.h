@@ -80,8 +80,4 @@ class WhereModel {
 /// relation rule (world/relations.h).
 std::vector<WhereExample> PairExamples(const Scene& scene);
 
-/// The examples of every ordered pair of the scenes (scene.json) found in
-/// the folders directly below `split_dir` (a dataset's train/ or test/).
-StatusOr<std::vector<WhereExample>> LoadWhereExamples(const std::string& split_dir);
-
 }  // namespace els

@@ -7,7 +7,7 @@
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "world/generator.h"
-#include "tests/world/test_where_model.h"
+#include "tests/world/test_models.h"
 #include "world/affordance.h"
 #include "world/imagination.h"
 #include "world/intersection.h"
@@ -77,7 +77,6 @@ void BM_SessionParseCommand(benchmark::State& state) {
 }
 BENCHMARK(BM_SessionParseCommand)->Unit(benchmark::kMicrosecond);
 
-const WhereModel& BenchWhereModel() { return TestWhereModel(); }
 
 constexpr char kFourObjects[] =
     "a red cube is left of a blue sphere, a green cylinder is behind the blue sphere, "
@@ -85,11 +84,12 @@ constexpr char kFourObjects[] =
 
 void BM_Imagine4(benchmark::State& state) {
   const DependencyTree tree = ParseUtterance(kFourObjects).value();
-  const WhereModel& model = BenchWhereModel();  // trained before the clock starts
+  const WhereModel& model = TestWhereModel();  // trained before the clock starts
+  const SizeModel& sizes = TestSizeModel();
   ImagineOptions options;
   for (auto _ : state) {
     ++options.seed;
-    benchmark::DoNotOptimize(Imagine(tree, model, options));
+    benchmark::DoNotOptimize(Imagine(tree, model, sizes, options));
   }
 }
 BENCHMARK(BM_Imagine4)->Unit(benchmark::kMillisecond);
@@ -100,11 +100,12 @@ void BM_Afford4(benchmark::State& state) {
   const DependencyTree tree = ParseUtterance(state.range(0) ? kFourObjects
       : "a red cube is left of a blue sphere, the blue sphere is left of a green cylinder, "
         "the green cylinder is left of the red cube, a yellow cube is behind the red cube").value();
-  const WhereModel& model = BenchWhereModel();  // trained before the clock starts
+  const WhereModel& model = TestWhereModel();  // trained before the clock starts
+  const SizeModel& sizes = TestSizeModel();
   AffordOptions options;
   for (auto _ : state) {
     ++options.seed;
-    benchmark::DoNotOptimize(Afford(tree, model, options));
+    benchmark::DoNotOptimize(Afford(tree, model, sizes, options));
   }
 }
 BENCHMARK(BM_Afford4)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "lang/parser.h"
-#include "tests/world/test_where_model.h"
+#include "tests/world/test_models.h"
 
 namespace els {
 namespace {
@@ -13,7 +13,7 @@ namespace {
 StatusOr<Affordance> Judge(const char* text, uint64_t seed = 0) {
   AffordOptions options;
   options.seed = seed;
-  return Afford(ParseUtterance(text).value(), TestWhereModel(), options);
+  return Afford(ParseUtterance(text).value(), TestWhereModel(), TestSizeModel(), options);
 }
 
 TEST(AffordanceTest, ConsistentDescriptionsAreAffordable) {

@@ -6,7 +6,7 @@
 #include "world/generator.h"
 #include "world/intersection.h"
 #include "world/relations.h"
-#include "tests/world/test_where_model.h"
+#include "tests/world/test_models.h"
 
 namespace els {
 namespace {
@@ -25,7 +25,7 @@ TEST(ImaginationTest, PlacesEachObjectByItsRelationWithoutOverlap) {
   for (uint64_t seed = 0; seed < 20; ++seed) {
     ImagineOptions options;
     options.seed = seed;
-    const Imagination im = Imagine(tree, Model(), options).value();
+    const Imagination im = Imagine(tree, Model(), TestSizeModel(), options).value();
     ASSERT_EQ(im.scene.size(), 7u);
     EXPECT_EQ(im.scene.object(0).color, Color::kRed);
     EXPECT_EQ(im.scene.object(0).shape, Shape::kCube);
@@ -47,11 +47,11 @@ TEST(ImaginationTest, SameSeedSameCanvas) {
   const DependencyTree tree = ParseUtterance(kChain).value();
   ImagineOptions options;
   options.seed = 9;
-  EXPECT_EQ(Imagine(tree, Model(), options)->scene, Imagine(tree, Model(), options)->scene);
+  EXPECT_EQ(Imagine(tree, Model(), TestSizeModel(), options)->scene, Imagine(tree, Model(), TestSizeModel(), options)->scene);
 }
 
 TEST(ImaginationTest, OnlyDescriptions) {
-  EXPECT_EQ(Imagine(ParseUtterance("the cube left of the ball").value(), Model(), {}).status().message(),
+  EXPECT_EQ(Imagine(ParseUtterance("the cube left of the ball").value(), Model(), TestSizeModel(), {}).status().message(),
             "only a description can be imagined; this is a referring expression");
 
 }
@@ -61,7 +61,7 @@ TEST(ImaginationTest, AContainerIsDrawnFirstAndWhatIsInItRestsOnItsFloor) {
   for (uint64_t seed = 0; seed < 10; ++seed) {
     ImagineOptions options;
     options.seed = seed;
-    const Imagination im = Imagine(tree, Model(), options).value();
+    const Imagination im = Imagine(tree, Model(), TestSizeModel(), options).value();
     ASSERT_EQ(im.scene.size(), 3u);
     EXPECT_EQ(im.scene.object(1).shape, Shape::kBowl);
     EXPECT_TRUE(Holds("in", im.scene.object(0), im.scene.object(1))) << seed;
