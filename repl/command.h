@@ -49,6 +49,7 @@ std::string Usage(const Command& command);
 // Rows contributed by each file of handlers.
 void AddDatasetCommands(std::vector<Command>& table);
 void AddLangCommands(std::vector<Command>& table);
+void AddMapCommands(std::vector<Command>& table);
 void AddSessionCommands(std::vector<Command>& table);
 void AddWhereCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);

@@ -3,6 +3,7 @@
 
 #include "lang/file.h"
 #include "repl/command.h"
+#include "vision/feature_map.h"
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "vision/snapshot.h"
@@ -61,16 +62,28 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     views.push_back(view);
   }
   ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "320x240"));
-  const Framing framing = FrameScene(session.scene(), static_cast<double>(size.first) / size.second);
-  ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
+  const bool of_map = args.Has("--map");
+  if (of_map && session.map().views() == 0)
+    return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  const double aspect = static_cast<double>(size.first) / size.second;
+  const Framing framing = of_map ? FrameMap(session.map(), aspect) : FrameScene(session.scene(), aspect);
+  Renderer* renderer = nullptr;
+  if (!of_map) {
+    ELS_ASSIGN_OR_RETURN(created, session.renderer());
+    renderer = created;
+  }
   std::vector<ImageRgb8> tiles;
   std::vector<std::string> labels;
   Frame frame;
   for (const View& view : views) {
     if (Session::interrupted()) return Interrupted();
     const Camera camera = CameraForView(view, framing.target, framing.distance_m, size.first, size.second);
-    ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
-    tiles.push_back(frame.rgb);
+    if (of_map) {
+      tiles.push_back(RenderMap(session.map(), camera));
+    } else {
+      ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
+      tiles.push_back(frame.rgb);
+    }
     labels.push_back(Format("az %g el %g", view.azimuth_deg, view.elevation_deg));
   }
   ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, labels));
@@ -102,8 +115,9 @@ void AddRenderCommands(std::vector<Command>& t) {
                "render the scene off-screen (OSMesa): colour, depth, instance mask, camera", RenderCommand});
   t.push_back({"snapshot", "FILE", 1, 1,
                {{"--views", "", "AZ,EL ...", "views to show (default 0,30 90,30 180,30 270,30)"},
-                {"--size", "", "WxH", "size of each view (default 320x240)"}},
-               "write one PNG with several labelled views of the scene", Snapshot});
+                {"--size", "", "WxH", "size of each view (default 320x240)"},
+                {"--map", "", "", "show the 3D feature map's occupied voxels instead of the scene"}},
+               "write one PNG with several labelled views of the scene (or of the map)", Snapshot});
 }
 
 }  // namespace els

@@ -9,6 +9,7 @@
 #include "lang/suggest.h"
 #include "repl/command.h"
 #include "vision/renderer.h"
+#include "vision/feature_map.h"
 #include "world/size_model.h"
 #include "world/where_model.h"
 
@@ -40,6 +41,7 @@ std::span<const Command> Commands() {
     AddRenderCommands(t);
     AddDatasetCommands(t);
     AddWhereCommands(t);
+    AddMapCommands(t);
     return t;
   }();
   return table;
@@ -101,6 +103,16 @@ Session::Session(SessionOptions options) : options_(std::move(options)) {
 }
 
 Session::~Session() = default;
+
+FeatureMap& Session::map() {
+  if (!map_) map_ = std::make_unique<FeatureMap>();
+  return *map_;
+}
+
+void Session::clear_map() {
+  map_.reset();
+  map_cameras_.clear();
+}
 
 StatusOr<Renderer*> Session::renderer() {
   if (!renderer_) {

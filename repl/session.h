@@ -17,10 +17,12 @@
 
 #include "lang/status.h"
 #include "repl/args.h"
+#include "vision/camera.h"
 #include "world/scene.h"
 
 namespace els {
 
+class FeatureMap;
 class Renderer;
 class WhereModel;
 class SizeModel;
@@ -75,6 +77,12 @@ class Session {
   bool json() const { return options_.json; }
   /// The renderer, created on first call.
   StatusOr<Renderer*> renderer();
+  /// The 3D feature map that "load" fuses views into, created on first call,
+  /// and the cameras of those views.
+  FeatureMap& map();
+  const std::vector<Camera>& map_cameras() const { return map_cameras_; }
+  void add_map_camera(const Camera& camera) { map_cameras_.push_back(camera); }
+  void clear_map();
   /// The learned models, each read on first call from $ELS_MODELS (by
   /// default the models/ folder of the source tree): where.json and
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
@@ -95,6 +103,8 @@ class Session {
   bool quit_ = false;
   int source_depth_ = 0;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<FeatureMap> map_;
+  std::vector<Camera> map_cameras_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
   static std::atomic<bool> interrupted_;

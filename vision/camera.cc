@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <utility>
+
+#include "world/json_reader.h"
 
 namespace els {
 
@@ -62,6 +65,54 @@ std::string CameraToJson(const Camera& camera, double depth_scale) {
   for (int r = 0; r < 4; ++r) j["world_from_camera"].push_back({x(r, 0), x(r, 1), x(r, 2), x(r, 3)});
   j["depth_scale"] = depth_scale;
   return j.dump(1) + "\n";
+}
+
+StatusOr<CameraFile> CameraFromJson(std::string_view text, const std::string& source) {
+  using json_reader::Node;
+  ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
+  const Node root(doc, source, "");
+  CameraFile file;
+  Camera& c = file.camera;
+  for (auto [name, value] : {std::pair<const char*, int*>{"width", &c.width}, {"height", &c.height}}) {
+    ELS_ASSIGN_OR_RETURN(node, root.Field(name));
+    ELS_ASSIGN_OR_RETURN(v, node.Number());
+    if (!(v >= 1 && v <= 16384 && v == std::floor(v))) return node.Error("expected a whole number of pixels, 1 to 16384");
+    *value = static_cast<int>(v);
+  }
+  ELS_ASSIGN_OR_RETURN(k, root.Field("K"));
+  ELS_ASSIGN_OR_RETURN(k_rows, k.ArraySize());
+  if (k_rows != 3) return k.Error("expected a 3x3 matrix");
+  Eigen::Matrix3d K;
+  for (int r = 0; r < 3; ++r) {
+    ELS_ASSIGN_OR_RETURN(row, k.At(static_cast<size_t>(r)).Numbers(3));
+    for (int i = 0; i < 3; ++i) K(r, i) = row[i];
+  }
+  if (!(K(0, 0) > 0 && K(1, 1) > 0) || K(1, 0) != 0 || K(2, 0) != 0 || K(2, 1) != 0 || K(2, 2) != 1)
+    return k.Error("expected a pinhole matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] with fx, fy > 0");
+  c.fx = K(0, 0);
+  c.fy = K(1, 1);
+  c.cx = K(0, 2);
+  c.cy = K(1, 2);
+  ELS_ASSIGN_OR_RETURN(x, root.Field("world_from_camera"));
+  ELS_ASSIGN_OR_RETURN(x_rows, x.ArraySize());
+  if (x_rows != 4) return x.Error("expected a 4x4 matrix");
+  Eigen::Matrix4d X;
+  for (int r = 0; r < 4; ++r) {
+    ELS_ASSIGN_OR_RETURN(row, x.At(static_cast<size_t>(r)).Numbers(4));
+    for (int i = 0; i < 4; ++i) X(r, i) = row[i];
+  }
+  const Eigen::Matrix3d R = X.topLeftCorner<3, 3>();
+  if (!X.allFinite() || X.row(3) != Eigen::RowVector4d(0, 0, 0, 1) ||
+      !(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-4) || R.determinant() < 0)
+    return x.Error("expected a rigid transform: an orthonormal rotation, a translation, and 0 0 0 1 below");
+  c.X_WC.matrix() = X;
+  if (doc.contains("depth_scale")) {
+    ELS_ASSIGN_OR_RETURN(scale, root.Field("depth_scale"));
+    ELS_ASSIGN_OR_RETURN(v, scale.Number());
+    if (!(v > 0 && std::isfinite(v))) return scale.Error("expected a positive number (depth units per metre)");
+    file.depth_scale = v;
+  }
+  return file;
 }
 
 }  // namespace els

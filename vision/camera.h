@@ -41,4 +41,14 @@ Camera CameraForView(const View& view, const Eigen::Vector3d& target, double dis
 /// {"width", "height", "K": 3x3, "world_from_camera": 4x4, "depth_scale"}.
 std::string CameraToJson(const Camera& camera, double depth_scale);
 
+struct CameraFile {
+  Camera camera;
+  double depth_scale = 1000;
+};
+
+/// Reads a camera file. K must be a pinhole matrix with positive focal
+/// lengths, world_from_camera a rigid transform (rotation orthonormal to
+/// 1e-4, last row 0 0 0 1); errors name the file and the field.
+StatusOr<CameraFile> CameraFromJson(std::string_view text, const std::string& source);
+
 }  // namespace els

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lang/status.h"
+#include "vision/feature_map.h"
 #include "vision/image.h"
 #include "world/scene.h"
 
@@ -18,6 +19,8 @@ struct Framing {
   double distance_m = 0;
 };
 Framing FrameScene(const Scene& scene, double aspect);
+/// The same for the occupied voxels of a feature map.
+Framing FrameMap(const FeatureMap& map, double aspect);
 
 /// Tiles of equal size in a grid of ceil(sqrt(n)) columns, each with its
 /// label written in its top-left corner (OpenCV).

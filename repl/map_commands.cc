@@ -1,0 +1,105 @@
+// load rgbd, map show|clear|export, propose
+#include <cmath>
+
+#include "lang/file.h"
+#include "repl/command.h"
+#include "vision/feature_map.h"
+#include "vision/image_io.h"
+#include "vision/proposals.h"
+
+namespace els {
+namespace {
+
+Status LoadRgbd(Session& session, const Args& args, Reply& reply) {
+  const std::vector<std::string>& p = args.positional();
+  const std::string &rgb_path = p[0], &depth_path = p[1], &camera_path = p[2];
+  ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(camera_path));
+  ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, camera_path));
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path));
+  ELS_ASSIGN_OR_RETURN(depth, ReadDepthPng(depth_path, camera.depth_scale));
+  FeatureMap& map = session.map();
+  Status fused = map.Fuse(rgb, depth, camera.camera);
+  if (!fused.ok())
+    return Status(fused.code(), rgb_path + ", " + depth_path + ", " + camera_path + ": " + fused.message() +
+                                    "; the map keeps its " + Count(map.views(), "view"));
+  session.add_map_camera(camera.camera);
+  const FeatureMap::Counts counts = map.Count();
+  reply.Line(Format("fused %s (%dx%d) into the map: %s; %zu voxels occupied, %zu seen free", rgb_path.c_str(),
+                    rgb.width, rgb.height, Count(map.views(), "view").c_str(), counts.occupied, counts.free));
+  reply.data()["views"] = map.views();
+  reply.data()["occupied"] = counts.occupied;
+  reply.data()["free"] = counts.free;
+  return Status::Ok();
+}
+
+Status MapShow(Session& session, const Args&, Reply& reply) {
+  const FeatureMap& map = session.map();
+  const MapGrid& g = map.grid();
+  const FeatureMap::Counts counts = map.Count();
+  const Eigen::Vector3d high = g.min_corner + g.voxel_m * Eigen::Vector3d(g.nx, g.ny, g.nz);
+  reply.Line(Format("map: %dx%dx%d voxels of %.2f m over x %.1f..%.1f, y %.1f..%.1f, z %.1f..%.1f (world frame)", g.nx,
+                    g.ny, g.nz, g.voxel_m, g.min_corner.x(), high.x(), g.min_corner.y(), high.y(), g.min_corner.z(),
+                    high.z()));
+  reply.Line(Format("%s fused; %zu occupied, %zu seen free, %zu unknown", Count(map.views(), "view").c_str(),
+                    counts.occupied, counts.free, counts.unknown));
+  reply.Line("channels: surface (views that put a surface there), free (views that saw through), mean colour");
+  reply.data()["views"] = map.views();
+  reply.data()["occupied"] = counts.occupied;
+  reply.data()["free"] = counts.free;
+  reply.data()["unknown"] = counts.unknown;
+  reply.data()["voxel_m"] = g.voxel_m;
+  return Status::Ok();
+}
+
+Status MapClear(Session& session, const Args&, Reply& reply) {
+  session.clear_map();
+  reply.Line("the map is empty");
+  return Status::Ok();
+}
+
+Status MapExport(Session& session, const Args& args, Reply& reply) {
+  const std::string& path = args.positional()[0];
+  const FeatureMap& map = session.map();
+  ELS_RETURN_IF_ERROR(WriteFile(path, map.ToPly()));
+  const size_t n = map.Count().occupied;
+  reply.Line(Format("wrote %s (%s, coloured)", path.c_str(), Count(n, "point").c_str()));
+  reply.data()["path"] = path;
+  reply.data()["points"] = n;
+  return Status::Ok();
+}
+
+Status Propose(Session& session, const Args&, Reply& reply) {
+  const FeatureMap& map = session.map();
+  if (map.views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  const std::vector<Proposal> proposals = ProposeBoxes(map);
+  reply.Line(Count(proposals.size(), "proposal") + " (metres, degrees; world frame of the loaded cameras)");
+  if (!proposals.empty()) reply.Line("  #  score       x       y       z     yaw   half-extents  voxels");
+  nlohmann::json list = nlohmann::json::array();
+  for (size_t i = 0; i < proposals.size(); ++i) {
+    const Box& b = proposals[i].box;
+    reply.Line(Format("%3zu  %.3f %7.3f %7.3f %7.3f %7.1f   %.3f %.3f %.3f %6d", i + 1, proposals[i].score, b.center.x(),
+                      b.center.y(), b.center.z(), b.yaw_rad * 180 / M_PI, b.half_extents.x(), b.half_extents.y(),
+                      b.half_extents.z(), proposals[i].voxels));
+    list.push_back({{"score", proposals[i].score},
+                    {"box",
+                     {{"center", {b.center.x(), b.center.y(), b.center.z()}},
+                      {"size", {2 * b.half_extents.x(), 2 * b.half_extents.y(), 2 * b.half_extents.z()}},
+                      {"yaw", b.yaw_rad}}}});
+  }
+  reply.data()["proposals"] = std::move(list);
+  return Status::Ok();
+}
+
+}  // namespace
+
+void AddMapCommands(std::vector<Command>& t) {
+  t.push_back({"load rgbd", "RGB DEPTH CAMERA", 3, 3, {},
+               "fuse an RGB-D view (8-bit RGB PNG, 16-bit depth PNG, camera JSON as \"render\" writes) into the map",
+               LoadRgbd});
+  t.push_back({"map show", "", 0, 0, {}, "the 3D feature map: grid, views fused, occupied/free/unknown voxels", MapShow});
+  t.push_back({"map clear", "", 0, 0, {}, "empty the map", MapClear});
+  t.push_back({"map export", "FILE", 1, 1, {}, "write the occupied voxels as coloured points (PLY)", MapExport});
+  t.push_back({"propose", "", 0, 0, {}, "amodal 3D boxes of the objects in the map, with scores", Propose});
+}
+
+}  // namespace els

@@ -1,0 +1,124 @@
+#include "vision/feature_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vision/proposals.h"
+#include "vision/renderer.h"
+#include "vision/snapshot.h"
+#include "world/generator.h"
+#include "world/intersection.h"
+
+namespace els {
+namespace {
+
+Renderer& TheRenderer() {
+  static std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  return *renderer;
+}
+
+Frame View(const Scene& scene, double azimuth, double elevation, int width = 320, int height = 240) {
+  const Framing framing = FrameScene(scene, static_cast<double>(width) / height);
+  Frame frame;
+  EXPECT_TRUE(TheRenderer()
+                  .Render(scene, CameraForView({azimuth, elevation}, framing.target, framing.distance_m, width, height),
+                          frame)
+                  .ok());
+  return frame;
+}
+
+size_t VoxelAt(const FeatureMap& map, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d q = (p - map.grid().min_corner) / map.grid().voxel_m;
+  return map.Index(static_cast<int>(q.x()), static_cast<int>(q.y()), static_cast<int>(q.z()));
+}
+
+TEST(FeatureMapTest, ARenderedCubeIsSurfaceInFrontFreeAboveUnknownInside) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
+  const Frame frame = View(scene, 0, 30);  // looks along +y: sees the cube's front face (y = -0.5)
+  FeatureMap map;
+  ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  EXPECT_EQ(map.views(), 1);
+  const size_t front = VoxelAt(map, {0.3, 0.2 - 0.7 + 0.01, 0.7});
+  EXPECT_TRUE(map.occupied(front));
+  EXPECT_GT(map.color(front).x(), 0.4f);  // red
+  EXPECT_LT(map.color(front).y(), 0.3f);
+  EXPECT_FALSE(map.occupied(VoxelAt(map, {0.3, 0.2 - 0.9, 0.7})));
+  EXPECT_GT(map.free(VoxelAt(map, {0.3, 0.2 - 0.9, 0.7})), 0);   // in front of it: seen through
+  EXPECT_EQ(map.free(VoxelAt(map, {0.3, 0.2, 0.7})), 0);         // inside: never seen
+  EXPECT_EQ(map.surface(VoxelAt(map, {0.3, 0.2, 0.7})), 0);
+  EXPECT_GT(map.free(VoxelAt(map, {1.5, 0.2, 0.7})), 0);         // beside it
+  // A second view from behind sees the back face too.
+  const size_t back = VoxelAt(map, {0.3, 0.2 + 0.7 - 0.01, 0.7});
+  EXPECT_FALSE(map.occupied(back));
+  const Frame behind = View(scene, 180, 30);
+  ASSERT_TRUE(map.Fuse(behind.rgb, behind.depth, behind.camera).ok());
+  EXPECT_TRUE(map.occupied(back));
+  EXPECT_TRUE(map.occupied(front));
+}
+
+TEST(FeatureMapTest, BadInputLeavesTheMapAsItWas) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kMetal, 0, 0, 0));
+  const Frame frame = View(scene, 30, 40, 64, 48);
+  FeatureMap map;
+  ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  const FeatureMap::Counts before = map.Count();
+  ImageDepth small(32, 24, 1, 1.0f);
+  EXPECT_EQ(map.Fuse(frame.rgb, small, frame.camera).message(), "the colour image is 64x48 but the depth image is 32x24");
+  Camera other = frame.camera;
+  other.width = 80;
+  EXPECT_EQ(map.Fuse(frame.rgb, frame.depth, other).message(), "the images are 64x48 but the camera is 80x48");
+  ImageDepth nan = frame.depth;
+  nan.at(3, 4) = std::nanf("");
+  EXPECT_EQ(map.Fuse(frame.rgb, nan, frame.camera).message(), "the depth image has a negative or non-finite value");
+  EXPECT_EQ(map.views(), 1);
+  EXPECT_EQ(map.Count().occupied, before.occupied);
+}
+
+TEST(FeatureMapTest, PlyListsEveryOccupiedVoxel) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCylinder, Color::kGreen, SizeClass::kSmall, Material::kRubber, 0, 0, 0));
+  const Frame frame = View(scene, 0, 40, 96, 64);
+  FeatureMap map;
+  ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  const std::string ply = map.ToPly();
+  const size_t occupied = map.Count().occupied;
+  ASSERT_GT(occupied, 10u);
+  EXPECT_NE(ply.find("element vertex " + std::to_string(occupied) + "\n"), std::string::npos);
+  EXPECT_EQ(static_cast<size_t>(std::count(ply.begin(), ply.end(), '\n')), occupied + 11);  // and the header
+}
+
+// Proposals from one RGB-D view of generated scenes: most objects found
+// with a 3D IoU of 0.5 or more, amodally (the boxes' backs are hidden).
+TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
+  int objects = 0, found = 0, proposals = 0, true_positives = 0;
+  for (uint64_t seed = 0; seed < 6; ++seed) {
+    GeneratorOptions options;
+    options.num_objects = 4;
+    const Scene scene = GenerateScene(options, 100 + seed).value();
+    const Frame frame = View(scene, 30.0 * seed, 40);
+    FeatureMap map;
+    ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+    const std::vector<Proposal> boxes = ProposeBoxes(map);
+    proposals += static_cast<int>(boxes.size());
+    for (const Object& o : scene.objects()) {
+      ++objects;
+      bool hit = false;
+      for (const Proposal& p : boxes) hit |= Iou3d(p.box, o.box) >= 0.5;
+      found += hit;
+    }
+    for (const Proposal& p : boxes) {
+      bool hit = false;
+      for (const Object& o : scene.objects()) hit |= Iou3d(p.box, o.box) >= 0.5;
+      true_positives += hit;
+    }
+  }
+  std::printf("found %d of %d objects; %d of %d proposals are right\n", found, objects, true_positives, proposals);
+  EXPECT_GE(found, objects * 8 / 10) << found << " of " << objects;
+  EXPECT_GE(true_positives, proposals * 8 / 10) << true_positives << " of " << proposals;
+}
+
+}  // namespace
+}  // namespace els

@@ -1,0 +1,136 @@
+#include "vision/feature_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace els {
+
+FeatureMap::FeatureMap(const MapGrid& grid)
+    : grid_(grid),
+      surface_(static_cast<size_t>(grid.nx) * grid.ny * grid.nz, 0),
+      free_(surface_.size(), 0),
+      rgb_sum_(3 * surface_.size(), 0.0f) {}
+
+Eigen::Vector3d FeatureMap::Center(int x, int y, int z) const {
+  return grid_.min_corner + grid_.voxel_m * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
+}
+
+Eigen::Vector3f FeatureMap::color(size_t i) const {
+  if (surface_[i] == 0) return Eigen::Vector3f::Zero();
+  return Eigen::Vector3f(rgb_sum_[3 * i], rgb_sum_[3 * i + 1], rgb_sum_[3 * i + 2]) / surface_[i];
+}
+
+Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera) {
+  if (rgb.channels != 3) return InvalidArgument("the colour image must have 3 channels");
+  if (depth.channels != 1) return InvalidArgument("the depth image must have 1 channel");
+  if (rgb.width != depth.width || rgb.height != depth.height)
+    return InvalidArgument("the colour image is " + std::to_string(rgb.width) + "x" + std::to_string(rgb.height) +
+                           " but the depth image is " + std::to_string(depth.width) + "x" +
+                           std::to_string(depth.height));
+  if (rgb.width != camera.width || rgb.height != camera.height)
+    return InvalidArgument("the images are " + std::to_string(rgb.width) + "x" + std::to_string(rgb.height) +
+                           " but the camera is " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  for (float d : depth.pixels)
+    if (!(d >= 0 && std::isfinite(d))) return InvalidArgument("the depth image has a negative or non-finite value");
+  if (views_ == std::numeric_limits<uint16_t>::max()) return FailedPrecondition("the map holds as many views as it can");
+  // Camera coordinates of voxel (x, y, z): base + x*dx + y*dy + z*dz.
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  const Eigen::Matrix3d R = X_CW.linear();
+  const Eigen::Vector3d base = X_CW * Center(0, 0, 0);
+  const Eigen::Vector3d dx = R.col(0) * grid_.voxel_m, dy = R.col(1) * grid_.voxel_m, dz = R.col(2) * grid_.voxel_m;
+  const double margin = grid_.margin_m;
+  const int w = camera.width, h = camera.height;
+  for (int z = 0; z < grid_.nz; ++z) {
+    for (int y = 0; y < grid_.ny; ++y) {
+      Eigen::Vector3d p = base + y * dy + z * dz;
+      size_t i = Index(0, y, z);
+      for (int x = 0; x < grid_.nx; ++x, p += dx, ++i) {
+        if (p.z() <= 0) continue;
+        const double inv = 1.0 / p.z();
+        const int u = static_cast<int>(std::floor(camera.fx * p.x() * inv + camera.cx));
+        const int v = static_cast<int>(std::floor(camera.fy * p.y() * inv + camera.cy));
+        if (u < 0 || v < 0 || u >= w || v >= h) continue;
+        const size_t pixel = static_cast<size_t>(v) * w + u;
+        const double measured = depth.pixels[pixel];
+        if (measured <= 0) continue;
+        const double sdf = measured - p.z();
+        if (sdf > margin) {
+          ++free_[i];
+        } else if (sdf >= -margin) {
+          ++surface_[i];
+          for (int c = 0; c < 3; ++c) rgb_sum_[3 * i + c] += rgb.pixels[3 * pixel + c] / 255.0f;
+        }
+      }
+    }
+  }
+  ++views_;
+  return Status::Ok();
+}
+
+FeatureMap::Counts FeatureMap::Count() const {
+  Counts counts;
+  for (size_t i = 0; i < size(); ++i) {
+    if (occupied(i)) {
+      ++counts.occupied;
+    } else if (free_[i] > 0) {
+      ++counts.free;
+    } else {
+      ++counts.unknown;
+    }
+  }
+  return counts;
+}
+
+std::string FeatureMap::ToPly() const {
+  std::string body;
+  size_t n = 0;
+  char line[96];
+  for (int z = 0; z < grid_.nz; ++z)
+    for (int y = 0; y < grid_.ny; ++y)
+      for (int x = 0; x < grid_.nx; ++x) {
+        const size_t i = Index(x, y, z);
+        if (!occupied(i)) continue;
+        const Eigen::Vector3d p = Center(x, y, z);
+        const Eigen::Vector3f c = color(i) * 255.0f;
+        std::snprintf(line, sizeof line, "%.4f %.4f %.4f %d %d %d\n", p.x(), p.y(), p.z(), static_cast<int>(c.x() + 0.5f),
+                      static_cast<int>(c.y() + 0.5f), static_cast<int>(c.z() + 0.5f));
+        body += line;
+        ++n;
+      }
+  return "ply\nformat ascii 1.0\ncomment els feature map: occupied voxel centres, metres, world frame\nelement vertex " +
+         std::to_string(n) +
+         "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+         "property uchar blue\nend_header\n" + body;
+}
+
+ImageRgb8 RenderMap(const FeatureMap& map, const Camera& camera) {
+  ImageRgb8 image(camera.width, camera.height, 3, 96);
+  std::vector<float> zbuffer(static_cast<size_t>(camera.width) * camera.height, std::numeric_limits<float>::infinity());
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  const MapGrid& g = map.grid();
+  for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const size_t i = map.Index(x, y, z);
+        if (!map.occupied(i)) continue;
+        const Eigen::Vector3d p = X_CW * map.Center(x, y, z);
+        if (p.z() <= 0.1) continue;
+        const double u = camera.fx * p.x() / p.z() + camera.cx, v = camera.fy * p.y() / p.z() + camera.cy;
+        const int half = std::max(1, static_cast<int>(std::ceil(0.5 * g.voxel_m * camera.fx / p.z())));
+        // Lit from above: upper voxels a little brighter.
+        const Eigen::Vector3f c = map.color(i) * (0.8f + 0.2f * static_cast<float>(z) / g.nz) * 255.0f;
+        for (int b = static_cast<int>(v) - half; b <= static_cast<int>(v) + half; ++b)
+          for (int a = static_cast<int>(u) - half; a <= static_cast<int>(u) + half; ++a) {
+            if (a < 0 || b < 0 || a >= camera.width || b >= camera.height) continue;
+            float& depth = zbuffer[static_cast<size_t>(b) * camera.width + a];
+            if (p.z() >= depth) continue;
+            depth = static_cast<float>(p.z());
+            for (int k = 0; k < 3; ++k) image.at(a, b, k) = static_cast<uint8_t>(std::clamp(c[k], 0.0f, 255.0f));
+          }
+      }
+  return image;
+}
+
+}  // namespace els

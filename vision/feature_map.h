@@ -1,0 +1,76 @@
+// FeatureMap: a voxel grid over the workspace in the world frame, filled
+// from RGB-D views (the paper's lifting of images into a 3D feature map;
+// here with hand-made channels, not a learned network).
+//
+// The grid is fixed in the world, so it does not move when the camera does.
+// Fusion is projective: every voxel centre is projected into the view and
+// compared with the depth measured at that pixel:
+//   - surface: the centre lies within `margin` of the measured depth
+//     (counts views);
+//   - free: it lies more than `margin` in front of it (counts views that
+//     saw through it);
+//   - colour: the mean sRGB colour of its surface observations;
+// anything else (behind a surface, outside the image, no depth) is unknown
+// for that view. A voxel is occupied when more views saw a surface in it
+// than saw through it. Fusing several views of one scene adds evidence.
+// Not thread-safe.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lang/status.h"
+#include "vision/camera.h"
+#include "vision/image.h"
+
+namespace els {
+
+struct MapGrid {
+  Eigen::Vector3d min_corner{-4, -4, 0};  // metres, world frame
+  double voxel_m = 0.05;
+  int nx = 160, ny = 160, nz = 40;        // 8 x 8 x 2 m
+  double margin_m = 0.05;                 // surface band half-width
+};
+
+class FeatureMap {
+ public:
+  explicit FeatureMap(const MapGrid& grid = MapGrid());
+
+  /// Fuses one view. The images must be camera.width x camera.height;
+  /// depths must be finite and non-negative (0 = none).
+  Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera);
+
+  const MapGrid& grid() const { return grid_; }
+  int views() const { return views_; }
+  size_t size() const { return surface_.size(); }
+  size_t Index(int x, int y, int z) const { return (static_cast<size_t>(z) * grid_.ny + y) * grid_.nx + x; }
+  Eigen::Vector3d Center(int x, int y, int z) const;
+
+  int surface(size_t i) const { return surface_[i]; }
+  int free(size_t i) const { return free_[i]; }
+  bool occupied(size_t i) const { return surface_[i] > free_[i]; }
+  /// Mean sRGB colour in [0, 1] of the voxel's surface observations.
+  Eigen::Vector3f color(size_t i) const;
+
+  struct Counts {
+    size_t occupied = 0, free = 0, unknown = 0;
+  };
+  Counts Count() const;
+
+  /// The occupied voxels as coloured points (ASCII PLY), for MeshLab or Open3D.
+  std::string ToPly() const;
+
+ private:
+  MapGrid grid_;
+  int views_ = 0;
+  std::vector<uint16_t> surface_, free_;
+  std::vector<float> rgb_sum_;  // 3 per voxel
+};
+
+/// The occupied voxels drawn from `camera` as shaded squares with a depth
+/// test, on a grey background: a picture of what the map holds.
+ImageRgb8 RenderMap(const FeatureMap& map, const Camera& camera);
+
+}  // namespace els

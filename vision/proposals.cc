@@ -1,0 +1,156 @@
+#include "vision/proposals.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace els {
+namespace {
+
+using Voxel = std::array<int, 3>;
+
+// 26-connected components of the occupied voxels above the floor layer.
+std::vector<std::vector<Voxel>> Components(const FeatureMap& map, int min_voxels) {
+  const MapGrid& g = map.grid();
+  std::vector<uint8_t> seen(map.size(), 0);
+  std::vector<std::vector<Voxel>> components;
+  std::vector<Voxel> stack;
+  for (int z = 1; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const size_t start = map.Index(x, y, z);
+        if (seen[start] || !map.occupied(start)) continue;
+        seen[start] = 1;
+        std::vector<Voxel> component;
+        stack.assign(1, {x, y, z});
+        while (!stack.empty()) {
+          const Voxel v = stack.back();
+          stack.pop_back();
+          component.push_back(v);
+          for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                const int a = v[0] + dx, b = v[1] + dy, c = v[2] + dz;
+                if (a < 0 || b < 0 || c < 1 || a >= g.nx || b >= g.ny || c >= g.nz) continue;
+                const size_t i = map.Index(a, b, c);
+                if (seen[i] || !map.occupied(i)) continue;
+                seen[i] = 1;
+                stack.push_back({a, b, c});
+              }
+        }
+        if (static_cast<int>(component.size()) >= min_voxels) components.push_back(std::move(component));
+      }
+  return components;
+}
+
+Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
+  const MapGrid& g = map.grid();
+  int top = 0;
+  for (const Voxel& v : voxels) top = std::max(top, v[2]);
+  const double height = g.min_corner.z() + (top + 1) * g.voxel_m;
+  const double r = std::max(g.voxel_m, height / 2);
+  // The footprint's cells (centres, world xy) and its centroid.
+  std::vector<Eigen::Vector2d> seen;
+  std::vector<uint8_t> in_footprint(static_cast<size_t>(g.nx) * g.ny, 0);
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const Voxel& v : voxels) {
+    uint8_t& flag = in_footprint[static_cast<size_t>(v[1]) * g.nx + v[0]];
+    if (flag) continue;
+    flag = 1;
+    seen.push_back(map.Center(v[0], v[1], 0).head<2>());
+    centroid += seen.back();
+  }
+  centroid /= static_cast<double>(seen.size());
+  // Cells seen free at mid-height near the component.
+  const int mid = std::clamp(static_cast<int>((r - g.min_corner.z()) / g.voxel_m), 0, g.nz - 1);
+  const int reach = static_cast<int>(std::ceil(3 * r / g.voxel_m)) + 1;
+  const int cx = static_cast<int>((centroid.x() - g.min_corner.x()) / g.voxel_m);
+  const int cy = static_cast<int>((centroid.y() - g.min_corner.y()) / g.voxel_m);
+  std::vector<Eigen::Vector2d> free;
+  for (int y = std::max(0, cy - reach); y <= std::min(g.ny - 1, cy + reach); ++y)
+    for (int x = std::max(0, cx - reach); x <= std::min(g.nx - 1, cx + reach); ++x) {
+      const size_t i = map.Index(x, y, mid);
+      if (map.free(i) > 0 && !map.occupied(i) && !in_footprint[static_cast<size_t>(y) * g.nx + x])
+        free.push_back(map.Center(x, y, mid).head<2>());
+    }
+  // Search yaw and centre: the footprint inside the box, the fewest free
+  // cells in it; ties share the centre (their mean).
+  const double inside = r - 0.5 * g.voxel_m;  // free cells on the box's rim do not count
+  double best_cost = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d best_center = centroid;
+  double best_yaw = 0;
+  int best_free = 0;
+  for (int step = 0; step < 6; ++step) {
+    const double yaw = step * std::numbers::pi / 12;
+    const Eigen::Vector2d a(std::cos(yaw), std::sin(yaw)), b(-std::sin(yaw), std::cos(yaw));
+    double amin = 1e9, amax = -1e9, bmin = 1e9, bmax = -1e9;
+    for (const Eigen::Vector2d& p : seen) {
+      amin = std::min(amin, a.dot(p)), amax = std::max(amax, a.dot(p));
+      bmin = std::min(bmin, b.dot(p)), bmax = std::max(bmax, b.dot(p));
+    }
+    // Centres that keep every seen cell inside: [max - r, min + r] per axis
+    // (its midpoint, if the footprint is wider than the box).
+    const double overflow = std::max(0.0, amax - amin - 2 * r) + std::max(0.0, bmax - bmin - 2 * r);
+    double a0 = amax - r, a1 = amin + r, b0 = bmax - r, b1 = bmin + r;
+    if (a0 > a1) a0 = a1 = (a0 + a1) / 2;
+    if (b0 > b1) b0 = b1 = (b0 + b1) / 2;
+    const int na = std::min(12, 1 + static_cast<int>((a1 - a0) / (0.5 * g.voxel_m)));
+    const int nb = std::min(12, 1 + static_cast<int>((b1 - b0) / (0.5 * g.voxel_m)));
+    int least = std::numeric_limits<int>::max(), ties = 0;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int i = 0; i < na; ++i)
+      for (int j = 0; j < nb; ++j) {
+        const double sa = na == 1 ? (a0 + a1) / 2 : a0 + (a1 - a0) * i / (na - 1);
+        const double sb = nb == 1 ? (b0 + b1) / 2 : b0 + (b1 - b0) * j / (nb - 1);
+        int count = 0;
+        for (const Eigen::Vector2d& f : free)
+          count += std::abs(a.dot(f) - sa) < inside && std::abs(b.dot(f) - sb) < inside;
+        if (count < least) least = count, ties = 0, sum.setZero();
+        if (count == least) ++ties, sum += sa * a + sb * b;
+      }
+    // A footprint wider than the box costs like free cells in it.
+    const double cost = least + overflow / g.voxel_m * 4;
+    if (cost < best_cost - 1e-9) {
+      best_cost = cost;
+      best_center = sum / ties;
+      best_yaw = yaw;
+      best_free = least;
+    }
+  }
+  Proposal p;
+  p.box.center = {best_center.x(), best_center.y(), r};
+  p.box.half_extents = {r, r, r};
+  p.box.yaw_rad = best_yaw;
+  p.voxels = static_cast<int>(voxels.size());
+  const double cells = std::max(1.0, 4 * r * r / (g.voxel_m * g.voxel_m));
+  p.score = std::max(0.01, 1 - 4 * best_free / cells) * (1 - std::exp(-p.voxels / 40.0));
+  return p;
+}
+
+}  // namespace
+
+std::vector<Proposal> ProposeBoxes(const FeatureMap& map, const ProposalOptions& options) {
+  std::vector<Proposal> proposals;
+  for (const std::vector<Voxel>& component : Components(map, options.min_voxels))
+    proposals.push_back(Fit(map, component));
+  std::stable_sort(proposals.begin(), proposals.end(),
+                   [](const Proposal& a, const Proposal& b) { return a.score > b.score; });
+  // Suppression: a box whose centre lies inside a better one is a fragment of it.
+  std::vector<Proposal> kept;
+  for (const Proposal& p : proposals) {
+    bool inside = false;
+    for (const Proposal& k : kept) {
+      const Eigen::Vector3d d = p.box.center - k.box.center;
+      const double a = d.x() * std::cos(k.box.yaw_rad) + d.y() * std::sin(k.box.yaw_rad);
+      const double b = -d.x() * std::sin(k.box.yaw_rad) + d.y() * std::cos(k.box.yaw_rad);
+      inside |= std::abs(a) < k.box.half_extents.x() && std::abs(b) < k.box.half_extents.y() &&
+                std::abs(d.z()) < k.box.half_extents.z();
+    }
+    if (!inside) kept.push_back(p);
+  }
+  return kept;
+}
+
+}  // namespace els

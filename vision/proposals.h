@@ -1,0 +1,38 @@
+// 3D proposals: category-agnostic, amodal boxes of the objects a feature
+// map holds, with a score.
+//
+// Occupied voxels above the floor layer are grouped into 26-connected
+// components (fewer than `min_voxels` are dropped as noise). Each becomes a
+// box by CLEVR's shape prior: objects rest on the ground and are as wide as
+// they are tall, so the half-extents are half the component's top height
+// and only the centre and yaw are unknown. The hidden back is completed by
+// that prior: among yaws 0..75 degrees (a box looks the same every 90) the
+// centre must keep every seen cell of the component's footprint inside the
+// box, and of those places the one whose box holds the fewest cells seen
+// free at mid-height wins. Score: the fraction of the box's footprint not
+// seen free, damped for small components. A box whose centre lies inside a
+// better-scoring one is dropped as a fragment of it. Deterministic;
+// thread-safe.
+#pragma once
+
+#include <vector>
+
+#include "vision/feature_map.h"
+#include "world/box.h"
+
+namespace els {
+
+struct ProposalOptions {
+  int min_voxels = 30;
+};
+
+struct Proposal {
+  Box box;
+  double score = 0;  // in (0, 1]
+  int voxels = 0;    // occupied voxels of its component
+};
+
+/// Proposals in order of decreasing score.
+std::vector<Proposal> ProposeBoxes(const FeatureMap& map, const ProposalOptions& options = {});
+
+}  // namespace els
