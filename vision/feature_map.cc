@@ -13,6 +13,13 @@ FeatureMap::FeatureMap(const MapGrid& grid)
       free_(surface_.size(), 0),
       rgb_sum_(3 * surface_.size(), 0.0f) {}
 
+void FeatureMap::Clear() {
+  views_ = 0;
+  std::fill(surface_.begin(), surface_.end(), 0);
+  std::fill(free_.begin(), free_.end(), 0);
+  std::fill(rgb_sum_.begin(), rgb_sum_.end(), 0.0f);
+}
+
 Eigen::Vector3d FeatureMap::Center(int x, int y, int z) const {
   return grid_.min_corner + grid_.voxel_m * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
 }

@@ -42,6 +42,9 @@ class FeatureMap {
   /// depths must be finite and non-negative (0 = none).
   Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera);
 
+  /// Forgets every view.
+  void Clear();
+
   const MapGrid& grid() const { return grid_; }
   int views() const { return views_; }
   size_t size() const { return surface_.size(); }

@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "world/intersection.h"
+
 namespace els {
 namespace {
 
@@ -77,7 +79,9 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
     }
   // Search yaw and centre: the footprint inside the box, the fewest free
   // cells in it; ties share the centre (their mean).
-  const double inside = r - 0.5 * g.voxel_m;  // free cells on the box's rim do not count
+  // Whatever the shape, an object fills the disc of radius r at mid-height
+  // (a cube's corners reach further); free cells there rule a place out.
+  const double inside = r - 0.5 * g.voxel_m;
   double best_cost = std::numeric_limits<double>::infinity();
   Eigen::Vector2d best_center = centroid;
   double best_yaw = 0;
@@ -105,8 +109,8 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
         const double sa = na == 1 ? (a0 + a1) / 2 : a0 + (a1 - a0) * i / (na - 1);
         const double sb = nb == 1 ? (b0 + b1) / 2 : b0 + (b1 - b0) * j / (nb - 1);
         int count = 0;
-        for (const Eigen::Vector2d& f : free)
-          count += std::abs(a.dot(f) - sa) < inside && std::abs(b.dot(f) - sb) < inside;
+        const Eigen::Vector2d c = sa * a + sb * b;
+        for (const Eigen::Vector2d& f : free) count += (f - c).squaredNorm() < inside * inside;
         if (count < least) least = count, ties = 0, sum.setZero();
         if (count == least) ++ties, sum += sa * a + sb * b;
       }
@@ -124,8 +128,8 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
   p.box.half_extents = {r, r, r};
   p.box.yaw_rad = best_yaw;
   p.voxels = static_cast<int>(voxels.size());
-  const double cells = std::max(1.0, 4 * r * r / (g.voxel_m * g.voxel_m));
-  p.score = std::max(0.01, 1 - 4 * best_free / cells) * (1 - std::exp(-p.voxels / 40.0));
+  const double cells = std::max(1.0, std::numbers::pi * inside * inside / (g.voxel_m * g.voxel_m));
+  p.score = std::max(0.01, 1 - 4 * best_free / cells) * (1 - std::exp(-p.voxels / 100.0));
   return p;
 }
 
@@ -137,19 +141,12 @@ std::vector<Proposal> ProposeBoxes(const FeatureMap& map, const ProposalOptions&
     proposals.push_back(Fit(map, component));
   std::stable_sort(proposals.begin(), proposals.end(),
                    [](const Proposal& a, const Proposal& b) { return a.score > b.score; });
-  // Suppression: a box whose centre lies inside a better one is a fragment of it.
+  // Suppression: objects do not interpenetrate, so a box that overlaps a
+  // better one (3D IoU above 0.1) is a fragment of it.
   std::vector<Proposal> kept;
-  for (const Proposal& p : proposals) {
-    bool inside = false;
-    for (const Proposal& k : kept) {
-      const Eigen::Vector3d d = p.box.center - k.box.center;
-      const double a = d.x() * std::cos(k.box.yaw_rad) + d.y() * std::sin(k.box.yaw_rad);
-      const double b = -d.x() * std::sin(k.box.yaw_rad) + d.y() * std::cos(k.box.yaw_rad);
-      inside |= std::abs(a) < k.box.half_extents.x() && std::abs(b) < k.box.half_extents.y() &&
-                std::abs(d.z()) < k.box.half_extents.z();
-    }
-    if (!inside) kept.push_back(p);
-  }
+  for (const Proposal& p : proposals)
+    if (std::none_of(kept.begin(), kept.end(), [&p](const Proposal& k) { return IouAbove(p.box, k.box, 0.1); }))
+      kept.push_back(p);
   return kept;
 }
 

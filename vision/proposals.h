@@ -8,11 +8,12 @@
 // and only the centre and yaw are unknown. The hidden back is completed by
 // that prior: among yaws 0..75 degrees (a box looks the same every 90) the
 // centre must keep every seen cell of the component's footprint inside the
-// box, and of those places the one whose box holds the fewest cells seen
-// free at mid-height wins. Score: the fraction of the box's footprint not
-// seen free, damped for small components. A box whose centre lies inside a
-// better-scoring one is dropped as a fragment of it. Deterministic;
-// thread-safe.
+// box, and of those places the one with the fewest cells seen free at
+// mid-height within radius r of it wins (any CLEVR shape fills that disc).
+// Score: the fraction of that disc not seen free, damped for small
+// components. Objects do not interpenetrate, so
+// a box that overlaps a better-scoring one by a 3D IoU above 0.1 is dropped
+// as a fragment of it. Deterministic; thread-safe.
 #pragma once
 
 #include <vector>

@@ -4,7 +4,9 @@
 
 #include "lang/parser.h"
 #include "repl/session.h"
+#include "vision/feature_map.h"
 #include "vision/image_io.h"
+#include "vision/proposals.h"
 #include "vision/renderer.h"
 #include "world/generator.h"
 #include "tests/world/test_models.h"
@@ -62,6 +64,30 @@ void BM_EncodePng256(benchmark::State& state) {
 BENCHMARK(BM_EncodePng256)->Unit(benchmark::kMillisecond);
 
 // 30 words: the yardstick for a typed description.
+// "load rgbd" without the file reading: fusing one 320x240 RGB-D view into
+// the 160x160x40 feature map, and proposing boxes from it.
+void BM_FuseRgbd320(benchmark::State& state) {
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  Frame frame;
+  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  FeatureMap map;
+  for (auto _ : state) {
+    map.Clear();
+    benchmark::DoNotOptimize(map.Fuse(frame.rgb, frame.depth, frame.camera));
+  }
+}
+BENCHMARK(BM_FuseRgbd320)->Unit(benchmark::kMillisecond);
+
+void BM_Propose(benchmark::State& state) {
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  Frame frame;
+  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  FeatureMap map;
+  (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
+  for (auto _ : state) benchmark::DoNotOptimize(ProposeBoxes(map));
+}
+BENCHMARK(BM_Propose)->Unit(benchmark::kMillisecond);
+
 void BM_Parse30Words(benchmark::State& state) {
   const char* text =
       "a large red metal cube is to the left of a small blue rubber sphere and behind a green cylinder, "
