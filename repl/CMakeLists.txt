@@ -1,5 +1,5 @@
 add_library(els_repl STATIC
-  args.cc dataset_commands.cc lang_commands.cc line_editor.cc map_commands.cc render_commands.cc scene_commands.cc session.cc session_commands.cc where_commands.cc)
+  args.cc dataset_commands.cc ground_commands.cc lang_commands.cc line_editor.cc map_commands.cc render_commands.cc scene_commands.cc session.cc session_commands.cc where_commands.cc)
 target_compile_definitions(els_repl PRIVATE ELS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(els_repl
   PUBLIC els_control els_vision els_world els_lang

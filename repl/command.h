@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lang/dependency_tree.h"
 #include "repl/args.h"
 #include "repl/session.h"
 
@@ -48,6 +49,7 @@ std::string Usage(const Command& command);
 
 // Rows contributed by each file of handlers.
 void AddDatasetCommands(std::vector<Command>& table);
+void AddGroundCommands(std::vector<Command>& table);
 void AddLangCommands(std::vector<Command>& table);
 void AddMapCommands(std::vector<Command>& table);
 void AddSessionCommands(std::vector<Command>& table);
@@ -68,6 +70,9 @@ const Command& UtteranceCommand();
 /// must follow.
 bool IsUtterance(std::string_view text);
 bool IsIncompleteUtterance(std::string_view text);
+
+/// Grounds a referring expression typed at the prompt.
+Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& reply);
 
 /// --seed S, or the session's seed ("set seed").
 StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args);

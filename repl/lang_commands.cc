@@ -345,10 +345,9 @@ Status Utterance(Session& session, const Args& args, Reply& reply) {
     options.seed = session.seed();
     return JudgeTree(session, *tree, options, false, reply);
   }
+  if (tree->kind == UtteranceKind::kReferringExpression) return GroundUtterance(session, *tree, reply);
   Show(*tree, reply);
-  const char* missing = tree->kind == UtteranceKind::kReferringExpression
-                            ? "grounding referring expressions is not built yet; this is the tree it will use"
-                            : "following instructions with the arm is not built yet; this is the tree it will use";
+  const char* missing = "following instructions with the arm is not built yet; this is the tree it will use";
   reply.Line(missing);
   reply.data()["not_built"] = missing;
   return Status::Ok();

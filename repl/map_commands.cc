@@ -5,6 +5,7 @@
 
 #include "lang/file.h"
 #include "repl/command.h"
+#include "vision/dataset.h"
 #include "vision/detection_eval.h"
 #include "vision/feature_map.h"
 #include "vision/flat_space.h"
@@ -77,66 +78,37 @@ Status MapExport(Session& session, const Args& args, Reply& reply) {
 // AP at IoU 0.5 of the proposals from single views of a dataset split's
 // scenes: in 3D, and projected into the view.
 Status EvaluateProposals(Session& session, const Args& args, const std::string& split, Reply& reply) {
-  std::vector<std::string> views = args.Values("--views");
   ELS_ASSIGN_OR_RETURN(limit, args.Int("--scenes", 1000000, 1, 1000000));
-  std::error_code error;
-  std::vector<std::filesystem::path> dirs;
-  for (const auto& entry : std::filesystem::directory_iterator(split, error))
-    if (std::filesystem::exists(entry.path() / "scene.json")) dirs.push_back(entry.path());
-  if (error) return NotFound(InFile(split, "cannot list: " + error.message()));
-  if (dirs.empty()) return NotFound(InFile(split, "no scenes (*/scene.json) here; see \"dataset generate\""));
-  std::sort(dirs.begin(), dirs.end());
-  if (static_cast<long long>(dirs.size()) > limit) dirs.resize(static_cast<size_t>(limit));
+  ELS_ASSIGN_OR_RETURN(views, ListViews(split, args.Values("--views"), static_cast<int>(limit)));
   std::vector<Detection> in_3d, in_2d;
   int positives = 0, images = 0;
   FeatureMap map;
-  for (size_t s = 0; s < dirs.size(); ++s) {
+  for (size_t v = 0; v < views.size(); ++v) {
     if (Session::interrupted()) return Interrupted();
-    session.Progress("propose --eval", static_cast<int>(s), static_cast<int>(dirs.size()));
-    ELS_ASSIGN_OR_RETURN(scene, LoadScene((dirs[s] / "scene.json").string()));
-    std::vector<std::string> stems;
-    for (const auto& entry : std::filesystem::directory_iterator(dirs[s])) {
-      const std::string name = entry.path().filename().string();
-      if (name.size() > 12 && name.ends_with("_camera.json")) stems.push_back(name.substr(0, name.size() - 12));
+    session.Progress("propose --eval", static_cast<int>(v), static_cast<int>(views.size()));
+    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
+    map.Clear();
+    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+    std::vector<Box> truth, truth_rects;
+    for (int i : view.Visible()) {
+      truth.push_back(view.scene.object(i).box);
+      truth_rects.push_back(ImageRect(view.scene.object(i).box, view.camera.camera));
     }
-    std::sort(stems.begin(), stems.end());
-    for (const std::string& stem : stems) {
-      if (!views.empty() && std::find(views.begin(), views.end(), stem) == views.end()) continue;
-      const std::string base = (dirs[s] / stem).string();
-      ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
-      ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, base + "_camera.json"));
-      ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
-      ELS_ASSIGN_OR_RETURN(depth, ReadDepthPng(base + "_depth.png", camera.depth_scale));
-      ELS_ASSIGN_OR_RETURN(mask, ReadMaskPng(base + "_mask.png"));
-      map.Clear();
-      ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera.camera));
-      // The truth: objects with at least 30 pixels in view.
-      std::vector<int> pixels(scene.size() + 1, 0);
-      for (uint8_t id : mask.pixels)
-        if (id > 0 && id <= scene.size()) ++pixels[id];
-      std::vector<Box> truth, truth_rects;
-      for (size_t i = 0; i < scene.size(); ++i)
-        if (pixels[i + 1] >= 30) {
-          truth.push_back(scene.object(i).box);
-          truth_rects.push_back(ImageRect(scene.object(i).box, camera.camera));
-        }
-      const std::vector<Proposal> proposals = ProposeBoxes(map);
-      std::vector<Box> boxes, rects;
-      std::vector<double> scores;
-      for (const Proposal& p : proposals) {
-        boxes.push_back(p.box);
-        rects.push_back(ImageRect(p.box, camera.camera));
-        scores.push_back(p.score);
-      }
-      const std::vector<Detection> d3 = MatchDetections(boxes, scores, truth, Iou3d, 0.5);
-      const std::vector<Detection> d2 = MatchDetections(rects, scores, truth_rects, Iou2d, 0.5);
-      in_3d.insert(in_3d.end(), d3.begin(), d3.end());
-      in_2d.insert(in_2d.end(), d2.begin(), d2.end());
-      positives += static_cast<int>(truth.size());
-      ++images;
+    const std::vector<Proposal> proposals = ProposeBoxes(map);
+    std::vector<Box> boxes, rects;
+    std::vector<double> scores;
+    for (const Proposal& p : proposals) {
+      boxes.push_back(p.box);
+      rects.push_back(ImageRect(p.box, view.camera.camera));
+      scores.push_back(p.score);
     }
+    const std::vector<Detection> d3 = MatchDetections(boxes, scores, truth, Iou3d, 0.5);
+    const std::vector<Detection> d2 = MatchDetections(rects, scores, truth_rects, Iou2d, 0.5);
+    in_3d.insert(in_3d.end(), d3.begin(), d3.end());
+    in_2d.insert(in_2d.end(), d2.begin(), d2.end());
+    positives += static_cast<int>(truth.size());
+    ++images;
   }
-  if (images == 0) return NotFound("no views matched" + std::string(views.empty() ? "" : " --views"));
   const double ap3 = AveragePrecision(in_3d, positives), ap2 = AveragePrecision(in_2d, positives);
   auto recall = [positives](const std::vector<Detection>& d) {
     return static_cast<double>(std::count_if(d.begin(), d.end(), [](const Detection& x) { return x.true_positive; })) /
@@ -144,8 +116,8 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
   };
   reply.Line(Format("proposals from one RGB-D view: AP@0.5 %.3f in 3D, %.3f projected to 2D (recall %.3f, %.3f)", ap3,
                     ap2, recall(in_3d), recall(in_2d)));
-  reply.Line(Format("over %d views of %zu scenes of %s: %d objects in view, %zu proposals", images, dirs.size(),
-                    split.c_str(), positives, in_3d.size()));
+  reply.Line(Format("over %d views of %s: %d objects in view, %zu proposals", images, split.c_str(), positives,
+                    in_3d.size()));
   reply.data()["ap_3d"] = ap3;
   reply.data()["ap_2d"] = ap2;
   reply.data()["views"] = images;

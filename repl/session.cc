@@ -10,6 +10,7 @@
 #include "repl/command.h"
 #include "vision/renderer.h"
 #include "vision/feature_map.h"
+#include "vision/what_model.h"
 #include "world/size_model.h"
 #include "world/where_model.h"
 
@@ -42,6 +43,7 @@ std::span<const Command> Commands() {
     AddDatasetCommands(t);
     AddWhereCommands(t);
     AddMapCommands(t);
+    AddGroundCommands(t);
     return t;
   }();
   return table;
@@ -143,6 +145,8 @@ StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string
 StatusOr<const WhereModel*> Session::where_model(bool flat) {
   return LoadModel(where_models_[flat], flat ? "where2d.json" : "where.json");
 }
+
+StatusOr<const WhatModel*> Session::what_model() { return LoadModel(what_model_, "what.json"); }
 
 StatusOr<const SizeModel*> Session::size_model(bool flat) {
   return LoadModel(size_models_[flat], flat ? "size2d.json" : "size.json");

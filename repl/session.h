@@ -26,6 +26,7 @@ class FeatureMap;
 class Renderer;
 class WhereModel;
 class SizeModel;
+class WhatModel;
 
 struct SessionOptions {
   bool json = false;        // one JSON object per command instead of text
@@ -72,6 +73,9 @@ class Session {
   const Scene& scene() const { return scene_; }
   void set_scene(Scene scene) { scene_ = std::move(scene); }
   uint64_t seed() const { return seed_; }
+  /// Spatial words as seen from the last loaded camera ("set frame camera").
+  bool camera_frame() const { return camera_frame_; }
+  void set_camera_frame(bool on) { camera_frame_ = on; }
   void set_seed(uint64_t seed) { seed_ = seed; }
   void request_quit() { quit_ = true; }
   bool json() const { return options_.json; }
@@ -88,6 +92,8 @@ class Session {
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
   StatusOr<const WhereModel*> where_model(bool flat = false);
   StatusOr<const SizeModel*> size_model(bool flat = false);
+  /// The what detector D_A, from what.json.
+  StatusOr<const WhatModel*> what_model();
   int source_depth() const { return source_depth_; }
   /// Reports progress `done` of `total` of a long command: every step on a
   /// progress bar, else a plain line at each tenth.
@@ -100,6 +106,7 @@ class Session {
   SessionOptions options_;
   Scene scene_;
   uint64_t seed_ = 0;
+  bool camera_frame_ = false;
   bool quit_ = false;
   int source_depth_ = 0;
   std::unique_ptr<Renderer> renderer_;
@@ -107,6 +114,7 @@ class Session {
   std::vector<Camera> map_cameras_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
+  std::unique_ptr<WhatModel> what_model_;
   static std::atomic<bool> interrupted_;
 };
 

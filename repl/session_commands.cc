@@ -62,14 +62,27 @@ Status Help(Session& session, const Args& args, Reply& reply) {
 
 Status Set(Session& session, const Args& args, Reply& reply) {
   const std::vector<std::string>& p = args.positional();
+  const char* frame = session.camera_frame() ? "camera" : "world";
   if (p.empty()) {
     reply.Line("seed " + std::to_string(session.seed()));
+    reply.Line(std::string("frame ") + frame);
     reply.data()["seed"] = session.seed();
+    reply.data()["frame"] = frame;
     return Status::Ok();
   }
-  const std::vector<std::string> settings = {"seed"};
-  if (p[0] != "seed") return args.Error("unknown setting \"" + p[0] + "\"" + DidYouMean(p[0], settings));
-  if (p.size() != 2) return args.Error("usage: set seed N");
+  const std::vector<std::string> settings = {"seed", "frame"};
+  if (p[0] != "seed" && p[0] != "frame")
+    return args.Error("unknown setting \"" + p[0] + "\"" + DidYouMean(p[0], settings));
+  if (p.size() != 2) return args.Error(p[0] == "seed" ? "usage: set seed N" : "usage: set frame world|camera");
+  if (p[0] == "frame") {
+    if (p[1] != "world" && p[1] != "camera")
+      return args.Error("frame is \"world\" (left = -x) or \"camera\" (as seen from the loaded view), got \"" +
+                        p[1] + "\"");
+    session.set_camera_frame(p[1] == "camera");
+    reply.Line("frame " + p[1]);
+    reply.data()["frame"] = p[1];
+    return Status::Ok();
+  }
   std::optional<long long> seed = ParseInt(p[1]);
   if (!seed || *seed < 0) return args.Error("seed expects a non-negative integer, got \"" + p[1] + "\"");
   session.set_seed(static_cast<uint64_t>(*seed));
@@ -120,7 +133,8 @@ std::string JoinedPositional(const Args& args) {
 
 void AddSessionCommands(std::vector<Command>& t) {
   t.push_back({"help", "[COMMAND]", 0, 2, {}, "list the commands, or show how to use one", Help});
-  t.push_back({"set", "[seed N]", 0, 2, {}, "show the settings, or set one (seed: of every random step)", Set});
+  t.push_back({"set", "[seed N | frame world|camera]", 0, 2, {},
+               "show the settings, or set one (seed: of every random step; frame: how spatial words are read)", Set});
   t.push_back({"source", "FILE", 1, 1, {}, "run the commands of a script file in this session", Source});
   t.push_back({"quit", "", 0, 0, {}, "leave the shell (also: exit, Ctrl-D)", Quit});
   t.push_back({"exit", "", 0, 0, {}, "leave the shell", Quit});

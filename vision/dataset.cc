@@ -1,5 +1,6 @@
 #include "vision/dataset.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -114,6 +115,59 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
     if (o.progress) o.progress(summary.scenes, total);
   }
   return summary;
+}
+
+StatusOr<std::vector<ViewFiles>> ListViews(const std::string& split_dir, const std::vector<std::string>& stems,
+                                           int max_scenes) {
+  std::error_code error;
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error))
+    if (std::filesystem::exists(entry.path() / "scene.json")) dirs.push_back(entry.path());
+  if (error) return NotFound(InFile(split_dir, "cannot list: " + error.message()));
+  if (dirs.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
+  std::sort(dirs.begin(), dirs.end());
+  if (static_cast<int>(dirs.size()) > max_scenes) dirs.resize(static_cast<size_t>(max_scenes));
+  std::vector<ViewFiles> views;
+  for (const auto& dir : dirs) {
+    std::vector<std::string> found;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() <= 12 || !name.ends_with("_camera.json")) continue;
+      const std::string stem = name.substr(0, name.size() - 12);
+      if (stems.empty() || std::find(stems.begin(), stems.end(), stem) != stems.end()) found.push_back(stem);
+    }
+    std::sort(found.begin(), found.end());
+    for (const std::string& stem : found) views.push_back({dir.string(), stem});
+  }
+  if (views.empty()) return NotFound(InFile(split_dir, stems.empty() ? "no rendered views" : "none of the views asked for"));
+  return views;
+}
+
+std::vector<int> LoadedView::Visible(int min_pixels) const {
+  std::vector<int> pixels(scene.size() + 1, 0);
+  for (uint8_t id : mask.pixels)
+    if (id > 0 && id <= scene.size()) ++pixels[id];
+  std::vector<int> visible;
+  for (size_t i = 0; i < scene.size(); ++i)
+    if (pixels[i + 1] >= min_pixels) visible.push_back(static_cast<int>(i));
+  return visible;
+}
+
+StatusOr<LoadedView> LoadView(const ViewFiles& view) {
+  LoadedView loaded;
+  const std::string base = view.scene_dir + "/" + view.stem;
+  ELS_ASSIGN_OR_RETURN(scene, LoadScene(view.scene_dir + "/scene.json"));
+  loaded.scene = std::move(scene);
+  ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
+  ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, base + "_camera.json"));
+  loaded.camera = camera;
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
+  loaded.rgb = std::move(rgb);
+  ELS_ASSIGN_OR_RETURN(depth, ReadDepthPng(base + "_depth.png", camera.depth_scale));
+  loaded.depth = std::move(depth);
+  ELS_ASSIGN_OR_RETURN(mask, ReadMaskPng(base + "_mask.png"));
+  loaded.mask = std::move(mask);
+  return loaded;
 }
 
 }  // namespace els

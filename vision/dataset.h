@@ -17,8 +17,12 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "lang/status.h"
+#include "vision/camera.h"
+#include "vision/image.h"
+#include "world/scene.h"
 
 namespace els {
 
@@ -42,5 +46,28 @@ struct DatasetSummary {
 inline constexpr double kDatasetElevations[] = {12, 20, 40, 60};
 
 StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOptions& options);
+
+/// One rendered view of a dataset scene: DIR/STEM_{rgb,depth,mask}.png and
+/// STEM_camera.json, with STEM like "az030_el40".
+struct ViewFiles {
+  std::string scene_dir, stem;
+};
+
+/// The views of the scenes in `split_dir` (at most `max_scenes` scenes, in
+/// name order; views in name order, only `stems` when it is not empty).
+StatusOr<std::vector<ViewFiles>> ListViews(const std::string& split_dir, const std::vector<std::string>& stems,
+                                           int max_scenes);
+
+struct LoadedView {
+  Scene scene;
+  CameraFile camera;
+  ImageRgb8 rgb;
+  ImageDepth depth;
+  ImageMask mask;
+  /// Scene objects with at least `min_pixels` pixels in the mask.
+  std::vector<int> Visible(int min_pixels = 30) const;
+};
+
+StatusOr<LoadedView> LoadView(const ViewFiles& view);
 
 }  // namespace els

@@ -1,0 +1,283 @@
+// train what, ground
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "lang/file.h"
+#include "lang/parser.h"
+#include "repl/command.h"
+#include "vision/dataset.h"
+#include "vision/feature_map.h"
+#include "vision/grounding.h"
+#include "vision/image_io.h"
+#include "vision/proposals.h"
+#include "vision/what_model.h"
+#include "world/intersection.h"
+#include "world/random.h"
+#include "world/where_model.h"
+
+namespace els {
+namespace {
+
+StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::string& split,
+                                                 const std::vector<std::string>& stems, int scenes, uint64_t seed) {
+  ELS_ASSIGN_OR_RETURN(views, ListViews(split, stems, scenes));
+  Rng rng(seed);
+  FeatureMap map;
+  std::vector<WhatExample> examples;
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (Session::interrupted()) return Interrupted();
+    session.Progress(("crops of " + split).c_str(), static_cast<int>(v), static_cast<int>(views.size()));
+    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
+    map.Clear();
+    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+    AddViewExamples(view.scene, view.Visible(), map, rng, examples);
+  }
+  return examples;
+}
+
+Status TrainWhat(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
+  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", "what.json"));
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
+  const std::vector<std::string> stems = args.Values("--views");
+  ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed));
+  ELS_ASSIGN_OR_RETURN(model, WhatModel::Train(train, WhatTrainingOptions{}));
+  reply.Line(Format("trained D_A on %zu crops of %s/train", train.size(), data.c_str()));
+  StatusOr<std::vector<WhatExample>> test =
+      SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1);
+  nlohmann::json accuracy = nlohmann::json::object();
+  if (test.ok()) {
+    for (const std::string& word : model.Words()) {
+      // "object" over every crop; an attribute word over the crops of objects.
+      int right = 0, holds = 0, crops = 0;
+      for (const WhatExample& e : *test) {
+        if (word != "object" && e.words.empty()) continue;
+        const bool truth = word == "object" ? !e.words.empty()
+                                            : std::find(e.words.begin(), e.words.end(), word) != e.words.end();
+        ++crops;
+        holds += truth;
+        right += (model.WordProbability(word, e.features).value() > 0.5) == truth;
+      }
+      const double a = crops ? static_cast<double>(right) / crops : 0;
+      reply.Line(Format("  test  %-9s accuracy %.3f over %d crops (%d hold)", word.c_str(), a, crops, holds));
+      accuracy[word] = a;
+    }
+  }
+  reply.data()["test"] = std::move(accuracy);
+  ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
+  reply.Line("wrote " + output);
+  reply.data()["output"] = output;
+  return Status::Ok();
+}
+
+nlohmann::json BoxJson(const Box& b) {
+  return {{"center", {b.center.x(), b.center.y(), b.center.z()}},
+          {"size", {2 * b.half_extents.x(), 2 * b.half_extents.y(), 2 * b.half_extents.z()}},
+          {"yaw", b.yaw_rad}};
+}
+
+std::string Phrase(const DependencyTree& tree, int object) { return tree.objects[object].attributes.Describe(); }
+
+Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, Reply& reply) {
+  if (tree.kind != UtteranceKind::kReferringExpression)
+    return InvalidArgument("only a referring expression (\"the ... \") can be grounded");
+  const FeatureMap& map = session.map();
+  if (map.views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  ELS_ASSIGN_OR_RETURN(what, session.what_model());
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  std::vector<Box> candidates;
+  if (gt_boxes) {
+    for (const Object& o : session.scene().objects()) candidates.push_back(o.box);
+    if (candidates.empty()) return FailedPrecondition("--boxes gt needs a scene (\"scene load\", \"scene generate\")");
+  } else {
+    for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
+  }
+  GroundingOptions options;
+  if (session.camera_frame()) {
+    if (session.map_cameras().empty()) return FailedPrecondition("\"set frame camera\" needs a loaded view");
+    options.view = session.map_cameras().back();
+  }
+  ELS_ASSIGN_OR_RETURN(grounding, Ground(tree, candidates, map, *what, *where, options));
+  const char* kind = gt_boxes ? "scene object" : "proposal";
+  const int referent = grounding.referent;
+  if (grounding.ranked.empty()) {
+    reply.Line(Format("nothing in the map fits: no %s is \"%s\" by D_A (0.4 or more) with every stated relation "
+                      "holding by D_S (0.5 or more)", kind, Phrase(tree, referent).c_str()));
+    reply.data()["found"] = false;
+    return Status::Ok();
+  }
+  const Assignment& best = grounding.ranked[0];
+  auto describe = [&](const Assignment& a) {
+    for (size_t o = 0; o < tree.objects.size(); ++o)
+      reply.Line(Format("  \"%s\" -> %s %d: D_A %.3f", Phrase(tree, static_cast<int>(o)).c_str(), kind, a.boxes[o] + 1,
+                        a.unary[o]));
+    for (size_t r = 0; r < tree.relations.size(); ++r) {
+      const Relation& rel = tree.relations[r];
+      reply.Line(Format("  %s %s %s: D_S %.3f", Phrase(tree, tree.mentions[rel.subject].object).c_str(), rel.name.c_str(),
+                        Phrase(tree, tree.mentions[rel.object].object).c_str(), a.pairwise[r]));
+    }
+  };
+  if (grounding.ambiguous) {
+    const Assignment& second = grounding.ranked[1];
+    reply.Line(Format("\"%s\" is ambiguous: %s %d (score %.3f) or %s %d (score %.3f); which one is meant?",
+                      Phrase(tree, referent).c_str(), kind, best.boxes[referent] + 1, best.score, kind,
+                      second.boxes[referent] + 1, second.score));
+    reply.data()["ambiguous"] = true;
+    reply.data()["candidates"] = {best.boxes[referent] + 1, second.boxes[referent] + 1};
+    return Status::Ok();
+  }
+  const Box& box = candidates[best.boxes[referent]];
+  reply.Line(Format("\"%s\" is %s %d, score %.3f", Phrase(tree, referent).c_str(), kind, best.boxes[referent] + 1,
+                    best.score));
+  reply.Line(Format("  box: centre %.3f %.3f %.3f, size %.3f %.3f %.3f, yaw %.1f (world frame)", box.center.x(),
+                    box.center.y(), box.center.z(), 2 * box.half_extents.x(), 2 * box.half_extents.y(),
+                    2 * box.half_extents.z(), box.yaw_rad * 180 / M_PI));
+  describe(best);
+  if (grounding.ranked.size() > 1)
+    reply.Line(Format("  next best: %s %d, score %.3f", kind, grounding.ranked[1].boxes[referent] + 1,
+                      grounding.ranked[1].score));
+  reply.data()["found"] = true;
+  reply.data()["box"] = BoxJson(box);
+  reply.data()["score"] = best.score;
+  reply.data()["index"] = best.boxes[referent] + 1;
+  return Status::Ok();
+}
+
+// The public CLEVR scenes (../shared/eval/clevr_public): each line of
+// refexps.tsv grounded in its image, from proposals, words read as seen from
+// the camera. Right when the box centre is nearest (on the ground) to the
+// target's 3d_coords, within 0.5.
+Status EvaluateClevr(Session& session, const std::string& dir, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(what, session.what_model());
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ELS_ASSIGN_OR_RETURN(scenes_text, ReadFile(dir + "/scenes.json"));
+  const nlohmann::json scenes = nlohmann::json::parse(scenes_text, nullptr, false);
+  if (scenes.is_discarded() || !scenes.contains("scenes")) return Corrupt(InFile(dir + "/scenes.json", "not a CLEVR scenes file"));
+  ELS_ASSIGN_OR_RETURN(lines, ReadFile(dir + "/refexps.tsv"));
+  int right = 0, total = 0, line_number = 0;
+  size_t start = 0;
+  FeatureMap map;
+  int loaded = -1;
+  Camera camera;
+  while (start < lines.size()) {
+    size_t end = lines.find('\n', start);
+    if (end == std::string::npos) end = lines.size();
+    const std::string line = lines.substr(start, end - start);
+    start = end + 1;
+    ++line_number;
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    size_t from = 0;
+    for (size_t tab; (tab = line.find('\t', from)) != std::string::npos; from = tab + 1)
+      fields.push_back(line.substr(from, tab - from));
+    fields.push_back(line.substr(from));
+    const std::string where_text = dir + "/refexps.tsv:" + std::to_string(line_number);
+    if (fields.size() != 4) return Corrupt(where_text + ": expected image TAB target TAB kind TAB expression");
+    const std::optional<long long> image = ParseInt(fields[0]), target = ParseInt(fields[1]);
+    if (!image || !target || *image < 0 || *image >= static_cast<long long>(scenes["scenes"].size()))
+      return Corrupt(where_text + ": bad image or target index");
+    const nlohmann::json& objects = scenes["scenes"][*image]["objects"];
+    if (*target < 0 || *target >= static_cast<long long>(objects.size())) return Corrupt(where_text + ": bad target");
+    if (loaded != *image) {
+      char stem[16];
+      std::snprintf(stem, sizeof stem, "/%06lld", *image);
+      const std::string base = dir + stem;
+      ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
+      ELS_ASSIGN_OR_RETURN(file, CameraFromJson(camera_text, base + "_camera.json"));
+      ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
+      ELS_ASSIGN_OR_RETURN(depth, ReadDepthPng(base + "_depth.png", file.depth_scale));
+      map.Clear();
+      ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera));
+      camera = file.camera;
+      loaded = static_cast<int>(*image);
+    }
+    StatusOr<DependencyTree> tree = ParseUtterance(fields[3]);
+    if (!tree.ok()) return Status(tree.status().code(), where_text + ": " + tree.status().message());
+    std::vector<Box> candidates;
+    for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
+    GroundingOptions options;
+    options.view = camera;
+    ELS_ASSIGN_OR_RETURN(grounding, Ground(*tree, candidates, map, *what, *where, options));
+    bool ok = false;
+    if (!grounding.ranked.empty() && !grounding.ambiguous) {
+      const Box& box = candidates[grounding.ranked[0].boxes[grounding.referent]];
+      double nearest = 1e9;
+      int index = -1;
+      for (size_t i = 0; i < objects.size(); ++i) {
+        const auto& c = objects[i]["3d_coords"];
+        const double d = std::hypot(c[0].get<double>() - box.center.x(), c[1].get<double>() - box.center.y());
+        if (d < nearest) nearest = d, index = static_cast<int>(i);
+      }
+      ok = index == *target && nearest <= 0.5;
+    }
+    ++total;
+    right += ok;
+    if (!ok) reply.Line(Format("%s: wrong: %s", where_text.c_str(), fields[3].c_str()));
+  }
+  reply.Line(Format("grounding on %s: %d of %d right (%.1f%%), from proposals, words as seen from each camera",
+                    dir.c_str(), right, total, total ? 100.0 * right / total : 0.0));
+  reply.data()["right"] = right;
+  reply.data()["total"] = total;
+  return Status::Ok();
+}
+
+// D_A's word probabilities for one proposal of the map.
+Status What(Session& session, const Args& args, Reply& reply) {
+  const FeatureMap& map = session.map();
+  if (map.views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  ELS_ASSIGN_OR_RETURN(what, session.what_model());
+  const std::vector<Proposal> proposals = ProposeBoxes(map);
+  const std::optional<long long> n = ParseInt(args.positional()[0]);
+  if (!n || *n < 1 || *n > static_cast<long long>(proposals.size()))
+    return args.Error("expected a proposal number from 1 to " + std::to_string(proposals.size()) + " (see \"propose\")");
+  const Eigen::VectorXf features = CropFeatures(map, proposals[*n - 1].box);
+  std::string line;
+  for (const std::string& word : what->Words()) {
+    ELS_ASSIGN_OR_RETURN(p, what->WordProbability(word, features));
+    line += Format("%s%s %.2f", line.empty() ? "" : ", ", word.c_str(), p);
+    reply.data()["words"][word] = p;
+  }
+  reply.Line("D_A for proposal " + args.positional()[0] + ": " + line);
+  return Status::Ok();
+}
+
+Status GroundCommand(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(clevr, args.Text("--eval-clevr", ""));
+  const std::string text = JoinedPositional(args);
+  if (!clevr.empty()) {
+    if (!text.empty()) return args.Error("takes either a referring expression or --eval-clevr DIR, not both");
+    return EvaluateClevr(session, clevr, reply);
+  }
+  ELS_ASSIGN_OR_RETURN(boxes, args.Text("--boxes", "proposals"));
+  if (boxes != "proposals" && boxes != "gt") return args.Error("--boxes is \"proposals\" or \"gt\", got \"" + boxes + "\"");
+  if (text.empty()) return args.Error("needs a referring expression, or --eval-clevr DIR");
+  StatusOr<DependencyTree> tree = ParseUtterance(text);
+  if (!tree.ok()) return Status(tree.status().code(), "ground: " + tree.status().message());
+  return GroundTree(session, *tree, boxes == "gt", reply);
+}
+
+}  // namespace
+
+Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& reply) {
+  return GroundTree(session, tree, false, reply);
+}
+
+void AddGroundCommands(std::vector<Command>& t) {
+  t.push_back({"ground", "[TEXT]", 0, 1000,
+               {{"--boxes", "", "proposals|gt", "candidates: proposals from the map (default) or the scene's true boxes"},
+                {"--eval-clevr", "", "DIR", "instead: accuracy on public CLEVR scenes (refexps.tsv, scenes.json, images)"}},
+               "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
+  t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});
+  t.push_back({"train what", "", 0, 0,
+               {{"--data", "", "DIR", "a dataset with rendered views: trains on DIR/train, tests on DIR/test"},
+                {"--output", "-o", "FILE", "where to write the model (default what.json)"},
+                {"--views", "", "STEM ...", "only these views (e.g. az030_el40)"},
+                {"--scenes", "", "N", "only the first N scenes of each split"},
+                {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"}},
+               "train the what detector D_A on crops of the map (true boxes, proposals); print its test accuracy per word",
+               TrainWhat});
+}
+
+}  // namespace els

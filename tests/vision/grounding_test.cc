@@ -1,0 +1,141 @@
+#include "vision/grounding.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "lang/parser.h"
+#include "vision/renderer.h"
+#include "vision/snapshot.h"
+#include "tests/world/test_models.h"
+#include "world/generator.h"
+
+namespace els {
+namespace {
+
+Renderer& TheRenderer() {
+  static std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  return *renderer;
+}
+
+void Fuse(const Scene& scene, const View& view, FeatureMap& map, std::vector<int>* visible = nullptr) {
+  const Framing framing = FrameScene(scene, 4.0 / 3);
+  Frame frame;
+  ASSERT_TRUE(TheRenderer().Render(scene, CameraForView(view, framing.target, framing.distance_m, 160, 120), frame).ok());
+  ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  if (visible == nullptr) return;
+  std::vector<int> pixels(scene.size() + 1, 0);
+  for (uint8_t id : frame.mask.pixels) ++pixels[id];
+  for (size_t i = 0; i < scene.size(); ++i)
+    if (pixels[i + 1] >= 30) visible->push_back(static_cast<int>(i));
+}
+
+// D_A trained on views of 30 generated scenes (two views each).
+const WhatModel& TestWhatModel() {
+  static const WhatModel model = [] {
+    std::vector<WhatExample> examples;
+    Rng rng(3);
+    for (uint64_t seed = 0; seed < 30; ++seed) {
+      const Scene scene = GenerateScene(GeneratorOptions{}, 500 + seed).value();
+      for (const View& view : {View{30.0 * seed, 20}, View{30.0 * seed + 120, 40}}) {
+        FeatureMap map;
+        std::vector<int> visible;
+        Fuse(scene, view, map, &visible);
+        AddViewExamples(scene, visible, map, rng, examples);
+      }
+    }
+    WhatTrainingOptions options;
+    options.epochs = 200;
+    return WhatModel::Train(examples, options).value();
+  }();
+  return model;
+}
+
+TEST(WhatModelTest, NamesColoursAndShapesOfHeldOutScenes) {
+  int right = 0, total = 0;
+  for (uint64_t seed = 0; seed < 6; ++seed) {
+    const Scene scene = GenerateScene(GeneratorOptions{}, 900 + seed).value();
+    FeatureMap map;
+    std::vector<int> visible;
+    Fuse(scene, {45.0 * seed, 30}, map, &visible);  // an elevation not trained on
+    for (int i : visible) {
+      const Eigen::VectorXf f = CropFeatures(map, scene.object(i).box);
+      for (const std::string word : {std::string(Name(scene.object(i).color)), std::string(Name(scene.object(i).shape))}) {
+        ++total;
+        right += TestWhatModel().WordProbability(word, f).value() > 0.5;
+      }
+    }
+  }
+  EXPECT_GE(right, total * 85 / 100) << right << " of " << total;
+}
+
+TEST(WhatModelTest, AnEmptyBoxIsNoObjectAndAPhraseIsAProduct) {
+  const Scene scene = GenerateScene(GeneratorOptions{}, 77).value();
+  FeatureMap map;
+  Fuse(scene, {0, 40}, map);
+  const Box empty{{3.7, 3.7, 0.35}, {0.35, 0.35, 0.35}, 0};
+  const Eigen::VectorXf f = CropFeatures(map, empty);
+  EXPECT_LT(TestWhatModel().WordProbability("object", f).value(), 0.5);
+  const Eigen::VectorXf g = CropFeatures(map, scene.object(0).box);
+  Attributes phrase;
+  phrase.color = Name(scene.object(0).color);
+  phrase.shape = Name(scene.object(0).shape);
+  const WhatModel& m = TestWhatModel();
+  EXPECT_NEAR(m.Score(phrase, g).value(), m.WordProbability("object", g).value() *
+                                              m.WordProbability(phrase.color, g).value() *
+                                              m.WordProbability(phrase.shape, g).value(), 1e-9);
+  EXPECT_EQ(m.WordProbability("bowl", g).status().message(),
+            "the what detector has no template for \"bowl\" (its training data had none)");
+  const WhatModel back = WhatModel::FromJson(m.ToJson(), "what.json").value();
+  EXPECT_NEAR(back.Score(phrase, g).value(), m.Score(phrase, g).value(), 1e-5);
+  EXPECT_FALSE(WhatModel::FromJson(R"({"format":"els-what","mean":[1]})", "what.json").ok());
+}
+
+Scene TwoCubesAndASphere() {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, -1.5, 0, 0.3));
+  scene.Add(MakeObject(Shape::kCube, Color::kBlue, SizeClass::kLarge, Material::kRubber, 1.5, 0, 0.2));
+  scene.Add(MakeObject(Shape::kSphere, Color::kYellow, SizeClass::kSmall, Material::kRubber, 0, 2, 0));
+  return scene;
+}
+
+TEST(GroundingTest, RelationsPickTheReferentAndTwinsAreAmbiguous) {
+  const Scene scene = TwoCubesAndASphere();
+  FeatureMap map;
+  Fuse(scene, {0, 40}, map);
+  std::vector<Box> boxes;
+  for (const Object& o : scene.objects()) boxes.push_back(o.box);
+  auto ground = [&](const char* text) {
+    return Ground(ParseUtterance(text).value(), boxes, map, TestWhatModel(), TestWhereModel(), {}).value();
+  };
+  const Grounding left = ground("the cube left of the blue cube");
+  ASSERT_FALSE(left.ranked.empty());
+  EXPECT_FALSE(left.ambiguous);
+  EXPECT_EQ(left.ranked[0].boxes[left.referent], 0);
+  EXPECT_EQ(ground("the red cube").ranked[0].boxes[0], 0);
+  EXPECT_EQ(ground("the cube right of the sphere").ranked[0].boxes[0], 1);
+  EXPECT_TRUE(ground("the cube").ambiguous);
+  EXPECT_TRUE(ground("the green cylinder").ranked.empty());
+  EXPECT_FALSE(Ground(ParseUtterance("a cube is left of a ball").value(), boxes, map, TestWhatModel(),
+                      TestWhereModel(), {}).ok());
+}
+
+TEST(GroundingTest, WordsAsSeenFromACameraTurnWithIt) {
+  const Scene scene = TwoCubesAndASphere();
+  FeatureMap map;
+  Fuse(scene, {0, 40}, map);
+  std::vector<Box> boxes;
+  for (const Object& o : scene.objects()) boxes.push_back(o.box);
+  GroundingOptions options;
+  options.view = CameraForView({180, 30}, Eigen::Vector3d::Zero(), 10, 160, 120);  // from behind: left is +x
+  const Grounding g = Ground(ParseUtterance("the cube left of the blue cube").value(), boxes, map, TestWhatModel(),
+                             TestWhereModel(), options).value();
+  // The red cube is right of the blue one as seen from behind: no cube is
+  // left of the blue cube but the blue cube itself, which cannot be both.
+  EXPECT_TRUE(g.ranked.empty() || g.ranked[0].score < 0.1);
+  const Box seen = AsSeenFrom(boxes[0], *options.view);
+  EXPECT_NEAR(seen.center.x(), 1.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace els

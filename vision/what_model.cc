@@ -1,0 +1,290 @@
+#include "vision/what_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "vision/proposals.h"
+#include "world/attributes.h"
+#include "world/intersection.h"
+#include "world/json_reader.h"
+
+namespace els {
+namespace {
+
+constexpr int kCells = kCropCells * kCropCells * kCropCells;
+constexpr int kColourFeatures = 12;
+constexpr int kHueFeatures = 6;  // the first colour features: hue, saturation, value
+constexpr int kFeatures = 2 * kCells + kColourFeatures + 2;
+
+// Which features a word's template may use: colours hue, saturation and
+// value; materials all colour statistics; sizes the size, shapes and "object" the cells and the
+// size.
+Eigen::VectorXf FeatureMask(const std::string& word) {
+  Eigen::VectorXf mask = Eigen::VectorXf::Zero(kFeatures);
+  auto in = [&word](std::span<const std::string> names) { return std::find(names.begin(), names.end(), word) != names.end(); };
+  if (in(ColorNames())) {
+    mask.segment(2 * kCells, kHueFeatures).setOnes();
+  } else if (in(MaterialNames())) {
+    mask.segment(2 * kCells, kColourFeatures).setOnes();
+  } else if (in(SizeNames())) {
+    mask.tail(2).setOnes();
+  } else {  // shapes and "object": geometry alone
+    mask.head(2 * kCells).setOnes();
+    mask.tail(2).setOnes();
+  }
+  return mask;
+}
+
+std::vector<std::string> Attribute(const Attributes& a) {
+  std::vector<std::string> words;
+  for (const std::string* w : {&a.color, &a.shape, &a.size, &a.material})
+    if (!w->empty()) words.push_back(*w);
+  return words;
+}
+
+std::vector<std::string> Words(const Object& o) {
+  return {std::string(Name(o.color)), std::string(Name(o.shape)), std::string(Name(o.size)),
+          std::string(Name(o.material))};
+}
+
+}  // namespace
+
+void AddViewExamples(const Scene& scene, const std::vector<int>& visible, const FeatureMap& map, Rng& rng,
+                     std::vector<WhatExample>& out) {
+  for (int i : visible) out.push_back({CropFeatures(map, scene.object(i).box), Words(scene.object(i))});
+  for (const Proposal& p : ProposeBoxes(map)) {
+    std::vector<std::string> words;
+    for (int i : visible)
+      if (Iou3d(p.box, scene.object(i).box) >= 0.5) words = Words(scene.object(i));
+    out.push_back({CropFeatures(map, p.box), words});
+  }
+  for (int e = 0, tries = 0; e < 2 && tries < 50; ++tries) {
+    const double r = rng.Uniform() < 0.5 ? 0.35 : 0.7;
+    const Box empty{{rng.Uniform(-3.5, 3.5), rng.Uniform(-3.5, 3.5), r}, {r, r, r}, rng.Uniform(0, 1.6)};
+    if (std::any_of(scene.objects().begin(), scene.objects().end(),
+                    [&empty](const Object& o) { return Interpenetrate(empty, o.box); }))
+      continue;
+    out.push_back({CropFeatures(map, empty), {}});
+    ++e;
+  }
+}
+
+Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
+  Eigen::VectorXf f = Eigen::VectorXf::Zero(kFeatures);
+  const MapGrid& g = map.grid();
+  const Eigen::Vector3d ax = box.AxisX(), ay = box.AxisY();
+  auto voxel = [&](const Eigen::Vector3d& p, size_t& index) {
+    const Eigen::Vector3d q = (p - g.min_corner) / g.voxel_m;
+    const int x = static_cast<int>(std::floor(q.x())), y = static_cast<int>(std::floor(q.y())),
+              z = static_cast<int>(std::floor(q.z()));
+    if (x < 0 || y < 0 || z < 0 || x >= g.nx || y >= g.ny || z >= g.nz) return false;
+    index = map.Index(x, y, z);
+    return true;
+  };
+  // 8x8x8 cells over the box, 10% larger than it.
+  const Eigen::Vector3d half = box.half_extents * 1.1;
+  for (int k = 0; k < kCropCells; ++k)
+    for (int j = 0; j < kCropCells; ++j)
+      for (int i = 0; i < kCropCells; ++i) {
+        const auto at = [](int c, double h) { return ((c + 0.5) / kCropCells * 2 - 1) * h; };
+        const Eigen::Vector3d p = box.center + ax * at(i, half.x()) + ay * at(j, half.y()) +
+                                  Eigen::Vector3d::UnitZ() * at(k, half.z());
+        const int cell = (k * kCropCells + j) * kCropCells + i;
+        size_t index;
+        if (!voxel(p, index)) continue;
+        if (map.occupied(index)) {
+          f[cell] = 1;
+        } else if (map.free(index) > 0) {
+          f[kCells + cell] = 1;
+        }
+      }
+  // Colour of the occupied voxels inside the box.
+  const double reach = box.half_extents.head<2>().norm();
+  double n = 0, bright_sum = 0, bright_square = 0, saturation = 0, highlights = 0, whites = 0, top_bright = 0;
+  std::vector<float> brightness;
+  Eigen::Vector3d rgb = Eigen::Vector3d::Zero();
+  const int x0 = std::max(0, static_cast<int>((box.center.x() - reach - g.min_corner.x()) / g.voxel_m));
+  const int x1 = std::min(g.nx - 1, static_cast<int>((box.center.x() + reach - g.min_corner.x()) / g.voxel_m));
+  const int y0 = std::max(0, static_cast<int>((box.center.y() - reach - g.min_corner.y()) / g.voxel_m));
+  const int y1 = std::min(g.ny - 1, static_cast<int>((box.center.y() + reach - g.min_corner.y()) / g.voxel_m));
+  const int z1 = std::min(g.nz - 1, static_cast<int>((box.center.z() + box.half_extents.z() - g.min_corner.z()) / g.voxel_m));
+  for (int z = 1; z <= z1; ++z)
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const size_t i = map.Index(x, y, z);
+        if (!map.occupied(i)) continue;
+        const Eigen::Vector3d d = map.Center(x, y, z) - box.center;
+        if (std::abs(d.dot(ax)) > box.half_extents.x() || std::abs(d.dot(ay)) > box.half_extents.y()) continue;
+        const Eigen::Vector3d c = map.color(i).cast<double>();
+        const double b = c.mean(), top = c.maxCoeff();
+        rgb += c;
+        bright_sum += b;
+        bright_square += b * b;
+        saturation += top > 1e-6 ? (top - c.minCoeff()) / top : 0;
+        highlights += top > 0.9;
+        whites += c.minCoeff() > 0.75;
+        top_bright = std::max(top_bright, b);
+        brightness.push_back(static_cast<float>(b));
+        ++n;
+      }
+  if (n > 0) {
+    rgb /= n;
+    const double b = bright_sum / n;
+    const double spread = std::sqrt(std::max(0.0, bright_square / n - b * b));
+    std::nth_element(brightness.begin(), brightness.begin() + brightness.size() / 2, brightness.end());
+    const double median = brightness[brightness.size() / 2];
+    double glints = 0;
+    for (float v : brightness) glints += v > 1.5 * median + 0.05;
+    // Hue, saturation and value of the mean colour: hue carries over to
+    // other renderers and lighting much better than the raw values do.
+    const double top = rgb.maxCoeff(), low = rgb.minCoeff(), sat = top > 1e-6 ? (top - low) / top : 0;
+    double hue = 0;
+    if (top - low > 1e-6) {
+      if (top == rgb.x()) hue = (rgb.y() - rgb.z()) / (top - low);
+      else if (top == rgb.y()) hue = 2 + (rgb.z() - rgb.x()) / (top - low);
+      else hue = 4 + (rgb.x() - rgb.y()) / (top - low);
+    }
+    hue *= std::numbers::pi / 3;
+    const float colour[kColourFeatures] = {
+        static_cast<float>(sat * std::cos(hue)), static_cast<float>(sat * std::sin(hue)),
+        static_cast<float>(std::cos(hue)),       static_cast<float>(std::sin(hue)),
+        static_cast<float>(sat),                 static_cast<float>(top),
+        static_cast<float>(saturation / n),      static_cast<float>(spread),
+        static_cast<float>(highlights / n),      static_cast<float>(spread / (b + 1e-3)),
+        static_cast<float>(glints / n + whites / n), static_cast<float>(top_bright - b)};
+    for (int k = 0; k < kColourFeatures; ++k) f[2 * kCells + k] = colour[k];
+  }
+  f[2 * kCells + kColourFeatures] = static_cast<float>(box.half_extents.z());
+  f[2 * kCells + kColourFeatures + 1] = static_cast<float>(box.half_extents.z() * box.half_extents.z());
+  return f;
+}
+
+StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, const WhatTrainingOptions& o) {
+  if (examples.empty()) return InvalidArgument("no examples to train the what detector on");
+  const int n = static_cast<int>(examples.size());
+  WhatModel model;
+  model.words_ = {"object"};
+  for (const WhatExample& e : examples) {
+    if (e.features.size() != kFeatures) return InvalidArgument("an example has the wrong number of features");
+    for (const std::string& w : e.words)
+      if (std::find(model.words_.begin(), model.words_.end(), w) == model.words_.end()) model.words_.push_back(w);
+  }
+  std::sort(model.words_.begin() + 1, model.words_.end());
+  const int m = static_cast<int>(model.words_.size());
+  Eigen::MatrixXf X(n, kFeatures), Y = Eigen::MatrixXf::Zero(n, m);
+  for (int i = 0; i < n; ++i) {
+    X.row(i) = examples[i].features.transpose();
+    Y(i, 0) = examples[i].words.empty() ? 0 : 1;
+    for (const std::string& w : examples[i].words)
+      Y(i, std::find(model.words_.begin(), model.words_.end(), w) - model.words_.begin()) = 1;
+  }
+  model.mean_ = X.colwise().mean().transpose();
+  model.scale_ = ((X.rowwise() - model.mean_.transpose()).array().square().colwise().mean().sqrt().transpose())
+                     .cwiseMax(1e-3f)
+                     .cwiseInverse();
+  X = ((X.rowwise() - model.mean_.transpose()).array().rowwise() * model.scale_.transpose().array()).matrix();
+  // All words at once: W (features x words), full-batch Adam on cross-entropy.
+  Eigen::MatrixXf W = Eigen::MatrixXf::Zero(kFeatures, m), mw = W, vw = W, mask(kFeatures, m);
+  for (int w = 0; w < m; ++w) mask.col(w) = FeatureMask(model.words_[w]);
+  // "object" learns from every crop; the attribute words only from crops of
+  // objects (they are p(word | object)).
+  Eigen::MatrixXf weight = Eigen::MatrixXf::Ones(n, m);
+  for (int i = 0; i < n; ++i)
+    if (examples[i].words.empty()) weight.row(i).tail(m - 1).setZero();
+  const Eigen::RowVectorXf counts = weight.colwise().sum().cwiseMax(1.0f);
+  Eigen::RowVectorXf b = Eigen::RowVectorXf::Zero(m), mb = b, vb = b;
+  const float beta1 = 0.9f, beta2 = 0.999f, eps = 1e-8f, rate = static_cast<float>(o.learning_rate);
+  Eigen::MatrixXf P(n, m);
+  for (int epoch = 1; epoch <= o.epochs; ++epoch) {
+    P.noalias() = X * W;
+    P = ((P.rowwise() + b).array().exp() + 1).inverse();  // 1 - sigmoid
+    P = ((1 - P.array()).matrix() - Y).cwiseProduct(weight);  // (sigmoid - y) where it counts
+    P = P.array().rowwise() / counts.array();
+    const Eigen::MatrixXf gw = (X.transpose() * P + static_cast<float>(o.l2) * W).cwiseProduct(mask);
+    const Eigen::RowVectorXf gb = P.colwise().sum();
+    const float c1 = 1 - std::pow(beta1, epoch), c2 = 1 - std::pow(beta2, epoch);
+    mw = beta1 * mw + (1 - beta1) * gw;
+    vw = beta2 * vw + (1 - beta2) * gw.cwiseProduct(gw);
+    W -= (rate * (mw / c1).array() / ((vw / c2).array().sqrt() + eps)).matrix();
+    mb = beta1 * mb + (1 - beta1) * gb;
+    vb = beta2 * vb + (1 - beta2) * gb.cwiseProduct(gb);
+    b -= (rate * (mb / c1).array() / ((vb / c2).array().sqrt() + eps)).matrix();
+  }
+  for (int w = 0; w < m; ++w) {
+    model.templates_.push_back(W.col(w));
+    model.biases_.push_back(b[w]);
+  }
+  return model;
+}
+
+std::vector<std::string> WhatModel::Words() const { return words_; }
+
+StatusOr<double> WhatModel::WordProbability(std::string_view word, const Eigen::VectorXf& features) const {
+  const auto it = std::find(words_.begin(), words_.end(), word);
+  if (it == words_.end())
+    return FailedPrecondition("the what detector has no template for \"" + std::string(word) +
+                              "\" (its training data had none)");
+  if (features.size() != mean_.size()) return InvalidArgument("features of the wrong size");
+  const size_t w = static_cast<size_t>(it - words_.begin());
+  const float s = templates_[w].dot(((features - mean_).array() * scale_.array()).matrix()) + biases_[w];
+  return 1.0 / (1.0 + std::exp(-static_cast<double>(s)));
+}
+
+StatusOr<double> WhatModel::Score(const Attributes& phrase, const Eigen::VectorXf& features) const {
+  std::vector<std::string> words = Attribute(phrase);
+  words.insert(words.begin(), "object");
+  double score = 1;
+  for (const std::string& w : words) {
+    ELS_ASSIGN_OR_RETURN(p, WordProbability(w, features));
+    score *= p;
+  }
+  return score;
+}
+
+std::string WhatModel::ToJson() const {
+  auto vector = [](const Eigen::VectorXf& v) { return std::vector<float>(v.data(), v.data() + v.size()); };
+  nlohmann::json templates = nlohmann::json::object();
+  for (size_t w = 0; w < words_.size(); ++w)
+    templates[words_[w]] = {{"weights", vector(templates_[w])}, {"bias", biases_[w]}};
+  const nlohmann::json doc = {{"format", "els-what"}, {"version", 1}, {"features", mean_.size()},
+                              {"mean", vector(mean_)},   {"scale", vector(scale_)}, {"templates", templates}};
+  return doc.dump() + "\n";
+}
+
+StatusOr<WhatModel> WhatModel::FromJson(std::string_view text, const std::string& source) {
+  using json_reader::Node;
+  ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
+  const Node root(doc, source, "");
+  ELS_RETURN_IF_ERROR(root.ExpectFormat("els-what"));
+  auto floats = [](const Node& node) -> StatusOr<Eigen::VectorXf> {
+    ELS_ASSIGN_OR_RETURN(values, node.Numbers(kFeatures));
+    Eigen::VectorXf v(kFeatures);
+    for (int i = 0; i < kFeatures; ++i) v[i] = static_cast<float>(values[static_cast<size_t>(i)]);
+    return v;
+  };
+  WhatModel model;
+  ELS_ASSIGN_OR_RETURN(mean, root.Field("mean"));
+  ELS_ASSIGN_OR_RETURN(mean_v, floats(mean));
+  model.mean_ = mean_v;
+  ELS_ASSIGN_OR_RETURN(scale, root.Field("scale"));
+  ELS_ASSIGN_OR_RETURN(scale_v, floats(scale));
+  model.scale_ = scale_v;
+  ELS_ASSIGN_OR_RETURN(templates, root.Field("templates"));
+  if (!templates.json().is_object()) return templates.Error("expected an object");
+  for (const auto& [word, value] : templates.json().items()) {
+    ELS_ASSIGN_OR_RETURN(entry, templates.Field(word));
+    ELS_ASSIGN_OR_RETURN(weights, entry.Field("weights"));
+    ELS_ASSIGN_OR_RETURN(w, floats(weights));
+    ELS_ASSIGN_OR_RETURN(bias, entry.Field("bias"));
+    ELS_ASSIGN_OR_RETURN(b, bias.Number());
+    model.words_.push_back(word);
+    model.templates_.push_back(w);
+    model.biases_.push_back(static_cast<float>(b));
+  }
+  if (std::find(model.words_.begin(), model.words_.end(), "object") == model.words_.end())
+    return templates.Error("needs an \"object\" template");
+  return model;
+}
+
+}  // namespace els

@@ -1,0 +1,77 @@
+// The what detector D_A of the paper: a noun phrase and a 3D box in the
+// feature map -> the probability that the box holds such an object.
+//
+// The box's crop of the map is resampled to 8x8x8 cells in the box's own
+// frame (occupied and seen-free at each cell's centre), plus colour
+// statistics of its occupied voxels (hue, saturation and value of their mean
+// colour, brightness spread, highlights, glints) and its size. Each word has a
+// linear template over these standardised features, sigmoid(<template,
+// features> + bias), trained by logistic regression on crops at
+// ground-truth boxes: "object" tells objects from empty random boxes; each
+// attribute word (colours, shapes, sizes, materials) tells, among objects,
+// those with it from the others, p(word | object), over its own features
+// (hue, saturation and value for colours, all colour statistics for
+// materials, cells and size for shapes and "object", size for sizes). A noun phrase scores p(object) times the product of its
+// words' probabilities, so combinations never seen in training work.
+// Thread-safe for reads.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang/dependency_tree.h"
+#include "lang/status.h"
+#include "vision/feature_map.h"
+#include "world/box.h"
+#include "world/random.h"
+#include "world/scene.h"
+
+namespace els {
+
+inline constexpr int kCropCells = 8;
+
+/// The features of `box`'s crop of `map`.
+Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box);
+
+struct WhatExample {
+  Eigen::VectorXf features;
+  std::vector<std::string> words;  // the attribute words that hold; empty for an empty box
+};
+
+/// The training crops of one view fused into `map`: every visible object
+/// of `scene` at its true box; every proposal, as the object it overlaps by
+/// a 3D IoU of 0.5 or more, else as no object; and two empty random boxes.
+void AddViewExamples(const Scene& scene, const std::vector<int>& visible, const FeatureMap& map, Rng& rng,
+                     std::vector<WhatExample>& out);
+
+struct WhatTrainingOptions {
+  int epochs = 300;
+  double learning_rate = 0.05;
+  double l2 = 1e-3;
+};
+
+class WhatModel {
+ public:
+  static StatusOr<WhatModel> Train(std::span<const WhatExample> examples, const WhatTrainingOptions& options);
+
+  /// The words it has a template for ("red", "cube", ..., "object").
+  std::vector<std::string> Words() const;
+  /// p(word | box), or an error for a word without a template.
+  StatusOr<double> WordProbability(std::string_view word, const Eigen::VectorXf& features) const;
+  /// p(object) times p(word | object) for each stated attribute.
+  StatusOr<double> Score(const Attributes& phrase, const Eigen::VectorXf& features) const;
+
+  std::string ToJson() const;
+  static StatusOr<WhatModel> FromJson(std::string_view text, const std::string& source);
+
+ private:
+  Eigen::VectorXf mean_, scale_;
+  std::vector<std::string> words_;
+  std::vector<Eigen::VectorXf> templates_;
+  std::vector<float> biases_;
+};
+
+}  // namespace els
