@@ -181,7 +181,7 @@ Status EvaluateClevr(Session& session, const std::string& dir, Reply& reply) {
     const nlohmann::json& objects = scenes["scenes"][*image]["objects"];
     if (*target < 0 || *target >= static_cast<long long>(objects.size())) return Corrupt(where_text + ": bad target");
     if (loaded != *image) {
-      char stem[16];
+      char stem[32];
       std::snprintf(stem, sizeof stem, "/%06lld", *image);
       const std::string base = dir + stem;
       ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));

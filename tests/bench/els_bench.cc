@@ -2,6 +2,8 @@
 // Startup to prompt is timed by scripts/bench (a whole process).
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
 #include "lang/parser.h"
 #include "repl/session.h"
 #include "vision/feature_map.h"
@@ -87,6 +89,21 @@ void BM_Propose(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ProposeBoxes(map));
 }
 BENCHMARK(BM_Propose)->Unit(benchmark::kMillisecond);
+
+// A typed referring expression in a session with one loaded 320x240 view:
+// proposals, D_A crops of each, the search, the reply (shipped models).
+void BM_SessionGround(benchmark::State& state) {
+  const std::string dir = std::filesystem::temp_directory_path() / "els_bench_ground";
+  std::filesystem::create_directories(dir);
+  Session session(SessionOptions{});
+  for (const std::string& line : {std::string("scene generate --seed 7"), "render --view 30,40 --size 320x240 -o " + dir + "/v",
+                                  "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json",
+                                  std::string("ground the purple cube right of the gray cube")})
+    if (!session.Run(line).ok()) state.SkipWithError(("failed: " + line).c_str());
+  for (auto _ : state) benchmark::DoNotOptimize(session.Run("ground the purple cube right of the gray cube"));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_SessionGround)->Unit(benchmark::kMillisecond);
 
 void BM_Parse30Words(benchmark::State& state) {
   const char* text =
