@@ -1,5 +1,6 @@
 // dataset generate
 #include <cmath>
+#include <cstdlib>
 
 #include "repl/command.h"
 #include "vision/dataset.h"
@@ -13,12 +14,26 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1200, 1, 1000000));
   o.scenes = static_cast<int>(scenes);
   o.train = static_cast<int>(std::lround(2.0 * o.scenes / 3));
-  ELS_ASSIGN_OR_RETURN(views, args.Text("--views", "12x4"));
+  std::vector<std::string> elevations = args.Values("--elevations");
+  if (!elevations.empty()) {
+    o.elevation_list.clear();
+    for (const std::string& text : elevations) {
+      char* end = nullptr;
+      const double e = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(e >= 0 && e < 90))
+        return args.Error("--elevations expects degrees in [0, 90), got \"" + text + "\"");
+      o.elevation_list.push_back(e);
+    }
+  }
+  ELS_ASSIGN_OR_RETURN(views, args.Text("--views", Format("12x%zu", o.elevation_list.size())));
   StatusOr<std::pair<int, int>> grid = ParseSize(views, 360);
-  if (!grid.ok() || grid->second > 4)
-    return args.Error("--views expects AZIMUTHSxELEVATIONS, from 1x1 to 360x4, got \"" + views + "\"");
+  if (!grid.ok() || grid->second > static_cast<int>(o.elevation_list.size()))
+    return args.Error(Format("--views expects AZIMUTHSxELEVATIONS, from 1x1 to 360x%zu, got \"", o.elevation_list.size()) +
+                      views + "\"");
   o.azimuths = grid->first;
   o.elevations = grid->second;
+  ELS_ASSIGN_OR_RETURN(offset, args.Number("--azimuth-offset", 0, -360, 360));
+  o.azimuth_offset_deg = offset;
   ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "128x128"));
   o.width = size.first;
   o.height = size.second;
@@ -57,7 +72,9 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
 void AddDatasetCommands(std::vector<Command>& t) {
   t.push_back({"dataset generate", "DIR", 1, 1,
                {{"--scenes", "", "N", "how many scenes; the first two thirds train (default 1200)"},
-                {"--views", "", "AxE", "azimuths (from 0, evenly) x elevations (12 20 40 60) (default 12x4)"},
+                {"--views", "", "AxE", "azimuths (evenly) x the first E elevations (default 12x4)"},
+                {"--elevations", "", "DEG ...", "the elevations (default 12 20 40 60; e.g. 30 50 for novel views)"},
+                {"--azimuth-offset", "", "DEG", "added to every azimuth (default 0; e.g. 15 for novel views)"},
                 {"--size", "", "WxH", "image size (default 128x128)"},
                 {"--descriptions", "", "D", "two-object descriptions per scene (default 4)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},

@@ -1,5 +1,6 @@
 // train what, ground
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -11,6 +12,7 @@
 #include "vision/grounding.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
+#include "vision/refexps.h"
 #include "vision/what_model.h"
 #include "world/intersection.h"
 #include "world/random.h"
@@ -243,15 +245,71 @@ Status What(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
+// Referential detection on a dataset split: referring expressions made from
+// each view's true scene, grounded in that view alone; right when the box
+// has a 3D IoU of 0.5 or more with the target's. Ambiguous or empty answers
+// count as none given.
+Status EvaluateGrounding(Session& session, const Args& args, const std::string& split, bool gt_boxes, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(what, session.what_model());
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ELS_ASSIGN_OR_RETURN(limit, args.Int("--scenes", 1000000, 1, 1000000));
+  ELS_ASSIGN_OR_RETURN(views, ListViews(split, args.Values("--views"), static_cast<int>(limit)));
+  struct Tally {
+    int total = 0, answered = 0, right = 0;
+  };
+  Tally kinds[2];
+  FeatureMap map;
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (Session::interrupted()) return Interrupted();
+    session.Progress("ground --eval", static_cast<int>(v), static_cast<int>(views.size()));
+    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
+    map.Clear();
+    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+    std::vector<Box> candidates;
+    if (gt_boxes) {
+      for (const Object& o : view.scene.objects()) candidates.push_back(o.box);
+    } else {
+      for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
+    }
+    for (const Refexp& refexp : MakeRefexps(view.scene, view.Visible())) {
+      ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(refexp.text));
+      ELS_ASSIGN_OR_RETURN(grounding, Ground(tree, candidates, map, *what, *where, GroundingOptions{}));
+      Tally& t = kinds[refexp.relational];
+      ++t.total;
+      if (grounding.ranked.empty() || grounding.ambiguous) continue;
+      ++t.answered;
+      t.right += Iou3d(candidates[grounding.ranked[0].boxes[grounding.referent]], view.scene.object(refexp.target).box) >= 0.5;
+    }
+  }
+  auto f1 = [](const Tally& t) {
+    const double p = t.answered ? static_cast<double>(t.right) / t.answered : 0, r = t.total ? static_cast<double>(t.right) / t.total : 0;
+    return std::array<double, 3>{p, r, p + r > 0 ? 2 * p * r / (p + r) : 0};
+  };
+  const Tally all{kinds[0].total + kinds[1].total, kinds[0].answered + kinds[1].answered, kinds[0].right + kinds[1].right};
+  const char* from = gt_boxes ? "true boxes" : "proposals";
+  for (int k = 0; k < 3; ++k) {
+    const Tally& t = k < 2 ? kinds[k] : all;
+    const auto [p, r, f] = f1(t);
+    const char* name = k == 0 ? "attributes" : k == 1 ? "relations" : "all";
+    reply.Line(Format("  %-10s F1 %.3f (precision %.3f, recall %.3f) over %d expressions", name, f, p, r, t.total));
+    reply.data()[name] = {{"f1", f}, {"precision", p}, {"recall", r}, {"expressions", t.total}};
+  }
+  reply.Line(Format("referential detection in 3D from %s, one view each: %zu views of %s", from, views.size(),
+                    split.c_str()));
+  return Status::Ok();
+}
+
 Status GroundCommand(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(clevr, args.Text("--eval-clevr", ""));
+  ELS_ASSIGN_OR_RETURN(split, args.Text("--eval", ""));
   const std::string text = JoinedPositional(args);
-  if (!clevr.empty()) {
-    if (!text.empty()) return args.Error("takes either a referring expression or --eval-clevr DIR, not both");
-    return EvaluateClevr(session, clevr, reply);
+  if (!clevr.empty() || !split.empty()) {
+    if (!text.empty()) return args.Error("takes either a referring expression or --eval/--eval-clevr DIR, not both");
+    if (!clevr.empty()) return EvaluateClevr(session, clevr, reply);
   }
   ELS_ASSIGN_OR_RETURN(boxes, args.Text("--boxes", "proposals"));
   if (boxes != "proposals" && boxes != "gt") return args.Error("--boxes is \"proposals\" or \"gt\", got \"" + boxes + "\"");
+  if (!split.empty()) return EvaluateGrounding(session, args, split, boxes == "gt", reply);
   if (text.empty()) return args.Error("needs a referring expression, or --eval-clevr DIR");
   StatusOr<DependencyTree> tree = ParseUtterance(text);
   if (!tree.ok()) return Status(tree.status().code(), "ground: " + tree.status().message());
@@ -267,6 +325,9 @@ Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& repl
 void AddGroundCommands(std::vector<Command>& t) {
   t.push_back({"ground", "[TEXT]", 0, 1000,
                {{"--boxes", "", "proposals|gt", "candidates: proposals from the map (default) or the scene's true boxes"},
+                {"--eval", "", "DIR", "instead: F1 on referring expressions made from each view of a dataset split"},
+                {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},
+                {"--scenes", "", "N", "with --eval: only the first N scenes"},
                 {"--eval-clevr", "", "DIR", "instead: accuracy on public CLEVR scenes (refexps.tsv, scenes.json, images)"}},
                "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
   t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});

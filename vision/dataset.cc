@@ -64,6 +64,10 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
     return InvalidArgument("a dataset needs at least one scene and at most as many training scenes as scenes");
   if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards)
     return InvalidArgument("shard " + std::to_string(o.shard) + " of " + std::to_string(o.shards) + " does not exist");
+  if (o.elevations < 1 || o.elevations > static_cast<int>(o.elevation_list.size()))
+    return InvalidArgument("asked for " + std::to_string(o.elevations) + " elevations of " +
+                           std::to_string(o.elevation_list.size()));
+  for (double e : o.elevation_list) ELS_RETURN_IF_ERROR(CheckView(View{o.azimuth_offset_deg, e}));
   ELS_RETURN_IF_ERROR(MakeDirectory(dir));
   ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/train"));
   ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/test"));
@@ -97,7 +101,7 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
     for (int e = 0; e < o.elevations; ++e) {
       for (int a = 0; a < o.azimuths; ++a) {
         if (o.interrupted && o.interrupted()) return Interrupted();
-        const View view{360.0 * a / o.azimuths, kDatasetElevations[e]};
+        const View view{360.0 * a / o.azimuths + o.azimuth_offset_deg, o.elevation_list[e]};
         const Camera camera = CameraForView(view, framing.target, framing.distance_m, o.width, o.height);
         ELS_RETURN_IF_ERROR(renderer->Render(scene, camera, frame));
         char stem[48];

@@ -30,7 +30,9 @@ struct DatasetOptions {
   int scenes = 1200;             // in all
   int train = 800;               // the first `train` scenes are training scenes
   int azimuths = 12;             // evenly spaced from 0 degrees
-  int elevations = 4;            // the first of 12, 20, 40, 60 degrees
+  int elevations = 4;            // the first of `elevation_list`
+  std::vector<double> elevation_list = {12, 20, 40, 60};  // degrees
+  double azimuth_offset_deg = 0;  // added to every azimuth (novel views)
   int width = 128, height = 128;
   int descriptions = 4;          // per scene
   int shard = 0, shards = 1;     // this run makes scenes s with s % shards == shard
@@ -42,8 +44,6 @@ struct DatasetOptions {
 struct DatasetSummary {
   int scenes = 0, views = 0, descriptions = 0;  // written by this run
 };
-
-inline constexpr double kDatasetElevations[] = {12, 20, 40, 60};
 
 StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOptions& options);
 

@@ -6,9 +6,11 @@
 
 #include "lang/parser.h"
 #include "vision/renderer.h"
+#include "vision/refexps.h"
 #include "vision/snapshot.h"
 #include "tests/world/test_models.h"
 #include "world/generator.h"
+#include "world/relations.h"
 
 namespace els {
 namespace {
@@ -135,6 +137,42 @@ TEST(GroundingTest, WordsAsSeenFromACameraTurnWithIt) {
   EXPECT_TRUE(g.ranked.empty() || g.ranked[0].score < 0.1);
   const Box seen = AsSeenFrom(boxes[0], *options.view);
   EXPECT_NEAR(seen.center.x(), 1.5, 1e-9);
+}
+
+// Each made-up referring expression parses, and by the relation rule only
+// its target fits it.
+TEST(RefexpsTest, EachNamesExactlyItsTarget) {
+  int relational = 0, total = 0;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    const Scene scene = GenerateScene(GeneratorOptions{}, 300 + seed).value();
+    std::vector<int> all;
+    for (size_t i = 0; i < scene.size(); ++i) all.push_back(static_cast<int>(i));
+    for (const Refexp& r : MakeRefexps(scene, all)) {
+      const DependencyTree tree = ParseUtterance(r.text).value();
+      ASSERT_EQ(tree.kind, UtteranceKind::kReferringExpression) << r.text;
+      auto fits = [&](int object, const Object& o) {
+        const Attributes& a = tree.objects[object].attributes;
+        return (a.shape.empty() || a.shape == Name(o.shape)) && (a.color.empty() || a.color == Name(o.color)) &&
+               (a.size.empty() || a.size == Name(o.size)) && (a.material.empty() || a.material == Name(o.material));
+      };
+      int matching = 0, found = -1;
+      for (size_t i = 0; i < scene.size(); ++i) {
+        bool ok = fits(0, scene.object(i));
+        for (const Relation& rel : tree.relations) {
+          bool some = false;
+          for (size_t j = 0; j < scene.size(); ++j)
+            some |= j != i && fits(1, scene.object(j)) && Holds(rel.name, scene.object(i), scene.object(j));
+          ok &= some;
+        }
+        if (ok) ++matching, found = static_cast<int>(i);
+      }
+      EXPECT_EQ(matching, 1) << r.text;
+      EXPECT_EQ(found, r.target) << r.text;
+      relational += r.relational;
+      ++total;
+    }
+  }
+  EXPECT_GT(relational, total / 4);
 }
 
 }  // namespace
