@@ -140,6 +140,7 @@ Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, R
   if (grounding.ranked.size() > 1)
     reply.Line(Format("  next best: %s %d, score %.3f", kind, grounding.ranked[1].boxes[referent] + 1,
                       grounding.ranked[1].score));
+  session.set_referent(box);
   reply.data()["found"] = true;
   reply.data()["box"] = BoxJson(box);
   reply.data()["score"] = best.score;

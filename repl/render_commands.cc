@@ -84,6 +84,7 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
       ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
       tiles.push_back(frame.rgb);
     }
+    if (session.referent()) DrawBox(tiles.back(), *session.referent(), camera, {40, 255, 40});
     labels.push_back(Format("az %g el %g", view.azimuth_deg, view.elevation_deg));
   }
   ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, labels));
@@ -117,7 +118,8 @@ void AddRenderCommands(std::vector<Command>& t) {
                {{"--views", "", "AZ,EL ...", "views to show (default 0,30 90,30 180,30 270,30)"},
                 {"--size", "", "WxH", "size of each view (default 320x240)"},
                 {"--map", "", "", "show the 3D feature map's occupied voxels instead of the scene"}},
-               "write one PNG with several labelled views of the scene (or of the map)", Snapshot});
+               "write one PNG with several labelled views of the scene (or of the map), the last grounded box in green",
+               Snapshot});
 }
 
 }  // namespace els

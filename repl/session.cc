@@ -114,6 +114,7 @@ FeatureMap& Session::map() {
 void Session::clear_map() {
   map_.reset();
   map_cameras_.clear();
+  referent_.reset();
 }
 
 StatusOr<Renderer*> Session::renderer() {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -87,6 +88,9 @@ class Session {
   const std::vector<Camera>& map_cameras() const { return map_cameras_; }
   void add_map_camera(const Camera& camera) { map_cameras_.push_back(camera); }
   void clear_map();
+  /// The box the last "ground" found, drawn by "snapshot"; cleared with the map.
+  const std::optional<Box>& referent() const { return referent_; }
+  void set_referent(std::optional<Box> box) { referent_ = box; }
   /// The learned models, each read on first call from $ELS_MODELS (by
   /// default the models/ folder of the source tree): where.json and
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
@@ -112,6 +116,7 @@ class Session {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<FeatureMap> map_;
   std::vector<Camera> map_cameras_;
+  std::optional<Box> referent_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
   std::unique_ptr<WhatModel> what_model_;

@@ -1,6 +1,7 @@
 #include "vision/snapshot.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace els {
@@ -46,6 +47,34 @@ Framing FrameMap(const FeatureMap& map, double aspect) {
       for (int x = 0; x < g.nx; ++x)
         if (map.occupied(map.Index(x, y, z))) centres.push_back(map.Center(x, y, z));
   return FramePoints(centres, aspect);
+}
+
+void DrawBox(ImageRgb8& image, const Box& box, const Camera& camera, const Eigen::Vector3i& rgb) {
+  const std::array<Eigen::Vector3d, 8> corners = box.Corners();
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  auto plot = [&](int x, int y) {
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const int u = x + dx, v = y + dy;
+        if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
+        for (int c = 0; c < 3; ++c) image.at(u, v, c) = static_cast<uint8_t>(rgb[c]);
+      }
+  };
+  for (int i = 0; i < 8; ++i)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      const int j = i | bit;
+      if (j == i) continue;
+      const Eigen::Vector3d a = X_CW * corners[i], b = X_CW * corners[j];
+      if (a.z() <= 0.05 || b.z() <= 0.05) continue;
+      const Eigen::Vector2d pa(camera.fx * a.x() / a.z() + camera.cx, camera.fy * a.y() / a.z() + camera.cy);
+      const Eigen::Vector2d pb(camera.fx * b.x() / b.z() + camera.cx, camera.fy * b.y() / b.z() + camera.cy);
+      const int steps = static_cast<int>(std::ceil((pb - pa).lpNorm<Eigen::Infinity>()));
+      if (steps > 4 * (image.width + image.height)) continue;  // far off the image
+      for (int k = 0; k <= steps; ++k) {
+        const Eigen::Vector2d p = pa + (pb - pa) * (steps ? static_cast<double>(k) / steps : 0.0);
+        plot(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+      }
+    }
 }
 
 }  // namespace els

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lang/status.h"
+#include "vision/camera.h"
 #include "vision/feature_map.h"
 #include "vision/image.h"
 #include "world/scene.h"
@@ -21,6 +22,10 @@ struct Framing {
 Framing FrameScene(const Scene& scene, double aspect);
 /// The same for the occupied voxels of a feature map.
 Framing FrameMap(const FeatureMap& map, double aspect);
+
+/// Draws the twelve edges of `box` as seen by `camera` (parts behind the
+/// camera are skipped), two pixels wide, in `rgb`.
+void DrawBox(ImageRgb8& image, const Box& box, const Camera& camera, const Eigen::Vector3i& rgb);
 
 /// Tiles of equal size in a grid of ceil(sqrt(n)) columns, each with its
 /// label written in its top-left corner (OpenCV).

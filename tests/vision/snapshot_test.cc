@@ -34,5 +34,21 @@ TEST(SnapshotTest, FramingCentresOnTheObjects) {
   EXPECT_GT(f.distance_m, 2);
 }
 
+TEST(DrawBoxTest, EdgesLandOnTheProjectedCorners) {
+  const Camera camera = CameraForView({30, 40}, Eigen::Vector3d::Zero(), 10, 160, 120);
+  ImageRgb8 image(160, 120, 3, 0);
+  const Box box{{0.5, -0.2, 0.35}, {0.35, 0.35, 0.35}, 0.3};
+  DrawBox(image, box, camera, {40, 255, 40});
+  int green = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 160; ++x) green += image.at(x, y, 1) == 255;
+  EXPECT_GT(green, 100);
+  for (const Eigen::Vector3d& corner : box.Corners()) {
+    const Eigen::Vector3d p = camera.Project(corner);
+    EXPECT_EQ(image.at(static_cast<int>(p.x()), static_cast<int>(p.y()), 1), 255);
+  }
+  EXPECT_EQ(image.at(2, 2, 1), 0);  // far from the box
+}
+
 }  // namespace
 }  // namespace els
