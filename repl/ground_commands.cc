@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "lang/file.h"
@@ -246,6 +247,61 @@ Status What(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
+// View invariance: the same object's crop from two views 180 degrees
+// apart (same elevation, each view fused alone), compared by cosine
+// similarity -- of the raw crop features and of D_A's word probabilities --
+// against the same for two different objects.
+Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& views, Reply& reply) {
+  double same[2] = {0, 0}, other[2] = {0, 0};
+  int n_same = 0, n_other = 0;
+  auto cosine = [](const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
+    return static_cast<double>(a.dot(b) / std::max(1e-9f, a.norm() * b.norm()));
+  };
+  auto words = [&what](const Eigen::VectorXf& f) {
+    const std::vector<std::string> all = what.Words();
+    Eigen::VectorXf p(static_cast<int>(all.size()));
+    for (size_t w = 0; w < all.size(); ++w) p[static_cast<int>(w)] = static_cast<float>(what.WordProbability(all[w], f).value());
+    return p;
+  };
+  FeatureMap a_map, b_map;
+  for (const ViewFiles& a : views) {
+    // The partner: azimuth + 180 at the same elevation, in the same scene.
+    const int azimuth = std::atoi(a.stem.c_str() + 2);
+    if (azimuth >= 180) continue;
+    char partner[32];
+    std::snprintf(partner, sizeof partner, "az%03d%s", azimuth + 180, a.stem.c_str() + 5);
+    const ViewFiles b{a.scene_dir, partner};
+    if (!std::filesystem::exists(b.scene_dir + "/" + b.stem + "_camera.json")) continue;
+    ELS_ASSIGN_OR_RETURN(va, LoadView(a));
+    ELS_ASSIGN_OR_RETURN(vb, LoadView(b));
+    a_map.Clear();
+    b_map.Clear();
+    ELS_RETURN_IF_ERROR(a_map.Fuse(va.rgb, va.depth, va.camera.camera));
+    ELS_RETURN_IF_ERROR(b_map.Fuse(vb.rgb, vb.depth, vb.camera.camera));
+    const std::vector<int> in_a = va.Visible(), in_b = vb.Visible();
+    std::vector<int> both;
+    for (int i : in_a)
+      if (std::find(in_b.begin(), in_b.end(), i) != in_b.end()) both.push_back(i);
+    for (int i : both)
+      for (int j : both) {
+        const Eigen::VectorXf fa = CropFeatures(a_map, va.scene.object(i).box);
+        const Eigen::VectorXf fb = CropFeatures(b_map, va.scene.object(j).box);
+        double* into = i == j ? same : other;
+        into[0] += cosine(fa, fb);
+        into[1] += cosine(words(fa), words(fb));
+        (i == j ? n_same : n_other) += 1;
+      }
+  }
+  if (n_same == 0) return Status::Ok();
+  reply.Line(Format("  view invariance, views 180 degrees apart: cosine of crop features %.3f for the same object, "
+                    "%.3f for different ones; of D_A's word probabilities %.3f and %.3f (%d objects)",
+                    same[0] / n_same, n_other ? other[0] / n_other : 0.0, same[1] / n_same,
+                    n_other ? other[1] / n_other : 0.0, n_same));
+  reply.data()["invariance"] = {{"features_same", same[0] / n_same}, {"features_other", n_other ? other[0] / n_other : 0.0},
+                                {"words_same", same[1] / n_same}, {"words_other", n_other ? other[1] / n_other : 0.0}};
+  return Status::Ok();
+}
+
 // Referential detection on a dataset split: referring expressions made from
 // each view's true scene, grounded in that view alone; right when the box
 // has a 3D IoU of 0.5 or more with the target's. Ambiguous or empty answers
@@ -297,7 +353,7 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
   }
   reply.Line(Format("referential detection in 3D from %s, one view each: %zu views of %s", from, views.size(),
                     split.c_str()));
-  return Status::Ok();
+  return MeasureInvariance(*what, views, reply);
 }
 
 Status GroundCommand(Session& session, const Args& args, Reply& reply) {
