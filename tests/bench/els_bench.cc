@@ -105,6 +105,20 @@ void BM_SessionGround(benchmark::State& state) {
 }
 BENCHMARK(BM_SessionGround)->Unit(benchmark::kMillisecond);
 
+// The whole "load rgbd" command on a 320x240 view into the session's map:
+// reading two PNGs and the camera file, fusing, counting for the reply.
+void BM_SessionLoadRgbd(benchmark::State& state) {
+  const std::string dir = std::filesystem::temp_directory_path() / "els_bench_load";
+  std::filesystem::create_directories(dir);
+  Session session(SessionOptions{});
+  const std::string load = "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json";
+  for (const std::string& line : {std::string("scene generate --seed 7"), "render --view 30,40 --size 320x240 -o " + dir + "/v", load})
+    if (!session.Run(line).ok()) state.SkipWithError(("failed: " + line).c_str());
+  for (auto _ : state) benchmark::DoNotOptimize(session.Run(load));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_SessionLoadRgbd)->Unit(benchmark::kMillisecond);
+
 void BM_Parse30Words(benchmark::State& state) {
   const char* text =
       "a large red metal cube is to the left of a small blue rubber sphere and behind a green cylinder, "
