@@ -43,6 +43,51 @@ std::vector<std::string> Attribute(const Attributes& a) {
   return words;
 }
 
+// Colour statistics of a set of sRGB colours in [0, 1], written to out[0..12).
+void ColourStatistics(const std::vector<Eigen::Vector3d>& colours, float* out) {
+  if (colours.empty()) return;
+  const double n = static_cast<double>(colours.size());
+  double bright_sum = 0, bright_square = 0, saturation = 0, highlights = 0, whites = 0, top_bright = 0;
+  std::vector<float> brightness;
+  Eigen::Vector3d rgb = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& c : colours) {
+    const double b = c.mean(), top = c.maxCoeff();
+    rgb += c;
+    bright_sum += b;
+    bright_square += b * b;
+    saturation += top > 1e-6 ? (top - c.minCoeff()) / top : 0;
+    highlights += top > 0.9;
+    whites += c.minCoeff() > 0.75;
+    top_bright = std::max(top_bright, b);
+    brightness.push_back(static_cast<float>(b));
+  }
+  rgb /= n;
+  const double b = bright_sum / n;
+  const double spread = std::sqrt(std::max(0.0, bright_square / n - b * b));
+  std::nth_element(brightness.begin(), brightness.begin() + brightness.size() / 2, brightness.end());
+  const double median = brightness[brightness.size() / 2];
+  double glints = 0;
+  for (float v : brightness) glints += v > 1.5 * median + 0.05;
+  // Hue, saturation and value of the mean colour: hue carries over to
+  // other renderers and lighting much better than the raw values do.
+  const double top = rgb.maxCoeff(), low = rgb.minCoeff(), sat = top > 1e-6 ? (top - low) / top : 0;
+  double hue = 0;
+  if (top - low > 1e-6) {
+    if (top == rgb.x()) hue = (rgb.y() - rgb.z()) / (top - low);
+    else if (top == rgb.y()) hue = 2 + (rgb.z() - rgb.x()) / (top - low);
+    else hue = 4 + (rgb.x() - rgb.y()) / (top - low);
+  }
+  hue *= std::numbers::pi / 3;
+  const float colour[kColourFeatures] = {
+      static_cast<float>(sat * std::cos(hue)), static_cast<float>(sat * std::sin(hue)),
+      static_cast<float>(std::cos(hue)),       static_cast<float>(std::sin(hue)),
+      static_cast<float>(sat),                 static_cast<float>(top),
+      static_cast<float>(saturation / n),      static_cast<float>(spread),
+      static_cast<float>(highlights / n),      static_cast<float>(spread / (b + 1e-3)),
+      static_cast<float>(glints / n + whites / n), static_cast<float>(top_bright - b)};
+  std::copy(colour, colour + kColourFeatures, out);
+}
+
 std::vector<std::string> Words(const Object& o) {
   return {std::string(Name(o.color)), std::string(Name(o.shape)), std::string(Name(o.size)),
           std::string(Name(o.material))};
@@ -101,9 +146,7 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
       }
   // Colour of the occupied voxels inside the box.
   const double reach = box.half_extents.head<2>().norm();
-  double n = 0, bright_sum = 0, bright_square = 0, saturation = 0, highlights = 0, whites = 0, top_bright = 0;
-  std::vector<float> brightness;
-  Eigen::Vector3d rgb = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> colours;
   const int x0 = std::max(0, static_cast<int>((box.center.x() - reach - g.min_corner.x()) / g.voxel_m));
   const int x1 = std::min(g.nx - 1, static_cast<int>((box.center.x() + reach - g.min_corner.x()) / g.voxel_m));
   const int y0 = std::max(0, static_cast<int>((box.center.y() - reach - g.min_corner.y()) / g.voxel_m));
@@ -116,45 +159,9 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
         if (!map.occupied(i)) continue;
         const Eigen::Vector3d d = map.Center(x, y, z) - box.center;
         if (std::abs(d.dot(ax)) > box.half_extents.x() || std::abs(d.dot(ay)) > box.half_extents.y()) continue;
-        const Eigen::Vector3d c = map.color(i).cast<double>();
-        const double b = c.mean(), top = c.maxCoeff();
-        rgb += c;
-        bright_sum += b;
-        bright_square += b * b;
-        saturation += top > 1e-6 ? (top - c.minCoeff()) / top : 0;
-        highlights += top > 0.9;
-        whites += c.minCoeff() > 0.75;
-        top_bright = std::max(top_bright, b);
-        brightness.push_back(static_cast<float>(b));
-        ++n;
+        colours.push_back(map.color(i).cast<double>());
       }
-  if (n > 0) {
-    rgb /= n;
-    const double b = bright_sum / n;
-    const double spread = std::sqrt(std::max(0.0, bright_square / n - b * b));
-    std::nth_element(brightness.begin(), brightness.begin() + brightness.size() / 2, brightness.end());
-    const double median = brightness[brightness.size() / 2];
-    double glints = 0;
-    for (float v : brightness) glints += v > 1.5 * median + 0.05;
-    // Hue, saturation and value of the mean colour: hue carries over to
-    // other renderers and lighting much better than the raw values do.
-    const double top = rgb.maxCoeff(), low = rgb.minCoeff(), sat = top > 1e-6 ? (top - low) / top : 0;
-    double hue = 0;
-    if (top - low > 1e-6) {
-      if (top == rgb.x()) hue = (rgb.y() - rgb.z()) / (top - low);
-      else if (top == rgb.y()) hue = 2 + (rgb.z() - rgb.x()) / (top - low);
-      else hue = 4 + (rgb.x() - rgb.y()) / (top - low);
-    }
-    hue *= std::numbers::pi / 3;
-    const float colour[kColourFeatures] = {
-        static_cast<float>(sat * std::cos(hue)), static_cast<float>(sat * std::sin(hue)),
-        static_cast<float>(std::cos(hue)),       static_cast<float>(std::sin(hue)),
-        static_cast<float>(sat),                 static_cast<float>(top),
-        static_cast<float>(saturation / n),      static_cast<float>(spread),
-        static_cast<float>(highlights / n),      static_cast<float>(spread / (b + 1e-3)),
-        static_cast<float>(glints / n + whites / n), static_cast<float>(top_bright - b)};
-    for (int k = 0; k < kColourFeatures; ++k) f[2 * kCells + k] = colour[k];
-  }
+  ColourStatistics(colours, f.data() + 2 * kCells);
   f[2 * kCells + kColourFeatures] = static_cast<float>(box.half_extents.z());
   f[2 * kCells + kColourFeatures + 1] = static_cast<float>(box.half_extents.z() * box.half_extents.z());
   return f;
