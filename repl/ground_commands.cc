@@ -9,6 +9,8 @@
 #include "lang/parser.h"
 #include "repl/command.h"
 #include "vision/dataset.h"
+#include "vision/detection_eval.h"
+#include "vision/flat_space.h"
 #include "vision/feature_map.h"
 #include "vision/grounding.h"
 #include "vision/image_io.h"
@@ -23,7 +25,8 @@ namespace els {
 namespace {
 
 StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::string& split,
-                                                 const std::vector<std::string>& stems, int scenes, uint64_t seed) {
+                                                 const std::vector<std::string>& stems, int scenes, uint64_t seed,
+                                                 bool flat) {
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, stems, scenes));
   Rng rng(seed);
   FeatureMap map;
@@ -34,22 +37,27 @@ StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::st
     ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
     map.Clear();
     ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
-    AddViewExamples(view.scene, view.Visible(), map, rng, examples);
+    if (flat) {
+      AddImageExamples(view.scene, view.Visible(), map, view.rgb, view.camera.camera, rng, examples);
+    } else {
+      AddViewExamples(view.scene, view.Visible(), map, rng, examples);
+    }
   }
   return examples;
 }
 
 Status TrainWhat(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
-  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", "what.json"));
+  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "what2d.json" : "what.json"));
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
   ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
   const std::vector<std::string> stems = args.Values("--views");
-  ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed));
+  ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed, flat));
   ELS_ASSIGN_OR_RETURN(model, WhatModel::Train(train, WhatTrainingOptions{}));
-  reply.Line(Format("trained D_A on %zu crops of %s/train", train.size(), data.c_str()));
+  reply.Line(Format("trained %s D_A on %zu crops of %s/train", flat ? "2D" : "3D", train.size(), data.c_str()));
   StatusOr<std::vector<WhatExample>> test =
-      SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1);
+      SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1, flat);
   nlohmann::json accuracy = nlohmann::json::object();
   if (test.ok()) {
     for (const std::string& word : model.Words()) {
@@ -83,13 +91,13 @@ nlohmann::json BoxJson(const Box& b) {
 
 std::string Phrase(const DependencyTree& tree, int object) { return tree.objects[object].attributes.Describe(); }
 
-Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, Reply& reply) {
+Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, bool flat, Reply& reply) {
   if (tree.kind != UtteranceKind::kReferringExpression)
     return InvalidArgument("only a referring expression (\"the ... \") can be grounded");
   const FeatureMap& map = session.map();
   if (map.views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
-  ELS_ASSIGN_OR_RETURN(what, session.what_model());
-  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ELS_ASSIGN_OR_RETURN(what, session.what_model(flat));
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
   std::vector<Box> candidates;
   if (gt_boxes) {
     for (const Object& o : session.scene().objects()) candidates.push_back(o.box);
@@ -102,7 +110,12 @@ Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, R
     if (session.map_cameras().empty()) return FailedPrecondition("\"set frame camera\" needs a loaded view");
     options.view = session.map_cameras().back();
   }
-  ELS_ASSIGN_OR_RETURN(grounding, Ground(tree, candidates, map, *what, *where, options));
+  std::vector<Box> rects;
+  StatusOr<Grounding> found =
+      flat ? GroundInImage(tree, candidates, session.map_cameras().back(), session.map_image(), *what, *where, rects)
+           : Ground(tree, candidates, map, *what, *where, options);
+  ELS_RETURN_IF_ERROR(found.status());
+  const Grounding& grounding = *found;
   const char* kind = gt_boxes ? "scene object" : "proposal";
   const int referent = grounding.referent;
   if (grounding.ranked.empty()) {
@@ -132,18 +145,28 @@ Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, R
     return Status::Ok();
   }
   const Box& box = candidates[best.boxes[referent]];
-  reply.Line(Format("\"%s\" is %s %d, score %.3f", Phrase(tree, referent).c_str(), kind, best.boxes[referent] + 1,
-                    best.score));
-  reply.Line(Format("  box: centre %.3f %.3f %.3f, size %.3f %.3f %.3f, yaw %.1f (world frame)", box.center.x(),
-                    box.center.y(), box.center.z(), 2 * box.half_extents.x(), 2 * box.half_extents.y(),
-                    2 * box.half_extents.z(), box.yaw_rad * 180 / M_PI));
+  reply.Line(Format("\"%s\" is %s %d, score %.3f%s", Phrase(tree, referent).c_str(), kind, best.boxes[referent] + 1,
+                    best.score, flat ? " (2D baseline)" : ""));
+  if (flat) {
+    const Box& rect = rects[best.boxes[referent]];
+    reply.Line(Format("  rectangle: centre %.1f %.1f, size %.1f %.1f (pixels of the last loaded view)", rect.center.x(),
+                      rect.center.y(), 2 * rect.half_extents.x(), 2 * rect.half_extents.y()));
+    reply.data()["rect"] = {{"center", {rect.center.x(), rect.center.y()}},
+                            {"size", {2 * rect.half_extents.x(), 2 * rect.half_extents.y()}}};
+  } else {
+    reply.Line(Format("  box: centre %.3f %.3f %.3f, size %.3f %.3f %.3f, yaw %.1f (world frame)", box.center.x(),
+                      box.center.y(), box.center.z(), 2 * box.half_extents.x(), 2 * box.half_extents.y(),
+                      2 * box.half_extents.z(), box.yaw_rad * 180 / M_PI));
+  }
   describe(best);
   if (grounding.ranked.size() > 1)
     reply.Line(Format("  next best: %s %d, score %.3f", kind, grounding.ranked[1].boxes[referent] + 1,
                       grounding.ranked[1].score));
-  session.set_referent(box);
+  if (!flat) {
+    session.set_referent(box);
+    reply.data()["box"] = BoxJson(box);
+  }
   reply.data()["found"] = true;
-  reply.data()["box"] = BoxJson(box);
   reply.data()["score"] = best.score;
   reply.data()["index"] = best.boxes[referent] + 1;
   return Status::Ok();
@@ -306,9 +329,10 @@ Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& vi
 // each view's true scene, grounded in that view alone; right when the box
 // has a 3D IoU of 0.5 or more with the target's. Ambiguous or empty answers
 // count as none given.
-Status EvaluateGrounding(Session& session, const Args& args, const std::string& split, bool gt_boxes, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(what, session.what_model());
-  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+Status EvaluateGrounding(Session& session, const Args& args, const std::string& split, bool gt_boxes, bool flat,
+                         Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(what, session.what_model(flat));
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
   ELS_ASSIGN_OR_RETURN(limit, args.Int("--scenes", 1000000, 1, 1000000));
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, args.Values("--views"), static_cast<int>(limit)));
   struct Tally {
@@ -330,12 +354,20 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
     }
     for (const Refexp& refexp : MakeRefexps(view.scene, view.Visible())) {
       ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(refexp.text));
-      ELS_ASSIGN_OR_RETURN(grounding, Ground(tree, candidates, map, *what, *where, GroundingOptions{}));
+      std::vector<Box> rects;
+      StatusOr<Grounding> found =
+          flat ? GroundInImage(tree, candidates, view.camera.camera, view.rgb, *what, *where, rects)
+               : Ground(tree, candidates, map, *what, *where, GroundingOptions{});
+      ELS_RETURN_IF_ERROR(found.status());
+      const Grounding& grounding = *found;
       Tally& t = kinds[refexp.relational];
       ++t.total;
       if (grounding.ranked.empty() || grounding.ambiguous) continue;
       ++t.answered;
-      t.right += Iou3d(candidates[grounding.ranked[0].boxes[grounding.referent]], view.scene.object(refexp.target).box) >= 0.5;
+      const int chosen = grounding.ranked[0].boxes[grounding.referent];
+      const Box& target = view.scene.object(refexp.target).box;
+      t.right += flat ? Iou2d(rects[chosen], ImageRect(target, view.camera.camera)) >= 0.5
+                      : Iou3d(candidates[chosen], target) >= 0.5;
     }
   }
   auto f1 = [](const Tally& t) {
@@ -344,6 +376,7 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
   };
   const Tally all{kinds[0].total + kinds[1].total, kinds[0].answered + kinds[1].answered, kinds[0].right + kinds[1].right};
   const char* from = gt_boxes ? "true boxes" : "proposals";
+  const char* space = flat ? "2D (the baseline; right: 2D IoU of 0.5)" : "3D";
   for (int k = 0; k < 3; ++k) {
     const Tally& t = k < 2 ? kinds[k] : all;
     const auto [p, r, f] = f1(t);
@@ -351,9 +384,9 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
     reply.Line(Format("  %-10s F1 %.3f (precision %.3f, recall %.3f) over %d expressions", name, f, p, r, t.total));
     reply.data()[name] = {{"f1", f}, {"precision", p}, {"recall", r}, {"expressions", t.total}};
   }
-  reply.Line(Format("referential detection in 3D from %s, one view each: %zu views of %s", from, views.size(),
+  reply.Line(Format("referential detection in %s from %s, one view each: %zu views of %s", space, from, views.size(),
                     split.c_str()));
-  return MeasureInvariance(*what, views, reply);
+  return flat ? Status::Ok() : MeasureInvariance(*what, views, reply);
 }
 
 Status GroundCommand(Session& session, const Args& args, Reply& reply) {
@@ -362,21 +395,25 @@ Status GroundCommand(Session& session, const Args& args, Reply& reply) {
   const std::string text = JoinedPositional(args);
   if (!clevr.empty() || !split.empty()) {
     if (!text.empty()) return args.Error("takes either a referring expression or --eval/--eval-clevr DIR, not both");
-    if (!clevr.empty()) return EvaluateClevr(session, clevr, reply);
+    if (!clevr.empty()) {
+      if (args.Has("--space")) return args.Error("--eval-clevr grounds in 3D only");
+      return EvaluateClevr(session, clevr, reply);
+    }
   }
   ELS_ASSIGN_OR_RETURN(boxes, args.Text("--boxes", "proposals"));
   if (boxes != "proposals" && boxes != "gt") return args.Error("--boxes is \"proposals\" or \"gt\", got \"" + boxes + "\"");
-  if (!split.empty()) return EvaluateGrounding(session, args, split, boxes == "gt", reply);
+  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
+  if (!split.empty()) return EvaluateGrounding(session, args, split, boxes == "gt", flat, reply);
   if (text.empty()) return args.Error("needs a referring expression, or --eval-clevr DIR");
   StatusOr<DependencyTree> tree = ParseUtterance(text);
   if (!tree.ok()) return Status(tree.status().code(), "ground: " + tree.status().message());
-  return GroundTree(session, *tree, boxes == "gt", reply);
+  return GroundTree(session, *tree, boxes == "gt", flat, reply);
 }
 
 }  // namespace
 
 Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& reply) {
-  return GroundTree(session, tree, false, reply);
+  return GroundTree(session, tree, false, false, reply);
 }
 
 void AddGroundCommands(std::vector<Command>& t) {
@@ -385,7 +422,8 @@ void AddGroundCommands(std::vector<Command>& t) {
                 {"--eval", "", "DIR", "instead: F1 on referring expressions made from each view of a dataset split"},
                 {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "with --eval: only the first N scenes"},
-                {"--eval-clevr", "", "DIR", "instead: accuracy on public CLEVR scenes (refexps.tsv, scenes.json, images)"}},
+                {"--eval-clevr", "", "DIR", "instead: accuracy on public CLEVR scenes (refexps.tsv, scenes.json, images)"},
+                kSpaceFlag},
                "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
   t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});
   t.push_back({"train what", "", 0, 0,
@@ -393,7 +431,8 @@ void AddGroundCommands(std::vector<Command>& t) {
                 {"--output", "-o", "FILE", "where to write the model (default what.json)"},
                 {"--views", "", "STEM ...", "only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "only the first N scenes of each split"},
-                {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"}},
+                {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"},
+                kSpaceFlag},
                "train the what detector D_A on crops of the map (true boxes, proposals); print its test accuracy per word",
                TrainWhat});
 }

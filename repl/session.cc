@@ -114,6 +114,7 @@ FeatureMap& Session::map() {
 void Session::clear_map() {
   map_.reset();
   map_cameras_.clear();
+  map_image_ = ImageRgb8();
   referent_.reset();
 }
 
@@ -147,7 +148,9 @@ StatusOr<const WhereModel*> Session::where_model(bool flat) {
   return LoadModel(where_models_[flat], flat ? "where2d.json" : "where.json");
 }
 
-StatusOr<const WhatModel*> Session::what_model() { return LoadModel(what_model_, "what.json"); }
+StatusOr<const WhatModel*> Session::what_model(bool flat) {
+  return LoadModel(what_models_[flat], flat ? "what2d.json" : "what.json");
+}
 
 StatusOr<const SizeModel*> Session::size_model(bool flat) {
   return LoadModel(size_models_[flat], flat ? "size2d.json" : "size.json");

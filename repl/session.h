@@ -19,6 +19,7 @@
 #include "lang/status.h"
 #include "repl/args.h"
 #include "vision/camera.h"
+#include "vision/image.h"
 #include "world/scene.h"
 
 namespace els {
@@ -87,6 +88,9 @@ class Session {
   FeatureMap& map();
   const std::vector<Camera>& map_cameras() const { return map_cameras_; }
   void add_map_camera(const Camera& camera) { map_cameras_.push_back(camera); }
+  /// The colour image of the last loaded view (the 2D baseline grounds in it).
+  const ImageRgb8& map_image() const { return map_image_; }
+  void set_map_image(ImageRgb8 image) { map_image_ = std::move(image); }
   void clear_map();
   /// The box the last "ground" found, drawn by "snapshot"; cleared with the map.
   const std::optional<Box>& referent() const { return referent_; }
@@ -96,8 +100,8 @@ class Session {
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
   StatusOr<const WhereModel*> where_model(bool flat = false);
   StatusOr<const SizeModel*> size_model(bool flat = false);
-  /// The what detector D_A, from what.json.
-  StatusOr<const WhatModel*> what_model();
+  /// The what detector D_A, from what.json (what2d.json: the 2D baseline's).
+  StatusOr<const WhatModel*> what_model(bool flat = false);
   int source_depth() const { return source_depth_; }
   /// Reports progress `done` of `total` of a long command: every step on a
   /// progress bar, else a plain line at each tenth.
@@ -116,10 +120,11 @@ class Session {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<FeatureMap> map_;
   std::vector<Camera> map_cameras_;
+  ImageRgb8 map_image_;
   std::optional<Box> referent_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
-  std::unique_ptr<WhatModel> what_model_;
+  std::unique_ptr<WhatModel> what_models_[2];
   static std::atomic<bool> interrupted_;
 };
 

@@ -51,6 +51,13 @@ std::vector<WhereExample> FlatPairExamples(const Scene& scene) {
   return examples;
 }
 
+Box FlatFromPixels(const Box& rect, const Camera& camera) {
+  Box flat;
+  flat.center = {(rect.center.x() - camera.cx) / camera.fx * kDistance, -(rect.center.y() - camera.cy) / camera.fy * kDistance, 0};
+  flat.half_extents = {rect.half_extents.x() / camera.fx * kDistance, rect.half_extents.y() / camera.fy * kDistance, 0};
+  return flat;
+}
+
 double Iou2d(const Box& a, const Box& b) {
   const Eigen::Vector2d low = (a.center - a.half_extents).head<2>().cwiseMax((b.center - b.half_extents).head<2>());
   const Eigen::Vector2d high = (a.center + a.half_extents).head<2>().cwiseMin((b.center + b.half_extents).head<2>());

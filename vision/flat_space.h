@@ -35,6 +35,11 @@ Scene FlatScene(const Scene& scene);
 /// PairExamples(scene) with flat boxes: the labels stay those of 3D.
 std::vector<WhereExample> FlatPairExamples(const Scene& scene);
 
+/// A rectangle in `camera`'s image (pixels, as ImageRect gives) in the flat
+/// boxes' units: metres of the image plane 12 m from the camera, y up. The
+/// 2D grounding baseline compares these with the 2D D_S.
+Box FlatFromPixels(const Box& rect, const Camera& camera);
+
 /// Intersection over union of two flat boxes' rectangles.
 double Iou2d(const Box& a, const Box& b);
 

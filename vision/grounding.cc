@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "vision/detection_eval.h"
+#include "vision/flat_space.h"
+
 namespace els {
 
 Box AsSeenFrom(const Box& box, const Camera& camera) {
@@ -15,8 +18,33 @@ Box AsSeenFrom(const Box& box, const Camera& camera) {
   return turned;
 }
 
+StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<Box>& candidates, const Camera& camera,
+                                  const ImageRgb8& rgb, const WhatModel& what, const WhereModel& where,
+                                  std::vector<Box>& rects) {
+  if (rgb.width != camera.width || rgb.height != camera.height)
+    return InvalidArgument("the image does not match the camera");
+  rects.clear();
+  std::vector<Box> flat;
+  std::vector<Eigen::VectorXf> features;
+  for (const Box& box : candidates) {
+    rects.push_back(ImageRect(box, camera));
+    flat.push_back(FlatFromPixels(rects.back(), camera));
+    features.push_back(ImageCropFeatures(rgb, rects.back()));
+  }
+  return Ground(tree, flat, features, what, where, GroundingOptions{});
+}
+
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates, const FeatureMap& map,
                            const WhatModel& what, const WhereModel& where, const GroundingOptions& options) {
+  std::vector<Eigen::VectorXf> features;
+  for (const Box& box : candidates) features.push_back(CropFeatures(map, box));
+  return Ground(tree, candidates, features, what, where, options);
+}
+
+StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates,
+                           const std::vector<Eigen::VectorXf>& features, const WhatModel& what, const WhereModel& where,
+                           const GroundingOptions& options) {
+  if (features.size() != candidates.size()) return InvalidArgument("one feature vector per candidate");
   if (tree.kind != UtteranceKind::kReferringExpression)
     return InvalidArgument("only a referring expression can be grounded");
   const int k = static_cast<int>(tree.objects.size()), n = static_cast<int>(candidates.size());
@@ -25,9 +53,8 @@ StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& c
   // Unary scores, objects x candidates.
   std::vector<std::vector<double>> unary(static_cast<size_t>(k), std::vector<double>(static_cast<size_t>(n)));
   for (int j = 0; j < n; ++j) {
-    const Eigen::VectorXf features = CropFeatures(map, candidates[j]);
     for (int o = 0; o < k; ++o) {
-      ELS_ASSIGN_OR_RETURN(p, what.Score(tree.objects[o].attributes, features));
+      ELS_ASSIGN_OR_RETURN(p, what.Score(tree.objects[o].attributes, features[j]));
       unary[o][j] = p;
     }
   }

@@ -22,6 +22,7 @@
 #include "lang/status.h"
 #include "vision/camera.h"
 #include "vision/feature_map.h"
+#include "vision/image.h"
 #include "vision/what_model.h"
 #include "world/box.h"
 #include "world/where_model.h"
@@ -52,6 +53,20 @@ struct Grounding {
 
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates, const FeatureMap& map,
                            const WhatModel& what, const WhereModel& where, const GroundingOptions& options);
+
+/// The same with the candidates' D_A features given: the 2D baseline grounds
+/// image rectangles (their image-crop features, a 2D D_S over them).
+StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates,
+                           const std::vector<Eigen::VectorXf>& features, const WhatModel& what, const WhereModel& where,
+                           const GroundingOptions& options);
+
+/// The 2D baseline (after Hu et al.'s modular network, as in the paper): the
+/// candidates' rectangles in `camera`'s image (`rects`, pixels), scored by a
+/// 2D D_A on image crops of `rgb` and a 2D D_S on the rectangles in the flat
+/// boxes' units (vision/flat_space.h).
+StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<Box>& candidates, const Camera& camera,
+                                  const ImageRgb8& rgb, const WhatModel& what, const WhereModel& where,
+                                  std::vector<Box>& rects);
 
 /// The boxes turned about z so that `camera`'s view direction, projected on
 /// the ground, becomes +y (the reference viewer's): words "as seen".

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "vision/detection_eval.h"
+#include "vision/flat_space.h"
 #include "vision/proposals.h"
 #include "world/attributes.h"
 #include "world/intersection.h"
@@ -115,6 +117,29 @@ void AddViewExamples(const Scene& scene, const std::vector<int>& visible, const 
   }
 }
 
+void AddImageExamples(const Scene& scene, const std::vector<int>& visible, const FeatureMap& map, const ImageRgb8& rgb,
+                      const Camera& camera, Rng& rng, std::vector<WhatExample>& out) {
+  std::vector<Box> rects;
+  for (int i : visible) {
+    rects.push_back(ImageRect(scene.object(i).box, camera));
+    out.push_back({ImageCropFeatures(rgb, rects.back()), Words(scene.object(i))});
+  }
+  for (const Proposal& p : ProposeBoxes(map)) {
+    const Box rect = ImageRect(p.box, camera);
+    std::vector<std::string> words;
+    for (size_t k = 0; k < visible.size(); ++k)
+      if (Iou2d(rect, rects[k]) >= 0.5) words = Words(scene.object(visible[k]));
+    out.push_back({ImageCropFeatures(rgb, rect), words});
+  }
+  for (int e = 0, tries = 0; e < 2 && tries < 50; ++tries) {
+    const double w = rng.Uniform(8, 40), h = rng.Uniform(8, 40);
+    const Box empty{{rng.Uniform(w, camera.width - w), rng.Uniform(h, camera.height - h), 0}, {w, h, 0}, 0};
+    if (std::any_of(rects.begin(), rects.end(), [&empty](const Box& r) { return Iou2d(empty, r) > 0; })) continue;
+    out.push_back({ImageCropFeatures(rgb, empty), {}});
+    ++e;
+  }
+}
+
 Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
   Eigen::VectorXf f = Eigen::VectorXf::Zero(kFeatures);
   const MapGrid& g = map.grid();
@@ -164,6 +189,48 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
   ColourStatistics(colours, f.data() + 2 * kCells);
   f[2 * kCells + kColourFeatures] = static_cast<float>(box.half_extents.z());
   f[2 * kCells + kColourFeatures + 1] = static_cast<float>(box.half_extents.z() * box.half_extents.z());
+  return f;
+}
+
+Eigen::VectorXf ImageCropFeatures(const ImageRgb8& image, const Box& rect) {
+  Eigen::VectorXf f = Eigen::VectorXf::Zero(kFeatures);
+  const int u0 = std::clamp(static_cast<int>(rect.center.x() - rect.half_extents.x()), 0, image.width - 1);
+  const int u1 = std::clamp(static_cast<int>(rect.center.x() + rect.half_extents.x()), 0, image.width - 1);
+  const int v0 = std::clamp(static_cast<int>(rect.center.y() - rect.half_extents.y()), 0, image.height - 1);
+  const int v1 = std::clamp(static_cast<int>(rect.center.y() + rect.half_extents.y()), 0, image.height - 1);
+  auto pixel = [&image](int u, int v) -> Eigen::Vector3d {
+    return Eigen::Vector3d(image.at(u, v, 0), image.at(u, v, 1), image.at(u, v, 2)) / 255.0;
+  };
+  // The background: the median of the border's pixels, channel by channel.
+  std::vector<double> border[3];
+  for (int u = u0; u <= u1; ++u)
+    for (int v : {v0, v1})
+      for (int c = 0; c < 3; ++c) border[c].push_back(pixel(u, v)[c]);
+  for (int v = v0; v <= v1; ++v)
+    for (int u : {u0, u1})
+      for (int c = 0; c < 3; ++c) border[c].push_back(pixel(u, v)[c]);
+  Eigen::Vector3d background;
+  for (int c = 0; c < 3; ++c) {
+    std::nth_element(border[c].begin(), border[c].begin() + border[c].size() / 2, border[c].end());
+    background[c] = border[c][border[c].size() / 2];
+  }
+  constexpr int kGrid = 16;
+  std::vector<Eigen::Vector3d> foreground;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const Eigen::Vector3d c = pixel(u, v);
+      const bool object = (c - background).cwiseAbs().maxCoeff() > 0.08;
+      const int gx = std::min(kGrid - 1, (u - u0) * kGrid / std::max(1, u1 - u0 + 1));
+      const int gy = std::min(kGrid - 1, (v - v0) * kGrid / std::max(1, v1 - v0 + 1));
+      const double area = static_cast<double>(kGrid * kGrid) / ((u1 - u0 + 1) * (v1 - v0 + 1));
+      f[gy * kGrid + gx] += static_cast<float>(object * area);
+      f[kGrid * kGrid + gy * kGrid + gx] += static_cast<float>(c.mean() * area);
+      if (object) foreground.push_back(c);
+    }
+  ColourStatistics(foreground, f.data() + 2 * kCells);
+  const double height = 2 * rect.half_extents.y() / image.height;
+  f[2 * kCells + kColourFeatures] = static_cast<float>(height);
+  f[2 * kCells + kColourFeatures + 1] = static_cast<float>(height * height);
   return f;
 }
 

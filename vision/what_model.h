@@ -24,7 +24,9 @@
 
 #include "lang/dependency_tree.h"
 #include "lang/status.h"
+#include "vision/camera.h"
 #include "vision/feature_map.h"
+#include "vision/image.h"
 #include "world/box.h"
 #include "world/random.h"
 #include "world/scene.h"
@@ -36,6 +38,13 @@ inline constexpr int kCropCells = 8;
 /// The features of `box`'s crop of `map`.
 Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box);
 
+/// The 2D baseline's features of an image rectangle (a flat box in pixels,
+/// see ImageRect), in the same layout: a 16x16 grid of foreground (pixels
+/// unlike the rectangle's border) and brightness in the cells' first half,
+/// the colour statistics of the foreground pixels, the rectangle's height
+/// as a fraction of the image's.
+Eigen::VectorXf ImageCropFeatures(const ImageRgb8& image, const Box& rect);
+
 struct WhatExample {
   Eigen::VectorXf features;
   std::vector<std::string> words;  // the attribute words that hold; empty for an empty box
@@ -46,6 +55,12 @@ struct WhatExample {
 /// a 3D IoU of 0.5 or more, else as no object; and two empty random boxes.
 void AddViewExamples(const Scene& scene, const std::vector<int>& visible, const FeatureMap& map, Rng& rng,
                      std::vector<WhatExample>& out);
+
+/// The same for the 2D baseline: image crops of `rgb` at the true boxes'
+/// rectangles, at the proposals' rectangles (matched by a 2D IoU of 0.5 or
+/// more) and at two empty random rectangles.
+void AddImageExamples(const Scene& scene, const std::vector<int>& visible, const FeatureMap& map, const ImageRgb8& rgb,
+                      const Camera& camera, Rng& rng, std::vector<WhatExample>& out);
 
 struct WhatTrainingOptions {
   int epochs = 300;

@@ -139,6 +139,53 @@ TEST(GroundingTest, WordsAsSeenFromACameraTurnWithIt) {
   EXPECT_NEAR(seen.center.x(), 1.5, 1e-9);
 }
 
+TEST(ImageCropFeaturesTest, ForegroundAndItsHue) {
+  ImageRgb8 image(40, 40, 3, 120);  // a grey floor
+  for (int v = 10; v < 30; ++v)
+    for (int u = 15; u < 25; ++u) image.at(u, v, 0) = 200, image.at(u, v, 1) = 30, image.at(u, v, 2) = 30;
+  const Box rect{{20, 20, 0}, {10, 15, 0}, 0};  // the red patch, with grey around it
+  const Eigen::VectorXf f = ImageCropFeatures(image, rect);
+  float foreground = 0;
+  for (int i = 0; i < 256; ++i) foreground += f[i];
+  EXPECT_NEAR(foreground / 256, 200.0 / 600.0, 0.05);  // 10x20 red pixels of about 20x30
+  EXPECT_NEAR(f[1024 + 2], 1.0, 1e-3);  // cos(hue) of red
+  EXPECT_NEAR(f[1024 + 3], 0.0, 1e-3);  // sin(hue)
+  EXPECT_NEAR(f[1036], 30.0 / 40, 1e-6);  // the rectangle's height in the image
+}
+
+// The 2D baseline grounds an attribute phrase among image rectangles.
+TEST(GroundInImageTest, FindsTheRedCubeInTheImage) {
+  std::vector<WhatExample> examples;
+  Rng rng(5);
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const Scene scene = GenerateScene(GeneratorOptions{}, 700 + seed).value();
+    const Framing framing = FrameScene(scene, 4.0 / 3);
+    Frame frame;
+    ASSERT_TRUE(TheRenderer().Render(scene, CameraForView({40.0 * seed, 30}, framing.target, framing.distance_m, 160, 120),
+                                     frame).ok());
+    FeatureMap map;
+    ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+    std::vector<int> visible;
+    for (size_t i = 0; i < scene.size(); ++i) visible.push_back(static_cast<int>(i));
+    AddImageExamples(scene, visible, map, frame.rgb, frame.camera, rng, examples);
+  }
+  WhatTrainingOptions options;
+  options.epochs = 200;
+  const WhatModel what2d = WhatModel::Train(examples, options).value();
+  const Scene scene = TwoCubesAndASphere();
+  const Framing framing = FrameScene(scene, 4.0 / 3);
+  Frame frame;
+  ASSERT_TRUE(TheRenderer().Render(scene, CameraForView({0, 40}, framing.target, framing.distance_m, 160, 120), frame).ok());
+  std::vector<Box> boxes, rects;
+  for (const Object& o : scene.objects()) boxes.push_back(o.box);
+  const Grounding g = GroundInImage(ParseUtterance("the red cube").value(), boxes, frame.camera, frame.rgb, what2d,
+                                    TestWhereModel(), rects).value();
+  ASSERT_FALSE(g.ranked.empty());
+  EXPECT_EQ(g.ranked[0].boxes[0], 0);
+  ASSERT_EQ(rects.size(), 3u);
+  EXPECT_LT(rects[0].center.x(), rects[1].center.x());  // the red cube is left in the image
+}
+
 // Each made-up referring expression parses, and by the relation rule only
 // its target fits it.
 TEST(RefexpsTest, EachNamesExactlyItsTarget) {
