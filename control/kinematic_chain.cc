@@ -36,4 +36,10 @@ Eigen::Matrix3Xd KinematicChain::PositionJacobian(const Eigen::VectorXd& q) cons
   return J;
 }
 
+KinematicChain ChainOf(const Robot& robot) {
+  std::vector<RevoluteJoint> joints;
+  for (const RobotJoint& j : robot.joints) joints.push_back({j.X_PJ, j.axis, j.lower_rad, j.upper_rad});
+  return KinematicChain(std::move(joints), robot.X_LT);
+}
+
 }  // namespace els

@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "world/robot.h"
+
 namespace els {
 
 struct RevoluteJoint {
@@ -35,5 +37,8 @@ class KinematicChain {
   std::vector<RevoluteJoint> joints_;
   Eigen::Isometry3d X_LT_;
 };
+
+/// The chain of a robot read from its URDF (world/robot.h).
+KinematicChain ChainOf(const Robot& robot);
 
 }  // namespace els

@@ -18,7 +18,9 @@ target_compile_definitions(lang_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_D
 els_test(world_tests
   world/attributes_test.cc world/box_test.cc world/clevr_test.cc world/generator_test.cc
   world/intersection_test.cc world/physics_test.cc world/relations_test.cc world/scene_json_test.cc
-  world/affordance_test.cc world/imagination_test.cc world/size_model_test.cc world/where_model_test.cc)
+  world/affordance_test.cc world/imagination_test.cc world/robot_test.cc world/size_model_test.cc
+  world/where_model_test.cc)
+target_compile_definitions(world_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
@@ -32,6 +34,7 @@ target_compile_definitions(vision_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE
 
 els_test(control_tests control/ik_test.cc control/kinematic_chain_test.cc)
 target_link_libraries(control_tests PRIVATE els_control)
+target_compile_definitions(control_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(repl_tests repl/args_test.cc repl/session_test.cc)
 target_link_libraries(repl_tests PRIVATE els_repl els_media_static nlohmann_json::nlohmann_json)

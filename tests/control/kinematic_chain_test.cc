@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <string>
 
 namespace els {
 namespace {
@@ -50,6 +52,25 @@ TEST(KinematicChainTest, JacobianMatchesFiniteDifferences) {
         (chain.ForwardKinematics(hi).translation() - chain.ForwardKinematics(lo).translation()) / 2e-6;
     EXPECT_TRUE(fd.isApprox(J.col(i), 1e-6)) << i;
   }
+}
+
+// The iiwa's URDF against poses worked out by hand: joints 0.36 m (a2),
+// 0.78 m (a4) above the base, 1.306 m to the tool point when straight.
+TEST(IiwaTest, ForwardKinematicsMatchesHandComputedPoses) {
+  const KinematicChain chain = ChainOf(LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value());
+  ASSERT_EQ(chain.dof(), 7);
+  const double quarter = std::numbers::pi / 2;
+  auto tool = [&](std::initializer_list<std::pair<int, double>> angles) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+    for (auto [i, a] : angles) q[i] = a;
+    return chain.ForwardKinematics(q);
+  };
+  EXPECT_TRUE(tool({}).translation().isApprox(Eigen::Vector3d(0, 0, 1.306), 1e-12));
+  EXPECT_TRUE(tool({{1, quarter}}).translation().isApprox(Eigen::Vector3d(0.946, 0, 0.36), 1e-12));
+  EXPECT_TRUE(tool({{0, quarter}, {1, quarter}}).translation().isApprox(Eigen::Vector3d(0, 0.946, 0.36), 1e-12));
+  EXPECT_TRUE(tool({{3, quarter}}).translation().isApprox(Eigen::Vector3d(-0.526, 0, 0.78), 1e-12));
+  // Bent at a2 by 90 degrees the tool points along +x.
+  EXPECT_TRUE((tool({{1, quarter}}).linear() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
 }
 
 }  // namespace

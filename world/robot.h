@@ -1,0 +1,50 @@
+// Robot: a serial arm as its URDF file describes it, read with urdfdom.
+//
+// The chain runs from the URDF's root link through one child joint per link
+// to the last link; revolute joints become RobotJoints, and fixed joints
+// fold into the next joint's origin, or into the tool frame after the last
+// one (the links they lead to are not kept). Each kept link has its mass,
+// inertia and collision boxes, cylinders and spheres, for building it in
+// Bullet. Metres, radians, kilograms. A value type.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "lang/status.h"
+
+namespace els {
+
+struct RobotJoint {
+  std::string name;
+  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // in the previous joint's frame, before turning
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double lower_rad = 0, upper_rad = 0, velocity_rad_s = 0, effort_nm = 0;
+};
+
+struct RobotShape {
+  enum Kind { kBox, kCylinder, kSphere } kind = kBox;
+  Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  // in its link's frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();          // box sides; cylinder radius, length; sphere radius
+};
+
+struct RobotLink {
+  std::string name;
+  double mass_kg = 0;
+  Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();  // inertial frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  std::vector<RobotShape> shapes;
+};
+
+struct Robot {
+  std::string name;
+  std::vector<RobotLink> links;    // links[0] is the base; link i + 1 follows joint i
+  std::vector<RobotJoint> joints;  // revolute joints, base to tip
+  Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();  // the tool frame in the last link's frame
+};
+
+/// Reads a URDF file; errors name the file and what is wrong with it.
+StatusOr<Robot> LoadUrdf(const std::string& path);
+
+}  // namespace els
