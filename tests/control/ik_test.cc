@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "world/random.h"
+
 #include <cmath>
 
 namespace els {
@@ -72,6 +76,28 @@ TEST(IkTest, JointLimitsAreRespected) {
 TEST(IkTest, SeedOfTheWrongSizeIsACallerError) {
   EXPECT_EQ(SolvePositionIk(Arm(), Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(2)).status().code(),
             StatusCode::kInvalidArgument);
+}
+
+// The iiwa from its URDF: targets across the workspace (tool positions of
+// seeded random postures within the limits) reached within 1 mm, from the
+// straight posture, with every joint inside its limits.
+TEST(IkTest, TheIiwaReachesTargetsAcrossItsWorkspace) {
+  const KinematicChain chain = ChainOf(LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value());
+  Rng rng(11);
+  IkOptions options;
+  options.tolerance_m = 1e-3;
+  for (int t = 0; t < 25; ++t) {
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) q[i] = rng.Uniform(chain.joints()[i].lower_rad, chain.joints()[i].upper_rad) * 0.8;
+    const Eigen::Vector3d target = chain.ForwardKinematics(q).translation();
+    StatusOr<IkSolution> s = SolvePositionIk(chain, target, Eigen::VectorXd::Zero(7), options);
+    ASSERT_TRUE(s.ok()) << t << ": " << s.status().message();
+    EXPECT_LE((chain.ForwardKinematics(s->q).translation() - target).norm(), 1e-3) << t;
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_GE(s->q[i], chain.joints()[i].lower_rad - 1e-9);
+      EXPECT_LE(s->q[i], chain.joints()[i].upper_rad + 1e-9);
+    }
+  }
 }
 
 }  // namespace
