@@ -5,6 +5,7 @@
 // mean", completion and argument checking all read this table.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -14,6 +15,9 @@
 #include "lang/dependency_tree.h"
 #include "repl/args.h"
 #include "repl/session.h"
+#include "vision/dataset.h"
+#include "vision/feature_map.h"
+#include "world/box.h"
 
 namespace els {
 
@@ -82,6 +86,14 @@ StatusOr<std::pair<int, int>> SizeFlag(const Args& args, const char* fallback);
 StatusOr<bool> FlatFlag(const Args& args);
 /// The --space flag's row of a command's flag table.
 inline constexpr FlagSpec kSpaceFlag{"--space", "", "3d|2d", "3d (default), or 2d: the paper's baseline in one reference view"};
+/// The session's feature map, or FailedPrecondition when no view is loaded.
+StatusOr<const FeatureMap*> LoadedMap(Session& session);
+/// Each view (by ListViews) loaded and fused alone into a map, handed to
+/// `visit`; a progress line labelled `label`; Ctrl-C stops it.
+Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label,
+                    const std::function<Status(const LoadedView&, const FeatureMap&)>& visit);
+/// {"center": [x, y, z], "size": [sx, sy, sz], "yaw": rad}.
+nlohmann::json BoxJson(const Box& box);
 /// "1 object", "3 objects".
 std::string Count(size_t n, const char* noun);
 /// The positional words joined by spaces (a typed utterance).

@@ -29,20 +29,15 @@ StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::st
                                                  bool flat) {
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, stems, scenes));
   Rng rng(seed);
-  FeatureMap map;
   std::vector<WhatExample> examples;
-  for (size_t v = 0; v < views.size(); ++v) {
-    if (Session::interrupted()) return Interrupted();
-    session.Progress(("crops of " + split).c_str(), static_cast<int>(v), static_cast<int>(views.size()));
-    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
-    map.Clear();
-    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "crops of " + split, [&](const LoadedView& view, const FeatureMap& map) {
     if (flat) {
       AddImageExamples(view.scene, view.Visible(), map, view.rgb, view.camera.camera, rng, examples);
     } else {
       AddViewExamples(view.scene, view.Visible(), map, rng, examples);
     }
-  }
+    return Status::Ok();
+  }));
   return examples;
 }
 
@@ -83,19 +78,13 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
-nlohmann::json BoxJson(const Box& b) {
-  return {{"center", {b.center.x(), b.center.y(), b.center.z()}},
-          {"size", {2 * b.half_extents.x(), 2 * b.half_extents.y(), 2 * b.half_extents.z()}},
-          {"yaw", b.yaw_rad}};
-}
-
 std::string Phrase(const DependencyTree& tree, int object) { return tree.objects[object].attributes.Describe(); }
 
 Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, bool flat, Reply& reply) {
   if (tree.kind != UtteranceKind::kReferringExpression)
     return InvalidArgument("only a referring expression (\"the ... \") can be grounded");
-  const FeatureMap& map = session.map();
-  if (map.views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  ELS_ASSIGN_OR_RETURN(loaded, LoadedMap(session));
+  const FeatureMap& map = *loaded;
   ELS_ASSIGN_OR_RETURN(what, session.what_model(flat));
   ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
   std::vector<Box> candidates;
@@ -252,8 +241,8 @@ Status EvaluateClevr(Session& session, const std::string& dir, Reply& reply) {
 
 // D_A's word probabilities for one proposal of the map.
 Status What(Session& session, const Args& args, Reply& reply) {
-  const FeatureMap& map = session.map();
-  if (map.views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  ELS_ASSIGN_OR_RETURN(loaded, LoadedMap(session));
+  const FeatureMap& map = *loaded;
   ELS_ASSIGN_OR_RETURN(what, session.what_model());
   const std::vector<Proposal> proposals = ProposeBoxes(map);
   const std::optional<long long> n = ParseInt(args.positional()[0]);
@@ -280,11 +269,17 @@ Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& vi
   auto cosine = [](const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
     return static_cast<double>(a.dot(b) / std::max(1e-9f, a.norm() * b.norm()));
   };
-  auto words = [&what](const Eigen::VectorXf& f) {
-    const std::vector<std::string> all = what.Words();
-    Eigen::VectorXf p(static_cast<int>(all.size()));
-    for (size_t w = 0; w < all.size(); ++w) p[static_cast<int>(w)] = static_cast<float>(what.WordProbability(all[w], f).value());
-    return p;
+  const std::vector<std::string> all_words = what.Words();
+  // Each visible object's crop features and D_A word probabilities in a view.
+  auto crops = [&](const LoadedView& view, const FeatureMap& map, const std::vector<int>& objects) {
+    std::vector<std::pair<Eigen::VectorXf, Eigen::VectorXf>> out;
+    for (int i : objects) {
+      Eigen::VectorXf f = CropFeatures(map, view.scene.object(i).box), p(static_cast<int>(all_words.size()));
+      for (size_t w = 0; w < all_words.size(); ++w)
+        p[static_cast<int>(w)] = static_cast<float>(what.WordProbability(all_words[w], f).value());
+      out.emplace_back(std::move(f), std::move(p));
+    }
+    return out;
   };
   FeatureMap a_map, b_map;
   for (const ViewFiles& a : views) {
@@ -305,13 +300,12 @@ Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& vi
     std::vector<int> both;
     for (int i : in_a)
       if (std::find(in_b.begin(), in_b.end(), i) != in_b.end()) both.push_back(i);
-    for (int i : both)
-      for (int j : both) {
-        const Eigen::VectorXf fa = CropFeatures(a_map, va.scene.object(i).box);
-        const Eigen::VectorXf fb = CropFeatures(b_map, va.scene.object(j).box);
+    const auto from_a = crops(va, a_map, both), from_b = crops(vb, b_map, both);
+    for (size_t i = 0; i < both.size(); ++i)
+      for (size_t j = 0; j < both.size(); ++j) {
         double* into = i == j ? same : other;
-        into[0] += cosine(fa, fb);
-        into[1] += cosine(words(fa), words(fb));
+        into[0] += cosine(from_a[i].first, from_b[j].first);
+        into[1] += cosine(from_a[i].second, from_b[j].second);
         (i == j ? n_same : n_other) += 1;
       }
   }
@@ -339,13 +333,7 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
     int total = 0, answered = 0, right = 0;
   };
   Tally kinds[2];
-  FeatureMap map;
-  for (size_t v = 0; v < views.size(); ++v) {
-    if (Session::interrupted()) return Interrupted();
-    session.Progress("ground --eval", static_cast<int>(v), static_cast<int>(views.size()));
-    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
-    map.Clear();
-    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "ground --eval", [&](const LoadedView& view, const FeatureMap& map) {
     std::vector<Box> candidates;
     if (gt_boxes) {
       for (const Object& o : view.scene.objects()) candidates.push_back(o.box);
@@ -369,7 +357,8 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
       t.right += flat ? Iou2d(rects[chosen], ImageRect(target, view.camera.camera)) >= 0.5
                       : Iou3d(candidates[chosen], target) >= 0.5;
     }
-  }
+    return Status::Ok();
+  }));
   auto f1 = [](const Tally& t) {
     const double p = t.answered ? static_cast<double>(t.right) / t.answered : 0, r = t.total ? static_cast<double>(t.right) / t.total : 0;
     return std::array<double, 3>{p, r, p + r > 0 ? 2 * p * r / (p + r) : 0};

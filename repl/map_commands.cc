@@ -1,7 +1,6 @@
 // load rgbd, map show|clear|export, propose
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "lang/file.h"
 #include "repl/command.h"
@@ -12,7 +11,6 @@
 #include "vision/image_io.h"
 #include "vision/proposals.h"
 #include "world/intersection.h"
-#include "world/scene_json.h"
 
 namespace els {
 namespace {
@@ -83,22 +81,15 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, args.Values("--views"), static_cast<int>(limit)));
   std::vector<Detection> in_3d, in_2d;
   int positives = 0, images = 0;
-  FeatureMap map;
-  for (size_t v = 0; v < views.size(); ++v) {
-    if (Session::interrupted()) return Interrupted();
-    session.Progress("propose --eval", static_cast<int>(v), static_cast<int>(views.size()));
-    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
-    map.Clear();
-    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "propose --eval", [&](const LoadedView& view, const FeatureMap& map) {
     std::vector<Box> truth, truth_rects;
     for (int i : view.Visible()) {
       truth.push_back(view.scene.object(i).box);
       truth_rects.push_back(ImageRect(view.scene.object(i).box, view.camera.camera));
     }
-    const std::vector<Proposal> proposals = ProposeBoxes(map);
     std::vector<Box> boxes, rects;
     std::vector<double> scores;
-    for (const Proposal& p : proposals) {
+    for (const Proposal& p : ProposeBoxes(map)) {
       boxes.push_back(p.box);
       rects.push_back(ImageRect(p.box, view.camera.camera));
       scores.push_back(p.score);
@@ -109,7 +100,8 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
     in_2d.insert(in_2d.end(), d2.begin(), d2.end());
     positives += static_cast<int>(truth.size());
     ++images;
-  }
+    return Status::Ok();
+  }));
   const double ap3 = AveragePrecision(in_3d, positives), ap2 = AveragePrecision(in_2d, positives);
   auto recall = [positives](const std::vector<Detection>& d) {
     return static_cast<double>(std::count_if(d.begin(), d.end(), [](const Detection& x) { return x.true_positive; })) /
@@ -130,9 +122,8 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
 Status Propose(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(split, args.Text("--eval", ""));
   if (!split.empty()) return EvaluateProposals(session, args, split, reply);
-  const FeatureMap& map = session.map();
-  if (map.views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
-  const std::vector<Proposal> proposals = ProposeBoxes(map);
+  ELS_ASSIGN_OR_RETURN(map, LoadedMap(session));
+  const std::vector<Proposal> proposals = ProposeBoxes(*map);
   reply.Line(Count(proposals.size(), "proposal") + " (metres, degrees; world frame of the loaded cameras)");
   if (!proposals.empty()) reply.Line("  #  score       x       y       z     yaw   half-extents  voxels");
   nlohmann::json list = nlohmann::json::array();
@@ -141,11 +132,7 @@ Status Propose(Session& session, const Args& args, Reply& reply) {
     reply.Line(Format("%3zu  %.3f %7.3f %7.3f %7.3f %7.1f   %.3f %.3f %.3f %6d", i + 1, proposals[i].score, b.center.x(),
                       b.center.y(), b.center.z(), b.yaw_rad * 180 / M_PI, b.half_extents.x(), b.half_extents.y(),
                       b.half_extents.z(), proposals[i].voxels));
-    list.push_back({{"score", proposals[i].score},
-                    {"box",
-                     {{"center", {b.center.x(), b.center.y(), b.center.z()}},
-                      {"size", {2 * b.half_extents.x(), 2 * b.half_extents.y(), 2 * b.half_extents.z()}},
-                      {"yaw", b.yaw_rad}}}});
+    list.push_back({{"score", proposals[i].score}, {"box", BoxJson(b)}});
   }
   reply.data()["proposals"] = std::move(list);
   return Status::Ok();

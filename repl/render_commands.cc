@@ -63,8 +63,7 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
   }
   ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "320x240"));
   const bool of_map = args.Has("--map");
-  if (of_map && session.map().views() == 0)
-    return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  if (of_map) ELS_RETURN_IF_ERROR(LoadedMap(session).status());
   const double aspect = static_cast<double>(size.first) / size.second;
   const Framing framing = of_map ? FrameMap(session.map(), aspect) : FrameScene(session.scene(), aspect);
   Renderer* renderer = nullptr;

@@ -123,6 +123,31 @@ StatusOr<bool> FlatFlag(const Args& args) {
   return space == "2d";
 }
 
+StatusOr<const FeatureMap*> LoadedMap(Session& session) {
+  if (session.map().views() == 0) return FailedPrecondition("the map is empty; \"load rgbd RGB DEPTH CAMERA\" fills it");
+  return &session.map();
+}
+
+Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label,
+                    const std::function<Status(const LoadedView&, const FeatureMap&)>& visit) {
+  FeatureMap map;
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (Session::interrupted()) return Interrupted();
+    session.Progress(label, static_cast<int>(v), static_cast<int>(views.size()));
+    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
+    map.Clear();
+    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+    ELS_RETURN_IF_ERROR(visit(view, map));
+  }
+  return Status::Ok();
+}
+
+nlohmann::json BoxJson(const Box& b) {
+  return {{"center", {b.center.x(), b.center.y(), b.center.z()}},
+          {"size", {2 * b.half_extents.x(), 2 * b.half_extents.y(), 2 * b.half_extents.z()}},
+          {"yaw", b.yaw_rad}};
+}
+
 std::string Count(size_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 std::string JoinedPositional(const Args& args) {
