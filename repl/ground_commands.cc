@@ -96,12 +96,12 @@ Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, b
   }
   GroundingOptions options;
   if (session.camera_frame()) {
-    if (session.map_cameras().empty()) return FailedPrecondition("\"set frame camera\" needs a loaded view");
-    options.view = session.map_cameras().back();
+    options.view = session.last_view()->camera;  // a non-empty map has one
   }
   std::vector<Box> rects;
   StatusOr<Grounding> found =
-      flat ? GroundInImage(tree, candidates, session.map_cameras().back(), session.map_image(), *what, *where, rects)
+      flat ? GroundInImage(tree, candidates, session.last_view()->camera, session.last_view()->rgb, *what, *where,
+                           rects)
            : Ground(tree, candidates, map, *what, *where, options);
   ELS_RETURN_IF_ERROR(found.status());
   const Grounding& grounding = *found;

@@ -27,8 +27,7 @@ Status LoadRgbd(Session& session, const Args& args, Reply& reply) {
   if (!fused.ok())
     return Status(fused.code(), rgb_path + ", " + depth_path + ", " + camera_path + ": " + fused.message() +
                                     "; the map keeps its " + Count(map.views(), "view"));
-  session.add_map_camera(camera.camera);
-  session.set_map_image(rgb);
+  session.set_last_view({camera.camera, rgb});
   const FeatureMap::Counts counts = map.Count();
   reply.Line(Format("fused %s (%dx%d) into the map: %s; %zu voxels occupied, %zu seen free", rgb_path.c_str(),
                     rgb.width, rgb.height, Count(map.views(), "view").c_str(), counts.occupied, counts.free));

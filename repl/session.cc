@@ -113,8 +113,7 @@ FeatureMap& Session::map() {
 
 void Session::clear_map() {
   map_.reset();
-  map_cameras_.clear();
-  map_image_ = ImageRgb8();
+  last_view_.reset();
   referent_.reset();
 }
 

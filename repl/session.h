@@ -83,14 +83,16 @@ class Session {
   bool json() const { return options_.json; }
   /// The renderer, created on first call.
   StatusOr<Renderer*> renderer();
-  /// The 3D feature map that "load" fuses views into, created on first call,
-  /// and the cameras of those views.
+  /// The 3D feature map that "load" fuses views into, created on first call.
   FeatureMap& map();
-  const std::vector<Camera>& map_cameras() const { return map_cameras_; }
-  void add_map_camera(const Camera& camera) { map_cameras_.push_back(camera); }
-  /// The colour image of the last loaded view (the 2D baseline grounds in it).
-  const ImageRgb8& map_image() const { return map_image_; }
-  void set_map_image(ImageRgb8 image) { map_image_ = std::move(image); }
+  /// The last view fused into the map: its camera ("set frame camera") and
+  /// colour image (the 2D baseline grounds in it). Empty before any.
+  struct LastView {
+    Camera camera;
+    ImageRgb8 rgb;
+  };
+  const std::optional<LastView>& last_view() const { return last_view_; }
+  void set_last_view(LastView view) { last_view_ = std::move(view); }
   void clear_map();
   /// The box the last "ground" found, drawn by "snapshot"; cleared with the map.
   const std::optional<Box>& referent() const { return referent_; }
@@ -119,8 +121,7 @@ class Session {
   int source_depth_ = 0;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<FeatureMap> map_;
-  std::vector<Camera> map_cameras_;
-  ImageRgb8 map_image_;
+  std::optional<LastView> last_view_;
   std::optional<Box> referent_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];

@@ -123,13 +123,7 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
 
 StatusOr<std::vector<ViewFiles>> ListViews(const std::string& split_dir, const std::vector<std::string>& stems,
                                            int max_scenes) {
-  std::error_code error;
-  std::vector<std::filesystem::path> dirs;
-  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error))
-    if (std::filesystem::exists(entry.path() / "scene.json")) dirs.push_back(entry.path());
-  if (error) return NotFound(InFile(split_dir, "cannot list: " + error.message()));
-  if (dirs.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
-  std::sort(dirs.begin(), dirs.end());
+  ELS_ASSIGN_OR_RETURN(dirs, SplitSceneDirs(split_dir));
   if (static_cast<int>(dirs.size()) > max_scenes) dirs.resize(static_cast<size_t>(max_scenes));
   std::vector<ViewFiles> views;
   for (const auto& dir : dirs) {
@@ -141,7 +135,7 @@ StatusOr<std::vector<ViewFiles>> ListViews(const std::string& split_dir, const s
       if (stems.empty() || std::find(stems.begin(), stems.end(), stem) != stems.end()) found.push_back(stem);
     }
     std::sort(found.begin(), found.end());
-    for (const std::string& stem : found) views.push_back({dir.string(), stem});
+    for (const std::string& stem : found) views.push_back({dir, stem});
   }
   if (views.empty()) return NotFound(InFile(split_dir, stems.empty() ? "no rendered views" : "none of the views asked for"));
   return views;

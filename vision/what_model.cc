@@ -24,7 +24,9 @@ constexpr int kFeatures = 2 * kCells + kColourFeatures + 2;
 // size.
 Eigen::VectorXf FeatureMask(const std::string& word) {
   Eigen::VectorXf mask = Eigen::VectorXf::Zero(kFeatures);
-  auto in = [&word](std::span<const std::string> names) { return std::find(names.begin(), names.end(), word) != names.end(); };
+  auto in = [&word](std::span<const std::string> names) {
+    return std::find(names.begin(), names.end(), word) != names.end();
+  };
   if (in(ColorNames())) {
     mask.segment(2 * kCells, kHueFeatures).setOnes();
   } else if (in(MaterialNames())) {

@@ -91,19 +91,22 @@ StatusOr<Scene> LoadScene(const std::string& path) {
   return SceneFromJson(text, path);
 }
 
-StatusOr<std::vector<Scene>> LoadSplitScenes(const std::string& split_dir) {
+StatusOr<std::vector<std::string>> SplitSceneDirs(const std::string& split_dir) {
   std::error_code error;
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error)) {
-    const std::string path = (entry.path() / "scene.json").string();
-    if (std::filesystem::exists(path)) files.push_back(path);
-  }
+  std::vector<std::string> dirs;
+  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error))
+    if (std::filesystem::exists(entry.path() / "scene.json")) dirs.push_back(entry.path().string());
   if (error) return NotFound(InFile(split_dir, "cannot list: " + error.message()));
-  if (files.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
-  std::sort(files.begin(), files.end());
+  if (dirs.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+StatusOr<std::vector<Scene>> LoadSplitScenes(const std::string& split_dir) {
+  ELS_ASSIGN_OR_RETURN(dirs, SplitSceneDirs(split_dir));
   std::vector<Scene> scenes;
-  for (const std::string& path : files) {
-    ELS_ASSIGN_OR_RETURN(scene, LoadScene(path));
+  for (const std::string& dir : dirs) {
+    ELS_ASSIGN_OR_RETURN(scene, LoadScene(dir + "/scene.json"));
     scenes.push_back(std::move(scene));
   }
   return scenes;

@@ -24,8 +24,11 @@ StatusOr<Scene> SceneFromJson(std::string_view text, const std::string& source);
 Status SaveScene(const Scene& scene, const std::string& path);
 StatusOr<Scene> LoadScene(const std::string& path);
 
-/// The scenes (scene.json) in the folders directly below `split_dir` (a
-/// dataset's train/ or test/), in the order of the folders' names.
+/// The folders directly below `split_dir` (a dataset's train/ or test/)
+/// that hold a scene.json, in name order; NotFound when there are none.
+StatusOr<std::vector<std::string>> SplitSceneDirs(const std::string& split_dir);
+
+/// The scenes of those folders, in the same order.
 StatusOr<std::vector<Scene>> LoadSplitScenes(const std::string& split_dir);
 
 }  // namespace els
