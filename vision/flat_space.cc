@@ -73,34 +73,17 @@ StatusOr<Scene> ImagineFlat(const DependencyTree& tree, const WhereModel& where,
   Rng rng(seed);
   Scene canvas;
   for (size_t k = 0; k < tree.objects.size(); ++k) {
-    const Attributes& a = tree.objects[k].attributes;
-    const SizeDraw kind = sizes.Sample(ParseShape(a.shape), ParseSize(a.size), rng);
-    const std::optional<Color> color = ParseColor(a.color);
-    const std::optional<Material> material = ParseMaterial(a.material);
-    Object o{kind.shape, color ? *color : static_cast<Color>(rng.Index(8)), kind.size,
-             material ? *material : static_cast<Material>(rng.Index(2)), {}};
-    o.box.half_extents = kind.half_extents;
-    // The first relation to an object already drawn, as in 3D.
-    const Relation* anchor = nullptr;
-    int drawn = -1;
-    bool subject = true;
-    for (const Relation& r : tree.relations) {
-      const int s = tree.mentions[r.subject].object, t = tree.mentions[r.object].object;
-      if (s == static_cast<int>(k) && t < s) {
-        anchor = &r, drawn = t, subject = true;
-        break;
-      }
-      if (t == static_cast<int>(k) && s < t) {
-        anchor = &r, drawn = s, subject = false;
-        break;
-      }
-    }
+    Object o = DrawObject(tree.objects[k].attributes, sizes, rng);
+    // As in 3D: relative to the first related object already drawn.
+    std::vector<bool> drawn(tree.objects.size(), false);
+    for (size_t j = 0; j < k; ++j) drawn[j] = true;
+    const Anchor anchor = FindAnchor(tree, static_cast<int>(k), drawn);
     bool clear = false;
     for (int attempt = 0; attempt < 50 && !clear; ++attempt) {
-      if (anchor != nullptr) {
-        ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(anchor->name, rng));
+      if (anchor.relation != nullptr) {
+        ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(anchor.relation->name, rng));
         const Eigen::Vector3d flat(offset.x(), offset.y(), 0);
-        o.box.center = canvas.object(drawn).box.center + (subject ? flat : Eigen::Vector3d(-flat));
+        o.box.center = canvas.object(anchor.drawn).box.center + (anchor.subject ? flat : Eigen::Vector3d(-flat));
       } else {
         const double spread = canvas.empty() ? 0.5 : 3.0;
         o.box.center = {rng.Uniform(-spread, spread), rng.Uniform(-spread, spread), 0};

@@ -8,12 +8,6 @@
 namespace els {
 namespace {
 
-template <typename Enum>
-Enum Pick(const std::string& name, std::optional<Enum> (*parse)(std::string_view), int count, Rng& rng) {
-  if (std::optional<Enum> value = parse(name)) return *value;
-  return static_cast<Enum>(rng.Index(count));
-}
-
 int SubjectOf(const DependencyTree& t, const Relation& r) { return t.mentions[r.subject].object; }
 int ObjectOf(const DependencyTree& t, const Relation& r) { return t.mentions[r.object].object; }
 
@@ -42,30 +36,9 @@ std::vector<int> DrawingOrder(const DependencyTree& tree) {
   return order;
 }
 
-// Where object k goes: relative to a drawn object by a stated relation.
-struct Anchor {
-  const Relation* relation = nullptr;
-  int drawn = -1;       // the drawn object
-  bool subject = true;  // k is the relation's subject (else its object)
-};
-
-// Resting on or in a drawn object comes first; then the first relation to a
-// drawn object. A container is never drawn around what is already drawn.
-Anchor FindAnchor(const DependencyTree& tree, int k, const std::vector<bool>& drawn) {
-  for (const Relation& r : tree.relations)
-    if (IsStacking(r.name) && SubjectOf(tree, r) == k && drawn[ObjectOf(tree, r)]) return {&r, ObjectOf(tree, r), true};
-  for (const Relation& r : tree.relations) {
-    if (IsStacking(r.name)) continue;
-    const int s = SubjectOf(tree, r), o = ObjectOf(tree, r);
-    if (s == k && drawn[o]) return {&r, o, true};
-    if (o == k && drawn[s]) return {&r, s, false};
-  }
-  return {};
-}
-
 // A place for `o` resting in or on `support`: near its centre (a seeded
-// offset, never quite zero, that keeps the footprint inside a bowl's wall), its bottom on the
-// bowl's floor or on the support's top.
+// offset, never quite zero, that keeps the footprint inside a bowl's wall),
+// its bottom on the bowl's floor or on the support's top.
 Eigen::Vector3d Rest(const Object& o, const Object& support, bool in, Rng& rng) {
   const Eigen::Vector3d& h = support.box.half_extents;
   const double reach = o.shape == Shape::kCube ? o.box.half_extents.head<2>().norm() : o.box.half_extents.x();
@@ -79,6 +52,29 @@ Eigen::Vector3d Rest(const Object& o, const Object& support, bool in, Rng& rng) 
 }  // namespace
 
 bool IsStacking(std::string_view relation) { return relation == "in" || relation == "on"; }
+
+Anchor FindAnchor(const DependencyTree& tree, int k, const std::vector<bool>& drawn) {
+  for (const Relation& r : tree.relations)
+    if (IsStacking(r.name) && SubjectOf(tree, r) == k && drawn[ObjectOf(tree, r)]) return {&r, ObjectOf(tree, r), true};
+  for (const Relation& r : tree.relations) {
+    if (IsStacking(r.name)) continue;
+    const int s = SubjectOf(tree, r), o = ObjectOf(tree, r);
+    if (s == k && drawn[o]) return {&r, o, true};
+    if (o == k && drawn[s]) return {&r, s, false};
+  }
+  return {};
+}
+
+Object DrawObject(const Attributes& a, const SizeModel& sizes, Rng& rng) {
+  const SizeDraw kind = sizes.Sample(ParseShape(a.shape), ParseSize(a.size), rng);
+  const std::optional<Color> color = ParseColor(a.color);
+  const Color c = color ? *color : static_cast<Color>(rng.Index(8));
+  const std::optional<Material> material = ParseMaterial(a.material);
+  const Material m = material ? *material : static_cast<Material>(rng.Index(2));
+  Object o{kind.shape, c, kind.size, m, {}};
+  o.box.half_extents = kind.half_extents;
+  return o;
+}
 
 bool Contains(const DependencyTree& tree, int container, int k) {
   for (const Relation& r : tree.relations)
@@ -98,11 +94,7 @@ StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& wher
   std::vector<bool> drawn(tree.objects.size(), false);
   std::vector<int> placed;  // drawn objects, in drawing order
   for (int k : DrawingOrder(tree)) {
-    const Attributes& a = tree.objects[k].attributes;
-    const SizeDraw kind = sizes.Sample(ParseShape(a.shape), ParseSize(a.size), rng);
-    Object o{kind.shape, Pick<Color>(a.color, ParseColor, 8, rng), kind.size,
-             Pick<Material>(a.material, ParseMaterial, 2, rng), {}};
-    o.box.half_extents = kind.half_extents;
+    Object o = DrawObject(tree.objects[k].attributes, sizes, rng);
     o.box.yaw_rad = rng.Uniform(0, 6.283185307179586);
     const Anchor anchor = FindAnchor(tree, k, drawn);
     bool clear = false;

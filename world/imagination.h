@@ -17,9 +17,11 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "lang/dependency_tree.h"
 #include "lang/status.h"
+#include "world/random.h"
 #include "world/scene.h"
 #include "world/size_model.h"
 #include "world/where_model.h"
@@ -40,6 +42,23 @@ struct Imagination {
 
 /// "in" and "on": the relations placed by resting, not by G_S.
 bool IsStacking(std::string_view relation);
+
+/// Where object k is drawn: relative to a drawn object by a stated relation.
+struct Anchor {
+  const Relation* relation = nullptr;  // none: anywhere
+  int drawn = -1;                      // the drawn object
+  bool subject = true;                 // k is the relation's subject (else its object)
+};
+
+/// Resting on or in a drawn object comes first; then the first relation to a
+/// drawn object (`drawn[j]`). A container is never drawn around what is
+/// already drawn.
+Anchor FindAnchor(const DependencyTree& tree, int k, const std::vector<bool>& drawn);
+
+/// An object of a noun phrase: shape, size class and half-extents from the
+/// size model; colour and material, if the phrase leaves them open, uniform.
+/// No position or yaw yet.
+Object DrawObject(const Attributes& phrase, const SizeModel& sizes, Rng& rng);
 
 /// Whether the tree states object k is in object `container`.
 bool Contains(const DependencyTree& tree, int container, int k);
