@@ -20,20 +20,33 @@ Eigen::Isometry3d KinematicChain::ForwardKinematics(const Eigen::VectorXd& q) co
   return X * X_LT_;
 }
 
-Eigen::Matrix3Xd KinematicChain::PositionJacobian(const Eigen::VectorXd& q) const {
+Eigen::Isometry3d KinematicChain::Frames(const Eigen::VectorXd& q, Eigen::Matrix3Xd* origins,
+                                         Eigen::Matrix3Xd* axes) const {
   ELS_DEMAND(q.size() == dof(), q.size(), dof());
-  std::vector<Eigen::Vector3d> origins, axes;
+  origins->resize(3, dof());
+  axes->resize(3, dof());
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (int i = 0; i < dof(); ++i) {
     X = X * joints_[i].X_PJ;
-    origins.push_back(X.translation());
-    axes.push_back(X.linear() * joints_[i].axis);
+    origins->col(i) = X.translation();
+    axes->col(i) = X.linear() * joints_[i].axis;
     X = X * Eigen::AngleAxisd(q[i], joints_[i].axis);
   }
-  const Eigen::Vector3d p = (X * X_LT_).translation();
+  return X * X_LT_;
+}
+
+Eigen::Matrix3Xd KinematicChain::PositionJacobian(const Eigen::VectorXd& q) const {
+  Eigen::Matrix3Xd origins, axes;
+  const Eigen::Vector3d p = Frames(q, &origins, &axes).translation();
   Eigen::Matrix3Xd J(3, dof());
-  for (int i = 0; i < dof(); ++i) J.col(i) = axes[i].cross(p - origins[i]);
+  for (int i = 0; i < dof(); ++i) J.col(i) = axes.col(i).cross(p - origins.col(i));
   return J;
+}
+
+Eigen::Matrix3Xd KinematicChain::AngularJacobian(const Eigen::VectorXd& q) const {
+  Eigen::Matrix3Xd origins, axes;
+  Frames(q, &origins, &axes);
+  return axes;
 }
 
 KinematicChain ChainOf(const Robot& robot) {

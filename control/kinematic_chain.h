@@ -32,8 +32,14 @@ class KinematicChain {
   Eigen::Isometry3d ForwardKinematics(const Eigen::VectorXd& q) const;
   /// d p_BT / d q, 3 x dof.
   Eigen::Matrix3Xd PositionJacobian(const Eigen::VectorXd& q) const;
+  /// The tool's angular velocity per joint rate (each joint's axis in the
+  /// base frame), 3 x dof.
+  Eigen::Matrix3Xd AngularJacobian(const Eigen::VectorXd& q) const;
 
  private:
+  // The joints' origins and axes in the base frame; returns X_BT.
+  Eigen::Isometry3d Frames(const Eigen::VectorXd& q, Eigen::Matrix3Xd* origins, Eigen::Matrix3Xd* axes) const;
+
   std::vector<RevoluteJoint> joints_;
   Eigen::Isometry3d X_LT_;
 };

@@ -19,7 +19,7 @@ els_test(world_tests
   world/attributes_test.cc world/box_test.cc world/clevr_test.cc world/generator_test.cc
   world/intersection_test.cc world/physics_test.cc world/relations_test.cc world/scene_json_test.cc
   world/affordance_test.cc world/imagination_test.cc world/robot_test.cc world/size_model_test.cc
-  world/where_model_test.cc)
+  world/where_model_test.cc world/arm_world_test.cc)
 target_compile_definitions(world_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(world_tests PRIVATE els_world)
 

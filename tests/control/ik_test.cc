@@ -100,5 +100,33 @@ TEST(IkTest, TheIiwaReachesTargetsAcrossItsWorkspace) {
   }
 }
 
+// Pose IK: the iiwa's tool pointing straight down at seeded yaws, over the
+// table in front of it that instructions use (0.4 to 0.75 m out), within
+// 1 mm and 0.1 degree.
+TEST(IkTest, TheIiwaPointsItsToolDownAcrossTheTable) {
+  const KinematicChain chain = ChainOf(LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value());
+  Rng rng(5);
+  IkOptions options;
+  options.tolerance_m = 1e-3;
+  options.tolerance_rad = 0.1 * M_PI / 180;
+  Eigen::VectorXd seed(7);
+  seed << 0, 0.8, 0, -1.6, 0, 0.7, 0;  // the tool down in front, its x axis back to the base
+  for (int t = 0; t < 20; ++t) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = (Eigen::AngleAxisd(M_PI + rng.Uniform(-1.5, 1.5), Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    Eigen::Vector3d p(rng.Uniform(0.4, 0.7), rng.Uniform(-0.3, 0.3), rng.Uniform(0.05, 0.3));
+    if (p.head<2>().norm() > 0.75) p.head<2>() *= 0.75 / p.head<2>().norm();
+    X.translation() = p;
+    StatusOr<IkSolution> s = SolvePoseIk(chain, X, seed, options);
+    ASSERT_TRUE(s.ok()) << t << ": " << s.status().message();
+    const Eigen::Isometry3d got = chain.ForwardKinematics(s->q);
+    EXPECT_LE((got.translation() - X.translation()).norm(), 1e-3) << t;
+    EXPECT_GT(got.linear().col(2).dot(-Eigen::Vector3d::UnitZ()), std::cos(0.1 * M_PI / 180)) << t;
+    EXPECT_LE(s->error_rad, options.tolerance_rad) << t;
+  }
+}
+
 }  // namespace
 }  // namespace els
