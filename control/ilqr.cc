@@ -124,6 +124,7 @@ StatusOr<IlqrResult> SolveIlqr(const IlqrProblem& p, std::vector<Eigen::VectorXd
         const double drop = cost - c;
         result.x = std::move(x_new);
         result.u = std::move(u_new);
+        result.K = K;
         cost = c;
         improved = true;
         result.costs.push_back(cost);

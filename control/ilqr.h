@@ -40,6 +40,7 @@ struct IlqrOptions {
 struct IlqrResult {
   std::vector<Eigen::VectorXd> x;  // x_0 .. x_T
   std::vector<Eigen::VectorXd> u;  // u_0 .. u_{T-1}
+  std::vector<Eigen::MatrixXd> K;  // feedback gains: u_t + K_t (x - x_t) near the plan
   std::vector<double> costs;       // the cost of the initial controls, then after each iteration
   int iterations = 0;
 };

@@ -32,8 +32,8 @@ els_test(vision_tests
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 target_compile_definitions(vision_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/kinematic_chain_test.cc)
-target_link_libraries(control_tests PRIVATE els_control)
+els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
+target_link_libraries(control_tests PRIVATE els_control "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 target_compile_definitions(control_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(repl_tests repl/args_test.cc repl/session_test.cc)

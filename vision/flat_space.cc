@@ -21,12 +21,16 @@ Status OnlyDirections(const DependencyTree& tree) {
 
 Camera ReferenceCamera() { return CameraForView(View{0, 30}, Eigen::Vector3d::Zero(), kDistance, 480, 320); }
 
-Box FlatBox(const Box& box) {
+Eigen::Vector2d FlatPoint(const Eigen::Vector3d& p_W) {
   static const Camera camera = ReferenceCamera();
+  const Eigen::Vector3d p = camera.Project(p_W);
+  return {(p.x() - camera.cx) / camera.fx * kDistance, -(p.y() - camera.cy) / camera.fy * kDistance};
+}
+
+Box FlatBox(const Box& box) {
   Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), high = -low;
   for (const Eigen::Vector3d& corner : box.Corners()) {
-    const Eigen::Vector3d p = camera.Project(corner);
-    const Eigen::Vector2d flat((p.x() - camera.cx) / camera.fx * kDistance, -(p.y() - camera.cy) / camera.fy * kDistance);
+    const Eigen::Vector2d flat = FlatPoint(corner);
     low = low.cwiseMin(flat);
     high = high.cwiseMax(flat);
   }

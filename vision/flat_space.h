@@ -28,6 +28,8 @@ namespace els {
 
 Camera ReferenceCamera();
 
+/// Where a world point appears in the reference view, in the flat boxes' units.
+Eigen::Vector2d FlatPoint(const Eigen::Vector3d& p_W);
 /// The flat box of `box` in the reference view.
 Box FlatBox(const Box& box);
 /// The scene with every box replaced by its flat box.

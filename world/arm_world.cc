@@ -76,6 +76,7 @@ struct ArmWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::unique_ptr<btMultiBodyFixedConstraint> grip;
   std::vector<Eigen::Isometry3d> X_LI;  // per link (base first), its inertial frame
+  Robot robot;
   std::vector<RobotJoint> joints;
   Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();
   std::vector<btRigidBody*> objects;
@@ -99,6 +100,7 @@ StatusOr<std::unique_ptr<ArmWorld>> ArmWorld::Create(const Robot& robot, const S
     return InvalidArgument("held object " + std::to_string(setup.held + 1) + " is not in the scene");
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
+  m.robot = robot;
   m.joints = robot.joints;
   m.X_LT = robot.X_LT;
   m.scene = scene;
@@ -202,6 +204,13 @@ StatusOr<std::unique_ptr<ArmWorld>> ArmWorld::Create(const Robot& robot, const S
   return world;
 }
 
+StatusOr<std::unique_ptr<ArmWorld>> ArmWorld::Copy() const {
+  ArmSetup setup = setup_;
+  setup.q = JointPositions();
+  setup.held = held_;
+  return Create(impl_->robot, CurrentScene(), setup);
+}
+
 int ArmWorld::dof() const { return static_cast<int>(impl_->joints.size()); }
 
 Eigen::VectorXd ArmWorld::JointPositions() const {
@@ -261,9 +270,11 @@ double ArmWorld::ObjectTilt(int i) const {
   return std::acos(std::clamp<double>(up.z(), -1.0, 1.0));
 }
 
+double ArmWorld::ObjectSpeed(int i) const { return impl_->objects[i]->getLinearVelocity().length(); }
+
 double ArmWorld::MaxObjectSpeed() const {
   double v = 0;
-  for (const btRigidBody* body : impl_->objects) v = std::max<double>(v, body->getLinearVelocity().length());
+  for (size_t i = 0; i < impl_->objects.size(); ++i) v = std::max(v, ObjectSpeed(static_cast<int>(i)));
   return v;
 }
 

@@ -44,6 +44,9 @@ class ArmWorld {
   static StatusOr<std::unique_ptr<ArmWorld>> Create(const Robot& robot, const Scene& scene, const ArmSetup& setup);
   ~ArmWorld();
 
+  /// A new world in this one's state (joints, object poses, grip), at rest.
+  StatusOr<std::unique_ptr<ArmWorld>> Copy() const;
+
   const ArmSetup& setup() const { return setup_; }
   int dof() const;
   Eigen::VectorXd JointPositions() const;
@@ -65,7 +68,8 @@ class ArmWorld {
   /// Object i's centre in W (metres), and the angle of its up axis off +z.
   Eigen::Vector3d ObjectPosition(int i) const;
   double ObjectTilt(int i) const;
-  double MaxObjectSpeed() const;  // m/s
+  double ObjectSpeed(int i) const;  // m/s
+  double MaxObjectSpeed() const;
 
   Status Grip(int object);
   void Release();

@@ -1,5 +1,6 @@
 #include "world/bullet_objects.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -37,11 +38,11 @@ btCollisionShape* BulletBodies::Bowl(const Eigen::Vector3d& h, double margin) {
   auto compound = std::make_unique<btCompoundShape>();
   const double wall = kBowlWall * h.x();
   btCollisionShape* base = Keep(std::make_unique<btCylinderShapeZ>(btVector3(h.x() * 0.6, h.y() * 0.6, wall / 2)));
-  base->setMargin(margin);
+  base->setMargin(std::min(margin, wall / 4));
   compound->addChildShape(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -h.z() + wall / 2)), base);
   const double chord = 2 * h.x() * std::sin(std::numbers::pi / kBowlWalls);
   btCollisionShape* panel = Keep(std::make_unique<btBoxShape>(btVector3(wall / 2, chord / 2, h.z())));
-  panel->setMargin(margin);
+  panel->setMargin(std::min(margin, wall / 4));
   for (int k = 0; k < kBowlWalls; ++k) {
     const double a = 2 * std::numbers::pi * k / kBowlWalls;
     const double r = h.x() - wall / 2;

@@ -1,0 +1,300 @@
+#include "control/placement.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "control/ilqr.h"
+#include "vision/flat_space.h"
+#include "world/attributes.h"
+#include "world/intersection.h"
+#include "world/random.h"
+#include "world/relations.h"
+
+namespace els {
+namespace {
+
+constexpr double kClearance = 0.3;    // scene units between a goal and what else is on the table
+constexpr double kCarryGap = 0.3;     // scene units of air under the carried object
+constexpr double kReleaseGap = 0.05;  // scene units above the support when it opens
+
+std::string Printf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Printf(const char* format, ...) {
+  char text[200];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  return text;
+}
+
+// The height of the surface under `xy` (scene units): a bowl's floor within
+// its rim, another box's top, else the table.
+double SupportHeight(const Eigen::Vector2d& xy, const TableView& seen) {
+  double top = 0;
+  auto consider = [&](const Box& b, bool bowl) {
+    const Eigen::Vector2d d = Eigen::Rotation2Dd(-b.yaw_rad) * (xy - b.center.head<2>());
+    if (bowl) {
+      if (d.norm() < b.half_extents.x() * (1 - kBowlWall))
+        top = std::max(top, b.center.z() - b.half_extents.z() + kBowlWall * b.half_extents.x());
+    } else if (std::abs(d.x()) < b.half_extents.x() && std::abs(d.y()) < b.half_extents.y()) {
+      top = std::max(top, b.center.z() + b.half_extents.z());
+    }
+  };
+  consider(seen.anchor, seen.anchor_is_bowl);
+  for (const Box& b : seen.others) consider(b, false);
+  return top;
+}
+
+bool InsideWorkspace(const Box& box, const PlacementOptions& options) {
+  for (const Eigen::Vector3d& c : box.Corners())
+    if ((c.head<2>().array() < options.workspace_lo.array()).any() ||
+        (c.head<2>().array() > options.workspace_hi.array()).any())
+      return false;
+  return true;
+}
+
+// A 3D goal for the object's centre (scene units), resting where it is to go.
+StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_view relation, const TableView& seen,
+                                     const WhereModel& where, const PlacementOptions& options,
+                                     const Eigen::Vector4d& grip, double carry_z, Rng& rng, int& samples) {
+  const Box& anchor = seen.anchor;
+  const Eigen::Vector3d& h = seen.object.half_extents;
+  const double s = tool.world().setup().scale_m;
+  const bool in = relation == "in";
+  double room = 0;
+  if (in) {
+    if (!seen.anchor_is_bowl) return FailedPrecondition("only a bowl can have something put in it");
+    room = anchor.half_extents.x() * (1 - kBowlWall) - h.head<2>().norm() - 0.05;
+    if (room < 0) return FailedPrecondition("the object is too large for the bowl's rim");
+  }
+  for (samples = 1; samples <= options.goal_tries; ++samples) {
+    Box goal = seen.object;
+    if (in) {
+      const double r = room * std::sqrt(rng.Uniform()), a = rng.Uniform(0, 2 * M_PI);
+      goal.center << anchor.center.x() + r * std::cos(a), anchor.center.y() + r * std::sin(a),
+          anchor.center.z() - anchor.half_extents.z() + kBowlWall * anchor.half_extents.x() + h.z();
+    } else {
+      ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(relation, rng));
+      goal.center << anchor.center.head<2>() + offset.head<2>(), h.z();
+    }
+    if (!InsideWorkspace(goal, options)) continue;
+    Box padded = goal;
+    padded.half_extents += Eigen::Vector3d::Constant(kClearance);
+    bool clear = in || !Interpenetrate(padded, anchor);
+    for (const Box& b : seen.others) clear = clear && !Interpenetrate(padded, b);
+    if (!clear) continue;
+    if (!in) {
+      ELS_ASSIGN_OR_RETURN(p, where.Probability(relation, goal, anchor));
+      if (p < 0.5) continue;
+    }
+    const Eigen::Vector3d carry(goal.center.x() * s, goal.center.y() * s, carry_z);
+    const Eigen::Vector3d release = goal.center * s + Eigen::Vector3d(0, 0, kReleaseGap * s);
+    Eigen::Vector4d pose;
+    pose << carry + grip.head<3>(), grip[3];
+    if (!tool.Reach(pose).ok()) continue;
+    pose.head<3>() = release + grip.head<3>();
+    if (!tool.Reach(pose).ok()) continue;
+    return goal.center;
+  }
+  return FailedPrecondition("no goal for \"" + std::string(relation) + "\" that G_S drew in " +
+                            std::to_string(options.goal_tries) +
+                            " tries lies on the table, clear of the other objects and within the arm's reach");
+}
+
+// The 2D baseline's goal: the object's place in the reference image.
+StatusOr<Eigen::Vector2d> SampleFlatGoal(std::string_view relation, const TableView& seen, const WhereModel& where,
+                                         const PlacementOptions& options, Rng& rng, int& samples) {
+  const Box anchor = FlatBox(seen.anchor);
+  Box ground;  // the workspace on the table, as the image shows it
+  ground.center << (options.workspace_lo + options.workspace_hi) / 2, 0;
+  ground.half_extents << (options.workspace_hi - options.workspace_lo) / 2, 0;
+  const Box bounds = FlatBox(ground);
+  for (samples = 1; samples <= options.goal_tries; ++samples) {
+    Box goal = FlatBox(seen.object);
+    if (relation == "in") {
+      goal.center.head<2>() = anchor.center.head<2>();  // 2D D_S knows no "in": the anchor's centre
+      return Eigen::Vector2d(goal.center.head<2>());
+    }
+    ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(relation, rng));
+    goal.center.head<2>() = anchor.center.head<2>() + offset.head<2>();
+    if (std::abs(goal.center.x() - bounds.center.x()) > bounds.half_extents.x() ||
+        std::abs(goal.center.y() - bounds.center.y()) > bounds.half_extents.y())
+      continue;
+    ELS_ASSIGN_OR_RETURN(p, where.Probability(relation, goal, anchor));
+    if (p >= 0.5) return Eigen::Vector2d(goal.center.head<2>());
+  }
+  return FailedPrecondition("no image goal for \"" + std::string(relation) + "\" that the 2D G_S drew in " +
+                            std::to_string(options.goal_tries) + " tries lies in the table's image");
+}
+
+Eigen::VectorXd Flatten(const Eigen::VectorXd& x, double s) {
+  Eigen::VectorXd f(4);
+  f << FlatPoint(x.head<3>() / s), FlatPoint(x.tail<3>() / s);
+  return f;
+}
+
+}  // namespace
+
+StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view relation, const TableView& seen,
+                                          const WhereModel& where, const PlacementOptions& options) {
+  if (!where.Knows(relation) && relation != "in")
+    return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");
+  const auto started = std::chrono::steady_clock::now();
+  auto say = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
+  ArmWorld& world = tool.world();
+  const double s = world.setup().scale_m;
+  PlacementReport report;
+  Rng rng(options.seed);
+  const Eigen::VectorXd x0 = tool.State();
+  Eigen::Vector4d grip;  // the tool from the object, and its yaw
+  grip << x0.head<3>() - x0.tail<3>(), x0[3];
+  double highest = seen.anchor.center.z() + seen.anchor.half_extents.z();
+  for (const Box& b : seen.others) highest = std::max(highest, b.center.z() + b.half_extents.z());
+  const double carry_z = std::max(x0[6], (highest + kCarryGap + seen.object.half_extents.z()) * s);
+
+  // The goal, and the state to reach at carrying height.
+  Eigen::VectorXd goal_state;
+  Eigen::Vector3d object_goal;  // metres, at carrying height (3D)
+  if (options.flat) {
+    ELS_ASSIGN_OR_RETURN(goal, SampleFlatGoal(relation, seen, where, options, rng, report.goal_samples));
+    report.goal << goal, 0;
+    goal_state = Eigen::VectorXd(4);
+    const Eigen::VectorXd f0 = Flatten(x0, s);
+    goal_state << goal + (f0.head<2>() - f0.tail<2>()), goal;
+    say(Printf("2D goal from G_S in the image: (%.2f, %.2f) (%d draws)", goal.x(), goal.y(), report.goal_samples));
+  } else {
+    ELS_ASSIGN_OR_RETURN(goal, SampleGoal(tool, relation, seen, where, options, grip, carry_z, rng, report.goal_samples));
+    report.goal = goal;
+    object_goal << goal.head<2>() * s, carry_z;
+    goal_state = Eigen::VectorXd(kStateSize);
+    goal_state << object_goal + grip.head<3>(), grip[3], object_goal;
+    say(Printf("goal from G_S: (%.2f, %.2f, %.2f) in scene units (%d draws)", goal.x(), goal.y(), goal.z(),
+               report.goal_samples));
+  }
+
+  // Dynamics learned from rollouts in copies of the world.
+  RolloutOptions rollout_options = options.rollouts;
+  rollout_options.seed = options.seed + 1;
+  rollout_options.interrupted = options.interrupted;
+  ELS_ASSIGN_OR_RETURN(data, CollectRollouts(world, tool.chain(), world.held(), rollout_options));
+  if (options.flat)
+    for (Transition& t : data) {
+      t.x = Flatten(t.x, s);
+      t.next = Flatten(t.next, s);
+    }
+  ELS_ASSIGN_OR_RETURN(model, LinearDynamics::Fit(data));
+  report.transitions = static_cast<int>(data.size());
+  report.dynamics_residual = model.residual();
+  say(Printf("dynamics learned from %d transitions of %d rollouts (residual %.4f)", report.transitions,
+             options.rollouts.rollouts, report.dynamics_residual));
+
+  // iLQR on the learned model: costs in metres (3D) or image-plane units (2D).
+  IlqrProblem problem;
+  problem.x0 = options.flat ? Flatten(x0, s) : x0;
+  problem.goal = goal_state;
+  problem.horizon = options.horizon;
+  const int n = static_cast<int>(goal_state.size());
+  Eigen::VectorXd q(n);
+  if (options.flat) {
+    q.setConstant(1e2);  // one unit of the image plane weighs as 10 cm
+  } else {
+    q << 1e4, 1e4, 1e4, 1, 1e4, 1e4, 1e4;
+  }
+  problem.Q = q.asDiagonal();
+  problem.Q_final = 10 * problem.Q;
+  problem.R = Eigen::Vector4d(1e3, 1e3, 1e3, 10).asDiagonal();
+  problem.u_max = options.rollouts.u_max;
+  problem.dynamics = [&model](const Eigen::VectorXd& x, const Eigen::VectorXd& u, int) { return model.Predict(x, u); };
+  problem.jacobians = [&model](const Eigen::VectorXd&, const Eigen::VectorXd&, int, Eigen::MatrixXd& A,
+                               Eigen::MatrixXd& B) {
+    A = model.A();
+    B = model.B();
+  };
+  IlqrOptions ilqr_options;
+  ilqr_options.interrupted = options.interrupted;
+  ELS_ASSIGN_OR_RETURN(plan, SolveIlqr(problem, {}, ilqr_options));
+  report.costs = plan.costs;
+  const Eigen::VectorXd& predicted = plan.x.back();
+  report.planned_error_m = options.flat ? (predicted.tail<2>() - goal_state.tail<2>()).norm() * s
+                                        : (predicted.tail<3>() - goal_state.tail<3>()).norm();
+  report.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  say(Printf("iLQR: cost %.1f -> %.3f in %d iterations; planned %.1f mm from the goal", plan.costs.front(),
+             plan.costs.back(), plan.iterations, report.planned_error_m * 1000));
+
+  // Execute, lower onto the support, release, settle, lift the tool away.
+  // Closed loop: the plan's feedback gains correct what the model missed.
+  for (int t = 0; t < problem.horizon; ++t) {
+    if (options.interrupted && options.interrupted()) return Interrupted();
+    const Eigen::VectorXd x = options.flat ? Flatten(tool.State(), s) : tool.State();
+    Eigen::Vector4d u = plan.u[t];
+    if (!plan.K.empty()) u += plan.K[t] * (x - plan.x[t]);
+    u = u.cwiseMax(-problem.u_max).cwiseMin(problem.u_max);
+    ELS_RETURN_IF_ERROR(tool.Apply(u));
+    if (options.after_step) ELS_RETURN_IF_ERROR(options.after_step());
+  }
+  const Eigen::VectorXd reached = tool.State();
+  report.reached_error_m = options.flat ? (Flatten(reached, s).tail<2>() - goal_state.tail<2>()).norm() * s
+                                        : (reached.tail<3>() - object_goal).norm();
+  say(Printf("carried to %.1f mm from the goal", report.reached_error_m * 1000));
+  const Eigen::Vector2d over = reached.segment<2>(4) / s;
+  const double release_z = (SupportHeight(over, seen) + seen.object.half_extents.z() + kReleaseGap) * s;
+  Eigen::Vector4d down = tool.command();
+  down[2] += release_z - reached[6];
+  auto stepped = [&](Status status) -> Status {
+    ELS_RETURN_IF_ERROR(status);
+    return options.after_step ? options.after_step() : Status::Ok();
+  };
+  const int lowering = std::max(1, static_cast<int>(std::ceil((tool.command()[2] - down[2]) / 0.01)));
+  const Eigen::Vector4d step = (down - tool.command()) / lowering;
+  for (int k = 0; k < lowering; ++k) {
+    if (options.interrupted && options.interrupted()) return Interrupted();
+    ELS_RETURN_IF_ERROR(stepped(tool.Apply(step)));
+  }
+  world.Release();
+  for (int k = 0; k < 10; ++k) ELS_RETURN_IF_ERROR(stepped((tool.Wait(1), Status::Ok())));
+  Eigen::Vector4d lift = Eigen::Vector4d::Zero();
+  lift[2] = 0.01;
+  for (int k = 0; k < 5; ++k) ELS_RETURN_IF_ERROR(stepped(tool.Apply(lift)));
+  // Settle: until nothing moves, for at most 3 s.
+  for (int k = 0; k < 30 && (k < 5 || world.MaxObjectSpeed() > 0.005); ++k)
+    ELS_RETURN_IF_ERROR(stepped((tool.Wait(1), Status::Ok())));
+  return report;
+}
+
+PlacementCheck CheckPlacement(const ArmWorld& world, int object, int anchor, std::string_view relation) {
+  const Scene scene = world.CurrentScene();
+  const ArmSetup& setup = world.setup();
+  PlacementCheck check;
+  for (size_t i = 0; i < scene.size(); ++i) {
+    const Eigen::Vector3d& c = scene.object(i).box.center;
+    if ((c.head<2>().array() < setup.table_lo.array()).any() || (c.head<2>().array() > setup.table_hi.array()).any() ||
+        c.z() < -0.5) {
+      check.verdict = "the " + scene.object(i).Description() + " fell off the table";
+      return check;
+    }
+  }
+  if (world.MaxObjectSpeed() > 0.01) {
+    check.verdict = "the objects are still moving";
+    return check;
+  }
+  const Object& o = scene.object(object);
+  const Object& a = scene.object(anchor);
+  const std::string what = "the " + o.Description(), where_to = std::string(relation) + " the " + a.Description();
+  if (relation != "in" && std::abs(o.box.center.z() - o.box.half_extents.z()) > 0.15) {
+    check.verdict = what + " does not rest on the table";
+    return check;
+  }
+  if (!Holds(relation, o, a)) {
+    check.verdict = what + " is not " + where_to;
+    return check;
+  }
+  check.success = true;
+  check.verdict = what + " is " + where_to + (relation == "in" ? "" : ", on the table");
+  return check;
+}
+
+}  // namespace els

@@ -1,0 +1,78 @@
+// Placing the held object by a spatial relation (the paper's Section 3.4):
+// a goal from the where generator, a plan by iLQR over dynamics learned
+// from rollouts, execution through IK and the motors, and the verdict.
+//
+// 3D: G_S draws the object's offset from the anchor's perceived box; a goal
+// is kept when the object's footprint lies inside the workspace, clears
+// every other perceived box by 3 cm, D_S says the relation holds there, and
+// the tool can reach it (carrying and releasing). "in" aims at the bowl's
+// centre, within its rim. iLQR then minimises the squared distance of the
+// tool and the object to their goals at carrying height (metres; the tool
+// keeps its yaw) under the learned dynamics; the arm follows the plan, lowers
+// the object to 5 mm above its support, opens and lets it settle.
+//
+// 2D (the paper's baseline): the goal is drawn by the 2D G_S next to the
+// anchor's rectangle in the robot camera's image (the reference view of
+// vision/flat_space.h) and iLQR minimises image-plane distances under
+// dynamics learned for the projected state; the depth that a picture does
+// not show is left to whatever the plan does. Lowering and release are the
+// same. Deterministic for a seed.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/learned_dynamics.h"
+#include "lang/status.h"
+#include "world/box.h"
+#include "world/where_model.h"
+
+namespace els {
+
+/// What perception found on the table, in scene units.
+struct TableView {
+  Box object;               // the held object
+  Box anchor;
+  bool anchor_is_bowl = false;
+  std::vector<Box> others;  // every other box seen
+};
+
+struct PlacementOptions {
+  bool flat = false;        // the 2D baseline
+  uint64_t seed = 0;
+  int horizon = 30;         // control steps of 0.1 s
+  int goal_tries = 300;
+  Eigen::Vector2d workspace_lo{-3, -1.5}, workspace_hi{3, 1.5};  // scene units
+  RolloutOptions rollouts;
+  std::function<bool()> interrupted;
+  std::function<void(const std::string&)> progress;
+  std::function<Status()> after_step;  // after every control step (--frames)
+};
+
+struct PlacementReport {
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  // the object's goal centre, scene units (2D: image plane x, y)
+  int goal_samples = 0;
+  int transitions = 0;
+  double dynamics_residual = 0;                      // of the learned fit
+  std::vector<double> costs;                         // iLQR's, per iteration
+  double planned_error_m = 0;                        // the plan's predicted final distance to the goal
+  double reached_error_m = 0;                        // measured, before lowering
+  double plan_seconds = 0;                           // wall time of rollouts, fit and iLQR
+};
+
+StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view relation, const TableView& seen,
+                                          const WhereModel& where, const PlacementOptions& options);
+
+struct PlacementCheck {
+  bool success = false;
+  std::string verdict;  // why not, or what holds
+};
+
+/// The verdict from the simulator's state: object `object` at rest, the
+/// relation to `anchor` holding by the rule the dataset uses (in the bowl,
+/// or resting on the table), and no object off the table.
+PlacementCheck CheckPlacement(const ArmWorld& world, int object, int anchor, std::string_view relation);
+
+}  // namespace els

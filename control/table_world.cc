@@ -1,0 +1,80 @@
+#include "control/table_world.h"
+
+#include <cmath>
+
+#include "control/ik.h"
+#include "world/intersection.h"
+#include "world/random.h"
+
+namespace els {
+namespace {
+
+constexpr double kHoldGap = 0.3;  // scene units between the bowl's rim and the held cube
+
+}  // namespace
+
+ArmSetup TableArmSetup() {
+  ArmSetup setup;
+  setup.scale_m = 0.1;
+  setup.table_lo = {-4, -3};
+  setup.table_hi = {4, 7};
+  setup.X_WB.translation() = Eigen::Vector3d(0, 0.55, 0);
+  setup.X_WB.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return setup;
+}
+
+StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const KinematicChain& chain,
+                                                   const TableWorldOptions& options) {
+  if (options.distractors < 0 || options.distractors > 4)
+    return InvalidArgument("a table holds 0 to 4 distractors, not " + std::to_string(options.distractors));
+  Rng rng(options.seed);
+  Scene scene;
+  const Object bowl = MakeObject(Shape::kBowl, Color::kGreen, SizeClass::kLarge, Material::kRubber,
+                                 rng.Uniform(-1.5, 1.5), rng.Uniform(-0.5, 0.5), 0);
+  Object cube = MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, bowl.box.center.x(),
+                           bowl.box.center.y(), 0);
+  cube.box.center.z() = 2 * bowl.box.half_extents.z() + kHoldGap + cube.box.half_extents.z();
+  scene.Add(cube);
+  scene.Add(bowl);
+  static constexpr Shape kShapes[] = {Shape::kCube, Shape::kSphere, Shape::kCylinder};
+  static constexpr Color kColors[] = {Color::kGray, Color::kBlue, Color::kBrown, Color::kPurple, Color::kCyan,
+                                      Color::kYellow};
+  for (int k = 0; k < options.distractors; ++k) {
+    for (int tries = 0;; ++tries) {
+      if (tries == 500) return FailedPrecondition("no room on the table for another distractor");
+      const SizeClass size = rng.Uniform() < 0.5 ? SizeClass::kSmall : SizeClass::kLarge;
+      const double r = size == SizeClass::kLarge ? 0.7 : 0.35;
+      Object o = MakeObject(kShapes[rng.Index(3)], kColors[rng.Index(6)], size,
+                            rng.Uniform() < 0.5 ? Material::kRubber : Material::kMetal,
+                            rng.Uniform(kWorkspaceLo.x() + r, kWorkspaceHi.x() - r),
+                            rng.Uniform(kWorkspaceLo.y() + r, kWorkspaceHi.y() - r), rng.Uniform(0, M_PI / 2));
+      Box padded = o.box;
+      padded.half_extents += Eigen::Vector3d::Constant(0.3);
+      bool clear = true;
+      for (size_t j = 1; j < scene.size(); ++j) clear = clear && !Interpenetrate(padded, scene.object(j).box);
+      if (clear) {
+        scene.Add(o);
+        break;
+      }
+    }
+  }
+  // The start: the tool right above the bowl, pointing down, holding the cube.
+  ArmSetup setup = TableArmSetup();
+  setup.q = Eigen::VectorXd(chain.dof());
+  setup.q << 0, 0.8, 0, -1.6, 0, 0.7, 0;
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  X_WT.linear() = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                      .toRotationMatrix();
+  X_WT.translation() = cube.box.center * setup.scale_m +
+                       Eigen::Vector3d(0, 0, cube.box.half_extents.z() * setup.scale_m + 0.005);
+  IkOptions ik;
+  ik.tolerance_m = 1e-3;
+  ik.tolerance_rad = 0.01;
+  ELS_ASSIGN_OR_RETURN(start, SolvePoseIk(chain, setup.X_WB.inverse() * X_WT, setup.q, ik));
+  setup.q = start.q;
+  setup.held = 0;
+  return ArmWorld::Create(robot, scene, setup);
+}
+
+}  // namespace els
