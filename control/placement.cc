@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "control/ilqr.h"
+#include "lang/lexicon.h"
 #include "vision/flat_space.h"
 #include "world/attributes.h"
 #include "world/intersection.h"
@@ -15,7 +16,7 @@
 namespace els {
 namespace {
 
-constexpr double kClearance = 0.3;    // scene units between a goal and what else is on the table
+constexpr double kClearance = 0.3;    // scene units between a goal (or the wrist) and what else is on the table
 constexpr double kCarryGap = 0.3;     // scene units of air under the carried object
 constexpr double kReleaseGap = 0.05;  // scene units above the support when it opens
 
@@ -80,22 +81,42 @@ StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_vie
       goal.center << anchor.center.head<2>() + offset.head<2>(), h.z();
     }
     if (!InsideWorkspace(goal, options)) continue;
-    Box padded = goal;
+    // Room around the object, and around the wrist for what is taller than
+    // the wrist comes down to.
+    Box padded = goal, wrist = goal;
     padded.half_extents += Eigen::Vector3d::Constant(kClearance);
-    bool clear = in || !Interpenetrate(padded, anchor);
-    for (const Box& b : seen.others) clear = clear && !Interpenetrate(padded, b);
+    const double radius = options.wrist_radius_m / s + kClearance;
+    wrist.half_extents.head<2>() = wrist.half_extents.head<2>().cwiseMax(Eigen::Vector2d(radius, radius));
+    const double wrist_bottom = goal.center.z() + kReleaseGap + grip[2] / s;
+    auto clear_of = [&](const Box& b) {
+      return !Interpenetrate(padded, b) && (b.center.z() + b.half_extents.z() <= wrist_bottom || !Interpenetrate(wrist, b));
+    };
+    bool clear = in || clear_of(anchor);
+    for (const Box& b : seen.others) clear = clear && clear_of(b);
     if (!clear) continue;
     if (!in) {
       ELS_ASSIGN_OR_RETURN(p, where.Probability(relation, goal, anchor));
       if (p < 0.5) continue;
     }
+    // Reachable on the way there at carrying height (the plan keeps close to
+    // the straight line).
     const Eigen::Vector3d carry(goal.center.x() * s, goal.center.y() * s, carry_z);
     const Eigen::Vector3d release = goal.center * s + Eigen::Vector3d(0, 0, kReleaseGap * s);
-    Eigen::Vector4d pose;
-    pose << carry + grip.head<3>(), grip[3];
-    if (!tool.Reach(pose).ok()) continue;
-    pose.head<3>() = release + grip.head<3>();
-    if (!tool.Reach(pose).ok()) continue;
+    const Eigen::Vector3d start = tool.State().tail<3>();
+    bool reachable = true;
+    for (int k = 1; k <= 5 && reachable; ++k) {
+      Eigen::Vector4d pose;
+      pose << start + (carry - start) * k / 5.0 + grip.head<3>(), grip[3];
+      reachable = tool.Reach(pose).ok();
+    }
+    // Where it lets go, and 1 cm around it (the closed loop may overshoot).
+    for (int k = 0; k < 5 && reachable; ++k) {
+      Eigen::Vector4d pose;
+      pose << release + grip.head<3>(), grip[3];
+      if (k > 0) pose[(k - 1) / 2] += (k % 2 ? 0.01 : -0.01);
+      reachable = tool.Reach(pose).ok();
+    }
+    if (!reachable) continue;
     return goal.center;
   }
   return FailedPrecondition("no goal for \"" + std::string(relation) + "\" that G_S drew in " +
@@ -137,44 +158,24 @@ Eigen::VectorXd Flatten(const Eigen::VectorXd& x, double s) {
 
 }  // namespace
 
-StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view relation, const TableView& seen,
-                                          const WhereModel& where, const PlacementOptions& options) {
+StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_view relation, const TableView& seen,
+                                      const WhereModel& where, const PlacementOptions& options) {
   if (!where.Knows(relation) && relation != "in")
     return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");
   const auto started = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {
     if (options.progress) options.progress(line);
   };
-  ArmWorld& world = tool.world();
+  const ArmWorld& world = tool.world();
   const double s = world.setup().scale_m;
-  PlacementReport report;
-  Rng rng(options.seed);
+  PlacementPlan result;
+  PlacementReport& report = result.report;
   const Eigen::VectorXd x0 = tool.State();
   Eigen::Vector4d grip;  // the tool from the object, and its yaw
   grip << x0.head<3>() - x0.tail<3>(), x0[3];
   double highest = seen.anchor.center.z() + seen.anchor.half_extents.z();
   for (const Box& b : seen.others) highest = std::max(highest, b.center.z() + b.half_extents.z());
   const double carry_z = std::max(x0[6], (highest + kCarryGap + seen.object.half_extents.z()) * s);
-
-  // The goal, and the state to reach at carrying height.
-  Eigen::VectorXd goal_state;
-  Eigen::Vector3d object_goal;  // metres, at carrying height (3D)
-  if (options.flat) {
-    ELS_ASSIGN_OR_RETURN(goal, SampleFlatGoal(relation, seen, where, options, rng, report.goal_samples));
-    report.goal << goal, 0;
-    goal_state = Eigen::VectorXd(4);
-    const Eigen::VectorXd f0 = Flatten(x0, s);
-    goal_state << goal + (f0.head<2>() - f0.tail<2>()), goal;
-    say(Printf("2D goal from G_S in the image: (%.2f, %.2f) (%d draws)", goal.x(), goal.y(), report.goal_samples));
-  } else {
-    ELS_ASSIGN_OR_RETURN(goal, SampleGoal(tool, relation, seen, where, options, grip, carry_z, rng, report.goal_samples));
-    report.goal = goal;
-    object_goal << goal.head<2>() * s, carry_z;
-    goal_state = Eigen::VectorXd(kStateSize);
-    goal_state << object_goal + grip.head<3>(), grip[3], object_goal;
-    say(Printf("goal from G_S: (%.2f, %.2f, %.2f) in scene units (%d draws)", goal.x(), goal.y(), goal.z(),
-               report.goal_samples));
-  }
 
   // Dynamics learned from rollouts in copies of the world.
   RolloutOptions rollout_options = options.rollouts;
@@ -195,10 +196,8 @@ StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view
   // iLQR on the learned model: costs in metres (3D) or image-plane units (2D).
   IlqrProblem problem;
   problem.x0 = options.flat ? Flatten(x0, s) : x0;
-  problem.goal = goal_state;
   problem.horizon = options.horizon;
-  const int n = static_cast<int>(goal_state.size());
-  Eigen::VectorXd q(n);
+  Eigen::VectorXd q(options.flat ? 4 : kStateSize);
   if (options.flat) {
     q.setConstant(1e2);  // one unit of the image plane weighs as 10 cm
   } else {
@@ -216,7 +215,48 @@ StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view
   };
   IlqrOptions ilqr_options;
   ilqr_options.interrupted = options.interrupted;
-  ELS_ASSIGN_OR_RETURN(plan, SolveIlqr(problem, {}, ilqr_options));
+
+  // A goal, and a plan to it whose every tool pose the arm can reach (3D;
+  // the 2D baseline cannot know). Up to kPlans goals are tried.
+  Rng rng(options.seed);
+  Eigen::VectorXd& goal_state = result.goal_state;
+  Eigen::Vector3d& object_goal = result.object_goal;
+  constexpr int kPlans = 10;
+  for (int attempt = 1;; ++attempt) {
+    int draws = 0;
+    if (options.flat) {
+      ELS_ASSIGN_OR_RETURN(goal, SampleFlatGoal(relation, seen, where, options, rng, draws));
+      report.goal << goal, 0;
+      goal_state = Eigen::VectorXd(4);
+      const Eigen::VectorXd f0 = Flatten(x0, s);
+      goal_state << goal + (f0.head<2>() - f0.tail<2>()), goal;
+    } else {
+      ELS_ASSIGN_OR_RETURN(goal, SampleGoal(tool, relation, seen, where, options, grip, carry_z, rng, draws));
+      report.goal = goal;
+      object_goal << goal.head<2>() * s, carry_z;
+      goal_state = Eigen::VectorXd(kStateSize);
+      goal_state << object_goal + grip.head<3>(), grip[3], object_goal;
+    }
+    report.goal_samples += draws;
+    problem.goal = goal_state;
+    ELS_ASSIGN_OR_RETURN(solved, SolveIlqr(problem, {}, ilqr_options));
+    bool reachable = true;
+    for (size_t t = 1; t < solved.x.size() && reachable && !options.flat; ++t)
+      reachable = tool.Reach(solved.x[t].head<4>()).ok();
+    result.ilqr = std::move(solved);
+    if (reachable) break;
+    if (attempt == kPlans)
+      return FailedPrecondition(Printf("none of %d plans to goals G_S drew for \"%s\" stays within the arm's reach",
+                                       kPlans, std::string(relation).c_str()));
+  }
+  const Eigen::Vector3d& g = report.goal;
+  if (options.flat) {
+    say(Printf("2D goal from G_S in the image: (%.2f, %.2f) (%d draws)", g.x(), g.y(), report.goal_samples));
+  } else {
+    say(Printf("goal from G_S: (%.2f, %.2f, %.2f) in scene units (%d draws)", g.x(), g.y(), g.z(),
+               report.goal_samples));
+  }
+  const IlqrResult& plan = result.ilqr;
   report.costs = plan.costs;
   const Eigen::VectorXd& predicted = plan.x.back();
   report.planned_error_m = options.flat ? (predicted.tail<2>() - goal_state.tail<2>()).norm() * s
@@ -224,21 +264,34 @@ StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view
   report.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   say(Printf("iLQR: cost %.1f -> %.3f in %d iterations; planned %.1f mm from the goal", plan.costs.front(),
              plan.costs.back(), plan.iterations, report.planned_error_m * 1000));
+  return result;
+}
 
+StatusOr<PlacementReport> ExecutePlacement(ToolController& tool, const PlacementPlan& planned, const TableView& seen,
+                                           const PlacementOptions& options) {
+  ArmWorld& world = tool.world();
+  const double s = world.setup().scale_m;
+  PlacementReport report = planned.report;
+  const IlqrResult& plan = planned.ilqr;
+  const Eigen::VectorXd& goal_state = planned.goal_state;
+  const Eigen::Vector4d u_max = options.rollouts.u_max;
+  auto say = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
   // Execute, lower onto the support, release, settle, lift the tool away.
   // Closed loop: the plan's feedback gains correct what the model missed.
-  for (int t = 0; t < problem.horizon; ++t) {
+  for (int t = 0; t < static_cast<int>(plan.u.size()); ++t) {
     if (options.interrupted && options.interrupted()) return Interrupted();
     const Eigen::VectorXd x = options.flat ? Flatten(tool.State(), s) : tool.State();
     Eigen::Vector4d u = plan.u[t];
     if (!plan.K.empty()) u += plan.K[t] * (x - plan.x[t]);
-    u = u.cwiseMax(-problem.u_max).cwiseMin(problem.u_max);
+    u = u.cwiseMax(-u_max).cwiseMin(u_max);
     ELS_RETURN_IF_ERROR(tool.Apply(u));
     if (options.after_step) ELS_RETURN_IF_ERROR(options.after_step());
   }
   const Eigen::VectorXd reached = tool.State();
   report.reached_error_m = options.flat ? (Flatten(reached, s).tail<2>() - goal_state.tail<2>()).norm() * s
-                                        : (reached.tail<3>() - object_goal).norm();
+                                        : (reached.tail<3>() - planned.object_goal).norm();
   say(Printf("carried to %.1f mm from the goal", report.reached_error_m * 1000));
   const Eigen::Vector2d over = reached.segment<2>(4) / s;
   const double release_z = (SupportHeight(over, seen) + seen.object.half_extents.z() + kReleaseGap) * s;
@@ -265,6 +318,12 @@ StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view
   return report;
 }
 
+StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view relation, const TableView& seen,
+                                          const WhereModel& where, const PlacementOptions& options) {
+  ELS_ASSIGN_OR_RETURN(plan, PlanPlacement(tool, relation, seen, where, options));
+  return ExecutePlacement(tool, plan, seen, options);
+}
+
 PlacementCheck CheckPlacement(const ArmWorld& world, int object, int anchor, std::string_view relation) {
   const Scene scene = world.CurrentScene();
   const ArmSetup& setup = world.setup();
@@ -283,7 +342,8 @@ PlacementCheck CheckPlacement(const ArmWorld& world, int object, int anchor, std
   }
   const Object& o = scene.object(object);
   const Object& a = scene.object(anchor);
-  const std::string what = "the " + o.Description(), where_to = std::string(relation) + " the " + a.Description();
+  const std::string what = "the " + o.Description(),
+                    where_to = std::string(RelationPhrase(relation)) + " the " + a.Description();
   if (relation != "in" && std::abs(o.box.center.z() - o.box.half_extents.z()) > 0.15) {
     check.verdict = what + " does not rest on the table";
     return check;

@@ -4,12 +4,15 @@
 //
 // 3D: G_S draws the object's offset from the anchor's perceived box; a goal
 // is kept when the object's footprint lies inside the workspace, clears
-// every other perceived box by 3 cm, D_S says the relation holds there, and
-// the tool can reach it (carrying and releasing). "in" aims at the bowl's
+// every other perceived box by 0.3 scene units (2.1 cm) (and, if taller than where the wrist
+// comes down to, by the wrist's radius too), D_S says the relation holds
+// there, and the tool can reach it: along the straight way there at
+// carrying height, and where it lets go. "in" aims at the bowl's
 // centre, within its rim. iLQR then minimises the squared distance of the
 // tool and the object to their goals at carrying height (metres; the tool
 // keeps its yaw) under the learned dynamics; the arm follows the plan, lowers
-// the object to 5 mm above its support, opens and lets it settle.
+// the object to 0.05 units (3.5 mm) above its support, opens and lets it
+// settle.
 //
 // 2D (the paper's baseline): the goal is drawn by the 2D G_S next to the
 // anchor's rectangle in the robot camera's image (the reference view of
@@ -24,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "control/ilqr.h"
 #include "control/learned_dynamics.h"
 #include "lang/status.h"
 #include "world/box.h"
@@ -43,8 +47,9 @@ struct PlacementOptions {
   bool flat = false;        // the 2D baseline
   uint64_t seed = 0;
   int horizon = 30;         // control steps of 0.1 s
-  int goal_tries = 300;
-  Eigen::Vector2d workspace_lo{-3, -1.5}, workspace_hi{3, 1.5};  // scene units
+  int goal_tries = 1000;
+  double wrist_radius_m = 0.065;  // the last link's: nothing may stand this close to a goal
+  Eigen::Vector2d workspace_lo{-3.5, -2.5}, workspace_hi{3.5, 2.5};  // scene units (control/table_world.h)
   RolloutOptions rollouts;
   std::function<bool()> interrupted;
   std::function<void(const std::string&)> progress;
@@ -62,6 +67,21 @@ struct PlacementReport {
   double plan_seconds = 0;                           // wall time of rollouts, fit and iLQR
 };
 
+struct PlacementPlan {
+  PlacementReport report;              // what planning found
+  IlqrResult ilqr;
+  Eigen::VectorXd goal_state;
+  Eigen::Vector3d object_goal = Eigen::Vector3d::Zero();  // metres, at carrying height (3D)
+};
+
+/// The goal, the learned dynamics and the iLQR plan; the world is untouched.
+StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_view relation, const TableView& seen,
+                                      const WhereModel& where, const PlacementOptions& options);
+/// Follows the plan in closed loop, lowers, releases and lets it settle. An
+/// unreachable step or Ctrl-C stops the arm where it is, still holding.
+StatusOr<PlacementReport> ExecutePlacement(ToolController& tool, const PlacementPlan& plan, const TableView& seen,
+                                           const PlacementOptions& options);
+/// Both.
 StatusOr<PlacementReport> PlaceHeldObject(ToolController& tool, std::string_view relation, const TableView& seen,
                                           const WhereModel& where, const PlacementOptions& options);
 

@@ -15,10 +15,10 @@ constexpr double kHoldGap = 0.3;  // scene units between the bowl's rim and the 
 
 ArmSetup TableArmSetup() {
   ArmSetup setup;
-  setup.scale_m = 0.1;
+  setup.scale_m = kTableScale;
   setup.table_lo = {-4, -3};
-  setup.table_hi = {4, 7};
-  setup.X_WB.translation() = Eigen::Vector3d(0, 0.55, 0);
+  setup.table_hi = {4, 9};
+  setup.X_WB.translation() = Eigen::Vector3d(0, 7.7 * kTableScale, 0);
   setup.X_WB.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return setup;
 }
@@ -30,7 +30,7 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
   Rng rng(options.seed);
   Scene scene;
   const Object bowl = MakeObject(Shape::kBowl, Color::kGreen, SizeClass::kLarge, Material::kRubber,
-                                 rng.Uniform(-1.5, 1.5), rng.Uniform(-0.5, 0.5), 0);
+                                 rng.Uniform(-1.5, 1.5), rng.Uniform(-0.7, 0.7), 0);
   Object cube = MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, bowl.box.center.x(),
                            bowl.box.center.y(), 0);
   cube.box.center.z() = 2 * bowl.box.half_extents.z() + kHoldGap + cube.box.half_extents.z();

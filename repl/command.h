@@ -60,6 +60,7 @@ void AddSessionCommands(std::vector<Command>& table);
 void AddWhereCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);
 void AddRenderCommands(std::vector<Command>& table);
+void AddRobotCommands(std::vector<Command>& table);
 
 /// The objects of `scene` as a table, as "scene show" prints them, and as
 /// JSON under `key`.
@@ -75,8 +76,14 @@ const Command& UtteranceCommand();
 bool IsUtterance(std::string_view text);
 bool IsIncompleteUtterance(std::string_view text);
 
+/// An utterance, a written tree or CoNLL-U, parsed.
+StatusOr<DependencyTree> ReadTree(std::string_view text);
 /// Grounds a referring expression typed at the prompt.
 Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& reply);
+/// Carries out an instruction with the robot ("do"): progress lines as it
+/// goes unless `quiet`; `frames`, if not empty, a folder for PNG frames.
+Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat, const std::string& frames,
+                         bool quiet, Reply& reply);
 
 /// --seed S, or the session's seed ("set seed").
 StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args);

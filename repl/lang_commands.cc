@@ -13,13 +13,14 @@
 #include "world/relations.h"
 
 namespace els {
-namespace {
 
 StatusOr<DependencyTree> ReadTree(std::string_view text) {
   if (LooksLikeConllu(text)) return TreeFromConllu(text);
   if (LooksLikeTreeText(text)) return TreeFromText(text);
   return ParseUtterance(text);
 }
+
+namespace {
 
 void Lines(const std::string& text, Reply& reply) {
   size_t start = 0;
@@ -346,11 +347,7 @@ Status Utterance(Session& session, const Args& args, Reply& reply) {
     return JudgeTree(session, *tree, options, false, reply);
   }
   if (tree->kind == UtteranceKind::kReferringExpression) return GroundUtterance(session, *tree, reply);
-  Show(*tree, reply);
-  const char* missing = "following instructions with the arm is not built yet; this is the tree it will use";
-  reply.Line(missing);
-  reply.data()["not_built"] = missing;
-  return Status::Ok();
+  return FollowInstruction(session, *tree, false, "", false, reply);
 }
 
 }  // namespace

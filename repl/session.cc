@@ -8,6 +8,9 @@
 #include "lang/quote.h"
 #include "lang/suggest.h"
 #include "repl/command.h"
+#include "control/kinematic_chain.h"
+#include "world/arm_world.h"
+#include "world/robot.h"
 #include "vision/renderer.h"
 #include "vision/feature_map.h"
 #include "vision/what_model.h"
@@ -44,6 +47,7 @@ std::span<const Command> Commands() {
     AddWhereCommands(t);
     AddMapCommands(t);
     AddGroundCommands(t);
+    AddRobotCommands(t);
     return t;
   }();
   return table;
@@ -153,6 +157,22 @@ StatusOr<const WhatModel*> Session::what_model(bool flat) {
 
 StatusOr<const SizeModel*> Session::size_model(bool flat) {
   return LoadModel(size_models_[flat], flat ? "size2d.json" : "size.json");
+}
+
+StatusOr<const Robot*> Session::robot() {
+  if (!robot_) {
+    const char* env = std::getenv("ELS_ROBOT");
+    ELS_ASSIGN_OR_RETURN(robot, LoadUrdf(env ? env : ELS_ROBOT_URDF));
+    robot_ = std::make_unique<Robot>(std::move(robot));
+    chain_ = std::make_unique<KinematicChain>(ChainOf(*robot_));
+  }
+  return robot_.get();
+}
+
+void Session::set_arm_world(std::unique_ptr<ArmWorld> world) { arm_world_ = std::move(world); }
+
+void Session::Say(std::string_view line) {
+  if (!options_.json) options_.out(line);
 }
 
 void Session::Progress(std::string_view what, int done, int total) {

@@ -24,8 +24,11 @@
 
 namespace els {
 
+class ArmWorld;
 class FeatureMap;
+class KinematicChain;
 class Renderer;
+struct Robot;
 class WhereModel;
 class SizeModel;
 class WhatModel;
@@ -104,10 +107,19 @@ class Session {
   StatusOr<const SizeModel*> size_model(bool flat = false);
   /// The what detector D_A, from what.json (what2d.json: the 2D baseline's).
   StatusOr<const WhatModel*> what_model(bool flat = false);
+  /// The arm's URDF (world/robots/iiwa7.urdf, or $ELS_ROBOT) and its chain,
+  /// read on first call.
+  StatusOr<const Robot*> robot();
+  const KinematicChain& chain() const { return *chain_; }
+  /// The robot's table world ("robot reset"), or null before one.
+  ArmWorld* arm_world() { return arm_world_.get(); }
+  void set_arm_world(std::unique_ptr<ArmWorld> world);
   int source_depth() const { return source_depth_; }
   /// Reports progress `done` of `total` of a long command: every step on a
   /// progress bar, else a plain line at each tenth.
   void Progress(std::string_view what, int done, int total);
+  /// A line printed while a long command runs (not in JSON mode).
+  void Say(std::string_view line);
 
  private:
   Status RunCommand(const CommandLine& line, std::string_view where);
@@ -126,6 +138,9 @@ class Session {
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
   std::unique_ptr<WhatModel> what_models_[2];
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<KinematicChain> chain_;
+  std::unique_ptr<ArmWorld> arm_world_;
   static std::atomic<bool> interrupted_;
 };
 

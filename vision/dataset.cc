@@ -80,6 +80,7 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
     Rng rng(seed);
     GeneratorOptions generator;
     generator.num_objects = 3 + rng.Index(kMaxObjects - 2);  // CLEVR's 3 to 10
+    generator.bowl_fraction = o.bowl_fraction;
     generator.interrupted = o.interrupted;
     // Ten objects do not always fit CLEVR's rules: then the next seeds.
     StatusOr<Scene> generated = GenerateScene(generator, seed);

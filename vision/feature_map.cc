@@ -20,6 +20,27 @@ void FeatureMap::Clear() {
   std::fill(rgb_sum_.begin(), rgb_sum_.end(), 0.0f);
 }
 
+void FeatureMap::Forget(const Box& box) {
+  const Eigen::Rotation2Dd to_box(-box.yaw_rad);
+  const double reach = box.half_extents.head<2>().norm();
+  auto cell = [&](double v, double lo, int n) { return std::clamp(static_cast<int>(std::floor((v - lo) / grid_.voxel_m)), 0, n - 1); };
+  const Eigen::Vector3d& c = box.center;
+  for (int z = cell(c.z() - box.half_extents.z(), grid_.min_corner.z(), grid_.nz);
+       z <= cell(c.z() + box.half_extents.z(), grid_.min_corner.z(), grid_.nz); ++z)
+    for (int y = cell(c.y() - reach, grid_.min_corner.y(), grid_.ny); y <= cell(c.y() + reach, grid_.min_corner.y(), grid_.ny); ++y)
+      for (int x = cell(c.x() - reach, grid_.min_corner.x(), grid_.nx); x <= cell(c.x() + reach, grid_.min_corner.x(), grid_.nx);
+           ++x) {
+        const Eigen::Vector3d p = Center(x, y, z) - c;
+        const Eigen::Vector2d q = to_box * p.head<2>();
+        if (std::abs(q.x()) > box.half_extents.x() || std::abs(q.y()) > box.half_extents.y() ||
+            std::abs(p.z()) > box.half_extents.z())
+          continue;
+        const size_t i = Index(x, y, z);
+        surface_[i] = free_[i] = 0;
+        for (int k = 0; k < 3; ++k) rgb_sum_[3 * i + k] = 0;
+      }
+}
+
 Eigen::Vector3d FeatureMap::Center(int x, int y, int z) const {
   return grid_.min_corner + grid_.voxel_m * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
 }

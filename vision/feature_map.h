@@ -24,6 +24,7 @@
 #include "lang/status.h"
 #include "vision/camera.h"
 #include "vision/image.h"
+#include "world/box.h"
 
 namespace els {
 
@@ -44,6 +45,9 @@ class FeatureMap {
 
   /// Forgets every view.
   void Clear();
+  /// Forgets what the views said of the voxels whose centres lie in `box`
+  /// (a robot cuts its own gripper and what it holds out of its view).
+  void Forget(const Box& box);
 
   const MapGrid& grid() const { return grid_; }
   int views() const { return views_; }

@@ -13,6 +13,9 @@ namespace {
 
 using Voxel = std::array<int, 3>;
 
+constexpr double kWideRatio = 1.6;
+constexpr int kArcGap = 6;  // cells between two arcs of one bowl's rim  // footprint over height beyond which an object is a bowl
+
 // 26-connected components of the occupied voxels above the floor layer.
 std::vector<std::vector<Voxel>> Components(const FeatureMap& map, int min_voxels) {
   const MapGrid& g = map.grid();
@@ -47,6 +50,48 @@ std::vector<std::vector<Voxel>> Components(const FeatureMap& map, int min_voxels
   return components;
 }
 
+// A thin rim seen at a grazing angle breaks into arcs: two components that
+// come within kArcGap cells of each other and together have a bowl's wide
+// footprint are one object.
+bool Footprint(const std::vector<Voxel>& c, Eigen::Array2i& lo, Eigen::Array2i& hi, int& top) {
+  lo = Eigen::Array2i(c[0][0], c[0][1]), hi = lo, top = 0;
+  for (const Voxel& v : c) {
+    lo = lo.min(Eigen::Array2i(v[0], v[1])), hi = hi.max(Eigen::Array2i(v[0], v[1]));
+    top = std::max(top, v[2]);
+  }
+  return true;
+}
+
+bool Arcs(const std::vector<Voxel>& a, const std::vector<Voxel>& b) {
+  Eigen::Array2i alo, ahi, blo, bhi;
+  int atop, btop;
+  Footprint(a, alo, ahi, atop);
+  Footprint(b, blo, bhi, btop);
+  const Eigen::Array2i extent = ahi.max(bhi) - alo.min(blo) + 1;
+  const double height = std::max(atop, btop) + 1;
+  if (extent.minCoeff() <= kWideRatio * height || extent.maxCoeff() > 1.4 * extent.minCoeff()) return false;
+  if (((blo - ahi).max(alo - bhi) > kArcGap).any()) return false;  // their rectangles are too far apart
+  std::vector<Eigen::Array2i> cells;
+  for (const Voxel& v : b) cells.emplace_back(v[0], v[1]);
+  for (const Voxel& v : a)
+    for (const Eigen::Array2i& c : cells)
+      if ((c - Eigen::Array2i(v[0], v[1])).abs().maxCoeff() <= kArcGap) return true;
+  return false;
+}
+
+void JoinArcs(std::vector<std::vector<Voxel>>& components) {
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (size_t i = 0; i < components.size() && !joined; ++i)
+      for (size_t j = i + 1; j < components.size() && !joined; ++j)
+        if (Arcs(components[i], components[j])) {
+          components[i].insert(components[i].end(), components[j].begin(), components[j].end());
+          components.erase(components.begin() + static_cast<long>(j));
+          joined = true;
+        }
+  }
+}
+
 Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
   const MapGrid& g = map.grid();
   int top = 0;
@@ -65,6 +110,20 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
     centroid += seen.back();
   }
   centroid /= static_cast<double>(seen.size());
+  // A footprint much wider than the height is a bowl's: round, its rim seen
+  // whole from above, so its box is the footprint's square.
+  Eigen::Vector2d low = seen[0], high = seen[0];
+  for (const Eigen::Vector2d& c : seen) low = low.cwiseMin(c), high = high.cwiseMax(c);
+  const Eigen::Vector2d extent = (high - low).array() + g.voxel_m;
+  if (extent.minCoeff() > kWideRatio * height) {
+    Proposal p;
+    const double radius = extent.maxCoeff() / 2;
+    p.box.center << (low + high) / 2, height / 2;
+    p.box.half_extents = {radius, radius, height / 2};
+    p.voxels = static_cast<int>(voxels.size());
+    p.score = 1 - std::exp(-p.voxels / 100.0);
+    return p;
+  }
   // Cells seen free at mid-height near the component.
   const int mid = std::clamp(static_cast<int>((r - g.min_corner.z()) / g.voxel_m), 0, g.nz - 1);
   const int reach = static_cast<int>(std::ceil(3 * r / g.voxel_m)) + 1;
@@ -137,8 +196,9 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
 
 std::vector<Proposal> ProposeBoxes(const FeatureMap& map, const ProposalOptions& options) {
   std::vector<Proposal> proposals;
-  for (const std::vector<Voxel>& component : Components(map, options.min_voxels))
-    proposals.push_back(Fit(map, component));
+  std::vector<std::vector<Voxel>> components = Components(map, options.min_voxels);
+  JoinArcs(components);
+  for (const std::vector<Voxel>& component : components) proposals.push_back(Fit(map, component));
   std::stable_sort(proposals.begin(), proposals.end(),
                    [](const Proposal& a, const Proposal& b) { return a.score > b.score; });
   // Suppression: objects do not interpenetrate, so a box that overlaps a

@@ -11,7 +11,11 @@
 // box, and of those places the one with the fewest cells seen free at
 // mid-height within radius r of it wins (any CLEVR shape fills that disc).
 // Score: the fraction of that disc not seen free, damped for small
-// components. Objects do not interpenetrate, so
+// components. A component whose footprint is over 1.6 times wider than its
+// height each way is a bowl (round, its rim seen from above): its box is
+// its footprint's square, as high as its top. A bowl's thin rim seen at a
+// grazing angle breaks into arcs, so two components within 6 cells of each
+// other whose joint footprint is such a square are joined first. Objects do not interpenetrate, so
 // a box that overlaps a better-scoring one by a 3D IoU above 0.1 is dropped
 // as a fragment of it. Deterministic; thread-safe.
 #pragma once

@@ -49,32 +49,33 @@ Framing FrameMap(const FeatureMap& map, double aspect) {
   return FramePoints(centres, aspect);
 }
 
-void DrawBox(ImageRgb8& image, const Box& box, const Camera& camera, const Eigen::Vector3i& rgb) {
-  const std::array<Eigen::Vector3d, 8> corners = box.Corners();
+void DrawSegment(ImageRgb8& image, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, const Camera& camera,
+                 const Eigen::Vector3i& rgb, int width_px) {
   const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
-  auto plot = [&](int x, int y) {
-    for (int dy = 0; dy < 2; ++dy)
-      for (int dx = 0; dx < 2; ++dx) {
+  const Eigen::Vector3d a = X_CW * a_W, b = X_CW * b_W;
+  if (a.z() <= 0.05 || b.z() <= 0.05) return;
+  const Eigen::Vector2d pa(camera.fx * a.x() / a.z() + camera.cx, camera.fy * a.y() / a.z() + camera.cy);
+  const Eigen::Vector2d pb(camera.fx * b.x() / b.z() + camera.cx, camera.fy * b.y() / b.z() + camera.cy);
+  const int steps = static_cast<int>(std::ceil((pb - pa).lpNorm<Eigen::Infinity>()));
+  if (steps > 4 * (image.width + image.height)) return;  // far off the image
+  const int lo = -(width_px - 1) / 2, hi = width_px / 2;
+  for (int k = 0; k <= steps; ++k) {
+    const Eigen::Vector2d p = pa + (pb - pa) * (steps ? static_cast<double>(k) / steps : 0.0);
+    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    for (int dy = lo; dy <= hi; ++dy)
+      for (int dx = lo; dx <= hi; ++dx) {
         const int u = x + dx, v = y + dy;
         if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
         for (int c = 0; c < 3; ++c) image.at(u, v, c) = static_cast<uint8_t>(rgb[c]);
       }
-  };
+  }
+}
+
+void DrawBox(ImageRgb8& image, const Box& box, const Camera& camera, const Eigen::Vector3i& rgb) {
+  const std::array<Eigen::Vector3d, 8> corners = box.Corners();
   for (int i = 0; i < 8; ++i)
-    for (int bit = 1; bit < 8; bit <<= 1) {
-      const int j = i | bit;
-      if (j == i) continue;
-      const Eigen::Vector3d a = X_CW * corners[i], b = X_CW * corners[j];
-      if (a.z() <= 0.05 || b.z() <= 0.05) continue;
-      const Eigen::Vector2d pa(camera.fx * a.x() / a.z() + camera.cx, camera.fy * a.y() / a.z() + camera.cy);
-      const Eigen::Vector2d pb(camera.fx * b.x() / b.z() + camera.cx, camera.fy * b.y() / b.z() + camera.cy);
-      const int steps = static_cast<int>(std::ceil((pb - pa).lpNorm<Eigen::Infinity>()));
-      if (steps > 4 * (image.width + image.height)) continue;  // far off the image
-      for (int k = 0; k <= steps; ++k) {
-        const Eigen::Vector2d p = pa + (pb - pa) * (steps ? static_cast<double>(k) / steps : 0.0);
-        plot(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
-      }
-    }
+    for (int bit = 1; bit < 8; bit <<= 1)
+      if ((i | bit) != i) DrawSegment(image, corners[i], corners[i | bit], camera, rgb, 2);
 }
 
 }  // namespace els

@@ -23,7 +23,11 @@ Framing FrameScene(const Scene& scene, double aspect);
 /// The same for the occupied voxels of a feature map.
 Framing FrameMap(const FeatureMap& map, double aspect);
 
-/// Draws the twelve edges of `box` as seen by `camera` (parts behind the
+/// Draws the segment a-b (world points) as seen by `camera`, `width_px`
+/// wide, in `rgb`; skipped when an end is behind the camera.
+void DrawSegment(ImageRgb8& image, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, const Camera& camera,
+                 const Eigen::Vector3i& rgb, int width_px);
+/// Draws the twelve edges of `box` as seen by `camera` (edges behind the
 /// camera are skipped), two pixels wide, in `rgb`.
 void DrawBox(ImageRgb8& image, const Box& box, const Camera& camera, const Eigen::Vector3i& rgb);
 

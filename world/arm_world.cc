@@ -21,7 +21,6 @@ constexpr int kObjects = 1, kArm = 2, kTable = 4;
 constexpr double kMotorGain = 0.2;      // Bullet's kp: the share of the error closed per step
 constexpr double kGripReach = 0.01;     // m between the tool point and the object's top
 constexpr double kGripAxis = 0.015;     // m off the tool axis
-constexpr double kGripOpening = 0.12;   // m
 
 btVector3 Bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d Eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }

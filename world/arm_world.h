@@ -36,6 +36,7 @@ struct ArmSetup {
 };
 
 inline constexpr double kArmStep = 1.0 / 240;  // seconds per physics step
+inline constexpr double kGripOpening = 0.12;    // metres between the open fingers
 
 class ArmWorld {
  public:

@@ -28,8 +28,9 @@ bool Acceptable(const Scene& scene, const Object& candidate, const GeneratorOpti
   return true;
 }
 
-Object RandomObject(Rng& rng) {
-  const Shape shape = static_cast<Shape>(rng.Index(3));  // no bowls in CLEVR scenes
+Object RandomObject(Rng& rng, double bowl_fraction) {
+  Shape shape = static_cast<Shape>(rng.Index(3));  // no bowls in CLEVR scenes
+  if (bowl_fraction > 0 && rng.Uniform() < bowl_fraction) shape = Shape::kBowl;
   const Color color = static_cast<Color>(rng.Index(8));
   const SizeClass size = static_cast<SizeClass>(rng.Index(2));
   const Material material = static_cast<Material>(rng.Index(2));
@@ -51,7 +52,7 @@ StatusOr<Scene> GenerateScene(const GeneratorOptions& options, uint64_t seed) {
     while (placed_all && static_cast<int>(scene.size()) < options.num_objects) {
       if (options.interrupted && options.interrupted()) return Interrupted();
       placed_all = false;
-      Object candidate = RandomObject(rng);
+      Object candidate = RandomObject(rng, options.bowl_fraction);
       for (int attempt = 0; attempt < options.max_tries; ++attempt) {
         candidate.box.center.x() = rng.Uniform(-options.half_width_m, options.half_width_m);
         candidate.box.center.y() = rng.Uniform(-options.half_width_m, options.half_width_m);

@@ -1,6 +1,7 @@
 // Random CLEVR-like scenes, placed by CLEVR's own rules.
 //
-// Each object gets a uniform shape (cube, sphere, cylinder), colour, size,
+// Each object gets a uniform shape (cube, sphere, cylinder; a bowl with
+// probability `bowl_fraction`, which CLEVR never has), colour, size,
 // material and yaw, and a uniform position in the square [-w, w]^2. A position
 // is rejected when the object comes closer than `min_gap_m` to another (edge
 // to edge, by nominal radius), when the offset to another object projects on
@@ -24,6 +25,7 @@ struct GeneratorOptions {
   double min_gap_m = 0.25;     // CLEVR's min_dist
   double margin_m = 0.4;       // CLEVR's margin
   int max_tries = 50;          // per object, as CLEVR
+  double bowl_fraction = 0;    // share of objects that are bowls (0 = CLEVR's shapes only)
   int max_restarts = 200;      // whole-scene attempts before giving up
   std::function<bool()> interrupted;  // polled between attempts; may be empty
 };

@@ -4,6 +4,9 @@
 
 #include <filesystem>
 
+#include "control/placement.h"
+#include "control/table_world.h"
+#include "lang/file.h"
 #include "lang/parser.h"
 #include "repl/session.h"
 #include "vision/feature_map.h"
@@ -104,6 +107,41 @@ void BM_SessionGround(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_SessionGround)->Unit(benchmark::kMillisecond);
+
+// Planning one placement on a seeded table (true boxes): the G_S goal and
+// its reach checks, rollouts in copies of the world, the fit and iLQR.
+void BM_PlanPlacement(benchmark::State& state) {
+  const Robot robot = LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value();
+  const KinematicChain chain = ChainOf(robot);
+  const WhereModel where =
+      WhereModel::FromJson(ReadFile(std::string(ELS_SOURCE_DIR) + "/models/where.json").value(), "where.json").value();
+  auto world = MakeTableWorld(robot, chain, TableWorldOptions{3, 2}).value();
+  const Scene scene = world->CurrentScene();
+  TableView seen;
+  seen.object = scene.object(0).box;
+  seen.anchor = scene.object(1).box;
+  seen.anchor_is_bowl = true;
+  const ToolController tool(*world, chain, 0);
+  for (auto _ : state) {
+    StatusOr<PlacementPlan> plan = PlanPlacement(tool, "left", seen, where, PlacementOptions{});
+    if (!plan.ok()) state.SkipWithError(plan.status().message().c_str());
+    benchmark::DoNotOptimize(plan);
+  }
+}
+BENCHMARK(BM_PlanPlacement)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A whole typed instruction: robot camera render, fusion, grounding, goal,
+// learned dynamics, iLQR, execution in Bullet, release and the verdict.
+void BM_SessionInstruction(benchmark::State& state) {
+  Session session(SessionOptions{});
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (!session.Run("robot reset --seed 3 --distractors 2").ok()) state.SkipWithError("robot reset failed");
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(session.Run("put the red cube left of the green bowl"));
+  }
+}
+BENCHMARK(BM_SessionInstruction)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 // The whole "load rgbd" command on a 320x240 view into the session's map:
 // reading two PNGs and the camera file, fusing, counting for the reply.
