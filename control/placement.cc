@@ -96,7 +96,7 @@ StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_vie
     if (!clear) continue;
     if (!in) {
       ELS_ASSIGN_OR_RETURN(p, where.Probability(relation, goal, anchor));
-      if (p < 0.5) continue;
+      if (p < options.min_where) continue;
     }
     // Reachable on the way there at carrying height (the plan keeps close to
     // the straight line).
@@ -144,7 +144,7 @@ StatusOr<Eigen::Vector2d> SampleFlatGoal(std::string_view relation, const TableV
         std::abs(goal.center.y() - bounds.center.y()) > bounds.half_extents.y())
       continue;
     ELS_ASSIGN_OR_RETURN(p, where.Probability(relation, goal, anchor));
-    if (p >= 0.5) return Eigen::Vector2d(goal.center.head<2>());
+    if (p >= options.min_where) return Eigen::Vector2d(goal.center.head<2>());
   }
   return FailedPrecondition("no image goal for \"" + std::string(relation) + "\" that the 2D G_S drew in " +
                             std::to_string(options.goal_tries) + " tries lies in the table's image");

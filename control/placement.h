@@ -5,7 +5,7 @@
 // 3D: G_S draws the object's offset from the anchor's perceived box; a goal
 // is kept when the object's footprint lies inside the workspace, clears
 // every other perceived box by 0.3 scene units (2.1 cm) (and, if taller than where the wrist
-// comes down to, by the wrist's radius too), D_S says the relation holds
+// comes down to, by the wrist's radius too), D_S is sure (0.9) the relation holds
 // there, and the tool can reach it: along the straight way there at
 // carrying height, and where it lets go. "in" aims at the bowl's
 // centre, within its rim. iLQR then minimises the squared distance of the
@@ -48,6 +48,7 @@ struct PlacementOptions {
   uint64_t seed = 0;
   int horizon = 30;         // control steps of 0.1 s
   int goal_tries = 1000;
+  double min_where = 0.9;         // D_S's probability that the relation holds at a goal
   double wrist_radius_m = 0.065;  // the last link's: nothing may stand this close to a goal
   Eigen::Vector2d workspace_lo{-3.5, -2.5}, workspace_hi{3.5, 2.5};  // scene units (control/table_world.h)
   RolloutOptions rollouts;

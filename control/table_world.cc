@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "control/ik.h"
+#include "vision/flat_space.h"
 #include "world/intersection.h"
 #include "world/random.h"
 
 namespace els {
 namespace {
 
-constexpr double kHoldGap = 0.3;  // scene units between the bowl's rim and the held cube
+constexpr double kHoldGap = 1.3;  // scene units (9 cm) between the bowl's rim and the held cube
 
 }  // namespace
 
@@ -22,6 +23,14 @@ ArmSetup TableArmSetup() {
   setup.X_WB.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return setup;
 }
+
+MapGrid RobotMapGrid() {
+  MapGrid grid;
+  grid.nz = 64;
+  return grid;
+}
+
+Camera RobotCamera() { return ReferenceCamera(); }
 
 StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const KinematicChain& chain,
                                                    const TableWorldOptions& options) {

@@ -1,5 +1,6 @@
 // The instruction-following table, as in the paper: the iiwa behind a table,
-// a small red rubber cube held right above a large green rubber bowl, and
+// a small red rubber cube held 9 cm above a large green rubber bowl (high
+// enough for the robot camera to see the bowl's back rim under it), and
 // seeded CLEVR objects as distractors; 7 cm per scene unit (a small cube is
 // 4.9 cm wide).
 //
@@ -16,6 +17,8 @@
 
 #include "control/kinematic_chain.h"
 #include "lang/status.h"
+#include "vision/camera.h"
+#include "vision/feature_map.h"
 #include "world/arm_world.h"
 
 namespace els {
@@ -30,6 +33,15 @@ inline const Eigen::Vector2d kWorkspaceLo{-3.5, -2.5}, kWorkspaceHi{3.5, 2.5};
 
 /// The base pose and table of every table world (no posture yet).
 ArmSetup TableArmSetup();
+
+/// The robot camera's map: the default grid, 3.2 units high (the cube is
+/// held 9 cm over the bowl, up to 2.8 units).
+MapGrid RobotMapGrid();
+
+/// The robot's camera (scene units): across the table from the arm, 12
+/// units from the table's centre, 30 degrees up, 480 x 320 (the 2D
+/// baseline's reference view, vision/flat_space.h).
+Camera RobotCamera();
 
 StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const KinematicChain& chain,
                                                    const TableWorldOptions& options);

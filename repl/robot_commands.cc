@@ -1,5 +1,6 @@
 // robot reset|status|snapshot|eval, do, place
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -33,9 +34,16 @@ StatusOr<ImageRgb8> Picture(Session& session, const ArmWorld& world, const Camer
   ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
   Frame frame;
   ELS_RETURN_IF_ERROR(renderer->Render(world.CurrentScene(), camera, frame));
+  // Each link a 5 cm band at its distance from the camera (the iiwa is 13 cm
+  // wide; thinner, the table stays visible: the arm is drawn over it).
   const std::vector<Eigen::Vector3d> joints = world.JointOrigins();
-  for (size_t i = 0; i + 1 < joints.size(); ++i)
-    DrawSegment(frame.rgb, InScene(world, joints[i]), InScene(world, joints[i + 1]), camera, {255, 120, 0}, 7);
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  for (size_t i = 0; i + 1 < joints.size(); ++i) {
+    const Eigen::Vector3d a = InScene(world, joints[i]), b = InScene(world, joints[i + 1]);
+    const double depth = std::max(0.1, (X_CW * ((a + b) / 2)).z());
+    const int width = std::clamp(static_cast<int>(0.05 / world.setup().scale_m * camera.fx / depth), 2, 40);
+    DrawSegment(frame.rgb, a, b, camera, {255, 120, 0}, width);
+  }
   // The fingers: two prongs either side of the tool point, across its x axis.
   const Eigen::Isometry3d X_WT = world.ToolPose();
   const Eigen::Vector3d tip = InScene(world, X_WT.translation());
@@ -94,7 +102,7 @@ Status StatusCommand(Session& session, const Args& args, Reply& reply) {
 StatusOr<Camera> SnapshotCamera(const Args& args) {
   ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "480x320"));
   ELS_ASSIGN_OR_RETURN(view_text, args.Text("--view", ""));
-  if (view_text.empty() && !args.Has("--size")) return ReferenceCamera();
+  if (view_text.empty() && !args.Has("--size")) return RobotCamera();
   View view{0, 30};
   if (!view_text.empty()) {
     StatusOr<std::pair<double, double>> pair = ParsePair(view_text);
@@ -103,7 +111,7 @@ StatusOr<Camera> SnapshotCamera(const Args& args) {
     Status s = CheckView(view);
     if (!s.ok()) return args.Error("view \"" + view_text + "\": " + s.message());
   }
-  return CameraForView(view, Eigen::Vector3d(0, 1.5, 1), 14, size.first, size.second);
+  return CameraForView(view, Eigen::Vector3d(0, 3, 4), 30, size.first, size.second);  // the table and the arm
 }
 
 Status Snapshot(Session& session, const Args& args, Reply& reply) {
@@ -132,12 +140,11 @@ StatusOr<Grounded> Perceive(Session& session, ArmWorld& world, const DependencyT
   const int object = tree.mentions[tree.target].object, anchor = tree.mentions[goal.object].object;
   if (world.held() < 0) return FailedPrecondition("the gripper holds nothing to place");
   // Render the table from the robot's camera and lift it into the map.
-  const Camera camera = ReferenceCamera();
+  const Camera camera = RobotCamera();
   ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
   Frame frame;
   ELS_RETURN_IF_ERROR(renderer->Render(world.CurrentScene(), camera, frame));
-  session.clear_map();
-  FeatureMap& map = session.map();
+  FeatureMap& map = session.NewMap(RobotMapGrid());
   ELS_RETURN_IF_ERROR(map.Fuse(frame.rgb, frame.depth, camera));
   session.set_last_view({camera, frame.rgb});
   const Eigen::Isometry3d X_WT = world.ToolPose();
@@ -231,7 +238,7 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat
     said.push_back(line);
   };
   int frame = 0;
-  const Camera camera = ReferenceCamera();
+  const Camera camera = RobotCamera();
   options.after_step = [&]() -> Status {
     if (frames.empty()) return Status::Ok();
     ELS_ASSIGN_OR_RETURN(image, Picture(session, *world, camera));
@@ -245,15 +252,16 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat
   reply.data()["perceived"] = grounded.line;
   reply.data()["steps"] = said;
   const Eigen::Vector3d final_position = world->CurrentScene().object(object).box.center;
-  reply.Line(Format("%s: %s (%s planner; plan %.0f ms, all %.2f s)", check.success ? "success" : "failure",
-                    check.verdict.c_str(), flat ? "2D" : "3D", placed->plan_seconds * 1000, seconds));
+  reply.Line(Format("%s: %s (%s planner)", check.success ? "success" : "failure", check.verdict.c_str(),
+                    flat ? "2D" : "3D"));
   reply.data()["success"] = check.success;
   reply.data()["verdict"] = check.verdict;
   reply.data()["relation"] = relation;
   reply.data()["space"] = flat ? "2d" : "3d";
   reply.data()["final_position"] = {final_position.x(), final_position.y(), final_position.z()};
   reply.data()["goal"] = {placed->goal.x(), placed->goal.y(), placed->goal.z()};
-  reply.data()["plan_ms"] = placed->plan_seconds * 1000;
+  reply.data()["plan_ms"] = placed->plan_seconds * 1000;  // wall times: JSON only, so text output stays the same
+  reply.data()["seconds"] = seconds;
   reply.data()["costs"] = placed->costs;
   if (!frames.empty()) {
     reply.Line(Format("wrote %d frames to %s", frame, frames.c_str()));
@@ -319,9 +327,10 @@ Status Eval(Session& session, const Args& args, Reply& reply) {
   std::string sum = Format("%-13s", "all");
   for (bool flat : spaces) sum += Format("  %2d/%-2d", total[flat], 7 * trials);
   reply.Line(sum);
-  reply.Line(Format("paper: 31/35 (3D) vs 11/35 (2D); seeds %llu..%llu, %lld distractors; slowest instruction %.2f s",
+  reply.Line(Format("paper: 31/35 (3D) vs 11/35 (2D); seeds %llu..%llu, %lld distractors",
                     static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed + trials - 1),
-                    static_cast<long long>(distractors), slowest));
+                    static_cast<long long>(distractors)));
+  reply.data()["slowest_seconds"] = slowest;
   reply.data()["table"] = std::move(table);
   reply.data()["trials"] = trials;
   return Status::Ok();

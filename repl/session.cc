@@ -115,6 +115,12 @@ FeatureMap& Session::map() {
   return *map_;
 }
 
+FeatureMap& Session::NewMap(const MapGrid& grid) {
+  clear_map();
+  map_ = std::make_unique<FeatureMap>(grid);
+  return *map_;
+}
+
 void Session::clear_map() {
   map_.reset();
   last_view_.reset();

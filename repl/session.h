@@ -26,6 +26,7 @@ namespace els {
 
 class ArmWorld;
 class FeatureMap;
+struct MapGrid;
 class KinematicChain;
 class Renderer;
 struct Robot;
@@ -88,6 +89,8 @@ class Session {
   StatusOr<Renderer*> renderer();
   /// The 3D feature map that "load" fuses views into, created on first call.
   FeatureMap& map();
+  /// Replaces the map with an empty one over `grid` (views, referent cleared).
+  FeatureMap& NewMap(const MapGrid& grid);
   /// The last view fused into the map: its camera ("set frame camera") and
   /// colour image (the 2D baseline grounds in it). Empty before any.
   struct LastView {

@@ -50,9 +50,9 @@ std::vector<std::vector<Voxel>> Components(const FeatureMap& map, int min_voxels
   return components;
 }
 
-// A thin rim seen at a grazing angle breaks into arcs: two components that
-// come within kArcGap cells of each other and together have a bowl's wide
-// footprint are one object.
+// A thin rim seen at a grazing angle breaks into arcs: two components, each
+// wider than any CLEVR shape of its height, that come within kArcGap cells
+// of each other and together have a bowl's wide footprint are one object.
 bool Footprint(const std::vector<Voxel>& c, Eigen::Array2i& lo, Eigen::Array2i& hi, int& top) {
   lo = Eigen::Array2i(c[0][0], c[0][1]), hi = lo, top = 0;
   for (const Voxel& v : c) {
@@ -67,6 +67,9 @@ bool Arcs(const std::vector<Voxel>& a, const std::vector<Voxel>& b) {
   int atop, btop;
   Footprint(a, alo, ahi, atop);
   Footprint(b, blo, bhi, btop);
+  // Each is wider than any CLEVR shape of its height: an arc, not an object.
+  if ((ahi - alo + 1).maxCoeff() <= kWideRatio * (atop + 1) || (bhi - blo + 1).maxCoeff() <= kWideRatio * (btop + 1))
+    return false;
   const Eigen::Array2i extent = ahi.max(bhi) - alo.min(blo) + 1;
   const double height = std::max(atop, btop) + 1;
   if (extent.minCoeff() <= kWideRatio * height || extent.maxCoeff() > 1.4 * extent.minCoeff()) return false;
@@ -92,6 +95,61 @@ void JoinArcs(std::vector<std::vector<Voxel>>& components) {
   }
 }
 
+// The centre of a circle of known radius through the cells (Gauss-Newton
+// from `start`): a rim whose back is hidden still shows its full width.
+Eigen::Vector2d FitCenter(const std::vector<Eigen::Vector2d>& cells, double radius, Eigen::Vector2d c) {
+  for (int it = 0; it < 20; ++it) {
+    Eigen::Matrix2d JtJ = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d Jtr = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& p : cells) {
+      const Eigen::Vector2d d = c - p;
+      const double n = d.norm();
+      if (n < 1e-9) continue;
+      const Eigen::Vector2d j = d / n;
+      JtJ += j * j.transpose();
+      Jtr += j * (n - radius);
+    }
+    const Eigen::Vector2d step = JtJ.ldlt().solve(-Jtr);
+    c += step;
+    if (step.norm() < 1e-6) break;
+  }
+  return c;
+}
+
+// A bowl partly hidden shows an arc of its rim: footprint cells close to a
+// circle (least squares, Kasa's fit) as wide as the object is high, that
+// span a quarter turn or more. Sets the circle.
+bool RimArc(const std::vector<Eigen::Vector2d>& cells, double height, double voxel, Eigen::Vector2d& center,
+            double& radius) {
+  if (cells.size() < 12) return false;
+  Eigen::MatrixXd A(cells.size(), 3);
+  Eigen::VectorXd b(cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    A.row(static_cast<long>(i)) << cells[i].x(), cells[i].y(), 1;
+    b[static_cast<long>(i)] = -cells[i].squaredNorm();
+  }
+  const Eigen::Vector3d k = A.colPivHouseholderQr().solve(b);
+  const Eigen::Vector2d c(-k[0] / 2, -k[1] / 2);
+  const double r2 = c.squaredNorm() - k[2];
+  if (!(r2 > 0)) return false;
+  const double r = std::sqrt(r2);
+  if (r < 0.7 * height || r > 1.4 * height) return false;
+  double squared = 0;
+  std::vector<double> angles;
+  for (const Eigen::Vector2d& p : cells) {
+    squared += std::pow((p - c).norm() - r, 2);
+    angles.push_back(std::atan2(p.y() - c.y(), p.x() - c.x()));
+  }
+  if (std::sqrt(squared / static_cast<double>(cells.size())) > 2 * voxel) return false;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * std::numbers::pi - angles.back();
+  for (size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  if (2 * std::numbers::pi - gap < std::numbers::pi / 2) return false;
+  center = c;
+  radius = r + voxel / 2;  // the cells straddle the wall; its outside is half a cell further
+  return true;
+}
+
 Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
   const MapGrid& g = map.grid();
   int top = 0;
@@ -115,11 +173,14 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
   Eigen::Vector2d low = seen[0], high = seen[0];
   for (const Eigen::Vector2d& c : seen) low = low.cwiseMin(c), high = high.cwiseMax(c);
   const Eigen::Vector2d extent = (high - low).array() + g.voxel_m;
-  if (extent.minCoeff() > kWideRatio * height) {
+  Eigen::Vector2d rim_center = (low + high) / 2;
+  double rim_radius = extent.maxCoeff() / 2;
+  const bool wide = extent.maxCoeff() > kWideRatio * height;
+  if (wide) rim_center = FitCenter(seen, rim_radius - g.voxel_m, rim_center);
+  if (wide || RimArc(seen, height, g.voxel_m, rim_center, rim_radius)) {
     Proposal p;
-    const double radius = extent.maxCoeff() / 2;
-    p.box.center << (low + high) / 2, height / 2;
-    p.box.half_extents = {radius, radius, height / 2};
+    p.box.center << rim_center, height / 2;
+    p.box.half_extents = {rim_radius, rim_radius, height / 2};
     p.voxels = static_cast<int>(voxels.size());
     p.score = 1 - std::exp(-p.voxels / 100.0);
     return p;

@@ -12,10 +12,15 @@
 // mid-height within radius r of it wins (any CLEVR shape fills that disc).
 // Score: the fraction of that disc not seen free, damped for small
 // components. A component whose footprint is over 1.6 times wider than its
-// height each way is a bowl (round, its rim seen from above): its box is
-// its footprint's square, as high as its top. A bowl's thin rim seen at a
-// grazing angle breaks into arcs, so two components within 6 cells of each
-// other whose joint footprint is such a square are joined first. Objects do not interpenetrate, so
+// height (no CLEVR shape is: a cube's diagonal is 1.41) is a bowl: round,
+// as wide as its footprint's longest side, centred where a circle that
+// wide best fits its cells (its back may be hidden), as high as its top.
+// So is one whose footprint
+// cells lie on an arc of a circle (a quarter turn or more, as wide as the
+// component is high): a rim partly hidden. A bowl's thin rim seen at a
+// grazing angle breaks into arcs, so two such wide components within 6
+// cells of each other whose joint footprint is near square are joined
+// first. Objects do not interpenetrate, so
 // a box that overlaps a better-scoring one by a 3D IoU above 0.1 is dropped
 // as a fragment of it. Deterministic; thread-safe.
 #pragma once

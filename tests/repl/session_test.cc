@@ -94,8 +94,11 @@ TEST(SessionTest, IncompleteInputAsksForMore) {
 
 TEST(SessionTest, UtterancesRunWithoutACommand) {
   Captured c;
-  ASSERT_TRUE(c.session.Run("set the ball on the cube; set seed 4").ok());
-  EXPECT_EQ(c.out[0], "(instruction set (np 1 the ball) (on (np 2 the cube)))");
+  // "set" starts both a command and an instruction: this line is the
+  // instruction, which goes to the robot (there is none yet).
+  EXPECT_FALSE(c.session.Run("set the ball on the cube").ok());
+  EXPECT_EQ(c.err.back(), "error: utterance: there is no robot yet: \"robot reset\" sets up its table");
+  ASSERT_TRUE(c.session.Run("set seed 4").ok());
   EXPECT_EQ(c.session.seed(), 4u);
   EXPECT_FALSE(c.session.Run("the cube is").ok());
   EXPECT_EQ(c.err.back().substr(0, 24), "error: utterance: column");
