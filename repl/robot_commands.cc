@@ -258,7 +258,9 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat
   reply.data()["verdict"] = check.verdict;
   reply.data()["relation"] = relation;
   reply.data()["space"] = flat ? "2d" : "3d";
-  reply.data()["final_position"] = {final_position.x(), final_position.y(), final_position.z()};
+  reply.data()["final_position"] = {final_position.x(), final_position.y(), final_position.z()};  // scene units
+  const Eigen::Vector3d final_m = world->ObjectPosition(object);
+  reply.data()["final_position_m"] = {final_m.x(), final_m.y(), final_m.z()};  // the table frame, metres
   reply.data()["goal"] = {placed->goal.x(), placed->goal.y(), placed->goal.z()};
   reply.data()["plan_ms"] = placed->plan_seconds * 1000;  // wall times: JSON only, so text output stays the same
   reply.data()["seconds"] = seconds;
