@@ -63,7 +63,7 @@ void ShowStatus(const ArmWorld& world, Reply& reply) {
   const Eigen::Vector3d p = X_WT.translation();
   const Eigen::Vector3d s = InScene(world, p);
   reply.Line(Format("tool: (%.3f, %.3f, %.3f) m, (%.2f, %.2f, %.2f) in scene units, yaw %.1f degrees, pointing %s", p.x(),
-                    p.y(), p.z(), s.x(), s.y(), s.z(), std::atan2(X_WT.linear()(1, 0), X_WT.linear()(0, 0)) * 180 / M_PI,
+                    p.y(), p.z(), s.x(), s.y(), s.z(), ToolYaw(X_WT) * 180 / M_PI,
                     X_WT.linear()(2, 2) < -0.99 ? "down" : "off vertical"));
   const Scene scene = world.CurrentScene();
   reply.Line(world.held() >= 0 ? "holding object " + std::to_string(world.held() + 1) + ", the " +
@@ -148,8 +148,7 @@ StatusOr<Grounded> Perceive(Session& session, ArmWorld& world, const DependencyT
   ELS_RETURN_IF_ERROR(map.Fuse(frame.rgb, frame.depth, camera));
   session.set_last_view({camera, frame.rgb});
   const Eigen::Isometry3d X_WT = world.ToolPose();
-  ELS_ASSIGN_OR_RETURN(sight, SeeTable(map, InScene(world, X_WT.translation()),
-                                       std::atan2(X_WT.linear()(1, 0), X_WT.linear()(0, 0)),
+  ELS_ASSIGN_OR_RETURN(sight, SeeTable(map, InScene(world, X_WT.translation()), ToolYaw(X_WT),
                                        kGripOpening / world.setup().scale_m));
   // Ground the two phrases jointly, without the goal (it does not hold yet).
   DependencyTree refexp = tree;
@@ -168,13 +167,19 @@ StatusOr<Grounded> Perceive(Session& session, ArmWorld& world, const DependencyT
   if (grounding.ranked.empty())
     return FailedPrecondition("nothing on the table fits " + phrase(object) + " and " + phrase(anchor) +
                               " (D_A 0.4 or more for each, in the robot camera's view)");
+  // Either phrase may be the ambiguous one: ground with each as the referent.
+  refexp.target = goal.object;
+  ELS_ASSIGN_OR_RETURN(by_anchor, Ground(refexp, candidates, features, *what, *where, options));
+  auto candidate = [](int i) { return i == 0 ? std::string("the box in the gripper") : Format("proposal %d", i); };
+  for (const Grounding* g : {&grounding, &by_anchor})
+    if (g->ambiguous) {
+      const int o = g->referent;
+      const Assignment &a = g->ranked[0], &b = g->ranked[1];
+      return FailedPrecondition(Format("%s is ambiguous: %s (score %.3f) or %s (score %.3f); which one is meant?",
+                                       phrase(o).c_str(), candidate(a.boxes[o]).c_str(), a.score,
+                                       candidate(b.boxes[o]).c_str(), b.score));
+    }
   const Assignment& best = grounding.ranked[0];
-  if (grounding.ambiguous) {
-    const Assignment& second = grounding.ranked[1];
-    return FailedPrecondition(Format("%s is ambiguous: proposal %d or %d score %.3f and %.3f; which one is meant?",
-                                     phrase(object).c_str(), best.boxes[object], second.boxes[object], best.score,
-                                     second.score));
-  }
   if (best.boxes[object] != 0)
     return FailedPrecondition(phrase(object) + " is on the table, not in the gripper; the arm places only what it holds");
   Grounded g;
@@ -293,7 +298,7 @@ Status Eval(Session& session, const Args& args, Reply& reply) {
   }
   static const char* kRelations[] = {"left", "left-behind", "left-front", "right", "right-behind", "right-front", "in"};
   ELS_ASSIGN_OR_RETURN(robot, session.robot());
-  reply.Line(Format("%-13s %s", "relation", spaces.size() == 2 ? "   3D     2D" : spaces[0] ? "   2D" : "   3D"));
+  reply.Line(Format("%-13s%s", "relation", spaces.size() == 2 ? "     3D     2D" : spaces[0] ? "     2D" : "     3D"));
   int total[2] = {0, 0};
   const uint64_t seed = session.seed();
   nlohmann::json table = nlohmann::json::object();
@@ -321,13 +326,13 @@ Status Eval(Session& session, const Args& args, Reply& reply) {
                            s.ok() ? trial.data()["verdict"].get<std::string>().c_str() : s.message().c_str()));
       }
       total[flat] += successes;
-      row += Format("  %2d/%-2d", successes, trials);
+      row += Format("  %5s", Format("%d/%d", successes, static_cast<int>(trials)).c_str());
       table[relation][flat ? "2d" : "3d"] = successes;
     }
     reply.Line(row);
   }
   std::string sum = Format("%-13s", "all");
-  for (bool flat : spaces) sum += Format("  %2d/%-2d", total[flat], 7 * trials);
+  for (bool flat : spaces) sum += Format("  %5s", Format("%d/%d", total[flat], static_cast<int>(7 * trials)).c_str());
   reply.Line(sum);
   reply.Line(Format("paper: 31/35 (3D) vs 11/35 (2D); seeds %llu..%llu, %lld distractors",
                     static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed + trials - 1),
