@@ -96,9 +96,13 @@ inline constexpr FlagSpec kSpaceFlag{"--space", "", "3d|2d", "3d (default), or 2
 /// The session's feature map, or FailedPrecondition when no view is loaded.
 StatusOr<const FeatureMap*> LoadedMap(Session& session);
 /// Each view (by ListViews) loaded and fused alone into a map, handed to
-/// `visit`; a progress line labelled `label`; Ctrl-C stops it.
-Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label,
+/// `visit`; a progress line labelled `label`; Ctrl-C stops it. `from_rgb`:
+/// the view's depth is not used but lifted from its colour image by the
+/// ground plane ("load rgb").
+Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label, bool from_rgb,
                     const std::function<Status(const LoadedView&, const FeatureMap&)>& visit);
+/// The --rgb flag's row: evaluations from colour alone.
+inline constexpr FlagSpec kRgbFlag{"--rgb", "", "", "with --eval: lift each view from its colour image alone (as load rgb)"};
 /// {"center": [x, y, z], "size": [sx, sy, sz], "yaw": rad}.
 nlohmann::json BoxJson(const Box& box);
 /// "1 object", "3 objects".

@@ -30,7 +30,7 @@ StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::st
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, stems, scenes));
   Rng rng(seed);
   std::vector<WhatExample> examples;
-  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "crops of " + split, [&](const LoadedView& view, const FeatureMap& map) {
+  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "crops of " + split, false, [&](const LoadedView& view, const FeatureMap& map) {
     if (flat) {
       AddImageExamples(view.scene, view.Visible(), map, view.rgb, view.camera.camera, rng, examples);
     } else {
@@ -333,7 +333,7 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
     int total = 0, answered = 0, right = 0;
   };
   Tally kinds[2];
-  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "ground --eval", [&](const LoadedView& view, const FeatureMap& map) {
+  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "ground --eval", args.Has("--rgb"), [&](const LoadedView& view, const FeatureMap& map) {
     std::vector<Box> candidates;
     if (gt_boxes) {
       for (const Object& o : view.scene.objects()) candidates.push_back(o.box);
@@ -373,7 +373,8 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
     reply.Line(Format("  %-10s F1 %.3f (precision %.3f, recall %.3f) over %d expressions", name, f, p, r, t.total));
     reply.data()[name] = {{"f1", f}, {"precision", p}, {"recall", r}, {"expressions", t.total}};
   }
-  reply.Line(Format("referential detection in %s from %s, one view each: %zu views of %s", space, from, views.size(),
+  reply.Line(Format("referential detection in %s from %s, one %s each: %zu views of %s", space, from,
+                    args.Has("--rgb") ? "RGB view lifted by the ground plane" : "RGB-D view", views.size(),
                     split.c_str()));
   return flat ? Status::Ok() : MeasureInvariance(*what, views, reply);
 }
@@ -412,6 +413,7 @@ void AddGroundCommands(std::vector<Command>& t) {
                 {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "with --eval: only the first N scenes"},
                 {"--eval-clevr", "", "DIR", "instead: accuracy on public CLEVR scenes (refexps.tsv, scenes.json, images)"},
+                kRgbFlag,
                 kSpaceFlag},
                "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
   t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});

@@ -1,4 +1,4 @@
-// load rgbd, map show|clear|export, propose
+// load rgbd, load rgb, map show|clear|export, propose
 #include <algorithm>
 #include <cmath>
 
@@ -8,6 +8,7 @@
 #include "vision/detection_eval.h"
 #include "vision/feature_map.h"
 #include "vision/flat_space.h"
+#include "vision/ground_lifting.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
 #include "world/intersection.h"
@@ -31,6 +32,32 @@ Status LoadRgbd(Session& session, const Args& args, Reply& reply) {
   const FeatureMap::Counts counts = map.Count();
   reply.Line(Format("fused %s (%dx%d) into the map: %s; %zu voxels occupied, %zu seen free", rgb_path.c_str(),
                     rgb.width, rgb.height, Count(map.views(), "view").c_str(), counts.occupied, counts.free));
+  reply.data()["views"] = map.views();
+  reply.data()["occupied"] = counts.occupied;
+  reply.data()["free"] = counts.free;
+  return Status::Ok();
+}
+
+Status LoadRgb(Session& session, const Args& args, Reply& reply) {
+  const std::string &rgb_path = args.positional()[0], &camera_path = args.positional()[1];
+  ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(camera_path));
+  ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, camera_path));
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path));
+  FeatureMap& map = session.map();
+  if (rgb.width != camera.camera.width || rgb.height != camera.camera.height)
+    return InvalidArgument(Format("%s is %dx%d but %s is for %dx%d images; the map keeps its %s", rgb_path.c_str(),
+                                  rgb.width, rgb.height, camera_path.c_str(), camera.camera.width, camera.camera.height,
+                                  Count(map.views(), "view").c_str()));
+  const ImageDepth depth = DepthFromGround(rgb, camera.camera);
+  ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera.camera));
+  session.set_last_view({camera.camera, rgb});
+  size_t lifted = 0;
+  for (float d : depth.pixels) lifted += d > 0;
+  const FeatureMap::Counts counts = map.Count();
+  reply.Line(Format("lifted %s (%dx%d) by the ground plane: %.0f%% of its pixels got a depth; the map has %s, %zu voxels "
+                    "occupied, %zu seen free",
+                    rgb_path.c_str(), rgb.width, rgb.height, 100.0 * lifted / depth.pixels.size(),
+                    Count(map.views(), "view").c_str(), counts.occupied, counts.free));
   reply.data()["views"] = map.views();
   reply.data()["occupied"] = counts.occupied;
   reply.data()["free"] = counts.free;
@@ -80,7 +107,7 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, args.Values("--views"), static_cast<int>(limit)));
   std::vector<Detection> in_3d, in_2d;
   int positives = 0, images = 0;
-  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "propose --eval", [&](const LoadedView& view, const FeatureMap& map) {
+  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "propose --eval", args.Has("--rgb"), [&](const LoadedView& view, const FeatureMap& map) {
     std::vector<Box> truth, truth_rects;
     for (int i : view.Visible()) {
       truth.push_back(view.scene.object(i).box);
@@ -106,7 +133,8 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
     return static_cast<double>(std::count_if(d.begin(), d.end(), [](const Detection& x) { return x.true_positive; })) /
            positives;
   };
-  reply.Line(Format("proposals from one RGB-D view: AP@0.5 %.3f in 3D, %.3f projected to 2D (recall %.3f, %.3f)", ap3,
+  reply.Line(Format("proposals from one %s: AP@0.5 %.3f in 3D, %.3f projected to 2D (recall %.3f, %.3f)",
+                    args.Has("--rgb") ? "RGB view lifted by the ground plane" : "RGB-D view", ap3,
                     ap2, recall(in_3d), recall(in_2d)));
   reply.Line(Format("over %d views of %s: %d objects in view, %zu proposals", images, split.c_str(), positives,
                     in_3d.size()));
@@ -143,13 +171,17 @@ void AddMapCommands(std::vector<Command>& t) {
   t.push_back({"load rgbd", "RGB DEPTH CAMERA", 3, 3, {},
                "fuse an RGB-D view (8-bit RGB PNG, 16-bit depth PNG, camera JSON as \"render\" writes) into the map",
                LoadRgbd});
+  t.push_back({"load rgb", "RGB CAMERA", 2, 2, {},
+               "fuse a colour image alone into the map, lifted by the camera and the ground plane (objects rest on z = 0)",
+               LoadRgb});
   t.push_back({"map show", "", 0, 0, {}, "the 3D feature map: grid, views fused, occupied/free/unknown voxels", MapShow});
   t.push_back({"map clear", "", 0, 0, {}, "empty the map", MapClear});
   t.push_back({"map export", "FILE", 1, 1, {}, "write the occupied voxels as coloured points (PLY)", MapExport});
   t.push_back({"propose", "", 0, 0,
                {{"--eval", "", "DIR", "instead: AP@0.5 (3D, 2D) of proposals from each view of a dataset split DIR"},
                 {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},
-                {"--scenes", "", "N", "with --eval: only the first N scenes"}},
+                {"--scenes", "", "N", "with --eval: only the first N scenes"},
+                kRgbFlag},
                "amodal 3D boxes of the objects in the map, with scores", Propose});
 }
 

@@ -2,6 +2,7 @@
 #include "lang/file.h"
 #include "lang/suggest.h"
 #include "repl/command.h"
+#include "vision/ground_lifting.h"
 
 namespace els {
 namespace {
@@ -128,7 +129,7 @@ StatusOr<const FeatureMap*> LoadedMap(Session& session) {
   return &session.map();
 }
 
-Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label,
+Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label, bool from_rgb,
                     const std::function<Status(const LoadedView&, const FeatureMap&)>& visit) {
   FeatureMap map;
   for (size_t v = 0; v < views.size(); ++v) {
@@ -136,7 +137,8 @@ Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const
     session.Progress(label, static_cast<int>(v), static_cast<int>(views.size()));
     ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
     map.Clear();
-    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, from_rgb ? DepthFromGround(view.rgb, view.camera.camera) : view.depth,
+                                 view.camera.camera));
     ELS_RETURN_IF_ERROR(visit(view, map));
   }
   return Status::Ok();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "vision/ground_lifting.h"
 #include "vision/proposals.h"
 #include "vision/renderer.h"
 #include "vision/snapshot.h"
@@ -118,6 +119,44 @@ TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
   std::printf("found %d of %d objects; %d of %d proposals are right\n", found, objects, true_positives, proposals);
   EXPECT_GE(found, objects * 8 / 10) << found << " of " << objects;
   EXPECT_GE(true_positives, proposals * 8 / 10) << true_positives << " of " << proposals;
+}
+
+}  // namespace
+}  // namespace els
+
+namespace els {
+namespace {
+
+// Lifting colour alone by the ground plane: the ground's depth is exact, a
+// lone object's pixels are told from the ground and put near their true
+// depth (within 0.3 units for three quarters of them: the top face is
+// guessed from the prior), and the lifted map proposes the object where it
+// stands.
+TEST(GroundLiftingTest, ALoneCubeIsLiftedNearItsTrueDepth) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
+  const Frame frame = View(scene, 0, 30);
+  const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera);
+  int ground = 0, ground_exact = 0, object = 0, object_near = 0;
+  for (int v = 0; v < frame.rgb.height; ++v)
+    for (int u = 0; u < frame.rgb.width; ++u) {
+      const float truth = frame.depth.at(u, v), got = lifted.at(u, v);
+      if (truth <= 0) continue;
+      if (frame.mask.at(u, v) == 0) {
+        ++ground;
+        ground_exact += std::abs(got - truth) < 0.01 * truth;
+      } else {
+        ++object;
+        object_near += got > 0 && std::abs(got - truth) < 0.3;
+      }
+    }
+  EXPECT_GT(ground_exact, 0.98 * ground);
+  EXPECT_GT(object_near, 0.75 * object) << object_near << " of " << object;  // 79% here
+  FeatureMap map;
+  ASSERT_TRUE(map.Fuse(frame.rgb, lifted, frame.camera).ok());
+  const std::vector<Proposal> proposals = ProposeBoxes(map);
+  ASSERT_FALSE(proposals.empty());
+  EXPECT_GT(Iou3d(proposals[0].box, scene.object(0).box), 0.5) << proposals[0].box.center.transpose();
 }
 
 }  // namespace
