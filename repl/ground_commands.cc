@@ -203,7 +203,7 @@ Status EvaluateClevr(Session& session, const std::string& dir, Reply& reply) {
       ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
       ELS_ASSIGN_OR_RETURN(file, CameraFromJson(camera_text, base + "_camera.json"));
       ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
-      ELS_ASSIGN_OR_RETURN(depth, ReadDepthPng(base + "_depth.png", file.depth_scale));
+      ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", file.depth_scale));
       map.Clear();
       ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera));
       camera = file.camera;

@@ -22,7 +22,7 @@ Status LoadRgbd(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(camera_path));
   ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, camera_path));
   ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path));
-  ELS_ASSIGN_OR_RETURN(depth, ReadDepthPng(depth_path, camera.depth_scale));
+  ELS_ASSIGN_OR_RETURN(depth, ReadDepth(depth_path, camera.depth_scale));
   FeatureMap& map = session.map();
   Status fused = map.Fuse(rgb, depth, camera.camera);
   if (!fused.ok())
@@ -169,7 +169,7 @@ Status Propose(Session& session, const Args& args, Reply& reply) {
 
 void AddMapCommands(std::vector<Command>& t) {
   t.push_back({"load rgbd", "RGB DEPTH CAMERA", 3, 3, {},
-               "fuse an RGB-D view (8-bit RGB PNG, 16-bit depth PNG, camera JSON as \"render\" writes) into the map",
+               "fuse an RGB-D view (8-bit RGB PNG, 16-bit PNG or float EXR depth, camera JSON as \"render\" writes) into the map",
                LoadRgbd});
   t.push_back({"load rgb", "RGB CAMERA", 2, 2, {},
                "fuse a colour image alone into the map, lifted by the camera and the ground plane (objects rest on z = 0)",

@@ -35,15 +35,22 @@ Status RenderCommand(Session& session, const Args& args, Reply& reply) {
                     mask = prefix + "_mask.png", cam = prefix + "_camera.json";
   ELS_RETURN_IF_ERROR(WriteRgbPng(frame.rgb, rgb));
   ELS_RETURN_IF_ERROR(WriteDepthPng(frame.depth, depth));
+  std::vector<std::string> files = {rgb, depth, mask, cam};
+  if (args.Has("--exr")) {
+    files.push_back(prefix + "_depth.exr");
+    ELS_RETURN_IF_ERROR(WriteDepthExr(frame.depth, files.back()));
+  }
   ELS_RETURN_IF_ERROR(WriteMaskPng(frame.mask, mask));
   ELS_RETURN_IF_ERROR(WriteFile(cam, CameraToJson(camera, kDepthScale)));
   std::set<int> visible;
   for (uint8_t id : frame.mask.pixels)
     if (id != 0) visible.insert(id);
-  reply.Line(Format("wrote %s, %s, %s, %s", rgb.c_str(), depth.c_str(), mask.c_str(), cam.c_str()));
+  std::string listed;
+  for (const std::string& f : files) listed += (listed.empty() ? "" : ", ") + f;
+  reply.Line("wrote " + listed);
   reply.Line(Format("%dx%d, view %g,%g, distance %.2f m; %zu of %zu objects visible", size.first, size.second,
                     view.azimuth_deg, view.elevation_deg, distance, visible.size(), session.scene().size()));
-  reply.data()["files"] = {rgb, depth, mask, cam};
+  reply.data()["files"] = files;
   reply.data()["width"] = size.first;
   reply.data()["height"] = size.second;
   reply.data()["view"] = {view.azimuth_deg, view.elevation_deg};
@@ -111,7 +118,8 @@ void AddRenderCommands(std::vector<Command>& t) {
                {{"--output", "-o", "PREFIX", "write PREFIX_rgb.png, _depth.png (mm), _mask.png, _camera.json", true},
                 {"--view", "", "AZ,EL", "azimuth and elevation in degrees (default 0,30)"},
                 {"--size", "", "WxH", "image size in pixels (default 320x240)"},
-                {"--distance", "", "M", "camera distance from the scene centre (default: fit)"}},
+                {"--distance", "", "M", "camera distance from the scene centre (default: fit)"},
+                {"--exr", "", "", "also write PREFIX_depth.exr (32-bit float metres)"}},
                "render the scene off-screen (OSMesa): colour, depth, instance mask, camera", RenderCommand});
   t.push_back({"snapshot", "FILE", 1, 1,
                {{"--views", "", "AZ,EL ...", "views to show (default 0,30 90,30 180,30 270,30)"},

@@ -162,7 +162,7 @@ StatusOr<LoadedView> LoadView(const ViewFiles& view) {
   loaded.camera = camera;
   ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
   loaded.rgb = std::move(rgb);
-  ELS_ASSIGN_OR_RETURN(depth, ReadDepthPng(base + "_depth.png", camera.depth_scale));
+  ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", camera.depth_scale));
   loaded.depth = std::move(depth);
   ELS_ASSIGN_OR_RETURN(mask, ReadMaskPng(base + "_mask.png"));
   loaded.mask = std::move(mask);

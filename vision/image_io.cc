@@ -5,7 +5,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <strings.h>
 
 #include "lang/file.h"
 
@@ -17,15 +19,22 @@ cv::Mat View(const ImageRgb8& image) {
   return cv::Mat(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.pixels.data()));
 }
 
-Status Write(const cv::Mat& mat, const std::string& path) {
+Status Write(const cv::Mat& mat, const std::string& path, const char* format = ".png") {
   try {
     std::vector<uchar> bytes;
-    if (!cv::imencode(".png", mat, bytes)) return Internal(InFile(path, "PNG encoding failed"));
+    if (!cv::imencode(format, mat, bytes)) return Internal(InFile(path, std::string(format + 1) + " encoding failed"));
     return WriteFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   } catch (const cv::Exception& e) {
-    return Internal(InFile(path, std::string("PNG encoding failed: ") + e.what()));
+    return Internal(InFile(path, std::string(format + 1) + " encoding failed: " + e.what()));
   }
 }
+
+bool IsExr(const std::string& path) {
+  return path.size() >= 4 && strcasecmp(path.c_str() + path.size() - 4, ".exr") == 0;
+}
+
+// OpenCV decodes and encodes EXR only when this is set.
+void EnableExr() { setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0); }
 
 StatusOr<cv::Mat> Read(const std::string& path, int flags) {
   ELS_ASSIGN_OR_RETURN(bytes, ReadFile(path));
@@ -85,7 +94,22 @@ StatusOr<ImageRgb8> ReadRgbPng(const std::string& path) {
   return image;
 }
 
-StatusOr<ImageDepth> ReadDepthPng(const std::string& path, double depth_scale) {
+Status WriteDepthExr(const ImageDepth& depth_m, const std::string& path) {
+  EnableExr();
+  cv::Mat mat(depth_m.height, depth_m.width, CV_32FC1, const_cast<float*>(depth_m.pixels.data()));
+  return Write(mat, path, ".exr");
+}
+
+StatusOr<ImageDepth> ReadDepth(const std::string& path, double depth_scale) {
+  if (IsExr(path)) {
+    EnableExr();
+    ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_UNCHANGED));
+    if (mat.depth() != CV_32F || mat.channels() != 1)
+      return Corrupt(InFile(path, "EXR depth must be one 32-bit float channel, got " + Describe(mat)));
+    ImageDepth depth(mat.cols, mat.rows, 1);
+    std::memcpy(depth.pixels.data(), mat.data, depth.pixels.size() * sizeof(float));
+    return depth;
+  }
   ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR));
   if (mat.depth() != CV_16U || mat.channels() != 1)
     return Corrupt(InFile(path, "depth must be a 16-bit single-channel image, got " + Describe(mat)));

@@ -1,8 +1,12 @@
-// Reading and writing images as PNG files (through OpenCV).
+// Reading and writing images as PNG files, and depth also as OpenEXR
+// (through OpenCV).
 //
-// Colour is 8-bit RGB; depth is 16-bit, value = metres * depth_scale, 0 =
-// no depth (values past 65535 are clipped to 0 rather than wrapped); masks
-// are 8-bit with 0 = background. Errors name the file and what is wrong.
+// Colour is 8-bit RGB; PNG depth is 16-bit, value = metres * depth_scale, 0 =
+// no depth (values past 65535 are clipped to 0 rather than wrapped); EXR
+// depth is one 32-bit float channel in metres, 0 = no depth; masks are 8-bit
+// with 0 = background. Errors name the file and what is wrong. OpenCV reads
+// and writes EXR only when OPENCV_IO_ENABLE_OPENEXR is set: these functions
+// set it (setenv, so not concurrently with other threads' getenv).
 #pragma once
 
 #include <string>
@@ -17,10 +21,12 @@ inline constexpr double kDepthScale = 1000;  // millimetres
 Status WriteRgbPng(const ImageRgb8& image, const std::string& path);
 Status WriteDepthPng(const ImageDepth& depth_m, const std::string& path, double depth_scale = kDepthScale);
 Status WriteMaskPng(const ImageMask& mask, const std::string& path);
+Status WriteDepthExr(const ImageDepth& depth_m, const std::string& path);
 
 StatusOr<ImageRgb8> ReadRgbPng(const std::string& path);
-/// A 16-bit single-channel PNG, divided by `depth_scale`.
-StatusOr<ImageDepth> ReadDepthPng(const std::string& path, double depth_scale = kDepthScale);
+/// A 16-bit single-channel PNG, divided by `depth_scale`; or, for a name
+/// ending in .exr, a 32-bit float single-channel EXR in metres.
+StatusOr<ImageDepth> ReadDepth(const std::string& path, double depth_scale = kDepthScale);
 StatusOr<ImageMask> ReadMaskPng(const std::string& path);
 
 /// PNG bytes of `image`, for callers that write elsewhere (and benchmarks).

@@ -17,7 +17,7 @@
 
 namespace els {
 
-inline constexpr int kMediaApiVersion = 1;
+inline constexpr int kMediaApiVersion = 2;
 
 struct MediaApi {
   int version;
@@ -26,8 +26,9 @@ struct MediaApi {
   Status (*write_rgb_png)(const ImageRgb8&, const std::string&);
   Status (*write_depth_png)(const ImageDepth&, const std::string&, double);
   Status (*write_mask_png)(const ImageMask&, const std::string&);
+  Status (*write_depth_exr)(const ImageDepth&, const std::string&);
   StatusOr<ImageRgb8> (*read_rgb_png)(const std::string&);
-  StatusOr<ImageDepth> (*read_depth_png)(const std::string&, double);
+  StatusOr<ImageDepth> (*read_depth)(const std::string&, double);
   StatusOr<ImageMask> (*read_mask_png)(const std::string&);
   StatusOr<std::string> (*encode_rgb_png)(const ImageRgb8&);
   StatusOr<ImageRgb8> (*contact_sheet)(const std::vector<ImageRgb8>&, const std::vector<std::string>&);

@@ -48,8 +48,9 @@ Status WriteDepthPng(const ImageDepth& depth, const std::string& path, double sc
   ELS_FORWARD(write_depth_png(depth, path, scale));
 }
 Status WriteMaskPng(const ImageMask& mask, const std::string& path) { ELS_FORWARD(write_mask_png(mask, path)); }
+Status WriteDepthExr(const ImageDepth& depth, const std::string& path) { ELS_FORWARD(write_depth_exr(depth, path)); }
 StatusOr<ImageRgb8> ReadRgbPng(const std::string& path) { ELS_FORWARD(read_rgb_png(path)); }
-StatusOr<ImageDepth> ReadDepthPng(const std::string& path, double scale) { ELS_FORWARD(read_depth_png(path, scale)); }
+StatusOr<ImageDepth> ReadDepth(const std::string& path, double scale) { ELS_FORWARD(read_depth(path, scale)); }
 StatusOr<ImageMask> ReadMaskPng(const std::string& path) { ELS_FORWARD(read_mask_png(path)); }
 StatusOr<std::string> EncodeRgbPng(const ImageRgb8& image) { ELS_FORWARD(encode_rgb_png(image)); }
 StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels) {

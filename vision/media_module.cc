@@ -7,7 +7,7 @@
 extern "C" __attribute__((visibility("default"))) const els::MediaApi* els_media_api() {
   static const els::MediaApi api = {
       els::kMediaApiVersion, sizeof(els::MediaApi), els::CreateRenderer, els::WriteRgbPng,
-      els::WriteDepthPng,    els::WriteMaskPng,     els::ReadRgbPng,     els::ReadDepthPng,
+      els::WriteDepthPng,    els::WriteMaskPng,     els::WriteDepthExr,  els::ReadRgbPng,     els::ReadDepth,
       els::ReadMaskPng,      els::EncodeRgbPng,     els::ContactSheet};
   return &api;
 }

@@ -50,7 +50,7 @@ TEST(ClevrPublicTest, OurDepthMatchesClevrsForEveryObject) {
       for (int k = 0; k < 4; ++k) X(r, k) = cam["world_from_camera"][r][k];
     // Their world is CLEVR's; ours is turned so that "behind" is +y.
     camera.X_WC = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * Eigen::Isometry3d(X);
-    const ImageDepth theirs = ReadDepthPng(dir + stem + "_depth.png", cam["depth_scale"].get<double>()).value();
+    const ImageDepth theirs = ReadDepth(dir + stem + "_depth.png", cam["depth_scale"].get<double>()).value();
     Frame ours;
     ASSERT_TRUE(renderer->Render(scene, camera, ours).ok());
     for (size_t i = 0; i < scene.size(); ++i) {

@@ -24,16 +24,30 @@ TEST(ImageIoTest, DepthIsStoredInMillimetres) {
   depth.at(1, 0) = 0;       // no depth
   depth.at(2, 0) = 80.0f;   // beyond 65.535 m: clipped to no depth
   ASSERT_TRUE(WriteDepthPng(depth, Temp("depth.png")).ok());
-  StatusOr<ImageDepth> back = ReadDepthPng(Temp("depth.png"));
+  StatusOr<ImageDepth> back = ReadDepth(Temp("depth.png"));
   ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_FLOAT_EQ(back->at(0, 0), 1.234f);
   EXPECT_EQ(back->at(1, 0), 0);
   EXPECT_EQ(back->at(2, 0), 0);
 }
 
+TEST(ImageIoTest, ExrDepthIsFloatMetresExactly) {
+  ImageDepth depth(3, 2, 1);
+  depth.at(0, 0) = 1.2344f;
+  depth.at(1, 0) = 0;      // no depth
+  depth.at(2, 1) = 80.5f;  // no 65.535 m limit
+  ASSERT_TRUE(WriteDepthExr(depth, Temp("depth.exr")).ok());
+  StatusOr<ImageDepth> back = ReadDepth(Temp("depth.exr"));
+  ASSERT_TRUE(back.ok()) << back.status().message();
+  EXPECT_EQ(back->pixels, depth.pixels);
+  // A PNG under an EXR name is refused, and says so.
+  ASSERT_TRUE(WriteDepthPng(depth, Temp("png.exr")).ok());
+  EXPECT_FALSE(ReadDepth(Temp("png.exr")).ok());
+}
+
 TEST(ImageIoTest, AColourImageIsNotADepthMap) {
   ASSERT_TRUE(WriteRgbPng(ImageRgb8(4, 4, 3), Temp("rgb4.png")).ok());
-  StatusOr<ImageDepth> d = ReadDepthPng(Temp("rgb4.png"));
+  StatusOr<ImageDepth> d = ReadDepth(Temp("rgb4.png"));
   ASSERT_FALSE(d.ok());
   EXPECT_EQ(d.status().message(),
             Temp("rgb4.png") + ": depth must be a 16-bit single-channel image, got 8-bit with 3 channels");
