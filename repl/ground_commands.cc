@@ -16,6 +16,7 @@
 #include "vision/image_io.h"
 #include "vision/proposals.h"
 #include "vision/refexps.h"
+#include "vision/what_generator.h"
 #include "vision/what_model.h"
 #include "world/intersection.h"
 #include "world/random.h"
@@ -75,6 +76,41 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
   reply.Line("wrote " + output);
   reply.data()["output"] = output;
+  if (!flat) {  // G_A, from the same crops
+    ELS_ASSIGN_OR_RETURN(generator_path, args.Text("--generator", "what_generator.json"));
+    ELS_ASSIGN_OR_RETURN(generator, WhatGenerator::Train(train));
+    ELS_RETURN_IF_ERROR(WriteFile(generator_path, generator.ToJson()));
+    reply.Line("wrote " + generator_path + " (G_A)");
+    reply.data()["generator"] = generator_path;
+  }
+  return Status::Ok();
+}
+
+// The imagined objects' appearance (G_A) against the map's proposals.
+Status Compare(Session& session, const Args&, Reply& reply) {
+  const Session::Imagined& imagined = session.imagined();
+  if (imagined.appearance.empty())
+    return FailedPrecondition("nothing imagined with appearance yet: \"imagine\" a description (G_A needs "
+                              "what_generator.json)");
+  ELS_ASSIGN_OR_RETURN(map, LoadedMap(session));
+  ELS_ASSIGN_OR_RETURN(generator, session.what_generator());
+  const std::vector<Proposal> proposals = ProposeBoxes(*map);
+  if (proposals.empty()) return FailedPrecondition("the map has no proposals to compare with");
+  std::vector<Eigen::VectorXf> crops;
+  for (const Proposal& p : proposals) crops.push_back(CropFeatures(*map, p.box));
+  nlohmann::json matches = nlohmann::json::array();
+  for (size_t k = 0; k < imagined.appearance.size(); ++k) {
+    size_t best = 0;
+    double nearest = 1e300;
+    for (size_t j = 0; j < crops.size(); ++j) {
+      const double d = generator->Distance(imagined.phrases[k], imagined.appearance[k], crops[j]);
+      if (d < nearest) nearest = d, best = j;
+    }
+    reply.Line(Format("imagined %zu (\"%s\") looks most like proposal %zu: distance %.2f", k + 1,
+                      imagined.phrases[k].Describe().c_str(), best + 1, nearest));
+    matches.push_back({{"imagined", k + 1}, {"proposal", best + 1}, {"distance", nearest}});
+  }
+  reply.data()["matches"] = std::move(matches);
   return Status::Ok();
 }
 
@@ -417,9 +453,13 @@ void AddGroundCommands(std::vector<Command>& t) {
                 kSpaceFlag},
                "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
   t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});
+  t.push_back({"compare", "", 0, 0, {},
+               "which proposal of the map each imagined object looks most like (G_A's appearance against the crops)",
+               Compare});
   t.push_back({"train what", "", 0, 0,
                {{"--data", "", "DIR", "a dataset with rendered views: trains on DIR/train, tests on DIR/test"},
                 {"--output", "-o", "FILE", "where to write the model (default what.json)"},
+                {"--generator", "", "FILE", "3D: where to write G_A, fitted to the same crops (default what_generator.json)"},
                 {"--views", "", "STEM ...", "only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "only the first N scenes of each split"},
                 {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"},

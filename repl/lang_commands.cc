@@ -8,6 +8,7 @@
 #include "lang/tree_text.h"
 #include "repl/command.h"
 #include "vision/flat_space.h"
+#include "vision/what_generator.h"
 #include "world/affordance.h"
 #include "world/imagination.h"
 #include "world/relations.h"
@@ -176,7 +177,23 @@ Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, 
     ImagineOptions options;
     options.seed = seed + k;
     ELS_ASSIGN_OR_RETURN(imagined, Imagine(tree, *where, *sizes, options));
-    if (k == 0) session.set_scene(imagined.scene);
+    if (k == 0) {
+      session.set_scene(imagined.scene);
+      // Appearance, when G_A is at hand: each drawn object as it was drawn.
+      Session::Imagined appearance;
+      StatusOr<const WhatGenerator*> generator = session.what_generator();
+      Rng rng(options.seed);
+      for (size_t i = 0; generator.ok() && i < imagined.scene.size(); ++i) {
+        const Object& o = imagined.scene.object(i);
+        const Attributes drawn{std::string(Name(o.shape)), std::string(Name(o.color)), std::string(Name(o.size)),
+                               std::string(Name(o.material))};
+        StatusOr<Eigen::VectorXf> f = (*generator)->Sample(drawn, rng);
+        if (!f.ok()) break;
+        appearance.phrases.push_back(tree.objects[i].attributes);
+        appearance.appearance.push_back(*f);
+      }
+      session.set_imagined(std::move(appearance));
+    }
     reply.Line(Format("imagined %zu object%s (%d offset%s drawn from G_S)", imagined.scene.size(),
                       imagined.scene.size() == 1 ? "" : "s", imagined.samples, imagined.samples == 1 ? "" : "s"));
     if (imagined.crowded > 0)

@@ -13,6 +13,7 @@
 #include "world/robot.h"
 #include "vision/renderer.h"
 #include "vision/feature_map.h"
+#include "vision/what_generator.h"
 #include "vision/what_model.h"
 #include "world/size_model.h"
 #include "world/where_model.h"
@@ -159,6 +160,10 @@ StatusOr<const WhereModel*> Session::where_model(bool flat) {
 
 StatusOr<const WhatModel*> Session::what_model(bool flat) {
   return LoadModel(what_models_[flat], flat ? "what2d.json" : "what.json");
+}
+
+StatusOr<const WhatGenerator*> Session::what_generator() {
+  return LoadModel(what_generator_, "what_generator.json");
 }
 
 StatusOr<const SizeModel*> Session::size_model(bool flat) {

@@ -16,6 +16,9 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "lang/dependency_tree.h"
 #include "lang/status.h"
 #include "repl/args.h"
 #include "vision/camera.h"
@@ -33,6 +36,7 @@ struct Robot;
 class WhereModel;
 class SizeModel;
 class WhatModel;
+class WhatGenerator;
 
 struct SessionOptions {
   bool json = false;        // one JSON object per command instead of text
@@ -110,6 +114,16 @@ class Session {
   StatusOr<const SizeModel*> size_model(bool flat = false);
   /// The what detector D_A, from what.json (what2d.json: the 2D baseline's).
   StatusOr<const WhatModel*> what_model(bool flat = false);
+  /// The what generator G_A, from what_generator.json.
+  StatusOr<const WhatGenerator*> what_generator();
+  /// The appearance G_A drew for each object of the last imagined scene
+  /// (with the phrase that described it), for "compare".
+  struct Imagined {
+    std::vector<Attributes> phrases;
+    std::vector<Eigen::VectorXf> appearance;
+  };
+  const Imagined& imagined() const { return imagined_; }
+  void set_imagined(Imagined imagined) { imagined_ = std::move(imagined); }
   /// The arm's URDF (world/robots/iiwa7.urdf, or $ELS_ROBOT) and its chain,
   /// read on first call.
   StatusOr<const Robot*> robot();
@@ -141,6 +155,8 @@ class Session {
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
   std::unique_ptr<WhatModel> what_models_[2];
+  std::unique_ptr<WhatGenerator> what_generator_;
+  Imagined imagined_;
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<KinematicChain> chain_;
   std::unique_ptr<ArmWorld> arm_world_;

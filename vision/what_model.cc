@@ -14,10 +14,10 @@
 namespace els {
 namespace {
 
-constexpr int kCells = kCropCells * kCropCells * kCropCells;
-constexpr int kColourFeatures = 12;
-constexpr int kHueFeatures = 6;  // the first colour features: hue, saturation, value
-constexpr int kFeatures = 2 * kCells + kColourFeatures + 2;
+constexpr int kCells = kCropCellFeatures / 2;
+constexpr int kColourFeatures = kCropColourFeatures;
+constexpr int kHueFeatures = kCropHueFeatures;  // the first colour features: hue, saturation, value
+constexpr int kFeatures = kCropFeatures;
 
 // Which features a word's template may use: colours hue, saturation and
 // value; materials all colour statistics; sizes the size, shapes and "object" the cells and the

@@ -34,6 +34,12 @@
 namespace els {
 
 inline constexpr int kCropCells = 8;
+// The layout of crop features: occupied then seen-free per cell, colour
+// statistics (hue, saturation and value first), size (half-height, squared).
+inline constexpr int kCropCellFeatures = 2 * kCropCells * kCropCells * kCropCells;
+inline constexpr int kCropColourFeatures = 12;
+inline constexpr int kCropHueFeatures = 6;
+inline constexpr int kCropFeatures = kCropCellFeatures + kCropColourFeatures + 2;
 
 /// The features of `box`'s crop of `map`.
 Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box);

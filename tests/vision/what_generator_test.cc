@@ -1,0 +1,79 @@
+#include "vision/what_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lang/file.h"
+
+namespace els {
+namespace {
+
+struct Shipped {
+  WhatModel what = WhatModel::FromJson(ReadFile(std::string(ELS_SOURCE_DIR) + "/models/what.json").value(), "what.json")
+                       .value();
+  WhatGenerator generator =
+      WhatGenerator::FromJson(ReadFile(std::string(ELS_SOURCE_DIR) + "/models/what_generator.json").value(),
+                              "what_generator.json")
+          .value();
+};
+
+Attributes Phrase(std::string shape, std::string color, std::string size = "", std::string material = "") {
+  Attributes a;
+  a.shape = std::move(shape);
+  a.color = std::move(color);
+  a.size = std::move(size);
+  a.material = std::move(material);
+  return a;
+}
+
+// What G_A draws for a phrase, D_A reads as that phrase: each stated word
+// above 0.5 for at least 9 in 10 of 50 draws (and a colour not stated stays
+// below it), also for combinations CLEVR's training data may never pair.
+TEST(WhatGeneratorTest, DrawsOfAPhraseReadAsThatPhraseToD_A) {
+  const Shipped m;
+  Rng rng(3);
+  for (const Attributes& phrase : {Phrase("cube", "red"), Phrase("sphere", "blue", "large"),
+                                   Phrase("cylinder", "purple", "small"), Phrase("bowl", "green"),
+                                   Phrase("cube", "yellow", "", "metal")}) {
+    int right = 0, wrong_colour = 0;
+    const std::string other = phrase.color == "blue" ? "red" : "blue";
+    for (int k = 0; k < 50; ++k) {
+      const Eigen::VectorXf f = m.generator.Sample(phrase, rng).value();
+      bool all = true;
+      for (const std::string* w : {&phrase.shape, &phrase.color, &phrase.size})
+        if (!w->empty()) all = all && m.what.WordProbability(*w, f).value() > 0.5;
+      right += all;
+      wrong_colour += m.what.WordProbability(other, f).value() > 0.5;
+    }
+    EXPECT_GE(right, 45) << phrase.Describe();
+    EXPECT_LE(wrong_colour, 5) << phrase.Describe();
+  }
+}
+
+TEST(WhatGeneratorTest, DistanceTellsTheSamePhraseFromAnother) {
+  const Shipped m;
+  Rng rng(5);
+  const Attributes red_cube = Phrase("cube", "red"), blue_sphere = Phrase("sphere", "blue");
+  double same = 0, different = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Eigen::VectorXf a = m.generator.Sample(red_cube, rng).value();
+    same += m.generator.Distance(red_cube, a, m.generator.Sample(red_cube, rng).value());
+    different += m.generator.Distance(red_cube, a, m.generator.Sample(blue_sphere, rng).value());
+    EXPECT_EQ(m.generator.Distance(red_cube, a, a), 0);
+  }
+  EXPECT_LT(same, 0.7 * different);
+}
+
+TEST(WhatGeneratorTest, UnknownWordsAndBadFilesAreRefused) {
+  const Shipped m;
+  Rng rng(1);
+  EXPECT_EQ(m.generator.Sample(Phrase("cube", "pink"), rng).status().code(), StatusCode::kFailedPrecondition);
+  StatusOr<WhatGenerator> back = WhatGenerator::FromJson(m.generator.ToJson(), "again");
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->ToJson(), m.generator.ToJson());
+  EXPECT_FALSE(WhatGenerator::FromJson("{\"format\": \"els-what\"}", "x.json").ok());
+}
+
+}  // namespace
+}  // namespace els

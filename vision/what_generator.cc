@@ -1,0 +1,171 @@
+#include "vision/what_generator.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "world/attributes.h"
+#include "world/json_reader.h"
+
+namespace els {
+namespace {
+
+struct Part {
+  int begin, size;
+};
+// Shapes, colours, materials, sizes (see what_model.h for the layout).
+constexpr std::array<Part, 4> kParts = {{{0, kCropCellFeatures},
+                                         {kCropCellFeatures, kCropHueFeatures},
+                                         {kCropCellFeatures + kCropHueFeatures, kCropColourFeatures - kCropHueFeatures},
+                                         {kCropCellFeatures + kCropColourFeatures, 2}}};
+
+int PartOf(const std::string& word) {
+  auto in = [&word](std::span<const std::string> names) {
+    return std::find(names.begin(), names.end(), word) != names.end();
+  };
+  if (in(ShapeNames())) return 0;
+  if (in(ColorNames())) return 1;
+  if (in(MaterialNames())) return 2;
+  if (in(SizeNames())) return 3;
+  return -1;
+}
+
+// The phrase's word for each part ("" when it leaves the part open).
+std::array<std::string, 4> Stated(const Attributes& a) { return {a.shape, a.color, a.material, a.size}; }
+
+}  // namespace
+
+StatusOr<WhatGenerator> WhatGenerator::Train(std::span<const WhatExample> examples) {
+  WhatGenerator g;
+  std::vector<const WhatExample*> objects;
+  for (const WhatExample& e : examples) {
+    if (e.features.size() != kCropFeatures) return InvalidArgument("an example has the wrong number of features");
+    if (!e.words.empty()) objects.push_back(&e);
+  }
+  if (objects.size() < 2) return InvalidArgument("G_A needs crops of at least two objects");
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kCropFeatures), square = sum;
+  for (const WhatExample* e : objects) {
+    const Eigen::VectorXd f = e->features.cast<double>();
+    sum += f;
+    square += f.cwiseProduct(f);
+  }
+  const double n = static_cast<double>(objects.size());
+  g.spread_ = ((square / n - (sum / n).cwiseAbs2()).cwiseMax(0).cwiseSqrt().array() + 1e-3).matrix().cast<float>();
+  std::vector<std::string> names;
+  for (const WhatExample* e : objects)
+    for (const std::string& w : e->words)
+      if (PartOf(w) >= 0 && std::find(names.begin(), names.end(), w) == names.end()) names.push_back(w);
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    Word word{name, PartOf(name), 0, {}, {}};
+    const Part part = kParts[static_cast<size_t>(word.part)];
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(part.size), q = s;
+    for (const WhatExample* e : objects) {
+      if (std::find(e->words.begin(), e->words.end(), name) == e->words.end()) continue;
+      const Eigen::VectorXd f = e->features.segment(part.begin, part.size).cast<double>();
+      s += f;
+      q += f.cwiseProduct(f);
+      ++word.count;
+    }
+    const double k = word.count;
+    word.mean = (s / k).cast<float>();
+    word.stddev = (q / k - (s / k).cwiseAbs2()).cwiseMax(0).cwiseSqrt().cast<float>();
+    g.words_.push_back(std::move(word));
+  }
+  return g;
+}
+
+const WhatGenerator::Word* WhatGenerator::Find(const std::string& name) const {
+  for (const Word& w : words_)
+    if (w.name == name) return &w;
+  return nullptr;
+}
+
+StatusOr<Eigen::VectorXf> WhatGenerator::Sample(const Attributes& phrase, Rng& rng) const {
+  Eigen::VectorXf f = Eigen::VectorXf::Zero(kCropFeatures);
+  const std::array<std::string, 4> stated = Stated(phrase);
+  for (int p = 0; p < 4; ++p) {
+    const Word* word = nullptr;
+    if (!stated[static_cast<size_t>(p)].empty()) {
+      word = Find(stated[static_cast<size_t>(p)]);
+      if (word == nullptr)
+        return FailedPrecondition("the what generator has seen no \"" + stated[static_cast<size_t>(p)] + "\" object");
+    } else {  // drawn by how often each word of this kind was seen
+      int total = 0;
+      for (const Word& w : words_) total += w.part == p ? w.count : 0;
+      if (total == 0) continue;
+      int pick = static_cast<int>(rng.Uniform() * total);
+      for (const Word& w : words_)
+        if (w.part == p && (pick -= w.count) < 0) {
+          word = &w;
+          break;
+        }
+    }
+    const Part part = kParts[static_cast<size_t>(p)];
+    for (int i = 0; i < part.size; ++i)
+      f[part.begin + i] = word->mean[i] + word->stddev[i] * static_cast<float>(rng.Normal());
+  }
+  f.head(kCropCellFeatures) = f.head(kCropCellFeatures).cwiseMax(0).cwiseMin(1);  // cells are fractions
+  return f;
+}
+
+double WhatGenerator::Distance(const Attributes& phrase, const Eigen::VectorXf& a, const Eigen::VectorXf& b) const {
+  const std::array<std::string, 4> stated = Stated(phrase);
+  const bool any = std::any_of(stated.begin(), stated.end(), [](const std::string& s) { return !s.empty(); });
+  double sum = 0;
+  int parts = 0;
+  for (int p = 0; p < 4; ++p) {
+    if (any && stated[static_cast<size_t>(p)].empty()) continue;
+    const Part part = kParts[static_cast<size_t>(p)];
+    double squared = 0;
+    for (int i = part.begin; i < part.begin + part.size; ++i) squared += std::pow((a[i] - b[i]) / spread_[i], 2);
+    sum += std::sqrt(squared / part.size);
+    ++parts;
+  }
+  return parts ? sum / parts : 0;
+}
+
+std::string WhatGenerator::ToJson() const {
+  auto vector = [](const Eigen::VectorXf& v) { return std::vector<float>(v.data(), v.data() + v.size()); };
+  nlohmann::json words = nlohmann::json::object();
+  for (const Word& w : words_) words[w.name] = {{"count", w.count}, {"mean", vector(w.mean)}, {"stddev", vector(w.stddev)}};
+  const nlohmann::json doc = {{"format", "els-what-generator"}, {"version", 1}, {"features", kCropFeatures},
+                              {"spread", vector(spread_)}, {"words", words}};
+  return doc.dump() + "\n";
+}
+
+StatusOr<WhatGenerator> WhatGenerator::FromJson(std::string_view text, const std::string& source) {
+  using json_reader::Node;
+  ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
+  const Node root(doc, source, "");
+  ELS_RETURN_IF_ERROR(root.ExpectFormat("els-what-generator"));
+  auto floats = [](const Node& node, int n) -> StatusOr<Eigen::VectorXf> {
+    ELS_ASSIGN_OR_RETURN(values, node.Numbers(static_cast<size_t>(n)));
+    Eigen::VectorXf v(n);
+    for (int i = 0; i < n; ++i) v[i] = static_cast<float>(values[static_cast<size_t>(i)]);
+    return v;
+  };
+  WhatGenerator g;
+  ELS_ASSIGN_OR_RETURN(spread, root.Field("spread"));
+  ELS_ASSIGN_OR_RETURN(spread_v, floats(spread, kCropFeatures));
+  g.spread_ = spread_v;
+  ELS_ASSIGN_OR_RETURN(words, root.Field("words"));
+  if (!words.json().is_object()) return words.Error("expected an object");
+  for (const auto& [name, value] : words.json().items()) {
+    const int p = PartOf(name);
+    ELS_ASSIGN_OR_RETURN(entry, words.Field(name));
+    if (p < 0) return entry.Error("not a shape, colour, material or size");
+    const int size = kParts[static_cast<size_t>(p)].size;
+    ELS_ASSIGN_OR_RETURN(count, entry.Field("count"));
+    ELS_ASSIGN_OR_RETURN(k, count.Number());
+    ELS_ASSIGN_OR_RETURN(mean, entry.Field("mean"));
+    ELS_ASSIGN_OR_RETURN(mean_v, floats(mean, size));
+    ELS_ASSIGN_OR_RETURN(stddev, entry.Field("stddev"));
+    ELS_ASSIGN_OR_RETURN(stddev_v, floats(stddev, size));
+    g.words_.push_back({name, p, static_cast<int>(k), mean_v, stddev_v});
+  }
+  return g;
+}
+
+}  // namespace els
