@@ -70,6 +70,7 @@ StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_vie
     room = anchor.half_extents.x() * (1 - kBowlWall) - h.head<2>().norm() - 0.05;
     if (room < 0) return FailedPrecondition("the object is too large for the bowl's rim");
   }
+  const Eigen::Vector3d start = tool.State().tail<3>();  // the object now, metres
   for (samples = 1; samples <= options.goal_tries; ++samples) {
     Box goal = seen.object;
     if (in) {
@@ -102,7 +103,6 @@ StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_vie
     // the straight line).
     const Eigen::Vector3d carry(goal.center.x() * s, goal.center.y() * s, carry_z);
     const Eigen::Vector3d release = goal.center * s + Eigen::Vector3d(0, 0, kReleaseGap * s);
-    const Eigen::Vector3d start = tool.State().tail<3>();
     bool reachable = true;
     for (int k = 1; k <= 5 && reachable; ++k) {
       Eigen::Vector4d pose;

@@ -29,6 +29,7 @@
 
 #include "control/ilqr.h"
 #include "control/learned_dynamics.h"
+#include "control/table_world.h"
 #include "lang/status.h"
 #include "world/box.h"
 #include "world/where_model.h"
@@ -50,7 +51,7 @@ struct PlacementOptions {
   int goal_tries = 1000;
   double min_where = 0.9;         // D_S's probability that the relation holds at a goal
   double wrist_radius_m = 0.065;  // the last link's: nothing may stand this close to a goal
-  Eigen::Vector2d workspace_lo{-3.5, -2.5}, workspace_hi{3.5, 2.5};  // scene units (control/table_world.h)
+  Eigen::Vector2d workspace_lo = kWorkspaceLo, workspace_hi = kWorkspaceHi;  // scene units
   RolloutOptions rollouts;
   std::function<bool()> interrupted;
   std::function<void(const std::string&)> progress;

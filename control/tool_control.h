@@ -18,7 +18,7 @@
 namespace els {
 
 inline constexpr int kStepsPerAction = 24;  // physics steps per control step (0.1 s)
-inline constexpr int kStateSize = 7, kActionSize = 4;
+inline constexpr int kStateSize = 7;  // actions are 4: dx, dy, dz, dyaw
 
 class ToolController {
  public:

@@ -234,8 +234,6 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat
   PlacementOptions options;
   options.flat = flat;
   options.seed = session.seed();
-  options.workspace_lo = kWorkspaceLo;
-  options.workspace_hi = kWorkspaceHi;
   options.interrupted = [] { return Session::interrupted(); };
   std::vector<std::string> said;
   options.progress = [&](const std::string& line) {

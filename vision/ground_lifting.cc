@@ -10,6 +10,7 @@ namespace els {
 namespace {
 
 constexpr double kMaxHeight = 1.5;  // no CLEVR object is taller
+constexpr int kGroundColourTolerance = 28;  // from the row's median, summed over the channels (0..765)
 
 }  // namespace
 

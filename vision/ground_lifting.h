@@ -20,8 +20,6 @@
 
 namespace els {
 
-inline constexpr int kGroundColourTolerance = 28;  // summed over the channels, 0..765
-
 ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera);
 
 }  // namespace els

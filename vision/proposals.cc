@@ -53,13 +53,12 @@ std::vector<std::vector<Voxel>> Components(const FeatureMap& map, int min_voxels
 // A thin rim seen at a grazing angle breaks into arcs: two components, each
 // wider than any CLEVR shape of its height, that come within kArcGap cells
 // of each other and together have a bowl's wide footprint are one object.
-bool Footprint(const std::vector<Voxel>& c, Eigen::Array2i& lo, Eigen::Array2i& hi, int& top) {
+void Footprint(const std::vector<Voxel>& c, Eigen::Array2i& lo, Eigen::Array2i& hi, int& top) {
   lo = Eigen::Array2i(c[0][0], c[0][1]), hi = lo, top = 0;
   for (const Voxel& v : c) {
     lo = lo.min(Eigen::Array2i(v[0], v[1])), hi = hi.max(Eigen::Array2i(v[0], v[1]));
     top = std::max(top, v[2]);
   }
-  return true;
 }
 
 bool Arcs(const std::vector<Voxel>& a, const std::vector<Voxel>& b) {

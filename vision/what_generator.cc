@@ -140,15 +140,9 @@ StatusOr<WhatGenerator> WhatGenerator::FromJson(std::string_view text, const std
   ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
   const Node root(doc, source, "");
   ELS_RETURN_IF_ERROR(root.ExpectFormat("els-what-generator"));
-  auto floats = [](const Node& node, int n) -> StatusOr<Eigen::VectorXf> {
-    ELS_ASSIGN_OR_RETURN(values, node.Numbers(static_cast<size_t>(n)));
-    Eigen::VectorXf v(n);
-    for (int i = 0; i < n; ++i) v[i] = static_cast<float>(values[static_cast<size_t>(i)]);
-    return v;
-  };
   WhatGenerator g;
   ELS_ASSIGN_OR_RETURN(spread, root.Field("spread"));
-  ELS_ASSIGN_OR_RETURN(spread_v, floats(spread, kCropFeatures));
+  ELS_ASSIGN_OR_RETURN(spread_v, spread.Floats(kCropFeatures));
   g.spread_ = spread_v;
   ELS_ASSIGN_OR_RETURN(words, root.Field("words"));
   if (!words.json().is_object()) return words.Error("expected an object");
@@ -160,9 +154,9 @@ StatusOr<WhatGenerator> WhatGenerator::FromJson(std::string_view text, const std
     ELS_ASSIGN_OR_RETURN(count, entry.Field("count"));
     ELS_ASSIGN_OR_RETURN(k, count.Number());
     ELS_ASSIGN_OR_RETURN(mean, entry.Field("mean"));
-    ELS_ASSIGN_OR_RETURN(mean_v, floats(mean, size));
+    ELS_ASSIGN_OR_RETURN(mean_v, mean.Floats(static_cast<size_t>(size)));
     ELS_ASSIGN_OR_RETURN(stddev, entry.Field("stddev"));
-    ELS_ASSIGN_OR_RETURN(stddev_v, floats(stddev, size));
+    ELS_ASSIGN_OR_RETURN(stddev_v, stddev.Floats(static_cast<size_t>(size)));
     g.words_.push_back({name, p, static_cast<int>(k), mean_v, stddev_v});
   }
   return g;

@@ -333,25 +333,19 @@ StatusOr<WhatModel> WhatModel::FromJson(std::string_view text, const std::string
   ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));
   const Node root(doc, source, "");
   ELS_RETURN_IF_ERROR(root.ExpectFormat("els-what"));
-  auto floats = [](const Node& node) -> StatusOr<Eigen::VectorXf> {
-    ELS_ASSIGN_OR_RETURN(values, node.Numbers(kFeatures));
-    Eigen::VectorXf v(kFeatures);
-    for (int i = 0; i < kFeatures; ++i) v[i] = static_cast<float>(values[static_cast<size_t>(i)]);
-    return v;
-  };
   WhatModel model;
   ELS_ASSIGN_OR_RETURN(mean, root.Field("mean"));
-  ELS_ASSIGN_OR_RETURN(mean_v, floats(mean));
+  ELS_ASSIGN_OR_RETURN(mean_v, mean.Floats(kFeatures));
   model.mean_ = mean_v;
   ELS_ASSIGN_OR_RETURN(scale, root.Field("scale"));
-  ELS_ASSIGN_OR_RETURN(scale_v, floats(scale));
+  ELS_ASSIGN_OR_RETURN(scale_v, scale.Floats(kFeatures));
   model.scale_ = scale_v;
   ELS_ASSIGN_OR_RETURN(templates, root.Field("templates"));
   if (!templates.json().is_object()) return templates.Error("expected an object");
   for (const auto& [word, value] : templates.json().items()) {
     ELS_ASSIGN_OR_RETURN(entry, templates.Field(word));
     ELS_ASSIGN_OR_RETURN(weights, entry.Field("weights"));
-    ELS_ASSIGN_OR_RETURN(w, floats(weights));
+    ELS_ASSIGN_OR_RETURN(w, weights.Floats(kFeatures));
     ELS_ASSIGN_OR_RETURN(bias, entry.Field("bias"));
     ELS_ASSIGN_OR_RETURN(b, bias.Number());
     model.words_.push_back(word);

@@ -218,12 +218,6 @@ Eigen::VectorXd ArmWorld::JointPositions() const {
   return q;
 }
 
-Eigen::VectorXd ArmWorld::JointVelocities() const {
-  Eigen::VectorXd v(dof());
-  for (int i = 0; i < dof(); ++i) v[i] = impl_->arm->getJointVel(i);
-  return v;
-}
-
 Eigen::Isometry3d ArmWorld::ToolPose() const { return impl_->LinkFrame(dof() - 1) * impl_->X_LT; }
 
 std::vector<Eigen::Vector3d> ArmWorld::JointOrigins() const {
@@ -262,11 +256,6 @@ Scene ArmWorld::CurrentScene() const {
 
 Eigen::Vector3d ArmWorld::ObjectPosition(int i) const {
   return Eig(impl_->objects[i]->getCenterOfMassTransform().getOrigin());
-}
-
-double ArmWorld::ObjectTilt(int i) const {
-  const btVector3 up = impl_->objects[i]->getCenterOfMassTransform().getBasis().getColumn(2);
-  return std::acos(std::clamp<double>(up.z(), -1.0, 1.0));
 }
 
 double ArmWorld::ObjectSpeed(int i) const { return impl_->objects[i]->getLinearVelocity().length(); }

@@ -51,7 +51,6 @@ class ArmWorld {
   const ArmSetup& setup() const { return setup_; }
   int dof() const;
   Eigen::VectorXd JointPositions() const;
-  Eigen::VectorXd JointVelocities() const;
   /// The tool frame in W, from the simulated joints.
   Eigen::Isometry3d ToolPose() const;
   /// Every joint's origin in W, base to tip, then the tool point: the arm's
@@ -66,9 +65,8 @@ class ArmWorld {
   /// The objects where they are now, in scene units (boxes keep their
   /// half-extents and take the body's yaw).
   Scene CurrentScene() const;
-  /// Object i's centre in W (metres), and the angle of its up axis off +z.
+  /// Object i's centre in W (metres).
   Eigen::Vector3d ObjectPosition(int i) const;
-  double ObjectTilt(int i) const;
   double ObjectSpeed(int i) const;  // m/s
   double MaxObjectSpeed() const;
 

@@ -2,6 +2,7 @@
 // name the file and the JSON path ("s.json: objects[2].size: ...").
 #pragma once
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -99,6 +100,13 @@ class Node {
       values.push_back(*v);
     }
     return values;
+  }
+
+  /// An array of exactly `n` numbers, as floats.
+  StatusOr<Eigen::VectorXf> Floats(size_t n) const {
+    StatusOr<std::vector<double>> values = Numbers(n);
+    if (!values.ok()) return values.status();
+    return Eigen::VectorXf(Eigen::Map<const Eigen::VectorXd>(values->data(), static_cast<Eigen::Index>(n)).cast<float>());
   }
 
   /// A string naming one of `names`, parsed by `parse`.
