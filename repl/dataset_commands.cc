@@ -39,6 +39,9 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
   o.height = size.second;
   ELS_ASSIGN_OR_RETURN(bowls, args.Number("--bowls", 0, 0, 1));
   o.bowl_fraction = bowls;
+  ELS_ASSIGN_OR_RETURN(style, args.Text("--style", "fixed"));
+  if (style != "fixed" && style != "random") return args.Error("--style takes fixed or random, got \"" + style + "\"");
+  o.random_style = style == "random";
   ELS_ASSIGN_OR_RETURN(descriptions, args.Int("--descriptions", 4, 0, 100));
   o.descriptions = static_cast<int>(descriptions);
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
@@ -76,6 +79,7 @@ void AddDatasetCommands(std::vector<Command>& t) {
                {{"--scenes", "", "N", "how many scenes; the first two thirds train (default 1200)"},
                 {"--views", "", "AxE", "azimuths (evenly) x the first E elevations (default 12x4)"},
                 {"--bowls", "", "P", "the share of objects that are bowls, 0 to 1 (default 0: CLEVR's shapes)"},
+                {"--style", "", "fixed|random", "random: each view with its own lights, colour grade and cube bevel (default fixed)"},
                 {"--elevations", "", "DEG ...", "the elevations (default 12 20 40 60; e.g. 30 50 for novel views)"},
                 {"--azimuth-offset", "", "DEG", "added to every azimuth (default 0; e.g. 15 for novel views)"},
                 {"--size", "", "WxH", "image size (default 128x128)"},

@@ -99,11 +99,13 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
     ELS_RETURN_IF_ERROR(WriteFile(scene_dir + "/descriptions.json", descriptions.dump(1) + "\n"));
     summary.descriptions += static_cast<int>(descriptions.size());
     const Framing framing = FrameScene(scene, static_cast<double>(o.width) / o.height);
+    Rng style_rng(SceneSeed(seed, -1));  // its own stream: the scenes do not change with it
     for (int e = 0; e < o.elevations; ++e) {
       for (int a = 0; a < o.azimuths; ++a) {
         if (o.interrupted && o.interrupted()) return Interrupted();
         const View view{360.0 * a / o.azimuths + o.azimuth_offset_deg, o.elevation_list[e]};
         const Camera camera = CameraForView(view, framing.target, framing.distance_m, o.width, o.height);
+        renderer->SetStyle(o.random_style ? RandomRenderStyle(style_rng) : RenderStyle{});
         ELS_RETURN_IF_ERROR(renderer->Render(scene, camera, frame));
         char stem[48];
         std::snprintf(stem, sizeof stem, "/az%03d_el%02d_", static_cast<int>(std::lround(view.azimuth_deg)),

@@ -36,6 +36,7 @@ struct DatasetOptions {
   int width = 128, height = 128;
   int descriptions = 4;          // per scene
   double bowl_fraction = 0;      // share of objects that are bowls (world/generator.h)
+  bool random_style = false;     // each view in a RandomRenderStyle (vision/render_style.h), else the default
   int shard = 0, shards = 1;     // this run makes scenes s with s % shards == shard
   uint64_t seed = 0;
   std::function<void(int done, int total)> progress;  // after each scene; may be empty

@@ -17,7 +17,7 @@
 
 namespace els {
 
-inline constexpr int kMediaApiVersion = 2;
+inline constexpr int kMediaApiVersion = 3;
 
 struct MediaApi {
   int version;

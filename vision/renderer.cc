@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -14,6 +15,7 @@ namespace {
 
 constexpr double kNear = 0.05, kFar = 200.0;
 constexpr float kGroundHalfSide = 50.0f;
+constexpr int kBevelLevels = 5;  // meshes of bevelled cubes, besides the sharp one
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
@@ -43,29 +45,43 @@ uniform vec3 base_color;
 uniform int metal;
 uniform float instance;
 uniform vec3 eye_W;
+uniform vec3 key_W;
+uniform vec3 fill_W;
+uniform vec3 gains;  // ambient, key, fill
+uniform int graded;
+uniform vec4 grade;  // exposure, saturation, gamma
+uniform vec3 white;
 layout(location = 0) out vec4 color_and_id;
 layout(location = 1) out float depth_out;
-const vec3 kKey = normalize(vec3(-0.4, -0.5, 0.8));
-const vec3 kFill = normalize(vec3(0.6, -0.2, 0.4));
 void main() {
   vec3 n = normalize(n_W);
   if (!gl_FrontFacing) n = -n;
   vec3 v = normalize(eye_W - p_W);
-  float key = max(dot(n, kKey), 0.0);
-  float fill = max(dot(n, kFill), 0.0);
-  vec3 h = normalize(kKey + v);
+  vec3 k_W = normalize(key_W);
+  float key = max(dot(n, k_W), 0.0);
+  float fill = max(dot(n, normalize(fill_W)), 0.0);
+  vec3 h = normalize(k_W + v);
   float ndoth = max(dot(n, h), 0.0);
   vec3 c;
   if (metal == 1) {
     vec3 r = reflect(-v, n);
     float sky = clamp(0.5 + 0.5 * r.z, 0.0, 1.0);
     vec3 env = mix(vec3(0.25), vec3(0.95), sky);
-    c = base_color * (0.15 + 0.35 * key + 0.1 * fill) + base_color * env * 0.45
-        + vec3(1.0) * pow(ndoth, 80.0) * 0.9;
+    c = base_color * (0.15 * gains.x + 0.35 * gains.y * key + 0.1 * gains.z * fill) + base_color * env * 0.45
+        + vec3(1.0) * pow(ndoth, 80.0) * 0.9 * gains.y;
   } else {
-    c = base_color * (0.3 + 0.6 * key + 0.2 * fill) + vec3(1.0) * pow(ndoth, 8.0) * 0.04;
+    c = base_color * (0.3 * gains.x + 0.6 * gains.y * key + 0.2 * gains.z * fill)
+        + vec3(1.0) * pow(ndoth, 8.0) * 0.04 * gains.y;
   }
-  color_and_id = vec4(clamp(c, 0.0, 1.0), instance);
+  if (graded == 1) {
+    c *= white * grade.x;
+    c = mix(vec3(dot(c, vec3(0.2126, 0.7152, 0.0722))), c, grade.y);
+  }
+  // Shading is linear, as in CLEVR's Blender scenes; the image is sRGB.
+  c = clamp(c, 0.0, 1.0);
+  c = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+  if (graded == 1) c = pow(c, vec3(grade.z));
+  color_and_id = vec4(c, instance);
   depth_out = depth;
 }
 )";
@@ -102,6 +118,39 @@ void Cube(std::vector<Vertex>& v) {
       const Eigen::Vector3f p[4] = {n - a - b, n + a - b, n + a + b, n - a + b};
       const Eigen::Vector3f ns[4] = {n, n, n, n};
       Quad(v, p, ns);
+    }
+  }
+}
+
+// A cube whose edges and corners are rounded with radius `bevel` (of its
+// half side): each face a grid, denser in the rounded band, each grid point
+// pushed out from the inner box by the radius.
+void BevelledCube(std::vector<Vertex>& v, float bevel) {
+  constexpr int kBand = 4;  // grid steps across the rounded band
+  std::vector<float> s;
+  for (int k = 0; k <= kBand; ++k)
+    s.push_back(-(1 - bevel) - bevel * std::cos(std::numbers::pi_v<float> / 2 * k / kBand));
+  for (int k = kBand; k >= 0; --k) s.push_back(-s[static_cast<size_t>(k)]);
+  auto place = [bevel](const Eigen::Vector3f& p, Eigen::Vector3f& normal) {
+    const Eigen::Vector3f inner = p.cwiseMax(-(1 - bevel)).cwiseMin(1 - bevel);
+    normal = (p - inner).normalized();
+    return Eigen::Vector3f(inner + bevel * normal);
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float sign : {-1.0f, 1.0f}) {
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      n[axis] = sign;
+      Eigen::Vector3f a = Eigen::Vector3f::Zero(), b = Eigen::Vector3f::Zero();
+      a[(axis + 1) % 3] = 1;
+      b[(axis + 2) % 3] = 1;
+      if (sign < 0) std::swap(a, b);
+      for (size_t i = 0; i + 1 < s.size(); ++i)
+        for (size_t j = 0; j + 1 < s.size(); ++j) {
+          Eigen::Vector3f p[4], ns[4];
+          const float x[4] = {s[i], s[i + 1], s[i + 1], s[i]}, y[4] = {s[j], s[j], s[j + 1], s[j + 1]};
+          for (int k = 0; k < 4; ++k) p[k] = place(n + a * x[k] + b * y[k], ns[k]);
+          Quad(v, p, ns);
+        }
     }
   }
 }
@@ -195,6 +244,7 @@ class OsMesaRenderer final : public Renderer {
  public:
   Status Init();
   Status Render(const Scene& scene, const Camera& camera, Frame& frame) override;
+  void SetStyle(const RenderStyle& style) override { this->style = style; }
   const std::string& name() const override { return renderer_name; }
   ~OsMesaRenderer() override;
 
@@ -210,8 +260,11 @@ class OsMesaRenderer final : public Renderer {
   GLuint fbo = 0, color_rb = 0, depth_rb = 0, zbuffer_rb = 0;
   int fbo_width = 0, fbo_height = 0;
   Range meshes[4];  // by Shape
+  Range bevelled_cubes[kBevelLevels];  // bevel kMaxCubeBevel * (k + 1) / kBevelLevels
   Range ground;
   GLint u_model, u_normal, u_view, u_clip, u_color, u_metal, u_instance, u_eye;
+  GLint u_key, u_fill, u_gains, u_graded, u_grade, u_white;
+  RenderStyle style;
   std::vector<uint8_t> rgba;
 };
 
@@ -260,6 +313,12 @@ Status OsMesaRenderer::Init() {
     u_metal = glGetUniformLocation(program, "metal");
     u_instance = glGetUniformLocation(program, "instance");
     u_eye = glGetUniformLocation(program, "eye_W");
+    u_key = glGetUniformLocation(program, "key_W");
+    u_fill = glGetUniformLocation(program, "fill_W");
+    u_gains = glGetUniformLocation(program, "gains");
+    u_graded = glGetUniformLocation(program, "graded");
+    u_grade = glGetUniformLocation(program, "grade");
+    u_white = glGetUniformLocation(program, "white");
 
     std::vector<Vertex> vertices;
     auto add = [&](void (*build)(std::vector<Vertex>&)) {
@@ -273,6 +332,12 @@ Status OsMesaRenderer::Init() {
     meshes[static_cast<int>(Shape::kSphere)] = add(Sphere);
     meshes[static_cast<int>(Shape::kCylinder)] = add(Cylinder);
     meshes[static_cast<int>(Shape::kBowl)] = add(Bowl);
+    for (int k = 0; k < kBevelLevels; ++k) {
+      Range& r = bevelled_cubes[k];
+      r.first = static_cast<GLint>(vertices.size());
+      BevelledCube(vertices, kMaxCubeBevel * (k + 1) / kBevelLevels);
+      r.count = static_cast<GLsizei>(vertices.size() - r.first);
+    }
     ground = add(Ground);
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
@@ -354,16 +419,23 @@ Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& f
   glUniformMatrix4fv(u_view, 1, GL_FALSE, view.data());
   glUniformMatrix4fv(u_clip, 1, GL_FALSE, clip.data());
   glUniform3fv(u_eye, 1, eye.data());
+  glUniform3fv(u_key, 1, style.key.data());
+  glUniform3fv(u_fill, 1, style.fill.data());
+  glUniform3fv(u_gains, 1, style.gains.data());
+  glUniform1i(u_graded, style.Graded() ? 1 : 0);
+  glUniform4f(u_grade, style.exposure, style.saturation, style.gamma, 0);
+  glUniform3fv(u_white, 1, style.white.data());
 
-  Draw(ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f(0.55f, 0.55f, 0.55f), false, 0);
+  Draw(ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f::Constant(style.ground), false, 0);
+  const int bevel = static_cast<int>(std::lround(std::clamp(style.cube_bevel / kMaxCubeBevel, 0.0f, 1.0f) * kBevelLevels));
   for (size_t i = 0; i < scene.size(); ++i) {
     const Object& o = scene.object(i);
     Eigen::Affine3d model = Eigen::Translation3d(o.box.center) *
                             Eigen::AngleAxisd(o.box.yaw_rad, Eigen::Vector3d::UnitZ()) *
                             Eigen::Scaling(o.box.half_extents);
     const Eigen::Vector3f color = Rgb(o.color).cast<float>() / 255.0f;
-    Draw(meshes[static_cast<int>(o.shape)], model.matrix().cast<float>(), color,
-           o.material == Material::kMetal, static_cast<float>(i + 1) / 255.0f);
+    Draw(o.shape == Shape::kCube && bevel > 0 ? bevelled_cubes[bevel - 1] : meshes[static_cast<int>(o.shape)],
+         model.matrix().cast<float>(), color, o.material == Material::kMetal, static_cast<float>(i + 1) / 255.0f);
   }
 
   const int w = camera.width, h = camera.height;

@@ -13,6 +13,7 @@
 #include "lang/status.h"
 #include "vision/camera.h"
 #include "vision/image.h"
+#include "vision/render_style.h"
 #include "world/scene.h"
 
 namespace els {
@@ -32,6 +33,9 @@ class Renderer {
 
   /// Renders `scene` seen by `camera` into `frame`, reusing its buffers.
   virtual Status Render(const Scene& scene, const Camera& camera, Frame& frame) = 0;
+
+  /// The style of the following renders (until set again; default RenderStyle{}).
+  virtual void SetStyle(const RenderStyle& style) = 0;
 
   /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
   virtual const std::string& name() const = 0;

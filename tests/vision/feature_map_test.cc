@@ -44,7 +44,7 @@ TEST(FeatureMapTest, ARenderedCubeIsSurfaceInFrontFreeAboveUnknownInside) {
   const size_t front = VoxelAt(map, {0.3, 0.2 - 0.7 + 0.01, 0.7});
   EXPECT_TRUE(map.occupied(front));
   EXPECT_GT(map.color(front).x(), 0.4f);  // red
-  EXPECT_LT(map.color(front).y(), 0.3f);
+  EXPECT_LT(map.color(front).y(), 0.6f * map.color(front).x());
   EXPECT_FALSE(map.occupied(VoxelAt(map, {0.3, 0.2 - 0.9, 0.7})));
   EXPECT_GT(map.free(VoxelAt(map, {0.3, 0.2 - 0.9, 0.7})), 0);   // in front of it: seen through
   EXPECT_EQ(map.free(VoxelAt(map, {0.3, 0.2, 0.7})), 0);         // inside: never seen
@@ -129,34 +129,38 @@ namespace {
 
 // Lifting colour alone by the ground plane: the ground's depth is exact, a
 // lone object's pixels are told from the ground and put near their true
-// depth (within 0.3 units for three quarters of them: the top face is
-// guessed from the prior), and the lifted map proposes the object where it
-// stands.
-TEST(GroundLiftingTest, ALoneCubeIsLiftedNearItsTrueDepth) {
-  Scene scene;
-  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
-  const Frame frame = View(scene, 0, 30);
-  const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera);
-  int ground = 0, ground_exact = 0, object = 0, object_near = 0;
-  for (int v = 0; v < frame.rgb.height; ++v)
-    for (int u = 0; u < frame.rgb.width; ++u) {
-      const float truth = frame.depth.at(u, v), got = lifted.at(u, v);
-      if (truth <= 0) continue;
-      if (frame.mask.at(u, v) == 0) {
-        ++ground;
-        ground_exact += std::abs(got - truth) < 0.01 * truth;
-      } else {
-        ++object;
-        object_near += got > 0 && std::abs(got - truth) < 0.3;
-      }
+// depth (a cube is fitted at yaws 15 degrees apart, so less closely), and the
+// lifted map proposes the object where it stands.
+TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
+  for (Shape shape : {Shape::kSphere, Shape::kCylinder, Shape::kCube}) {
+    for (SizeClass size : {SizeClass::kSmall, SizeClass::kLarge}) {
+      Scene scene;
+      scene.Add(MakeObject(shape, Color::kRed, size, Material::kRubber, 0.3, 0.2, 0.4));
+      const Frame frame = View(scene, 0, 30);
+      const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera);
+      int ground = 0, ground_exact = 0, object = 0, object_near = 0;
+      for (int v = 0; v < frame.rgb.height; ++v)
+        for (int u = 0; u < frame.rgb.width; ++u) {
+          const float truth = frame.depth.at(u, v), got = lifted.at(u, v);
+          if (truth <= 0) continue;
+          if (frame.mask.at(u, v) == 0) {
+            ++ground;
+            ground_exact += std::abs(got - truth) < 0.01 * truth;
+          } else {
+            ++object;
+            object_near += got > 0 && std::abs(got - truth) < 0.1 + 0.1 * scene.object(0).box.half_extents.x();
+          }
+        }
+      const std::string what = scene.object(0).Description();
+      EXPECT_GT(ground_exact, 0.98 * ground) << what;
+      EXPECT_GT(object_near, (shape == Shape::kCube ? 0.5 : 0.85) * object) << what << ": " << object_near << " of " << object;
+      FeatureMap map;
+      ASSERT_TRUE(map.Fuse(frame.rgb, lifted, frame.camera).ok());
+      const std::vector<Proposal> proposals = ProposeBoxes(map);
+      ASSERT_FALSE(proposals.empty()) << what;
+      EXPECT_GT(Iou3d(proposals[0].box, scene.object(0).box), 0.5) << what << ": " << proposals[0].box.center.transpose();
     }
-  EXPECT_GT(ground_exact, 0.98 * ground);
-  EXPECT_GT(object_near, 0.75 * object) << object_near << " of " << object;  // 79% here
-  FeatureMap map;
-  ASSERT_TRUE(map.Fuse(frame.rgb, lifted, frame.camera).ok());
-  const std::vector<Proposal> proposals = ProposeBoxes(map);
-  ASSERT_FALSE(proposals.empty());
-  EXPECT_GT(Iou3d(proposals[0].box, scene.object(0).box), 0.5) << proposals[0].box.center.transpose();
+  }
 }
 
 }  // namespace

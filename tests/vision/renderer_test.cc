@@ -7,6 +7,7 @@
 #include <set>
 
 #include "world/generator.h"
+#include "world/random.h"
 
 namespace els {
 namespace {
@@ -130,6 +131,69 @@ TEST(RendererTest, SameInputSamePixels) {
   EXPECT_EQ(a.rgb.pixels, b.rgb.pixels);
   EXPECT_EQ(a.depth.pixels, b.depth.pixels);
   EXPECT_EQ(a.mask.pixels, b.mask.pixels);
+}
+
+TEST(RendererTest, AStyleChangesColoursButNotWhereThingsAre) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kSphere, Color::kCyan, SizeClass::kLarge, Material::kRubber, -1.5, 0, 0));
+  scene.Add(MakeObject(Shape::kCylinder, Color::kYellow, SizeClass::kSmall, Material::kMetal, 1, 1, 0.3));
+  const Camera camera = CameraForView({120, 30}, Eigen::Vector3d::Zero(), 9, 128, 96);
+  Frame plain, styled, again;
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, plain).ok());
+  Rng rng(3);
+  TheRenderer().SetStyle(RandomRenderStyle(rng));
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, styled).ok());
+  TheRenderer().SetStyle(RenderStyle{});
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, again).ok());
+  EXPECT_NE(plain.rgb.pixels, styled.rgb.pixels);
+  EXPECT_EQ(plain.depth.pixels, styled.depth.pixels);
+  EXPECT_EQ(plain.mask.pixels, styled.mask.pixels);
+  EXPECT_EQ(plain.rgb.pixels, again.rgb.pixels);
+}
+
+TEST(RendererTest, ABevelRoundsACubesCornersAndKeepsItsFaces) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0, 0, 0));
+  const Camera camera = CameraForView({30, 35}, Eigen::Vector3d(0, 0, 0.7), 6, 160, 120);
+  Frame sharp, round;
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, sharp).ok());
+  RenderStyle style;
+  style.cube_bevel = kMaxCubeBevel;
+  TheRenderer().SetStyle(style);
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, round).ok());
+  TheRenderer().SetStyle(RenderStyle{});
+  int sharp_pixels = 0, round_pixels = 0, same_depth = 0, both = 0;
+  for (size_t i = 0; i < sharp.mask.pixels.size(); ++i) {
+    sharp_pixels += sharp.mask.pixels[i] == 1;
+    round_pixels += round.mask.pixels[i] == 1;
+    if (sharp.mask.pixels[i] == 1 && round.mask.pixels[i] == 1) {
+      ++both;
+      same_depth += std::abs(sharp.depth.pixels[i] - round.depth.pixels[i]) < 1e-3;
+    }
+  }
+  EXPECT_LT(round_pixels, sharp_pixels * 0.98) << "the corners are cut";
+  EXPECT_GT(round_pixels, sharp_pixels * 0.85);
+  EXPECT_GT(same_depth, both / 3) << "the flat middle of each face stays where it was";
+}
+
+// CLEVR's colours are linear reflectances in its Blender scenes, and its
+// images sRGB: brown (129, 74, 25) comes out with the hue of its encoding,
+// about 34 degrees, not the 28 degrees of the raw triple.
+TEST(RendererTest, ShadesClevrColoursLinearlyAndWritesSrgb) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kSphere, Color::kBrown, SizeClass::kLarge, Material::kRubber, 0, 0, 0));
+  const Camera camera = CameraForView({0, 30}, Eigen::Vector3d(0, 0, 0.7), 6, 160, 120);
+  Frame frame;
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, frame).ok());
+  double r = 0, g = 0, b = 0;
+  int n = 0;
+  for (int y = 0; y < frame.mask.height; ++y)
+    for (int x = 0; x < frame.mask.width; ++x)
+      if (frame.mask.at(x, y) == 1) r += frame.rgb.at(x, y, 0), g += frame.rgb.at(x, y, 1), b += frame.rgb.at(x, y, 2), ++n;
+  ASSERT_GT(n, 1000);
+  const double hue = 60 * (g - b) / (r - b);  // red is the largest, blue the smallest
+  EXPECT_NEAR(hue, 34.4, 3.0);
+  EXPECT_LT((r - b) / r, 0.65) << "the encoding lowers saturation from the raw 0.81";
 }
 
 TEST(RendererTest, RejectsBadSizes) {
