@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <Eigen/Cholesky>
 #include <nlohmann/json.hpp>
 
 #include "world/attributes.h"
@@ -15,6 +16,7 @@ struct Part {
   int begin, size;
 };
 // Shapes, colours, materials, sizes (see what_model.h for the layout).
+constexpr int kMaxFullCovariance = 16;  // parts up to this size get a full covariance
 constexpr std::array<Part, 4> kParts = {{{0, kCropCellFeatures},
                                          {kCropCellFeatures, kCropHueFeatures},
                                          {kCropCellFeatures + kCropHueFeatures, kCropColourFeatures - kCropHueFeatures},
@@ -60,17 +62,25 @@ StatusOr<WhatGenerator> WhatGenerator::Train(std::span<const WhatExample> exampl
   for (const std::string& name : names) {
     Word word{name, PartOf(name), 0, {}, {}};
     const Part part = kParts[static_cast<size_t>(word.part)];
+    const bool full = part.size <= kMaxFullCovariance;
     Eigen::VectorXd s = Eigen::VectorXd::Zero(part.size), q = s;
+    Eigen::MatrixXd outer = Eigen::MatrixXd::Zero(full ? part.size : 0, full ? part.size : 0);
     for (const WhatExample* e : objects) {
       if (std::find(e->words.begin(), e->words.end(), name) == e->words.end()) continue;
       const Eigen::VectorXd f = e->features.segment(part.begin, part.size).cast<double>();
       s += f;
       q += f.cwiseProduct(f);
+      if (full) outer += f * f.transpose();
       ++word.count;
     }
     const double k = word.count;
     word.mean = (s / k).cast<float>();
     word.stddev = (q / k - (s / k).cwiseAbs2()).cwiseMax(0).cwiseSqrt().cast<float>();
+    if (full) {
+      Eigen::MatrixXd covariance = outer / k - (s / k) * (s / k).transpose();
+      covariance.diagonal().array() += 1e-8;
+      word.factor = Eigen::MatrixXd(covariance.llt().matrixL()).cast<float>();
+    }
     g.words_.push_back(std::move(word));
   }
   return g;
@@ -103,8 +113,10 @@ StatusOr<Eigen::VectorXf> WhatGenerator::Sample(const Attributes& phrase, Rng& r
         }
     }
     const Part part = kParts[static_cast<size_t>(p)];
-    for (int i = 0; i < part.size; ++i)
-      f[part.begin + i] = word->mean[i] + word->stddev[i] * static_cast<float>(rng.Normal());
+    Eigen::VectorXf z(part.size);
+    for (int i = 0; i < part.size; ++i) z[i] = static_cast<float>(rng.Normal());
+    const Eigen::VectorXf noise = word->factor.size() ? Eigen::VectorXf(word->factor * z) : Eigen::VectorXf(word->stddev.cwiseProduct(z));
+    f.segment(part.begin, part.size) = word->mean + noise;
   }
   f.head(kCropCellFeatures) = f.head(kCropCellFeatures).cwiseMax(0).cwiseMin(1);  // cells are fractions
   return f;
@@ -129,8 +141,14 @@ double WhatGenerator::Distance(const Attributes& phrase, const Eigen::VectorXf& 
 std::string WhatGenerator::ToJson() const {
   auto vector = [](const Eigen::VectorXf& v) { return std::vector<float>(v.data(), v.data() + v.size()); };
   nlohmann::json words = nlohmann::json::object();
-  for (const Word& w : words_) words[w.name] = {{"count", w.count}, {"mean", vector(w.mean)}, {"stddev", vector(w.stddev)}};
-  const nlohmann::json doc = {{"format", "els-what-generator"}, {"version", 1}, {"features", kCropFeatures},
+  for (const Word& w : words_) {
+    words[w.name] = {{"count", w.count}, {"mean", vector(w.mean)}, {"stddev", vector(w.stddev)}};
+    if (w.factor.size()) {  // row by row
+      const Eigen::MatrixXf rows = w.factor.transpose();
+      words[w.name]["factor"] = std::vector<float>(rows.data(), rows.data() + rows.size());
+    }
+  }
+  const nlohmann::json doc = {{"format", "els-what-generator"}, {"version", 2}, {"features", kCropFeatures},
                               {"spread", vector(spread_)}, {"words", words}};
   return doc.dump() + "\n";
 }
@@ -157,7 +175,13 @@ StatusOr<WhatGenerator> WhatGenerator::FromJson(std::string_view text, const std
     ELS_ASSIGN_OR_RETURN(mean_v, mean.Floats(static_cast<size_t>(size)));
     ELS_ASSIGN_OR_RETURN(stddev, entry.Field("stddev"));
     ELS_ASSIGN_OR_RETURN(stddev_v, stddev.Floats(static_cast<size_t>(size)));
-    g.words_.push_back({name, p, static_cast<int>(k), mean_v, stddev_v});
+    Eigen::MatrixXf factor;
+    if (size <= kMaxFullCovariance) {
+      ELS_ASSIGN_OR_RETURN(factor_node, entry.Field("factor"));
+      ELS_ASSIGN_OR_RETURN(factor_v, factor_node.Floats(static_cast<size_t>(size * size)));
+      factor = Eigen::Map<const Eigen::MatrixXf>(factor_v.data(), size, size).transpose();
+    }
+    g.words_.push_back({name, p, static_cast<int>(k), mean_v, stddev_v, factor});
   }
   return g;
 }

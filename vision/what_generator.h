@@ -5,8 +5,9 @@
 // The features split into the parts each kind of word decides: the cells
 // (shapes), hue, saturation and value (colours), the other colour
 // statistics (materials) and the size (sizes). For every word G_A keeps a
-// diagonal Gaussian over its part, fitted to the training crops of objects
-// with that word, and how often the word was seen. A phrase's appearance
+// Gaussian over its part, fitted to the training crops of objects with that
+// word (with a full covariance, except over a shape's many cells: there a
+// diagonal one), and how often the word was seen. A phrase's appearance
 // takes each part from its stated word, or from a word of that kind drawn by
 // how often it was seen, plus Gaussian noise: so combinations never seen in
 // training can be drawn. Distance() compares two appearances over the parts
@@ -47,6 +48,7 @@ class WhatGenerator {
     int part = 0;  // 0 shape, 1 colour, 2 material, 3 size
     int count = 0;
     Eigen::VectorXf mean, stddev;  // over the part's features
+    Eigen::MatrixXf factor;        // lower Cholesky factor of the covariance; empty: diagonal
   };
   const Word* Find(const std::string& name) const;
 

@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "lang/file.h"
 #include "lang/parser.h"
 #include "vision/renderer.h"
 #include "vision/refexps.h"
@@ -153,25 +154,11 @@ TEST(ImageCropFeaturesTest, ForegroundAndItsHue) {
   EXPECT_NEAR(f[1036], 30.0 / 40, 1e-6);  // the rectangle's height in the image
 }
 
-// The 2D baseline grounds an attribute phrase among image rectangles.
+// The 2D baseline (the shipped 2D D_A) grounds an attribute phrase among
+// image rectangles.
 TEST(GroundInImageTest, FindsTheRedCubeInTheImage) {
-  std::vector<WhatExample> examples;
-  Rng rng(5);
-  for (uint64_t seed = 0; seed < 20; ++seed) {
-    const Scene scene = GenerateScene(GeneratorOptions{}, 700 + seed).value();
-    const Framing framing = FrameScene(scene, 4.0 / 3);
-    Frame frame;
-    ASSERT_TRUE(TheRenderer().Render(scene, CameraForView({40.0 * seed, 30}, framing.target, framing.distance_m, 160, 120),
-                                     frame).ok());
-    FeatureMap map;
-    ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
-    std::vector<int> visible;
-    for (size_t i = 0; i < scene.size(); ++i) visible.push_back(static_cast<int>(i));
-    AddImageExamples(scene, visible, map, frame.rgb, frame.camera, rng, examples);
-  }
-  WhatTrainingOptions options;
-  options.epochs = 200;
-  const WhatModel what2d = WhatModel::Train(examples, options).value();
+  const WhatModel what2d =
+      WhatModel::FromJson(ReadFile(std::string(ELS_SOURCE_DIR) + "/models/what2d.json").value(), "what2d.json").value();
   const Scene scene = TwoCubesAndASphere();
   const Framing framing = FrameScene(scene, 4.0 / 3);
   Frame frame;
