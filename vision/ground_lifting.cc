@@ -4,25 +4,90 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <numeric>
 #include <vector>
 
 namespace els {
 namespace {
 
-constexpr double kMaxHeight = 1.5;  // no CLEVR object is taller
+constexpr double kMaxSize = 1.5;            // no CLEVR object is wider or taller
+constexpr double kMinSize = 0.3;
 constexpr int kGroundColourTolerance = 28;  // from the row's median, summed over the channels (0..765)
+constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
+constexpr double kChromaTolerance = 0.05;   // or their r, g shares of r + g + b differ by at most this
+constexpr double kWidthWeight = 0.5;        // of a pixel of width misfit, against one of the top or bottom row
+constexpr int kMinRegion = 40;              // pixels; smaller regions join the neighbour they border most
+
+int Find(std::vector<int>& parent, int i) {
+  while (parent[static_cast<size_t>(i)] != i) {
+    parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+    i = parent[static_cast<size_t>(i)];
+  }
+  return i;
+}
+
+void Join(std::vector<int>& parent, int a, int b) {
+  a = Find(parent, a);
+  b = Find(parent, b);
+  if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+}
+
+// The convex hull of `p` (Andrew's monotone chain), counter-clockwise; `p` is reordered.
+void ConvexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& hull) {
+  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  hull.assign(2 * p.size(), Eigen::Vector2d::Zero());
+  size_t k = 0;
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+}
+
+// How wide a convex polygon is along the image row y.
+double WidthAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    if ((a.y() - y) * (b.y() - y) > 0 || a.y() == b.y()) continue;
+    const double x = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return hi > lo ? hi - lo : 0;
+}
+
+struct Region {
+  int pixels = 0;
+  int u0 = std::numeric_limits<int>::max(), u1 = -1, v0 = std::numeric_limits<int>::max(), v1 = -1;
+  int contact_v = -1;  // the row of its lowest pixel with ground right below it
+};
 
 }  // namespace
 
 ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera) {
   const int w = rgb.width, h = rgb.height;
+  const size_t n = static_cast<size_t>(w) * h;
   ImageDepth depth(w, h, 1, 0.0f);
   const Eigen::Matrix3d R = camera.X_WC.linear();
   const Eigen::Vector3d origin = camera.X_WC.translation();
-  // The ray of pixel (u, v) in camera axes, scaled to unit depth.
-  auto ray = [&](int u, int v) { return Eigen::Vector3d((u + 0.5 - camera.cx) / camera.fx, (v + 0.5 - camera.cy) / camera.fy, 1); };
+  // The ray of pixel (u, v) in world axes, scaled to unit depth along the optical axis.
+  auto ray = [&](double u, double v) {
+    return Eigen::Vector3d(R * Eigen::Vector3d((u + 0.5 - camera.cx) / camera.fx, (v + 0.5 - camera.cy) / camera.fy, 1));
+  };
+  auto index = [w](int u, int v) { return static_cast<size_t>(v) * w + u; };
   // Object pixels: far from their row's median colour.
-  std::vector<uint8_t> object(static_cast<size_t>(w) * h, 0);
+  std::vector<uint8_t> object(n, 0);
   std::vector<uint8_t> channel(static_cast<size_t>(w));
   for (int v = 0; v < h; ++v) {
     std::array<int, 3> median{};
@@ -34,49 +99,245 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera) {
     for (int u = 0; u < w; ++u) {
       int d = 0;
       for (int c = 0; c < 3; ++c) d += std::abs(rgb.at(u, v, c) - median[static_cast<size_t>(c)]);
-      object[static_cast<size_t>(v) * w + u] = d > kGroundColourTolerance;
+      object[index(u, v)] = d > kGroundColourTolerance;
     }
   }
-  // The camera's view direction on the ground: the upright faces' normal.
-  Eigen::Vector3d facing = R.col(2);
-  facing.z() = 0;
-  if (facing.norm() < 1e-9) return depth;  // looking straight down: no upright face is seen
-  facing.normalize();
-  // Where pixel (u, v)'s ray meets the ground, if it does.
-  auto ground = [&](int u, int v, Eigen::Vector3d& p) {
-    const Eigen::Vector3d r_W = R * ray(u, v);
-    if (r_W.z() >= -1e-9) return false;
-    p = origin + (-origin.z() / r_W.z()) * r_W;
-    return true;
+  // The ground: where each ray meets z = 0.
+  auto ground_depth = [&](int u, int v) {
+    const Eigen::Vector3d r = ray(u, v);
+    return r.z() < -1e-9 ? -origin.z() / r.z() : 0.0;
   };
-  auto is_object = [&](int u, int v) { return object[static_cast<size_t>(v) * w + u] != 0; };
-  for (int u = 0; u < w; ++u) {
-    Eigen::Vector3d contact;
-    bool have_contact = false;
-    double height = 0;  // of the object standing at `contact`
-    for (int v = h - 1; v >= 0; --v) {
-      const Eigen::Vector3d r_W = R * ray(u, v);
-      if (!is_object(u, v)) {
-        have_contact = ground(u, v, contact);
-        if (have_contact) depth.at(u, v) = static_cast<float>(-origin.z() / r_W.z());
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u)
+      if (!object[index(u, v)]) depth.at(u, v) = static_cast<float>(ground_depth(u, v));
+
+  // Regions: object pixels joined to neighbours of a like colour, or of a
+  // like chromaticity (the faces of one object differ in brightness).
+  auto alike = [&](int u, int v, int u2, int v2) {
+    int d = 0, s = 0, s2 = 0;
+    for (int c = 0; c < 3; ++c) {
+      d += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
+      s += rgb.at(u, v, c);
+      s2 += rgb.at(u2, v2, c);
+    }
+    if (d <= kJoinTolerance) return true;
+    if (s < 30 || s2 < 30) return false;  // too dark to tell a colour
+    double chroma = 0;
+    for (int c = 0; c < 2; ++c) chroma += std::abs(static_cast<double>(rgb.at(u, v, c)) / s - static_cast<double>(rgb.at(u2, v2, c)) / s2);
+    return chroma <= kChromaTolerance;
+  };
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      if (!object[index(u, v)]) continue;
+      const int i = static_cast<int>(index(u, v));
+      if (u + 1 < w && object[index(u + 1, v)] && alike(u, v, u + 1, v)) Join(parent, i, i + 1);
+      if (v + 1 < h && object[index(u, v + 1)] && alike(u, v, u, v + 1)) Join(parent, i, i + w);
+    }
+  // Highlights and reflections make small regions: each joins the region it
+  // borders most (smallest first, so that chains of them end in a large one).
+  std::vector<int> size(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    if (object[i]) ++size[static_cast<size_t>(Find(parent, static_cast<int>(i)))];
+  std::vector<int> small;
+  for (size_t i = 0; i < n; ++i)
+    if (object[i] && parent[i] == static_cast<int>(i) && size[i] < kMinRegion) small.push_back(static_cast<int>(i));
+  std::stable_sort(small.begin(), small.end(), [&](int a, int b) { return size[static_cast<size_t>(a)] < size[static_cast<size_t>(b)]; });
+  for (int root : small) {
+    if (Find(parent, root) != root) continue;
+    std::vector<std::pair<int, int>> borders;  // (neighbour root, shared edges)
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        if (!object[index(u, v)] || Find(parent, static_cast<int>(index(u, v))) != root) continue;
+        const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int u2 = u + du[k], v2 = v + dv[k];
+          if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || !object[index(u2, v2)]) continue;
+          const int other = Find(parent, static_cast<int>(index(u2, v2)));
+          if (other == root) continue;
+          auto it = std::find_if(borders.begin(), borders.end(), [other](const auto& b) { return b.first == other; });
+          if (it == borders.end()) borders.push_back({other, 1});
+          else ++it->second;
+        }
+      }
+    if (borders.empty()) continue;
+    const auto best = std::max_element(borders.begin(), borders.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+    const int into = best->first;
+    const int merged = size[static_cast<size_t>(root)] + size[static_cast<size_t>(into)];
+    Join(parent, root, into);
+    size[static_cast<size_t>(Find(parent, root))] = merged;
+  }
+  std::vector<int> label(n, -1);
+  std::vector<Region> regions;
+  std::vector<int> region_of_root(n, -1);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const size_t i = index(u, v);
+      if (!object[i]) continue;
+      const size_t root = static_cast<size_t>(Find(parent, static_cast<int>(i)));
+      if (region_of_root[root] < 0) {
+        region_of_root[root] = static_cast<int>(regions.size());
+        regions.emplace_back();
+      }
+      const int k = region_of_root[root];
+      label[i] = k;
+      Region& r = regions[static_cast<size_t>(k)];
+      ++r.pixels;
+      r.u0 = std::min(r.u0, u);
+      r.u1 = std::max(r.u1, u);
+      r.v0 = std::min(r.v0, v);
+      r.v1 = std::max(r.v1, v);
+      if (v + 1 < h && !object[index(u, v + 1)] && ground_depth(u, v + 1) > 0 && v > r.contact_v) {
+        r.contact_v = v;
+      }
+    }
+
+  // Each region is one object standing on the ground: an upright cylinder
+  // (which stands in for a cube too) or a sphere, as wide as the region's
+  // widest row. Its shape and where it stands are those whose
+  // silhouette's top and bottom rows best match the region's (only its top,
+  // and a bottom at least as low, when a nearer object hides its foot).
+  struct Extent {
+    double top, bottom, left, right;  // image rows and columns
+  };
+  // The image extent of the silhouette of a sphere or a cylinder of width
+  // `size` standing at `foot`.
+  enum Kind { kCylinder, kSphere, kCube15, kCube30, kCube45, kKinds };
+  // A cube's yaw: the line of sight to its foot, turned.
+  auto cube_yaw = [&](int kind, const Eigen::Vector3d& foot) {
+    return std::atan2(foot.y() - origin.y(), foot.x() - origin.x()) + (kind - kSphere) * std::numbers::pi / 12;
+  };
+  std::vector<Eigen::Vector2d> projected, hull;
+  auto silhouette = [&](int kind, const Eigen::Vector3d& foot, double size) {
+    constexpr int kSamples = 16;
+    projected.clear();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    Extent e{kInf, -kInf, kInf, -kInf};
+    auto add = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d c = R.transpose() * (p - origin);
+      if (c.z() <= 1e-9) return;
+      const double u = camera.fx * c.x() / c.z() + camera.cx, v = camera.fy * c.y() / c.z() + camera.cy;
+      projected.emplace_back(u, v);
+      e.top = std::min(e.top, v);
+      e.bottom = std::max(e.bottom, v);
+      e.left = std::min(e.left, u);
+      e.right = std::max(e.right, u);
+    };
+    const double radius = size / 2;
+    if (kind >= kCube15) {
+      const double yaw = cube_yaw(kind, foot), c = std::cos(yaw), s = std::sin(yaw);
+      for (int i = 0; i < 8; ++i) {
+        const double x = (i & 1 ? 1 : -1) * radius, y = (i & 2 ? 1 : -1) * radius;
+        add(foot + Eigen::Vector3d(c * x - s * y, s * x + c * y, i & 4 ? size : 0));
+      }
+      return e;
+    }
+    for (int i = 0; i < kSamples; ++i) {
+      const double a = 2 * std::numbers::pi * i / kSamples;
+      const Eigen::Vector3d ring(radius * std::cos(a), radius * std::sin(a), 0);
+      if (kind == kCylinder) {
+        add(foot + ring);
+        add(foot + ring + Eigen::Vector3d(0, 0, size));
         continue;
       }
-      if (!have_contact) continue;
-      // CLEVR's shapes are as tall as they are wide: the widest run of object
-      // pixels seen so far up this column, at the contact's distance.
-      if (v + 1 < h && !is_object(u, v + 1)) height = 0;
-      int a = u, b = u;
-      while (a > 0 && is_object(a - 1, v)) --a;
-      while (b + 1 < w && is_object(b + 1, v)) ++b;
-      const double distance = (contact - origin).dot(R.col(2));
-      height = std::min(kMaxHeight, std::max(height, (b - a + 1) * distance / camera.fx));
-      // On the upright face through the contact point, or on the top face.
-      const double along = facing.dot(r_W);
-      if (along <= 1e-9) continue;
-      double t = facing.dot(contact - origin) / along;
-      if (origin.z() + t * r_W.z() > height && r_W.z() < -1e-9) t = (height - origin.z()) / r_W.z();
-      if (t > 0) depth.at(u, v) = static_cast<float>(t);
+      for (int k = 0; k < kSamples / 2; ++k) {
+        const double b = std::numbers::pi * (k + 0.5) / (kSamples / 2) - std::numbers::pi / 2;
+        add(foot + Eigen::Vector3d(0, 0, radius * (1 + std::sin(b))) + std::cos(b) * ring);
+      }
     }
+    add(foot);
+    add(foot + Eigen::Vector3d(0, 0, size));
+    return e;
+  };
+  std::vector<int> row_width(static_cast<size_t>(h));
+  for (size_t k = 0; k < regions.size(); ++k) {
+    const Region& r = regions[k];
+    if (r.pixels < kMinRegion) continue;
+    std::fill(row_width.begin(), row_width.end(), 0);
+    for (int v = r.v0; v <= r.v1; ++v)
+      for (int u = r.u0; u <= r.u1; ++u) row_width[static_cast<size_t>(v)] += label[index(u, v)] == static_cast<int>(k);
+    const int width_px = *std::max_element(row_width.begin(), row_width.end());
+    const double mid_u = 0.5 * (r.u0 + r.u1);
+    const bool foot_seen = r.contact_v >= r.v1 - 2;
+    double best = std::numeric_limits<double>::infinity(), size = 0;
+    int kind = kCylinder;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
+      const Eigen::Vector3d g = ray(mid_u, v);
+      if (g.z() >= -1e-9) continue;
+      const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
+      const double distance = (foot - origin).dot(R.col(2));
+      for (int k = kCylinder; k < kKinds; ++k) {
+        // The width whose silhouette is as wide as the region (perspective
+        // makes that a little nonlinear: two refinements).
+        double s = std::clamp(width_px * distance / camera.fx, kMinSize, kMaxSize);
+        Extent e = silhouette(k, foot, s);
+        for (int refine = 0; refine < 2 && e.right > e.left; ++refine) {
+          s = std::clamp(s * width_px / (e.right - e.left), kMinSize, kMaxSize);
+          e = silhouette(k, foot, s);
+        }
+        double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
+        if (miss >= best) continue;
+        // And its width at a quarter, half and three quarters of its height.
+        ConvexHull(projected, hull);
+        for (double f : {0.25, 0.5, 0.75}) {
+          const int v = r.v0 + static_cast<int>(f * (r.v1 - r.v0));
+          miss += kWidthWeight * std::abs(WidthAtRow(hull, v + 0.5) - row_width[static_cast<size_t>(v)]);
+        }
+        if (miss < best) best = miss, size = s, kind = k, centre = foot;
+      }
+    }
+    if (!std::isfinite(best)) continue;
+    const double radius = size / 2;
+    const Eigen::Vector3d o = origin - centre;
+    for (int v = r.v0; v <= r.v1; ++v)
+      for (int u = r.u0; u <= r.u1; ++u) {
+        if (label[index(u, v)] != static_cast<int>(k)) continue;
+        const Eigen::Vector3d d = ray(u, v);
+        double t = -1;
+        if (kind >= kCube15) {  // the slabs of the cube, in its own axes
+          const double yaw = cube_yaw(kind, centre), c = std::cos(yaw), sn = std::sin(yaw);
+          const Eigen::Vector3d ol(c * o.x() + sn * o.y(), -sn * o.x() + c * o.y(), o.z() - radius);
+          const Eigen::Vector3d dl(c * d.x() + sn * d.y(), -sn * d.x() + c * d.y(), d.z());
+          double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+          for (int axis = 0; axis < 3; ++axis) {
+            if (std::abs(dl[axis]) < 1e-12) {
+              if (std::abs(ol[axis]) > radius) t1 = -1;
+              continue;
+            }
+            const double e0 = (-radius - ol[axis]) / dl[axis], e1 = (radius - ol[axis]) / dl[axis];
+            t0 = std::max(t0, std::min(e0, e1));
+            t1 = std::min(t1, std::max(e0, e1));
+          }
+          if (t0 <= t1 && t0 > 0) t = t0;
+        } else if (kind == kSphere) {  // |o - (0, 0, radius) + t d| = radius
+          const Eigen::Vector3d q = o - Eigen::Vector3d(0, 0, radius);
+          const double a = d.squaredNorm(), b = q.dot(d), c = q.squaredNorm() - radius * radius;
+          if (b * b - a * c >= 0) t = (-b - std::sqrt(b * b - a * c)) / a;
+        } else {
+          // The side: |(o + t d)_xy| = radius, 0 <= z <= size; or the top.
+          const double a = d.head<2>().squaredNorm(), b = o.head<2>().dot(d.head<2>()),
+                       c = o.head<2>().squaredNorm() - radius * radius;
+          if (a > 1e-12 && b * b - a * c >= 0) {
+            const double side = (-b - std::sqrt(b * b - a * c)) / a;
+            const double z = o.z() + side * d.z();
+            if (z >= 0 && z <= size) t = side;
+          }
+          if (t < 0 && d.z() < -1e-9) {
+            const double top = (size - o.z()) / d.z();
+            if ((o + top * d).head<2>().norm() <= radius) t = top;
+          }
+        }
+        if (t < 0) {  // outside the shape: on the upright plane through its axis, facing the camera
+          const Eigen::Vector3d facing = Eigen::Vector3d(o.x(), o.y(), 0).normalized();
+          const double along = facing.dot(d);
+          if (along < -1e-9) t = -facing.dot(o) / along;
+          if (t > 0 && (o.z() + t * d.z() < 0 || o.z() + t * d.z() > kMaxSize)) t = -1;
+        }
+        if (t > 0) depth.at(u, v) = static_cast<float>(t);
+      }
   }
   return depth;
 }

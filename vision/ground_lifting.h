@@ -3,16 +3,15 @@
 //
 // A pixel whose colour departs from the ground's is an object's (the
 // ground's colour is each row's median: objects cover less than half of a
-// row). A ground pixel's depth is where its ray meets z = 0. An object
-// pixel is taken to lie on the object standing where it meets the ground
-// below it in the image (the nearest ground pixel below it in its column):
-// on the upright face through that point, facing the camera, up to the
-// object's height, then on its top. The height is CLEVR's prior, as tall as
-// wide: the widest run of object pixels so far up the column, at the
-// contact's distance (at most 1.5).
-// Rays that meet no ground, and object pixels with no ground below them,
-// get no depth. The result is a depth image for
-// FeatureMap::Fuse. Deterministic; thread-safe.
+// row). A ground pixel's depth is where its ray meets z = 0. Object pixels
+// are split into regions of like colour (highlights join the region they
+// border most), and each region is taken for one object standing on the
+// ground, with CLEVR's prior: as deep and as tall as wide (at most 1.5),
+// i.e. a vertical cylinder. It stands where its lowest pixel meets the
+// ground; when a nearer object hides that, where the cylinder's top falls on
+// the region's top row. Each pixel gets the depth of the cylinder's surface
+// along its ray. Rays that meet no ground get no depth. The result is a
+// depth image for FeatureMap::Fuse. Deterministic; thread-safe.
 #pragma once
 
 #include "vision/camera.h"
