@@ -10,6 +10,7 @@
 #include "lang/parser.h"
 #include "repl/session.h"
 #include "vision/feature_map.h"
+#include "vision/ground_lifting.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
 #include "vision/renderer.h"
@@ -82,6 +83,21 @@ void BM_FuseRgbd320(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FuseRgbd320)->Unit(benchmark::kMillisecond);
+
+// "load rgb" without the file reading: lifting one 320x240 colour image by
+// the ground plane (regions, shape fits), then fusing it.
+void BM_LiftRgb320(benchmark::State& state) {
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  Frame frame;
+  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  FeatureMap map;
+  for (auto _ : state) {
+    map.Clear();
+    const ImageDepth depth = DepthFromGround(frame.rgb, frame.camera);
+    benchmark::DoNotOptimize(map.Fuse(frame.rgb, depth, frame.camera));
+  }
+}
+BENCHMARK(BM_LiftRgb320)->Unit(benchmark::kMillisecond);
 
 void BM_Propose(benchmark::State& state) {
   std::unique_ptr<Renderer> renderer = CreateRenderer().value();
