@@ -137,8 +137,13 @@ Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const
     session.Progress(label, static_cast<int>(v), static_cast<int>(views.size()));
     ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
     map.Clear();
-    ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, from_rgb ? DepthFromGround(view.rgb, view.camera.camera) : view.depth,
-                                 view.camera.camera));
+    if (from_rgb) {
+      ImageMask guessed;
+      const ImageDepth depth = DepthFromGround(view.rgb, view.camera.camera, &guessed);
+      ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, depth, view.camera.camera, &guessed));
+    } else {
+      ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
+    }
     ELS_RETURN_IF_ERROR(visit(view, map));
   }
   return Status::Ok();

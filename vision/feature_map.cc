@@ -50,7 +50,7 @@ Eigen::Vector3f FeatureMap::color(size_t i) const {
   return Eigen::Vector3f(rgb_sum_[3 * i], rgb_sum_[3 * i + 1], rgb_sum_[3 * i + 2]) / surface_[i];
 }
 
-Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera) {
+Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed) {
   if (rgb.channels != 3) return InvalidArgument("the colour image must have 3 channels");
   if (depth.channels != 1) return InvalidArgument("the depth image must have 1 channel");
   if (rgb.width != depth.width || rgb.height != depth.height)
@@ -62,6 +62,8 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
                            " but the camera is " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
   for (float d : depth.pixels)
     if (!(d >= 0 && std::isfinite(d))) return InvalidArgument("the depth image has a negative or non-finite value");
+  if (guessed != nullptr && (guessed->width != depth.width || guessed->height != depth.height))
+    return InvalidArgument("the mask of guessed depths is not the depth image's size");
   if (views_ == std::numeric_limits<uint16_t>::max()) return FailedPrecondition("the map holds as many views as it can");
   // Camera coordinates of voxel (x, y, z): base + x*dx + y*dy + z*dz.
   const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
@@ -84,11 +86,12 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
         const double measured = depth.pixels[pixel];
         if (measured <= 0) continue;
         const double sdf = measured - p.z();
+        const int weight = guessed != nullptr && guessed->pixels[pixel] != 0 ? 1 : kMeasured;
         if (sdf > margin) {
-          ++free_[i];
+          free_[i] = static_cast<uint16_t>(free_[i] + weight);
         } else if (sdf >= -margin) {
-          ++surface_[i];
-          for (int c = 0; c < 3; ++c) rgb_sum_[3 * i + c] += rgb.pixels[3 * pixel + c] / 255.0f;
+          surface_[i] = static_cast<uint16_t>(surface_[i] + weight);
+          for (int c = 0; c < 3; ++c) rgb_sum_[3 * i + c] += weight * (rgb.pixels[3 * pixel + c] / 255.0f);
         }
       }
     }

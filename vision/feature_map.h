@@ -40,8 +40,11 @@ class FeatureMap {
   explicit FeatureMap(const MapGrid& grid = MapGrid());
 
   /// Fuses one view. The images must be camera.width x camera.height;
-  /// depths must be finite and non-negative (0 = none).
-  Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera);
+  /// depths must be finite and non-negative (0 = none). Pixels non-zero in
+  /// `guessed` (if given, of the same size) have a depth that was guessed,
+  /// not measured: what they say of a voxel weighs a quarter of a
+  /// measurement, so a guess does not overrule a view that measured.
+  Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed = nullptr);
 
   /// Forgets every view.
   void Clear();
@@ -55,8 +58,11 @@ class FeatureMap {
   size_t Index(int x, int y, int z) const { return (static_cast<size_t>(z) * grid_.ny + y) * grid_.nx + x; }
   Eigen::Vector3d Center(int x, int y, int z) const;
 
+  /// Weighted views that saw a surface at, or through, voxel i (a measured
+  /// view counts kMeasured, a guessed pixel 1).
   int surface(size_t i) const { return surface_[i]; }
   int free(size_t i) const { return free_[i]; }
+  static constexpr int kMeasured = 4;
   bool occupied(size_t i) const { return surface_[i] > free_[i]; }
   /// Mean sRGB colour in [0, 1] of the voxel's surface observations.
   Eigen::Vector3f color(size_t i) const;

@@ -75,7 +75,7 @@ struct Region {
 
 }  // namespace
 
-ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera) {
+ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed) {
   const int w = rgb.width, h = rgb.height;
   const size_t n = static_cast<size_t>(w) * h;
   ImageDepth depth(w, h, 1, 0.0f);
@@ -101,6 +101,10 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera) {
       for (int c = 0; c < 3; ++c) d += std::abs(rgb.at(u, v, c) - median[static_cast<size_t>(c)]);
       object[index(u, v)] = d > kGroundColourTolerance;
     }
+  }
+  if (guessed != nullptr) {
+    *guessed = ImageMask(w, h, 1);
+    guessed->pixels = object;
   }
   // The ground: where each ray meets z = 0.
   auto ground_depth = [&](int u, int v) {

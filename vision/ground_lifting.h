@@ -11,7 +11,9 @@
 // ground; when a nearer object hides that, where the cylinder's top falls on
 // the region's top row. Each pixel gets the depth of the cylinder's surface
 // along its ray. Rays that meet no ground get no depth. The result is a
-// depth image for FeatureMap::Fuse. Deterministic; thread-safe.
+// depth image for FeatureMap::Fuse, and, in `guessed`, the pixels whose
+// depth is a guess: the objects' (the ground's is exact). Deterministic;
+// thread-safe.
 #pragma once
 
 #include "vision/camera.h"
@@ -19,6 +21,6 @@
 
 namespace els {
 
-ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera);
+ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed = nullptr);
 
 }  // namespace els

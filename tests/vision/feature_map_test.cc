@@ -74,8 +74,38 @@ TEST(FeatureMapTest, BadInputLeavesTheMapAsItWas) {
   ImageDepth nan = frame.depth;
   nan.at(3, 4) = std::nanf("");
   EXPECT_EQ(map.Fuse(frame.rgb, nan, frame.camera).message(), "the depth image has a negative or non-finite value");
+  const ImageMask wrong_mask(32, 24, 1);
+  EXPECT_EQ(map.Fuse(frame.rgb, frame.depth, frame.camera, &wrong_mask).message(),
+            "the mask of guessed depths is not the depth image's size");
   EXPECT_EQ(map.views(), 1);
   EXPECT_EQ(map.Count().occupied, before.occupied);
+}
+
+// A view whose object depths are guessed (and here wrong: the cube put 0.5
+// further away) adds what nothing measured, but does not carve away the
+// measured cube's surface.
+TEST(FeatureMapTest, AGuessedDepthDoesNotOverruleAMeasuredOne) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
+  const Frame frame = View(scene, 0, 30);
+  ImageDepth wrong = frame.depth;
+  ImageMask guessed(frame.mask.width, frame.mask.height, 1);
+  for (size_t i = 0; i < wrong.pixels.size(); ++i)
+    if (frame.mask.pixels[i] != 0) wrong.pixels[i] += 0.5f, guessed.pixels[i] = 1;
+  FeatureMap measured_first, guess_only;
+  ASSERT_TRUE(measured_first.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  ASSERT_TRUE(measured_first.Fuse(frame.rgb, wrong, frame.camera, &guessed).ok());
+  const size_t front = VoxelAt(measured_first, {0.3, 0.2 - 0.7 + 0.01, 0.7});
+  EXPECT_TRUE(measured_first.occupied(front));
+  ASSERT_TRUE(guess_only.Fuse(frame.rgb, wrong, frame.camera, &guessed).ok());
+  EXPECT_FALSE(guess_only.occupied(front)) << "the guess alone sees through where the cube's face is";
+  EXPECT_GT(guess_only.Count().occupied, 1000u) << "the guessed surface, where nothing measured";
+  // Measured twice the wrong way, the face is carved: a guess weighs less, not nothing.
+  FeatureMap twice;
+  ASSERT_TRUE(twice.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  ASSERT_TRUE(twice.Fuse(frame.rgb, wrong, frame.camera).ok());
+  ASSERT_TRUE(twice.Fuse(frame.rgb, wrong, frame.camera).ok());
+  EXPECT_FALSE(twice.occupied(front));
 }
 
 TEST(FeatureMapTest, PlyListsEveryOccupiedVoxel) {
