@@ -64,10 +64,10 @@ void main() {
   float ndoth = max(dot(n, h), 0.0);
   vec3 c;
   if (metal == 1) {
+    // A mirror-like tinted reflection: the dark ground below the horizon, the bright sky above.
     vec3 r = reflect(-v, n);
-    float sky = clamp(0.5 + 0.5 * r.z, 0.0, 1.0);
-    vec3 env = mix(vec3(0.25), vec3(0.95), sky);
-    c = base_color * (0.15 * gains.x + 0.35 * gains.y * key + 0.1 * gains.z * fill) + base_color * env * 0.45
+    vec3 env = mix(vec3(0.06), vec3(1.0), smoothstep(-0.1, 0.3, r.z));
+    c = base_color * (0.08 * gains.x + 0.2 * gains.y * key + 0.05 * gains.z * fill) + base_color * env * 0.8 * gains.x
         + vec3(1.0) * pow(ndoth, 80.0) * 0.9 * gains.y;
   } else {
     c = base_color * (0.3 * gains.x + 0.6 * gains.y * key + 0.2 * gains.z * fill)
