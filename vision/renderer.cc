@@ -106,36 +106,18 @@ void Quad(std::vector<Vertex>& v, const Eigen::Vector3f (&p)[4], const Eigen::Ve
 }
 
 // Unit meshes span [-1, 1]^3 and are scaled by the object's half-extents.
-void Cube(std::vector<Vertex>& v) {
-  for (int axis = 0; axis < 3; ++axis) {
-    for (float sign : {-1.0f, 1.0f}) {
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = sign;
-      Eigen::Vector3f a = Eigen::Vector3f::Zero(), b = Eigen::Vector3f::Zero();
-      a[(axis + 1) % 3] = 1;
-      b[(axis + 2) % 3] = 1;
-      if (sign < 0) std::swap(a, b);
-      const Eigen::Vector3f p[4] = {n - a - b, n + a - b, n + a + b, n - a + b};
-      const Eigen::Vector3f ns[4] = {n, n, n, n};
-      Quad(v, p, ns);
-    }
-  }
-}
-
-// A cube whose edges and corners are rounded with radius `bevel` (of its
-// half side): each face a grid, denser in the rounded band, each grid point
-// pushed out from the inner box by the radius.
-void BevelledCube(std::vector<Vertex>& v, float bevel) {
+// A cube's edges and corners are rounded with radius `bevel` (of its half
+// side; 0: sharp): each face a grid, denser in the rounded band, each grid
+// point pushed out from the inner box by the radius.
+void Cube(std::vector<Vertex>& v, float bevel) {
   constexpr int kBand = 4;  // grid steps across the rounded band
-  std::vector<float> s;
-  for (int k = 0; k <= kBand; ++k)
-    s.push_back(-(1 - bevel) - bevel * std::cos(std::numbers::pi_v<float> / 2 * k / kBand));
-  for (int k = kBand; k >= 0; --k) s.push_back(-s[static_cast<size_t>(k)]);
-  auto place = [bevel](const Eigen::Vector3f& p, Eigen::Vector3f& normal) {
-    const Eigen::Vector3f inner = p.cwiseMax(-(1 - bevel)).cwiseMin(1 - bevel);
-    normal = (p - inner).normalized();
-    return Eigen::Vector3f(inner + bevel * normal);
-  };
+  std::vector<float> s = {-1, 1};
+  if (bevel > 0) {
+    s.clear();
+    for (int k = 0; k <= kBand; ++k)
+      s.push_back(-(1 - bevel) - bevel * std::cos(std::numbers::pi_v<float> / 2 * k / kBand));
+    for (int k = kBand; k >= 0; --k) s.push_back(-s[static_cast<size_t>(k)]);
+  }
   for (int axis = 0; axis < 3; ++axis) {
     for (float sign : {-1.0f, 1.0f}) {
       Eigen::Vector3f n = Eigen::Vector3f::Zero();
@@ -144,11 +126,21 @@ void BevelledCube(std::vector<Vertex>& v, float bevel) {
       a[(axis + 1) % 3] = 1;
       b[(axis + 2) % 3] = 1;
       if (sign < 0) std::swap(a, b);
+      auto place = [&](float x, float y, Eigen::Vector3f& normal) {
+        const Eigen::Vector3f p = n + a * x + b * y;
+        if (bevel <= 0) {
+          normal = n;
+          return p;
+        }
+        const Eigen::Vector3f inner = p.cwiseMax(-(1 - bevel)).cwiseMin(1 - bevel);
+        normal = (p - inner).normalized();
+        return Eigen::Vector3f(inner + bevel * normal);
+      };
       for (size_t i = 0; i + 1 < s.size(); ++i)
         for (size_t j = 0; j + 1 < s.size(); ++j) {
           Eigen::Vector3f p[4], ns[4];
           const float x[4] = {s[i], s[i + 1], s[i + 1], s[i]}, y[4] = {s[j], s[j], s[j + 1], s[j + 1]};
-          for (int k = 0; k < 4; ++k) p[k] = place(n + a * x[k] + b * y[k], ns[k]);
+          for (int k = 0; k < 4; ++k) p[k] = place(x[k], y[k], ns[k]);
           Quad(v, p, ns);
         }
     }
@@ -321,23 +313,19 @@ Status OsMesaRenderer::Init() {
     u_white = glGetUniformLocation(program, "white");
 
     std::vector<Vertex> vertices;
-    auto add = [&](void (*build)(std::vector<Vertex>&)) {
+    auto add = [&](const auto& build) {
       Range r;
       r.first = static_cast<GLint>(vertices.size());
       build(vertices);
       r.count = static_cast<GLsizei>(vertices.size() - r.first);
       return r;
     };
-    meshes[static_cast<int>(Shape::kCube)] = add(Cube);
+    meshes[static_cast<int>(Shape::kCube)] = add([](std::vector<Vertex>& v) { Cube(v, 0); });
     meshes[static_cast<int>(Shape::kSphere)] = add(Sphere);
     meshes[static_cast<int>(Shape::kCylinder)] = add(Cylinder);
     meshes[static_cast<int>(Shape::kBowl)] = add(Bowl);
-    for (int k = 0; k < kBevelLevels; ++k) {
-      Range& r = bevelled_cubes[k];
-      r.first = static_cast<GLint>(vertices.size());
-      BevelledCube(vertices, kMaxCubeBevel * (k + 1) / kBevelLevels);
-      r.count = static_cast<GLsizei>(vertices.size() - r.first);
-    }
+    for (int k = 0; k < kBevelLevels; ++k)
+      bevelled_cubes[k] = add([k](std::vector<Vertex>& v) { Cube(v, kMaxCubeBevel * (k + 1) / kBevelLevels); });
     ground = add(Ground);
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
