@@ -69,13 +69,19 @@ void BM_EncodePng256(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodePng256)->Unit(benchmark::kMillisecond);
 
+// The six objects seen from (30, 40) at 320x240.
+Frame SixObjectsView320() {
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  Frame frame;
+  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  return frame;
+}
+
 // 30 words: the yardstick for a typed description.
 // "load rgbd" without the file reading: fusing one 320x240 RGB-D view into
 // the 160x160x40 feature map, and proposing boxes from it.
 void BM_FuseRgbd320(benchmark::State& state) {
-  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
-  Frame frame;
-  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  const Frame frame = SixObjectsView320();
   FeatureMap map;
   for (auto _ : state) {
     map.Clear();
@@ -87,9 +93,7 @@ BENCHMARK(BM_FuseRgbd320)->Unit(benchmark::kMillisecond);
 // "load rgb" without the file reading: lifting one 320x240 colour image by
 // the ground plane (regions, shape fits), then fusing it.
 void BM_LiftRgb320(benchmark::State& state) {
-  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
-  Frame frame;
-  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  const Frame frame = SixObjectsView320();
   FeatureMap map;
   for (auto _ : state) {
     map.Clear();
@@ -100,9 +104,7 @@ void BM_LiftRgb320(benchmark::State& state) {
 BENCHMARK(BM_LiftRgb320)->Unit(benchmark::kMillisecond);
 
 void BM_Propose(benchmark::State& state) {
-  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
-  Frame frame;
-  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  const Frame frame = SixObjectsView320();
   FeatureMap map;
   (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
   for (auto _ : state) benchmark::DoNotOptimize(ProposeBoxes(map));
