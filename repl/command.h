@@ -101,8 +101,6 @@ StatusOr<const FeatureMap*> LoadedMap(Session& session);
 /// ground plane ("load rgb").
 Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label, bool from_rgb,
                     const std::function<Status(const LoadedView&, const FeatureMap&)>& visit);
-/// The --rgb flag's row: evaluations from colour alone.
-inline constexpr FlagSpec kRgbFlag{"--rgb", "", "", "with --eval: lift each view from its colour image alone (as load rgb)"};
 /// {"center": [x, y, z], "size": [sx, sy, sz], "yaw": rad}.
 nlohmann::json BoxJson(const Box& box);
 /// "1 object", "3 objects".

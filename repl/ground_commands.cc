@@ -12,6 +12,7 @@
 #include "vision/detection_eval.h"
 #include "vision/flat_space.h"
 #include "vision/feature_map.h"
+#include "vision/ground_lifting.h"
 #include "vision/grounding.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
@@ -201,7 +202,7 @@ Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, b
 // refexps.tsv grounded in its image, from proposals, words read as seen from
 // the camera. Right when the box centre is nearest (on the ground) to the
 // target's 3d_coords, within 0.5.
-Status EvaluateClevr(Session& session, const std::string& dir, Reply& reply) {
+Status EvaluateClevr(Session& session, const std::string& dir, bool from_rgb, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(what, session.what_model());
   ELS_ASSIGN_OR_RETURN(where, session.where_model());
   ELS_ASSIGN_OR_RETURN(scenes_text, ReadFile(dir + "/scenes.json"));
@@ -239,9 +240,15 @@ Status EvaluateClevr(Session& session, const std::string& dir, Reply& reply) {
       ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
       ELS_ASSIGN_OR_RETURN(file, CameraFromJson(camera_text, base + "_camera.json"));
       ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
-      ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", file.depth_scale));
       map.Clear();
-      ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera));
+      if (from_rgb) {
+        ImageMask guessed;
+        const ImageDepth depth = DepthFromGround(rgb, file.camera, &guessed);
+        ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera, &guessed));
+      } else {
+        ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", file.depth_scale));
+        ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera));
+      }
       camera = file.camera;
       loaded = static_cast<int>(*image);
     }
@@ -268,8 +275,9 @@ Status EvaluateClevr(Session& session, const std::string& dir, Reply& reply) {
     right += ok;
     if (!ok) reply.Line(Format("%s: wrong: %s", where_text.c_str(), fields[3].c_str()));
   }
-  reply.Line(Format("grounding on %s: %d of %d right (%.1f%%), from proposals, words as seen from each camera",
-                    dir.c_str(), right, total, total ? 100.0 * right / total : 0.0));
+  reply.Line(Format("grounding on %s: %d of %d right (%.1f%%), from proposals%s, words as seen from each camera",
+                    dir.c_str(), right, total, total ? 100.0 * right / total : 0.0,
+                    from_rgb ? " of the colour images lifted by the ground plane" : ""));
   reply.data()["right"] = right;
   reply.data()["total"] = total;
   return Status::Ok();
@@ -423,7 +431,7 @@ Status GroundCommand(Session& session, const Args& args, Reply& reply) {
     if (!text.empty()) return args.Error("takes either a referring expression or --eval/--eval-clevr DIR, not both");
     if (!clevr.empty()) {
       if (args.Has("--space")) return args.Error("--eval-clevr grounds in 3D only");
-      return EvaluateClevr(session, clevr, reply);
+      return EvaluateClevr(session, clevr, args.Has("--rgb"), reply);
     }
   }
   ELS_ASSIGN_OR_RETURN(boxes, args.Text("--boxes", "proposals"));
@@ -449,7 +457,7 @@ void AddGroundCommands(std::vector<Command>& t) {
                 {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "with --eval: only the first N scenes"},
                 {"--eval-clevr", "", "DIR", "instead: accuracy on public CLEVR scenes (refexps.tsv, scenes.json, images)"},
-                kRgbFlag,
+                {"--rgb", "", "", "with --eval or --eval-clevr: lift each view from its colour image alone (as load rgb)"},
                 kSpaceFlag},
                "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
   t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});

@@ -182,7 +182,7 @@ void AddMapCommands(std::vector<Command>& t) {
                {{"--eval", "", "DIR", "instead: AP@0.5 (3D, 2D) of proposals from each view of a dataset split DIR"},
                 {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "with --eval: only the first N scenes"},
-                kRgbFlag},
+                {"--rgb", "", "", "with --eval: lift each view from its colour image alone (as load rgb)"}},
                "amodal 3D boxes of the objects in the map, with scores", Propose});
 }
 
