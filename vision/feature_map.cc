@@ -64,7 +64,8 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
     if (!(d >= 0 && std::isfinite(d))) return InvalidArgument("the depth image has a negative or non-finite value");
   if (guessed != nullptr && (guessed->width != depth.width || guessed->height != depth.height))
     return InvalidArgument("the mask of guessed depths is not the depth image's size");
-  if (views_ == std::numeric_limits<uint16_t>::max()) return FailedPrecondition("the map holds as many views as it can");
+  if (views_ >= std::numeric_limits<uint16_t>::max() / kMeasured)  // each could count kMeasured in one voxel
+    return FailedPrecondition("the map holds as many views as it can");
   // Camera coordinates of voxel (x, y, z): base + x*dx + y*dy + z*dz.
   const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
   const Eigen::Matrix3d R = X_CW.linear();

@@ -58,11 +58,11 @@ class FeatureMap {
   size_t Index(int x, int y, int z) const { return (static_cast<size_t>(z) * grid_.ny + y) * grid_.nx + x; }
   Eigen::Vector3d Center(int x, int y, int z) const;
 
-  /// Weighted views that saw a surface at, or through, voxel i (a measured
-  /// view counts kMeasured, a guessed pixel 1).
+  /// Views that saw a surface at, or through, voxel i, weighted: a
+  /// measured depth counts kMeasured, a guessed one 1.
+  static constexpr int kMeasured = 4;
   int surface(size_t i) const { return surface_[i]; }
   int free(size_t i) const { return free_[i]; }
-  static constexpr int kMeasured = 4;
   bool occupied(size_t i) const { return surface_[i] > free_[i]; }
   /// Mean sRGB colour in [0, 1] of the voxel's surface observations.
   Eigen::Vector3f color(size_t i) const;

@@ -36,6 +36,10 @@ void Join(std::vector<int>& parent, int a, int b) {
 
 // The convex hull of `p` (Andrew's monotone chain), counter-clockwise; `p` is reordered.
 void ConvexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& hull) {
+  if (p.size() < 3) {
+    hull = p;
+    return;
+  }
   std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   hull.assign(2 * p.size(), Eigen::Vector2d::Zero());
   size_t k = 0;
@@ -198,21 +202,18 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
     }
 
-  // Each region is one object standing on the ground: an upright cylinder
-  // (which stands in for a cube too) or a sphere, as wide as the region's
-  // widest row. Its shape and where it stands are those whose
-  // silhouette's top and bottom rows best match the region's (only its top,
-  // and a bottom at least as low, when a nearer object hides its foot).
+  // Each region is one object standing on the ground (see the header): the
+  // shape kind and foot whose silhouette fits the region best.
   struct Extent {
     double top, bottom, left, right;  // image rows and columns
   };
-  // The image extent of the silhouette of a sphere or a cylinder of width
-  // `size` standing at `foot`.
   enum Kind { kCylinder, kSphere, kCube15, kCube30, kCube45, kKinds };
   // A cube's yaw: the line of sight to its foot, turned.
   auto cube_yaw = [&](int kind, const Eigen::Vector3d& foot) {
     return std::atan2(foot.y() - origin.y(), foot.x() - origin.x()) + (kind - kSphere) * std::numbers::pi / 12;
   };
+  // The image extent of the silhouette of a shape of width `size` (a cube's
+  // side) standing at `foot`; its projected points are left in `projected`.
   std::vector<Eigen::Vector2d> projected, hull;
   auto silhouette = [&](int kind, const Eigen::Vector3d& foot, double size) {
     constexpr int kSamples = 16;

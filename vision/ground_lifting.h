@@ -4,16 +4,17 @@
 // A pixel whose colour departs from the ground's is an object's (the
 // ground's colour is each row's median: objects cover less than half of a
 // row). A ground pixel's depth is where its ray meets z = 0. Object pixels
-// are split into regions of like colour (highlights join the region they
-// border most), and each region is taken for one object standing on the
-// ground, with CLEVR's prior: as deep and as tall as wide (at most 1.5),
-// i.e. a vertical cylinder. It stands where its lowest pixel meets the
-// ground; when a nearer object hides that, where the cylinder's top falls on
-// the region's top row. Each pixel gets the depth of the cylinder's surface
-// along its ray. Rays that meet no ground get no depth. The result is a
-// depth image for FeatureMap::Fuse, and, in `guessed`, the pixels whose
-// depth is a guess: the objects' (the ground's is exact). Deterministic;
-// thread-safe.
+// are split into regions of like colour or chromaticity (highlights join the
+// region they border most), and each region is taken for one object standing
+// on the ground, as wide as its widest row (at most 1.5): an upright
+// cylinder, a sphere, or a cube turned 15, 30 or 45 degrees from the line of
+// sight, whichever silhouette, standing where, best matches the region's
+// top and bottom rows and its widths at three heights (when a nearer object
+// hides its foot, a bottom at least as low). Each pixel gets the depth of
+// that shape's surface along its ray. Rays that meet no ground get no depth.
+// The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
+// pixels whose depth is a guess: the objects' (the ground's is exact).
+// Deterministic; thread-safe.
 #pragma once
 
 #include "vision/camera.h"

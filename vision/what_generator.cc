@@ -79,7 +79,8 @@ StatusOr<WhatGenerator> WhatGenerator::Train(std::span<const WhatExample> exampl
     if (full) {
       Eigen::MatrixXd covariance = outer / k - (s / k) * (s / k).transpose();
       covariance.diagonal().array() += 1e-8;
-      word.factor = Eigen::MatrixXd(covariance.llt().matrixL()).cast<float>();
+      const Eigen::LLT<Eigen::MatrixXd> llt(covariance);
+      if (llt.info() == Eigen::Success) word.factor = Eigen::MatrixXd(llt.matrixL()).cast<float>();  // else diagonal
     }
     g.words_.push_back(std::move(word));
   }
@@ -115,7 +116,8 @@ StatusOr<Eigen::VectorXf> WhatGenerator::Sample(const Attributes& phrase, Rng& r
     const Part part = kParts[static_cast<size_t>(p)];
     Eigen::VectorXf z(part.size);
     for (int i = 0; i < part.size; ++i) z[i] = static_cast<float>(rng.Normal());
-    const Eigen::VectorXf noise = word->factor.size() ? Eigen::VectorXf(word->factor * z) : Eigen::VectorXf(word->stddev.cwiseProduct(z));
+    const Eigen::VectorXf noise =
+        word->factor.size() ? Eigen::VectorXf(word->factor * z) : Eigen::VectorXf(word->stddev.cwiseProduct(z));
     f.segment(part.begin, part.size) = word->mean + noise;
   }
   f.head(kCropCellFeatures) = f.head(kCropCellFeatures).cwiseMax(0).cwiseMin(1);  // cells are fractions
@@ -176,7 +178,7 @@ StatusOr<WhatGenerator> WhatGenerator::FromJson(std::string_view text, const std
     ELS_ASSIGN_OR_RETURN(stddev, entry.Field("stddev"));
     ELS_ASSIGN_OR_RETURN(stddev_v, stddev.Floats(static_cast<size_t>(size)));
     Eigen::MatrixXf factor;
-    if (size <= kMaxFullCovariance) {
+    if (size <= kMaxFullCovariance && entry.json().contains("factor")) {
       ELS_ASSIGN_OR_RETURN(factor_node, entry.Field("factor"));
       ELS_ASSIGN_OR_RETURN(factor_v, factor_node.Floats(static_cast<size_t>(size * size)));
       factor = Eigen::Map<const Eigen::MatrixXf>(factor_v.data(), size, size).transpose();
