@@ -77,7 +77,6 @@ Frame SixObjectsView320() {
   return frame;
 }
 
-// 30 words: the yardstick for a typed description.
 // "load rgbd" without the file reading: fusing one 320x240 RGB-D view into
 // the 160x160x40 feature map, and proposing boxes from it.
 void BM_FuseRgbd320(benchmark::State& state) {
@@ -175,6 +174,7 @@ void BM_SessionLoadRgbd(benchmark::State& state) {
 }
 BENCHMARK(BM_SessionLoadRgbd)->Unit(benchmark::kMillisecond);
 
+// 30 words: the yardstick for a typed description.
 void BM_Parse30Words(benchmark::State& state) {
   const char* text =
       "a large red metal cube is to the left of a small blue rubber sphere and behind a green cylinder, "
