@@ -184,23 +184,28 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
     p.score = 1 - std::exp(-p.voxels / 100.0);
     return p;
   }
-  // Cells seen free at mid-height near the component.
-  const int mid = std::clamp(static_cast<int>((r - g.min_corner.z()) / g.voxel_m), 0, g.nz - 1);
+  // Cells seen free at mid-height near the component, and at three quarters
+  // of its height (there a sphere is 0.85 r wide; a nearer object may hide
+  // the middle but not the top).
   const int reach = static_cast<int>(std::ceil(3 * r / g.voxel_m)) + 1;
   const int cx = static_cast<int>((centroid.x() - g.min_corner.x()) / g.voxel_m);
   const int cy = static_cast<int>((centroid.y() - g.min_corner.y()) / g.voxel_m);
-  std::vector<Eigen::Vector2d> free;
-  for (int y = std::max(0, cy - reach); y <= std::min(g.ny - 1, cy + reach); ++y)
-    for (int x = std::max(0, cx - reach); x <= std::min(g.nx - 1, cx + reach); ++x) {
-      const size_t i = map.Index(x, y, mid);
-      if (map.free(i) > 0 && !map.occupied(i) && !in_footprint[static_cast<size_t>(y) * g.nx + x])
-        free.push_back(map.Center(x, y, mid).head<2>());
-    }
+  std::vector<Eigen::Vector2d> free, free_high;
+  for (auto [z_m, cells] : {std::pair{r, &free}, std::pair{1.5 * r, &free_high}}) {
+    const int z = std::clamp(static_cast<int>((z_m - g.min_corner.z()) / g.voxel_m), 0, g.nz - 1);
+    for (int y = std::max(0, cy - reach); y <= std::min(g.ny - 1, cy + reach); ++y)
+      for (int x = std::max(0, cx - reach); x <= std::min(g.nx - 1, cx + reach); ++x) {
+        const size_t i = map.Index(x, y, z);
+        if (map.free(i) > 0 && !map.occupied(i) && !in_footprint[static_cast<size_t>(y) * g.nx + x])
+          cells->push_back(map.Center(x, y, z).head<2>());
+      }
+  }
   // Search yaw and centre: the footprint inside the box, the fewest free
   // cells in it; ties share the centre (their mean).
   // Whatever the shape, an object fills the disc of radius r at mid-height
   // (a cube's corners reach further); free cells there rule a place out.
   const double inside = r - 0.5 * g.voxel_m;
+  constexpr double kHighRadius = 0.85;
   double best_cost = std::numeric_limits<double>::infinity();
   Eigen::Vector2d best_center = centroid;
   double best_yaw = 0;
@@ -230,6 +235,7 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
         int count = 0;
         const Eigen::Vector2d c = sa * a + sb * b;
         for (const Eigen::Vector2d& f : free) count += (f - c).squaredNorm() < inside * inside;
+        for (const Eigen::Vector2d& f : free_high) count += (f - c).squaredNorm() < kHighRadius * kHighRadius * inside * inside;
         if (count < least) least = count, ties = 0, sum.setZero();
         if (count == least) ++ties, sum += sa * a + sb * b;
       }
