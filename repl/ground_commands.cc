@@ -242,9 +242,7 @@ Status EvaluateClevr(Session& session, const std::string& dir, bool from_rgb, Re
       ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
       map.Clear();
       if (from_rgb) {
-        ImageMask guessed;
-        const ImageDepth depth = DepthFromGround(rgb, file.camera, &guessed);
-        ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera, &guessed));
+        ELS_RETURN_IF_ERROR(FuseFromGround(map, rgb, file.camera).status());
       } else {
         ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", file.depth_scale));
         ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera));

@@ -48,9 +48,7 @@ Status LoadRgb(Session& session, const Args& args, Reply& reply) {
     return InvalidArgument(Format("%s is %dx%d but %s is for %dx%d images; the map keeps its %s", rgb_path.c_str(),
                                   rgb.width, rgb.height, camera_path.c_str(), camera.camera.width, camera.camera.height,
                                   Count(map.views(), "view").c_str()));
-  ImageMask guessed;
-  const ImageDepth depth = DepthFromGround(rgb, camera.camera, &guessed);
-  ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera.camera, &guessed));
+  ELS_ASSIGN_OR_RETURN(depth, FuseFromGround(map, rgb, camera.camera));
   session.set_last_view({camera.camera, rgb});
   size_t lifted = 0;
   for (float d : depth.pixels) lifted += d > 0;

@@ -138,9 +138,7 @@ Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const
     ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
     map.Clear();
     if (from_rgb) {
-      ImageMask guessed;
-      const ImageDepth depth = DepthFromGround(view.rgb, view.camera.camera, &guessed);
-      ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, depth, view.camera.camera, &guessed));
+      ELS_RETURN_IF_ERROR(FuseFromGround(map, view.rgb, view.camera.camera).status());
     } else {
       ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
     }

@@ -347,4 +347,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   return depth;
 }
 
+StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera) {
+  ImageMask guessed;
+  ImageDepth depth = DepthFromGround(rgb, camera, &guessed);
+  ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera, &guessed));
+  return depth;
+}
+
 }  // namespace els

@@ -17,11 +17,17 @@
 // Deterministic; thread-safe.
 #pragma once
 
+#include "lang/status.h"
 #include "vision/camera.h"
+#include "vision/feature_map.h"
 #include "vision/image.h"
 
 namespace els {
 
 ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed = nullptr);
+
+/// DepthFromGround fused into `map`, the object pixels as guesses ("load
+/// rgb"); returns the lifted depth.
+StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera);
 
 }  // namespace els

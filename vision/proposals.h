@@ -8,8 +8,10 @@
 // and only the centre and yaw are unknown. The hidden back is completed by
 // that prior: among yaws 0..75 degrees (a box looks the same every 90) the
 // centre must keep every seen cell of the component's footprint inside the
-// box, and of those places the one with the fewest cells seen free at
-// mid-height within radius r of it wins (any CLEVR shape fills that disc).
+// box, and of those places the one with the fewest cells seen free within
+// radius r of it at mid-height (any CLEVR shape fills that disc), or within
+// 0.85 r at three quarters of its height (a nearer object may hide the
+// middle but not the top), wins.
 // Score: the fraction of that disc not seen free, damped for small
 // components. A component whose footprint is over 1.6 times wider than its
 // height (no CLEVR shape is: a cube's diagonal is 1.41) is a bowl: round,
