@@ -2,13 +2,12 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Gmpzf.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -178,8 +177,22 @@ double IntersectionVolume(const Box& a, const Box& b) {
   CGAL::Surface_mesh<Kernel::Point_3> hull;
   CGAL::halfspace_intersection_3(planes.begin(), planes.end(), hull,
                                  boost::make_optional(Kernel::Point_3(inside.x(), inside.y(), inside.z())));
-  CGAL::Polygon_mesh_processing::triangulate_faces(hull);  // volume() needs triangles
-  return CGAL::to_double(CGAL::Polygon_mesh_processing::volume(hull));
+  // The volume by the divergence theorem over fans of the hull's faces
+  // (CGAL's face triangulation crashed on some pairs of boxes on the ground).
+  double six_volume = 0;
+  for (const auto face : hull.faces()) {
+    int k = 0;
+    Eigen::Vector3d first, previous;
+    for (const auto vertex : CGAL::vertices_around_face(hull.halfedge(face), hull)) {
+      const Kernel::Point_3& q = hull.point(vertex);
+      const Eigen::Vector3d p = Eigen::Vector3d(q.x(), q.y(), q.z()) - inside;
+      if (k == 0) first = p;
+      else if (k >= 2) six_volume += first.dot(previous.cross(p));
+      previous = p;
+      ++k;
+    }
+  }
+  return std::abs(six_volume) / 6;
 }
 
 bool IouAbove(const Box& a, const Box& b, double threshold) {

@@ -54,6 +54,29 @@ TEST(IntersectionTest, AThinSliverStillHasItsVolume) {
   EXPECT_NEAR(IntersectionVolume(Unit(0, 0, 0), Unit(0, 0, 1 - 1e-7, 0.4)), prism * 1e-7, 1e-12);
 }
 
+TEST(IntersectionTest, TwoCubesOnTheGroundShareTheirBottomFace) {
+  // Proposals from a lifted colour image: both rest on z = 0, so the hull of
+  // the twelve half-spaces has two identical bottom planes (this pair once
+  // crashed CGAL's face triangulation).
+  const Box a{{-3.571410161513775, -1.2214101615137751, 0.4}, {0.4, 0.4, 0.4}, 1.0471975511965976};
+  const Box b{{-3.974177275328481, -1.6230077554195743, 0.775}, {0.775, 0.775, 0.775}, 1.3089969389957472};
+  // The footprints' overlap, counted on a fine grid, times the lower height.
+  constexpr int kSteps = 400;
+  int inside = 0;
+  for (int i = 0; i < kSteps; ++i)
+    for (int j = 0; j < kSteps; ++j) {
+      const Eigen::Vector3d p(a.center.x() + 1.2 * ((i + 0.5) / kSteps - 0.5),
+                              a.center.y() + 1.2 * ((j + 0.5) / kSteps - 0.5), 0.1);
+      auto within = [&p](const Box& box) {
+        const Eigen::Vector3d d = p - box.center;
+        return std::abs(d.dot(box.AxisX())) <= box.half_extents.x() && std::abs(d.dot(box.AxisY())) <= box.half_extents.y();
+      };
+      inside += within(a) && within(b);
+    }
+  const double cell = std::pow(1.2 / kSteps, 2);  // the square of side 1.2 holds a's footprint
+  EXPECT_NEAR(IntersectionVolume(a, b), inside * cell * 0.8, 0.01);
+}
+
 TEST(IntersectionTest, IouAboveAgreesWithTheExactIou) {
   Rng rng(7);
   int exact_above = 0;
