@@ -22,6 +22,11 @@ RenderStyle RandomRenderStyle(Rng& rng) {
   style.gamma = static_cast<float>(std::exp(rng.Uniform(std::log(0.8), std::log(1.25))));
   for (int i = 0; i < 3; ++i) style.white[i] = static_cast<float>(rng.Uniform(0.92, 1.08));
   style.cube_bevel = static_cast<float>(rng.Uniform(0, kMaxCubeBevel));
+  style.shadow = static_cast<float>(rng.Uniform(0.2, 0.9));
+  style.shadow_blur = static_cast<float>(rng.Uniform(0.05, 0.3));
+  const double gradient_azimuth = rng.Uniform(0, 2 * std::numbers::pi), gradient = rng.Uniform(0, 0.08);
+  style.light_gradient = Eigen::Vector2f(static_cast<float>(gradient * std::cos(gradient_azimuth)),
+                                         static_cast<float>(gradient * std::sin(gradient_azimuth)));
   return style;
 }
 

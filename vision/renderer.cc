@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace {
 constexpr double kNear = 0.05, kFar = 200.0;
 constexpr float kGroundHalfSide = 50.0f;
 constexpr int kBevelLevels = 5;  // meshes of bevelled cubes, besides the sharp one
+constexpr int kShadowSide = 1024;  // texels of the key light's depth map
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
@@ -51,6 +53,10 @@ uniform vec3 gains;  // ambient, key, fill
 uniform int graded;
 uniform vec4 grade;  // exposure, saturation, gamma
 uniform vec3 white;
+uniform vec2 light_gradient;  // the lights grow by 1 + dot(xy, gradient) (world, per metre)
+uniform vec3 shadow;  // the share of the key light a caster takes (0: none), blur and bias in the map's units
+uniform mat4 light_from_world;  // the depth map's coordinates and depth, 0 to 1
+uniform sampler2DShadow shadow_map;
 layout(location = 0) out vec4 color_and_id;
 layout(location = 1) out float depth_out;
 void main() {
@@ -59,6 +65,17 @@ void main() {
   vec3 v = normalize(eye_W - p_W);
   vec3 k_W = normalize(key_W);
   float key = max(dot(n, k_W), 0.0);
+  float lit = 1.0;
+  if (shadow.x > 0.0) {
+    // The share of 16 taps of the depth map, spread over the blur, that sees the light.
+    vec4 q = light_from_world * vec4(p_W + 0.02 * n, 1.0);
+    float seen = 0.0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        seen += texture(shadow_map, vec3(q.xy + shadow.y * (vec2(i, j) - 1.5) / 1.5, q.z - shadow.z));
+    lit = 1.0 - shadow.x * (1.0 - seen / 16.0);
+  }
+  key *= lit;
   float fill = max(dot(n, normalize(fill_W)), 0.0);
   vec3 h = normalize(k_W + v);
   float ndoth = max(dot(n, h), 0.0);
@@ -68,11 +85,12 @@ void main() {
     vec3 r = reflect(-v, n);
     vec3 env = mix(vec3(0.06), vec3(1.0), smoothstep(-0.1, 0.3, r.z));
     c = base_color * (0.08 * gains.x + 0.2 * gains.y * key + 0.05 * gains.z * fill) + base_color * env * 0.8 * gains.x
-        + vec3(1.0) * pow(ndoth, 80.0) * 0.9 * gains.y;
+        + vec3(1.0) * pow(ndoth, 80.0) * 0.9 * gains.y * lit;
   } else {
     c = base_color * (0.3 * gains.x + 0.6 * gains.y * key + 0.2 * gains.z * fill)
-        + vec3(1.0) * pow(ndoth, 8.0) * 0.04 * gains.y;
+        + vec3(1.0) * pow(ndoth, 8.0) * 0.04 * gains.y * lit;
   }
+  c *= clamp(1.0 + dot(p_W.xy, light_gradient), 0.5, 1.5);
   if (graded == 1) {
     c *= white * grade.x;
     c = mix(vec3(dot(c, vec3(0.2126, 0.7152, 0.0722))), c, grade.y);
@@ -84,6 +102,20 @@ void main() {
   color_and_id = vec4(c, instance);
   depth_out = depth;
 }
+)";
+
+// The key light's depth map: depth only.
+const char* kShadowVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 world_from_model;
+uniform mat4 light_clip_from_world;
+void main() {
+  gl_Position = light_clip_from_world * world_from_model * vec4(position, 1.0);
+}
+)";
+
+const char* kShadowFragmentShader = R"(#version 330 core
+void main() {}
 )";
 
 struct Vertex {
@@ -201,6 +233,13 @@ void Ground(std::vector<Vertex>& v) {
   Quad(v, p, n);
 }
 
+Eigen::Matrix4f ModelMatrix(const Object& o) {
+  const Eigen::Affine3d model = Eigen::Translation3d(o.box.center) *
+                                Eigen::AngleAxisd(o.box.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                                Eigen::Scaling(o.box.half_extents);
+  return model.matrix().cast<float>();
+}
+
 Eigen::Matrix4f ClipFromCamera(const Camera& c) {
   // OpenCV camera axes in, GL clip coordinates out. Window rows grow with v,
   // so glReadPixels returns rows top-down; a GL pixel centre sits at +0.5.
@@ -230,6 +269,26 @@ GLuint Compile(GLenum type, const char* source, std::string& log) {
   return shader;
 }
 
+Status Link(const char* vertex_source, const char* fragment_source, GLuint& program) {
+  std::string log;
+  const GLuint vs = Compile(GL_VERTEX_SHADER, vertex_source, log);
+  const GLuint fs = Compile(GL_FRAGMENT_SHADER, fragment_source, log);
+  if (!log.empty()) {
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    return Internal("shader compilation failed: " + log);
+  }
+  program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  return linked ? Status::Ok() : Internal("shader program failed to link");
+}
+
 }  // namespace
 
 class OsMesaRenderer final : public Renderer {
@@ -242,6 +301,15 @@ class OsMesaRenderer final : public Renderer {
 
  private:
   Status Resize(int width, int height);
+  Status InitShadowMap();
+  // Draws the objects' depth seen from the key light; false if nothing casts a shadow.
+  bool RenderShadowMap(const Scene& scene, Eigen::Matrix4f& light_from_world, Eigen::Vector3f& shadow);
+  int BevelLevel() const {
+    return static_cast<int>(std::lround(std::clamp(style.cube_bevel / kMaxCubeBevel, 0.0f, 1.0f) * kBevelLevels));
+  }
+  const Range& MeshOf(const Object& o, int bevel) const {
+    return o.shape == Shape::kCube && bevel > 0 ? bevelled_cubes[bevel - 1] : meshes[static_cast<int>(o.shape)];
+  }
   void Draw(const Range& range, const Eigen::Matrix4f& model, const Eigen::Vector3f& color, bool is_metal,
             float instance);
 
@@ -255,7 +323,9 @@ class OsMesaRenderer final : public Renderer {
   Range bevelled_cubes[kBevelLevels];  // bevel kMaxCubeBevel * (k + 1) / kBevelLevels
   Range ground;
   GLint u_model, u_normal, u_view, u_clip, u_color, u_metal, u_instance, u_eye;
-  GLint u_key, u_fill, u_gains, u_graded, u_grade, u_white;
+  GLint u_key, u_fill, u_gains, u_graded, u_grade, u_white, u_gradient, u_shadow, u_light, u_shadow_map;
+  GLuint shadow_program = 0, shadow_fbo = 0, shadow_texture = 0;
+  GLint u_shadow_model, u_shadow_clip;
   RenderStyle style;
   std::vector<uint8_t> rgba;
 };
@@ -263,6 +333,9 @@ class OsMesaRenderer final : public Renderer {
 OsMesaRenderer::~OsMesaRenderer() {
     if (context == nullptr) return;
     if (fbo) glDeleteFramebuffers(1, &fbo);
+    if (shadow_fbo) glDeleteFramebuffers(1, &shadow_fbo);
+    if (shadow_texture) glDeleteTextures(1, &shadow_texture);
+    if (shadow_program) glDeleteProgram(shadow_program);
     GLuint rbs[3] = {color_rb, depth_rb, zbuffer_rb};
     glDeleteRenderbuffers(3, rbs);
     if (vbo) glDeleteBuffers(1, &vbo);
@@ -284,19 +357,7 @@ Status OsMesaRenderer::Init() {
     if (renderer_name.find("llvmpipe") == std::string::npos)
       return Internal("OSMesa answered with renderer \"" + renderer_name +
                       "\"; els renders with Mesa's llvmpipe (check LIBGL_ALWAYS_SOFTWARE and GALLIUM_DRIVER)");
-    std::string log;
-    const GLuint vs = Compile(GL_VERTEX_SHADER, kVertexShader, log);
-    const GLuint fs = Compile(GL_FRAGMENT_SHADER, kFragmentShader, log);
-    if (!log.empty()) return Internal("shader compilation failed: " + log);
-    program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glLinkProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint linked = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &linked);
-    if (!linked) return Internal("shader program failed to link");
+    ELS_RETURN_IF_ERROR(Link(kVertexShader, kFragmentShader, program));
     u_model = glGetUniformLocation(program, "world_from_model");
     u_normal = glGetUniformLocation(program, "normal_to_world");
     u_view = glGetUniformLocation(program, "camera_from_world");
@@ -311,6 +372,11 @@ Status OsMesaRenderer::Init() {
     u_graded = glGetUniformLocation(program, "graded");
     u_grade = glGetUniformLocation(program, "grade");
     u_white = glGetUniformLocation(program, "white");
+    u_gradient = glGetUniformLocation(program, "light_gradient");
+    u_shadow = glGetUniformLocation(program, "shadow");
+    u_light = glGetUniformLocation(program, "light_from_world");
+    u_shadow_map = glGetUniformLocation(program, "shadow_map");
+    ELS_RETURN_IF_ERROR(InitShadowMap());
 
     std::vector<Vertex> vertices;
     auto add = [&](const auto& build) {
@@ -341,6 +407,93 @@ Status OsMesaRenderer::Init() {
     glDisable(GL_CULL_FACE);
     glFrontFace(GL_CW);  // the projection flips v, and with it the winding
     return glGetError() == GL_NO_ERROR ? Status::Ok() : Internal("OpenGL set-up failed");
+}
+
+Status OsMesaRenderer::InitShadowMap() {
+    ELS_RETURN_IF_ERROR(Link(kShadowVertexShader, kShadowFragmentShader, shadow_program));
+    u_shadow_model = glGetUniformLocation(shadow_program, "world_from_model");
+    u_shadow_clip = glGetUniformLocation(shadow_program, "light_clip_from_world");
+    glGenTextures(1, &shadow_texture);
+    glBindTexture(GL_TEXTURE_2D, shadow_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowSide, kShadowSide, 0, GL_DEPTH_COMPONENT,
+                 GL_UNSIGNED_INT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float far[4] = {1, 1, 1, 1};  // outside the map nothing casts
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, far);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &shadow_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_texture, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return complete ? Status::Ok() : Internal("OpenGL shadow framebuffer is incomplete");
+}
+
+bool OsMesaRenderer::RenderShadowMap(const Scene& scene, Eigen::Matrix4f& light_from_world, Eigen::Vector3f& shadow) {
+    if (style.shadow <= 0 || scene.size() == 0) return false;
+    // The light's axes: z towards the scene, along the key light's rays.
+    const Eigen::Vector3d k = style.key.cast<double>().normalized();
+    if (k.z() < 0.05) return false;  // a light at the horizon: no useful map
+    const Eigen::Vector3d z = -k;
+    const Eigen::Vector3d x = (std::abs(k.z()) < 0.99 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).cross(z).normalized();
+    const Eigen::Vector3d y = z.cross(x);
+    // Bounds of the casters and of their shadows on the ground.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (size_t i = 0; i < scene.size(); ++i) {
+      const Box& box = scene.object(i).box;
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(box.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner =
+            box.center + R * box.half_extents.cwiseProduct(Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1));
+        for (const Eigen::Vector3d& p : {corner, Eigen::Vector3d(corner - (corner.z() / k.z()) * k)}) {
+          const Eigen::Vector3d l(x.dot(p), y.dot(p), z.dot(p));
+          lo = lo.cwiseMin(l);
+          hi = hi.cwiseMax(l);
+        }
+      }
+    }
+    const double margin = 0.5, side = std::max(hi.x() - lo.x(), hi.y() - lo.y()) + 2 * margin;
+    const Eigen::Vector2d mid = 0.5 * (lo.head<2>() + hi.head<2>());
+    const double near = lo.z() - margin, far = hi.z() + margin;
+    // World to the map's unit cube: x, y and depth in [0, 1].
+    Eigen::Matrix4d unit = Eigen::Matrix4d::Identity();
+    unit.block<1, 3>(0, 0) = x.transpose() / side;
+    unit.block<1, 3>(1, 0) = y.transpose() / side;
+    unit.block<1, 3>(2, 0) = z.transpose() / (far - near);
+    unit(0, 3) = 0.5 - mid.x() / side;
+    unit(1, 3) = 0.5 - mid.y() / side;
+    unit(2, 3) = -near / (far - near);
+    Eigen::Matrix4d clip = Eigen::Matrix4d::Identity();
+    clip.topLeftCorner<3, 3>() *= 2;
+    clip.block<3, 1>(0, 3) = Eigen::Vector3d::Constant(-1);
+    light_from_world = unit.cast<float>();
+    constexpr double kBias = 0.02;  // metres
+    shadow = Eigen::Vector3f(style.shadow, static_cast<float>(style.shadow_blur / side),
+                             static_cast<float>(kBias / (far - near)));
+    const Eigen::Matrix4f light_clip = (clip * unit).cast<float>();
+
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    glViewport(0, 0, kShadowSide, kShadowSide);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);  // against self-shadowing stripes on lit faces
+    glPolygonOffset(2, 4);
+    glUseProgram(shadow_program);
+    glUniformMatrix4fv(u_shadow_clip, 1, GL_FALSE, light_clip.data());
+    const int bevel = BevelLevel();
+    for (size_t i = 0; i < scene.size(); ++i) {
+      const Eigen::Matrix4f model = ModelMatrix(scene.object(i));
+      glUniformMatrix4fv(u_shadow_model, 1, GL_FALSE, model.data());
+      const Range& range = MeshOf(scene.object(i), bevel);
+      glDrawArrays(GL_TRIANGLES, range.first, range.count);
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    return true;
 }
 
 Status OsMesaRenderer::Resize(int width, int height) {
@@ -393,7 +546,11 @@ Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& f
                            std::to_string(scene.size()));
   if (!OSMesaMakeCurrent(context, dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
     return Internal("OSMesa could not make its context current");
+  Eigen::Matrix4f light_from_world = Eigen::Matrix4f::Identity();
+  Eigen::Vector3f shadow = Eigen::Vector3f::Zero();
+  RenderShadowMap(scene, light_from_world, shadow);
   ELS_RETURN_IF_ERROR(Resize(camera.width, camera.height));
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glViewport(0, 0, camera.width, camera.height);
   const float sky[4] = {0.78f, 0.80f, 0.84f, 0.0f};
   const float no_depth[4] = {0, 0, 0, 0};
@@ -413,17 +570,19 @@ Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& f
   glUniform1i(u_graded, style.Graded() ? 1 : 0);
   glUniform4f(u_grade, style.exposure, style.saturation, style.gamma, 0);
   glUniform3fv(u_white, 1, style.white.data());
+  glUniform2fv(u_gradient, 1, style.light_gradient.data());
+  glUniform3fv(u_shadow, 1, shadow.data());
+  glUniformMatrix4fv(u_light, 1, GL_FALSE, light_from_world.data());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_texture);
+  glUniform1i(u_shadow_map, 0);
 
   Draw(ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f::Constant(style.ground), false, 0);
-  const int bevel = static_cast<int>(std::lround(std::clamp(style.cube_bevel / kMaxCubeBevel, 0.0f, 1.0f) * kBevelLevels));
+  const int bevel = BevelLevel();
   for (size_t i = 0; i < scene.size(); ++i) {
     const Object& o = scene.object(i);
-    Eigen::Affine3d model = Eigen::Translation3d(o.box.center) *
-                            Eigen::AngleAxisd(o.box.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                            Eigen::Scaling(o.box.half_extents);
     const Eigen::Vector3f color = Rgb(o.color).cast<float>() / 255.0f;
-    Draw(o.shape == Shape::kCube && bevel > 0 ? bevelled_cubes[bevel - 1] : meshes[static_cast<int>(o.shape)],
-         model.matrix().cast<float>(), color, o.material == Material::kMetal, static_cast<float>(i + 1) / 255.0f);
+    Draw(MeshOf(o, bevel), ModelMatrix(o), color, o.material == Material::kMetal, static_cast<float>(i + 1) / 255.0f);
   }
 
   const int w = camera.width, h = camera.height;

@@ -151,6 +151,37 @@ TEST(RendererTest, AStyleChangesColoursButNotWhereThingsAre) {
   EXPECT_EQ(plain.rgb.pixels, again.rgb.pixels);
 }
 
+TEST(RendererTest, AnObjectCastsASoftShadowAwayFromTheKeyLight) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0, 0, 0));
+  const double side = 2 * scene.object(0).box.half_extents.x();
+  const Camera camera = CameraForView({0, 60}, Eigen::Vector3d::Zero(), 9, 160, 120);
+  RenderStyle style;
+  style.key = Eigen::Vector3f(1, 0, 1);  // 45 degrees above +x: the shadow falls towards -x, as long as the cube is tall
+  style.shadow = 0.8f;
+  style.shadow_blur = 0.1f;
+  Frame lit, shadowed;
+  TheRenderer().SetStyle(RenderStyle{.key = style.key});
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, lit).ok());
+  TheRenderer().SetStyle(style);
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, shadowed).ok());
+  TheRenderer().SetStyle(RenderStyle{});
+  EXPECT_EQ(lit.depth.pixels, shadowed.depth.pixels);
+  EXPECT_EQ(lit.mask.pixels, shadowed.mask.pixels);
+  auto level = [&camera](const Frame& frame, double x) {
+    const Eigen::Vector3d p = camera.Project(Eigen::Vector3d(x, 0, 0));
+    const int u = static_cast<int>(p.x()), v = static_cast<int>(p.y());
+    return frame.rgb.at(u, v, 0) + frame.rgb.at(u, v, 1) + frame.rgb.at(u, v, 2);
+  };
+  const double behind = -side / 2 - side / 2, beside = side / 2 + 0.3;  // half way along the shadow; the lit side
+  EXPECT_LT(level(shadowed, behind), 0.8 * level(lit, behind));
+  EXPECT_NEAR(level(shadowed, beside), level(lit, beside), 3);
+  // Soft: between the full shadow and full light at its far end.
+  const double edge = -side / 2 - side;
+  EXPECT_GT(level(shadowed, edge), level(shadowed, behind) + 3);
+  EXPECT_LT(level(shadowed, edge), level(lit, edge) - 3);
+}
+
 TEST(RendererTest, ABevelRoundsACubesCornersAndKeepsItsFaces) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0, 0, 0));
