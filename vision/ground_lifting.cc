@@ -15,6 +15,7 @@ namespace {
 constexpr double kMaxSize = 1.5;            // no CLEVR object is wider or taller
 constexpr double kMinSize = 0.3;
 constexpr int kGroundColourTolerance = 28;  // from the row's median, summed over the channels (0..765)
+constexpr int kGroundStep = 9;              // the ground grows into neighbours at most this different (0..765)
 constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
 constexpr double kChromaTolerance = 0.05;   // or their r, g shares of r + g + b differ by at most this
 constexpr double kWidthWeight = 0.5;        // of a pixel of width misfit, against one of the top or bottom row
@@ -71,6 +72,12 @@ double WidthAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
   return hi > lo ? hi - lo : 0;
 }
 
+// Channel c's share of r + g + b at (u, v).
+double Share(const ImageRgb8& rgb, int u, int v, int c) {
+  const int sum = rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2);
+  return sum > 0 ? rgb.at(u, v, c) / static_cast<double>(sum) : 1.0 / 3;
+}
+
 struct Region {
   int pixels = 0;
   int u0 = std::numeric_limits<int>::max(), u1 = -1, v0 = std::numeric_limits<int>::max(), v1 = -1;
@@ -90,9 +97,15 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     return Eigen::Vector3d(R * Eigen::Vector3d((u + 0.5 - camera.cx) / camera.fx, (v + 0.5 - camera.cy) / camera.fy, 1));
   };
   auto index = [w](int u, int v) { return static_cast<size_t>(v) * w + u; };
-  // Object pixels: far from their row's median colour.
-  std::vector<uint8_t> object(n, 0);
+  // Ground seeds: pixels near their row's median colour. The ground then
+  // grows into neighbours of a like colour and the row's chromaticity, so
+  // that soft shadows and light falling off across it stay ground.
+  std::vector<uint8_t> object(n, 1);
   std::vector<uint8_t> channel(static_cast<size_t>(w));
+  std::vector<double> share(static_cast<size_t>(w));
+  std::vector<std::array<double, 2>> row_chroma(static_cast<size_t>(h));
+  std::vector<int> queue;
+  queue.reserve(n);
   for (int v = 0; v < h; ++v) {
     std::array<int, 3> median{};
     for (int c = 0; c < 3; ++c) {
@@ -100,10 +113,41 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       std::nth_element(channel.begin(), channel.begin() + w / 2, channel.end());
       median[static_cast<size_t>(c)] = channel[static_cast<size_t>(w / 2)];
     }
+    // The ground's chromaticity: the median r and g shares (a median colour
+    // leans towards the objects' when the ground's brightness varies).
+    for (int c = 0; c < 2; ++c) {
+      for (int u = 0; u < w; ++u) share[static_cast<size_t>(u)] = Share(rgb, u, v, c);
+      std::nth_element(share.begin(), share.begin() + w / 2, share.end());
+      row_chroma[static_cast<size_t>(v)][static_cast<size_t>(c)] = share[static_cast<size_t>(w / 2)];
+    }
     for (int u = 0; u < w; ++u) {
       int d = 0;
       for (int c = 0; c < 3; ++c) d += std::abs(rgb.at(u, v, c) - median[static_cast<size_t>(c)]);
-      object[index(u, v)] = d > kGroundColourTolerance;
+      if (d <= kGroundColourTolerance) {
+        object[index(u, v)] = 0;
+        queue.push_back(static_cast<int>(index(u, v)));
+      }
+    }
+  }
+  auto ground_like = [&](int u, int v, int u2, int v2) {  // (u2, v2) may join the ground pixel (u, v)
+    int d = 0, s = 0;
+    for (int c = 0; c < 3; ++c) {
+      d += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
+      s += rgb.at(u2, v2, c);
+    }
+    if (d > kGroundStep) return false;
+    if (s < 30) return true;  // too dark to tell a colour
+    const std::array<double, 2>& ground = row_chroma[static_cast<size_t>(v2)];
+    return std::abs(Share(rgb, u2, v2, 0) - ground[0]) + std::abs(Share(rgb, u2, v2, 1) - ground[1]) <= kChromaTolerance;
+  };
+  for (size_t next = 0; next < queue.size(); ++next) {
+    const int u = queue[next] % w, v = queue[next] / w;
+    const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+      const int u2 = u + du[k], v2 = v + dv[k];
+      if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || !object[index(u2, v2)] || !ground_like(u, v, u2, v2)) continue;
+      object[index(u2, v2)] = 0;
+      queue.push_back(static_cast<int>(index(u2, v2)));
     }
   }
   if (guessed != nullptr) {

@@ -193,5 +193,32 @@ TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
   }
 }
 
+TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
+  RenderStyle style;
+  style.key = Eigen::Vector3f(0.5f, 1, 0.8f);  // the shadow falls towards the camera's side, in view
+  style.shadow = 0.8f;
+  style.shadow_blur = 0.2f;
+  style.light_gradient = Eigen::Vector2f(0.06f, -0.04f);
+  TheRenderer().SetStyle(style);
+  const Frame frame = View(scene, 0, 30);
+  TheRenderer().SetStyle(RenderStyle{});
+  ImageMask guessed;
+  const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera, &guessed);
+  int ground = 0, called_object = 0;
+  for (size_t i = 0; i < guessed.pixels.size(); ++i) {
+    if (frame.mask.pixels[i] != 0 || frame.depth.pixels[i] <= 0) continue;
+    ++ground;
+    called_object += guessed.pixels[i] != 0;
+  }
+  EXPECT_LT(called_object, 0.01 * ground) << called_object << " of " << ground << " ground pixels";
+  FeatureMap map;
+  ASSERT_TRUE(map.Fuse(frame.rgb, lifted, frame.camera, &guessed).ok());
+  const std::vector<Proposal> proposals = ProposeBoxes(map);
+  ASSERT_FALSE(proposals.empty());
+  EXPECT_GT(Iou3d(proposals[0].box, scene.object(0).box), 0.5) << proposals[0].box.center.transpose();
+}
+
 }  // namespace
 }  // namespace els
