@@ -39,7 +39,8 @@ void main() {
 }
 )";
 
-const char* kFragmentShader = R"(#version 330 core
+// Compiled twice, with SHADOWS 0 and 1 (llvmpipe would pay for a branch it does not take).
+const char* kFragmentShader = R"(
 in vec3 p_W;
 in vec3 n_W;
 in float depth;
@@ -66,15 +67,15 @@ void main() {
   vec3 k_W = normalize(key_W);
   float key = max(dot(n, k_W), 0.0);
   float lit = 1.0;
-  if (shadow.x > 0.0) {
-    // The share of 16 taps of the depth map, spread over the blur, that sees the light.
-    vec4 q = light_from_world * vec4(p_W + 0.02 * n, 1.0);
-    float seen = 0.0;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j)
-        seen += texture(shadow_map, vec3(q.xy + shadow.y * (vec2(i, j) - 1.5) / 1.5, q.z - shadow.z));
-    lit = 1.0 - shadow.x * (1.0 - seen / 16.0);
-  }
+#if SHADOWS
+  // The share of 16 taps of the depth map, spread over the blur, that sees the light.
+  vec4 q = light_from_world * vec4(p_W + 0.02 * n, 1.0);
+  float seen = 0.0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      seen += texture(shadow_map, vec3(q.xy + shadow.y * (vec2(i, j) - 1.5) / 1.5, q.z - shadow.z));
+  lit = 1.0 - shadow.x * (1.0 - seen / 16.0);
+#endif
   key *= lit;
   float fill = max(dot(n, normalize(fill_W)), 0.0);
   vec3 h = normalize(k_W + v);
@@ -316,14 +317,20 @@ class OsMesaRenderer final : public Renderer {
   OSMesaContext context = nullptr;
   std::vector<unsigned char> dummy = std::vector<unsigned char>(4);  // the default framebuffer
   std::string renderer_name;
-  GLuint program = 0, vao = 0, vbo = 0;
+  // The shading program's uniforms.
+  struct Shading {
+    GLuint program = 0;
+    GLint model, normal, view, clip, color, metal, instance, eye, key, fill, gains, graded, grade, white, gradient,
+        shadow, light, shadow_map;
+  };
+  Shading shading[2];  // without and with shadows
+  const Shading* active = &shading[0];
+  GLuint vao = 0, vbo = 0;
   GLuint fbo = 0, color_rb = 0, depth_rb = 0, zbuffer_rb = 0;
   int fbo_width = 0, fbo_height = 0;
   Range meshes[4];  // by Shape
   Range bevelled_cubes[kBevelLevels];  // bevel kMaxCubeBevel * (k + 1) / kBevelLevels
   Range ground;
-  GLint u_model, u_normal, u_view, u_clip, u_color, u_metal, u_instance, u_eye;
-  GLint u_key, u_fill, u_gains, u_graded, u_grade, u_white, u_gradient, u_shadow, u_light, u_shadow_map;
   GLuint shadow_program = 0, shadow_fbo = 0, shadow_texture = 0;
   GLint u_shadow_model, u_shadow_clip;
   RenderStyle style;
@@ -340,7 +347,8 @@ OsMesaRenderer::~OsMesaRenderer() {
     glDeleteRenderbuffers(3, rbs);
     if (vbo) glDeleteBuffers(1, &vbo);
     if (vao) glDeleteVertexArrays(1, &vao);
-    if (program) glDeleteProgram(program);
+    for (const Shading& s : shading)
+      if (s.program) glDeleteProgram(s.program);
     OSMesaDestroyContext(context);
 }
 
@@ -357,25 +365,30 @@ Status OsMesaRenderer::Init() {
     if (renderer_name.find("llvmpipe") == std::string::npos)
       return Internal("OSMesa answered with renderer \"" + renderer_name +
                       "\"; els renders with Mesa's llvmpipe (check LIBGL_ALWAYS_SOFTWARE and GALLIUM_DRIVER)");
-    ELS_RETURN_IF_ERROR(Link(kVertexShader, kFragmentShader, program));
-    u_model = glGetUniformLocation(program, "world_from_model");
-    u_normal = glGetUniformLocation(program, "normal_to_world");
-    u_view = glGetUniformLocation(program, "camera_from_world");
-    u_clip = glGetUniformLocation(program, "clip_from_camera");
-    u_color = glGetUniformLocation(program, "base_color");
-    u_metal = glGetUniformLocation(program, "metal");
-    u_instance = glGetUniformLocation(program, "instance");
-    u_eye = glGetUniformLocation(program, "eye_W");
-    u_key = glGetUniformLocation(program, "key_W");
-    u_fill = glGetUniformLocation(program, "fill_W");
-    u_gains = glGetUniformLocation(program, "gains");
-    u_graded = glGetUniformLocation(program, "graded");
-    u_grade = glGetUniformLocation(program, "grade");
-    u_white = glGetUniformLocation(program, "white");
-    u_gradient = glGetUniformLocation(program, "light_gradient");
-    u_shadow = glGetUniformLocation(program, "shadow");
-    u_light = glGetUniformLocation(program, "light_from_world");
-    u_shadow_map = glGetUniformLocation(program, "shadow_map");
+    for (int shadows = 0; shadows < 2; ++shadows) {
+      Shading& s = shading[shadows];
+      const std::string source = "#version 330 core\n#define SHADOWS " + std::to_string(shadows) + kFragmentShader;
+      ELS_RETURN_IF_ERROR(Link(kVertexShader, source.c_str(), s.program));
+      auto at = [&s](const char* name) { return glGetUniformLocation(s.program, name); };
+      s.model = at("world_from_model");
+      s.normal = at("normal_to_world");
+      s.view = at("camera_from_world");
+      s.clip = at("clip_from_camera");
+      s.color = at("base_color");
+      s.metal = at("metal");
+      s.instance = at("instance");
+      s.eye = at("eye_W");
+      s.key = at("key_W");
+      s.fill = at("fill_W");
+      s.gains = at("gains");
+      s.graded = at("graded");
+      s.grade = at("grade");
+      s.white = at("white");
+      s.gradient = at("light_gradient");
+      s.shadow = at("shadow");
+      s.light = at("light_from_world");
+      s.shadow_map = at("shadow_map");
+    }
     ELS_RETURN_IF_ERROR(InitShadowMap());
 
     std::vector<Vertex> vertices;
@@ -527,11 +540,11 @@ Status OsMesaRenderer::Resize(int width, int height) {
 void OsMesaRenderer::Draw(const Range& range, const Eigen::Matrix4f& model, const Eigen::Vector3f& color,
                           bool is_metal, float instance) {
     const Eigen::Matrix3f normal = model.topLeftCorner<3, 3>().inverse().transpose();
-    glUniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
-    glUniformMatrix3fv(u_normal, 1, GL_FALSE, normal.data());
-    glUniform3fv(u_color, 1, color.data());
-    glUniform1i(u_metal, is_metal ? 1 : 0);
-    glUniform1f(u_instance, instance);
+    glUniformMatrix4fv(active->model, 1, GL_FALSE, model.data());
+    glUniformMatrix3fv(active->normal, 1, GL_FALSE, normal.data());
+    glUniform3fv(active->color, 1, color.data());
+    glUniform1i(active->metal, is_metal ? 1 : 0);
+    glUniform1f(active->instance, instance);
     glDrawArrays(GL_TRIANGLES, range.first, range.count);
 }
 
@@ -548,7 +561,7 @@ Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& f
     return Internal("OSMesa could not make its context current");
   Eigen::Matrix4f light_from_world = Eigen::Matrix4f::Identity();
   Eigen::Vector3f shadow = Eigen::Vector3f::Zero();
-  RenderShadowMap(scene, light_from_world, shadow);
+  const bool shadows = RenderShadowMap(scene, light_from_world, shadow);
   ELS_RETURN_IF_ERROR(Resize(camera.width, camera.height));
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glViewport(0, 0, camera.width, camera.height);
@@ -557,25 +570,26 @@ Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& f
   glClearBufferfv(GL_COLOR, 0, sky);
   glClearBufferfv(GL_COLOR, 1, no_depth);
   glClear(GL_DEPTH_BUFFER_BIT);
-  glUseProgram(program);
+  active = &shading[shadows ? 1 : 0];
+  glUseProgram(active->program);
   const Eigen::Matrix4f view = camera.X_WC.inverse().matrix().cast<float>();
   const Eigen::Matrix4f clip = ClipFromCamera(camera);
   const Eigen::Vector3f eye = camera.X_WC.translation().cast<float>();
-  glUniformMatrix4fv(u_view, 1, GL_FALSE, view.data());
-  glUniformMatrix4fv(u_clip, 1, GL_FALSE, clip.data());
-  glUniform3fv(u_eye, 1, eye.data());
-  glUniform3fv(u_key, 1, style.key.data());
-  glUniform3fv(u_fill, 1, style.fill.data());
-  glUniform3fv(u_gains, 1, style.gains.data());
-  glUniform1i(u_graded, style.Graded() ? 1 : 0);
-  glUniform4f(u_grade, style.exposure, style.saturation, style.gamma, 0);
-  glUniform3fv(u_white, 1, style.white.data());
-  glUniform2fv(u_gradient, 1, style.light_gradient.data());
-  glUniform3fv(u_shadow, 1, shadow.data());
-  glUniformMatrix4fv(u_light, 1, GL_FALSE, light_from_world.data());
+  glUniformMatrix4fv(active->view, 1, GL_FALSE, view.data());
+  glUniformMatrix4fv(active->clip, 1, GL_FALSE, clip.data());
+  glUniform3fv(active->eye, 1, eye.data());
+  glUniform3fv(active->key, 1, style.key.data());
+  glUniform3fv(active->fill, 1, style.fill.data());
+  glUniform3fv(active->gains, 1, style.gains.data());
+  glUniform1i(active->graded, style.Graded() ? 1 : 0);
+  glUniform4f(active->grade, style.exposure, style.saturation, style.gamma, 0);
+  glUniform3fv(active->white, 1, style.white.data());
+  glUniform2fv(active->gradient, 1, style.light_gradient.data());
+  glUniform3fv(active->shadow, 1, shadow.data());
+  glUniformMatrix4fv(active->light, 1, GL_FALSE, light_from_world.data());
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_texture);
-  glUniform1i(u_shadow_map, 0);
+  glUniform1i(active->shadow_map, 0);
 
   Draw(ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f::Constant(style.ground), false, 0);
   const int bevel = BevelLevel();

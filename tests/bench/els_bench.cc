@@ -61,6 +61,20 @@ void BM_Render256(benchmark::State& state) {
 }
 BENCHMARK(BM_Render256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same under a random style: soft shadows (a depth map from the key light first).
+void BM_Render256Shadowed(benchmark::State& state) {
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  Rng rng(1);
+  renderer->SetStyle(RandomRenderStyle(rng));
+  const Scene scene = SixObjects();
+  const Camera camera = CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 256, 256);
+  Frame frame;
+  for (auto _ : state) {
+    if (!renderer->Render(scene, camera, frame).ok()) state.SkipWithError("render failed");
+  }
+}
+BENCHMARK(BM_Render256Shadowed)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_EncodePng256(benchmark::State& state) {
   std::unique_ptr<Renderer> renderer = CreateRenderer().value();
   Frame frame;
