@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 namespace els {
@@ -20,6 +21,10 @@ constexpr int kJoinTolerance = 36;          // neighbours of one region differ b
 constexpr double kChromaTolerance = 0.05;   // or their r, g shares of r + g + b differ by at most this
 constexpr double kWidthWeight = 0.5;        // of a pixel of width misfit, against one of the top or bottom row
 constexpr int kMinRegion = 40;              // pixels; smaller regions join the neighbour they border most
+constexpr double kSplitGain = 2;           // image rows and columns of fit misses a cut must save
+constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
+constexpr int kMinPart = 4;                 // rows or columns a cut leaves on either side
+constexpr size_t kMaxCuts = 4;              // the largest jumps tried
 
 int Find(std::vector<int>& parent, int i) {
   while (parent[static_cast<size_t>(i)] != i) {
@@ -222,29 +227,34 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     size[static_cast<size_t>(Find(parent, root))] = merged;
   }
   std::vector<int> label(n, -1);
-  std::vector<Region> regions;
   std::vector<int> region_of_root(n, -1);
+  int region_count = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!object[i]) continue;
+    const size_t root = static_cast<size_t>(Find(parent, static_cast<int>(i)));
+    if (region_of_root[root] < 0) region_of_root[root] = region_count++;
+    label[i] = region_of_root[root];
+  }
+  auto add = [&](Region& r, int u, int v) {
+    ++r.pixels;
+    r.u0 = std::min(r.u0, u);
+    r.u1 = std::max(r.u1, u);
+    r.v0 = std::min(r.v0, v);
+    r.v1 = std::max(r.v1, v);
+    if (v + 1 < h && !object[index(u, v + 1)] && ground_depth(u, v + 1) > 0 && v > r.contact_v) r.contact_v = v;
+  };
+  std::vector<Region> regions(static_cast<size_t>(region_count));
   for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const size_t i = index(u, v);
-      if (!object[i]) continue;
-      const size_t root = static_cast<size_t>(Find(parent, static_cast<int>(i)));
-      if (region_of_root[root] < 0) {
-        region_of_root[root] = static_cast<int>(regions.size());
-        regions.emplace_back();
-      }
-      const int k = region_of_root[root];
-      label[i] = k;
-      Region& r = regions[static_cast<size_t>(k)];
-      ++r.pixels;
-      r.u0 = std::min(r.u0, u);
-      r.u1 = std::max(r.u1, u);
-      r.v0 = std::min(r.v0, v);
-      r.v1 = std::max(r.v1, v);
-      if (v + 1 < h && !object[index(u, v + 1)] && ground_depth(u, v + 1) > 0 && v > r.contact_v) {
-        r.contact_v = v;
-      }
-    }
+    for (int u = 0; u < w; ++u)
+      if (label[index(u, v)] >= 0) add(regions[static_cast<size_t>(label[index(u, v)])], u, v);
+  // Region k again, within the rows and columns of `within`.
+  auto measure = [&](int k, const Region& within) {
+    Region r;
+    for (int v = within.v0; v <= within.v1; ++v)
+      for (int u = within.u0; u <= within.u1; ++u)
+        if (label[index(u, v)] == k) add(r, u, v);
+    return r;
+  };
 
   // Each region is one object standing on the ground (see the header): the
   // shape kind and foot whose silhouette fits the region best.
@@ -300,45 +310,120 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     add(foot + Eigen::Vector3d(0, 0, size));
     return e;
   };
+  struct Fit {
+    double miss = std::numeric_limits<double>::infinity();  // image rows and columns
+    int kind = kCylinder;
+    double size = 0;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  };
   std::vector<int> row_width(static_cast<size_t>(h));
-  for (size_t k = 0; k < regions.size(); ++k) {
-    const Region& r = regions[k];
-    if (r.pixels < kMinRegion) continue;
+  auto fit = [&](int k, const Region& r) {
+    Fit best;
     std::fill(row_width.begin(), row_width.end(), 0);
     for (int v = r.v0; v <= r.v1; ++v)
-      for (int u = r.u0; u <= r.u1; ++u) row_width[static_cast<size_t>(v)] += label[index(u, v)] == static_cast<int>(k);
+      for (int u = r.u0; u <= r.u1; ++u) row_width[static_cast<size_t>(v)] += label[index(u, v)] == k;
     const int width_px = *std::max_element(row_width.begin(), row_width.end());
     const double mid_u = 0.5 * (r.u0 + r.u1);
     const bool foot_seen = r.contact_v >= r.v1 - 2;
-    double best = std::numeric_limits<double>::infinity(), size = 0;
-    int kind = kCylinder;
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
       const Eigen::Vector3d g = ray(mid_u, v);
       if (g.z() >= -1e-9) continue;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
       const double distance = (foot - origin).dot(R.col(2));
-      for (int k = kCylinder; k < kKinds; ++k) {
+      for (int kind = kCylinder; kind < kKinds; ++kind) {
         // The width whose silhouette is as wide as the region (perspective
         // makes that a little nonlinear: two refinements).
         double s = std::clamp(width_px * distance / camera.fx, kMinSize, kMaxSize);
-        Extent e = silhouette(k, foot, s);
+        Extent e = silhouette(kind, foot, s);
         for (int refine = 0; refine < 2 && e.right > e.left; ++refine) {
           s = std::clamp(s * width_px / (e.right - e.left), kMinSize, kMaxSize);
-          e = silhouette(k, foot, s);
+          e = silhouette(kind, foot, s);
         }
         double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
-        if (miss >= best) continue;
+        if (miss >= best.miss) continue;
         // And its width at a quarter, half and three quarters of its height.
         ConvexHull(projected, hull);
         for (double f : {0.25, 0.5, 0.75}) {
-          const int v = r.v0 + static_cast<int>(f * (r.v1 - r.v0));
-          miss += kWidthWeight * std::abs(WidthAtRow(hull, v + 0.5) - row_width[static_cast<size_t>(v)]);
+          const int row = r.v0 + static_cast<int>(f * (r.v1 - r.v0));
+          miss += kWidthWeight * std::abs(WidthAtRow(hull, row + 0.5) - row_width[static_cast<size_t>(row)]);
         }
-        if (miss < best) best = miss, size = s, kind = k, centre = foot;
+        if (miss < best.miss) best = {miss, kind, s, foot};
       }
     }
-    if (!std::isfinite(best)) continue;
+    return best;
+  };
+  std::vector<Fit> fits(regions.size());
+  for (size_t k = 0; k < regions.size(); ++k)
+    if (regions[k].pixels >= kMinRegion) fits[k] = fit(static_cast<int>(k), regions[k]);
+
+  // Objects of one colour that touch in the image make one region, which one
+  // shape fits badly. Such a region is cut where its outline jumps (a row
+  // where its left or right end moves, or a column where its top or bottom
+  // does), at the jump whose two parts fit best, if they miss by kSplitGain
+  // less than the whole; the parts may be cut again.
+  std::vector<int> first(static_cast<size_t>(std::max(w, h))), last(first.size());
+  for (size_t k = 0; k < regions.size(); ++k) {
+    if (regions[k].pixels < 2 * kMinRegion || fits[k].miss < kSplitGain) continue;
+    const Region whole = regions[k];
+    const int m = static_cast<int>(regions.size());  // the label of the cut-off part
+    struct Cut {
+      bool rows;
+      int at;
+    };
+    std::vector<std::pair<int, Cut>> jumps;  // (how far the outline jumps, the cut before it)
+    for (bool rows : {true, false}) {
+      const int lo = rows ? whole.v0 : whole.u0, hi = rows ? whole.v1 : whole.u1;
+      for (int a = lo; a <= hi; ++a) {
+        first[static_cast<size_t>(a)] = std::numeric_limits<int>::max();
+        last[static_cast<size_t>(a)] = -1;
+      }
+      for (int v = whole.v0; v <= whole.v1; ++v)
+        for (int u = whole.u0; u <= whole.u1; ++u) {
+          if (label[index(u, v)] != static_cast<int>(k)) continue;
+          const int a = rows ? v : u, b = rows ? u : v;
+          first[static_cast<size_t>(a)] = std::min(first[static_cast<size_t>(a)], b);
+          last[static_cast<size_t>(a)] = std::max(last[static_cast<size_t>(a)], b);
+        }
+      for (int a = lo + kMinPart; a <= hi - kMinPart; ++a) {
+        if (last[static_cast<size_t>(a)] < 0 || last[static_cast<size_t>(a - 1)] < 0) continue;
+        const int jump = std::max(std::abs(first[static_cast<size_t>(a)] - first[static_cast<size_t>(a - 1)]),
+                                  std::abs(last[static_cast<size_t>(a)] - last[static_cast<size_t>(a - 1)]));
+        if (jump >= kMinJump) jumps.push_back({jump, {rows, a}});
+      }
+    }
+    std::stable_sort(jumps.begin(), jumps.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (jumps.size() > kMaxCuts) jumps.resize(kMaxCuts);
+    auto relabel = [&](const Cut& cut, int from, int to) {
+      for (int v = whole.v0; v <= whole.v1; ++v)
+        for (int u = whole.u0; u <= whole.u1; ++u)
+          if (label[index(u, v)] == from && (cut.rows ? v : u) >= cut.at) label[index(u, v)] = to;
+    };
+    double best = fits[k].miss - kSplitGain;
+    std::optional<Cut> chosen;
+    for (const auto& [jump, cut] : jumps) {
+      relabel(cut, static_cast<int>(k), m);
+      const Region a = measure(static_cast<int>(k), whole), b = measure(m, whole);
+      if (a.pixels >= kMinRegion && b.pixels >= kMinRegion) {
+        const double miss = fit(static_cast<int>(k), a).miss + fit(m, b).miss;
+        if (miss < best) best = miss, chosen = cut;
+      }
+      relabel({cut.rows, std::numeric_limits<int>::min()}, m, static_cast<int>(k));
+    }
+    if (!chosen) continue;
+    relabel(*chosen, static_cast<int>(k), m);
+    regions[k] = measure(static_cast<int>(k), whole);
+    regions.push_back(measure(m, whole));
+    fits[k] = fit(static_cast<int>(k), regions[k]);
+    fits.push_back(fit(m, regions.back()));
+    --k;  // and try the first part again
+  }
+
+  for (size_t k = 0; k < regions.size(); ++k) {
+    const Region& r = regions[k];
+    if (!std::isfinite(fits[k].miss)) continue;
+    const int kind = fits[k].kind;
+    const double size = fits[k].size;
+    const Eigen::Vector3d centre = fits[k].centre;
     const double radius = size / 2;
     const Eigen::Vector3d o = origin - centre;
     for (int v = r.v0; v <= r.v1; ++v)
