@@ -317,8 +317,10 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   };
   std::vector<int> row_width(static_cast<size_t>(h));
-  auto fit = [&](int k, const Region& r) {
+  // The best fit of region k missing by less than `limit` (else a miss of infinity).
+  auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
     Fit best;
+    best.miss = limit;
     std::fill(row_width.begin(), row_width.end(), 0);
     for (int v = r.v0; v <= r.v1; ++v)
       for (int u = r.u0; u <= r.u1; ++u) row_width[static_cast<size_t>(v)] += label[index(u, v)] == k;
@@ -326,6 +328,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const double mid_u = 0.5 * (r.u0 + r.u1);
     const bool foot_seen = r.contact_v >= r.v1 - 2;
     for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
+      // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
+      if (foot_seen && v - r.v1 > best.miss) break;
       const Eigen::Vector3d g = ray(mid_u, v);
       if (g.z() >= -1e-9) continue;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
@@ -350,6 +354,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         if (miss < best.miss) best = {miss, kind, s, foot};
       }
     }
+    if (best.miss >= limit) best.miss = std::numeric_limits<double>::infinity();
     return best;
   };
   std::vector<Fit> fits(regions.size());
@@ -404,7 +409,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       relabel(cut, static_cast<int>(k), m);
       const Region a = measure(static_cast<int>(k), whole), b = measure(m, whole);
       if (a.pixels >= kMinRegion && b.pixels >= kMinRegion) {
-        const double miss = fit(static_cast<int>(k), a).miss + fit(m, b).miss;
+        const double miss_a = fit(static_cast<int>(k), a, best).miss;
+        const double miss = miss_a < best ? miss_a + fit(m, b, best - miss_a).miss : miss_a;
         if (miss < best) best = miss, chosen = cut;
       }
       relabel({cut.rows, std::numeric_limits<int>::min()}, m, static_cast<int>(k));
