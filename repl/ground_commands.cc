@@ -28,11 +28,11 @@ namespace {
 
 StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::string& split,
                                                  const std::vector<std::string>& stems, int scenes, uint64_t seed,
-                                                 bool flat) {
+                                                 bool flat, bool lifted) {
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, stems, scenes));
   Rng rng(seed);
   std::vector<WhatExample> examples;
-  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "crops of " + split, false, [&](const LoadedView& view, const FeatureMap& map) {
+  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "crops of " + split, lifted, [&](const LoadedView& view, const FeatureMap& map) {
     if (flat) {
       AddImageExamples(view.scene, view.Visible(), map, view.rgb, view.camera.camera, rng, examples);
     } else {
@@ -45,16 +45,20 @@ StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::st
 
 Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
+  const bool lifted = args.Has("--rgb");
+  if (flat && lifted) return args.Error("--rgb trains the 3D D_A (the 2D one reads the image, not the map)");
+  if (lifted && args.Has("--generator")) return args.Error("--generator: G_A is fitted to RGB-D crops; train it without --rgb");
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
-  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "what2d.json" : "what.json"));
+  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "what2d.json" : lifted ? "what_rgb.json" : "what.json"));
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
   ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
   const std::vector<std::string> stems = args.Values("--views");
-  ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed, flat));
+  ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed, flat, lifted));
   ELS_ASSIGN_OR_RETURN(model, WhatModel::Train(train, WhatTrainingOptions{}));
-  reply.Line(Format("trained %s D_A on %zu crops of %s/train", flat ? "2D" : "3D", train.size(), data.c_str()));
+  reply.Line(Format("trained %s D_A on %zu crops of %s/train%s", flat ? "2D" : "3D", train.size(), data.c_str(),
+                    lifted ? ", each view lifted from its colour image" : ""));
   StatusOr<std::vector<WhatExample>> test =
-      SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1, flat);
+      SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1, flat, lifted);
   nlohmann::json accuracy = nlohmann::json::object();
   if (test.ok()) {
     for (const std::string& word : model.Words()) {
@@ -77,7 +81,7 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
   reply.Line("wrote " + output);
   reply.data()["output"] = output;
-  if (!flat) {  // G_A, from the same crops
+  if (!flat && !lifted) {  // G_A, from the same crops
     ELS_ASSIGN_OR_RETURN(generator_path, args.Text("--generator", "what_generator.json"));
     ELS_ASSIGN_OR_RETURN(generator, WhatGenerator::Train(train));
     ELS_RETURN_IF_ERROR(WriteFile(generator_path, generator.ToJson()));
@@ -122,7 +126,7 @@ Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, b
     return InvalidArgument("only a referring expression (\"the ... \") can be grounded");
   ELS_ASSIGN_OR_RETURN(loaded, LoadedMap(session));
   const FeatureMap& map = *loaded;
-  ELS_ASSIGN_OR_RETURN(what, session.what_model(flat));
+  ELS_ASSIGN_OR_RETURN(what, session.what_model_for(map, flat));
   ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
   std::vector<Box> candidates;
   if (gt_boxes) {
@@ -203,7 +207,7 @@ Status GroundTree(Session& session, const DependencyTree& tree, bool gt_boxes, b
 // the camera. Right when the box centre is nearest (on the ground) to the
 // target's 3d_coords, within 0.5.
 Status EvaluateClevr(Session& session, const std::string& dir, bool from_rgb, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(what, session.what_model());
+  ELS_ASSIGN_OR_RETURN(what, session.what_model(false, from_rgb));
   ELS_ASSIGN_OR_RETURN(where, session.where_model());
   ELS_ASSIGN_OR_RETURN(scenes_text, ReadFile(dir + "/scenes.json"));
   const nlohmann::json scenes = nlohmann::json::parse(scenes_text, nullptr, false);
@@ -285,7 +289,7 @@ Status EvaluateClevr(Session& session, const std::string& dir, bool from_rgb, Re
 Status What(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(loaded, LoadedMap(session));
   const FeatureMap& map = *loaded;
-  ELS_ASSIGN_OR_RETURN(what, session.what_model());
+  ELS_ASSIGN_OR_RETURN(what, session.what_model_for(map));
   const std::vector<Proposal> proposals = ProposeBoxes(map);
   const std::optional<long long> n = ParseInt(args.positional()[0]);
   if (!n || *n < 1 || *n > static_cast<long long>(proposals.size()))
@@ -367,7 +371,7 @@ Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& vi
 // count as none given.
 Status EvaluateGrounding(Session& session, const Args& args, const std::string& split, bool gt_boxes, bool flat,
                          Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(what, session.what_model(flat));
+  ELS_ASSIGN_OR_RETURN(what, session.what_model(flat, args.Has("--rgb")));
   ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
   ELS_ASSIGN_OR_RETURN(limit, args.Int("--scenes", 1000000, 1, 1000000));
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, args.Values("--views"), static_cast<int>(limit)));
@@ -466,6 +470,7 @@ void AddGroundCommands(std::vector<Command>& t) {
                {{"--data", "", "DIR", "a dataset with rendered views: trains on DIR/train, tests on DIR/test"},
                 {"--output", "-o", "FILE", "where to write the model (default what.json)"},
                 {"--generator", "", "FILE", "3D: where to write G_A, fitted to the same crops (default what_generator.json)"},
+                {"--rgb", "", "", "train on maps lifted from each view's colour image alone (as load rgb; default output what_rgb.json)"},
                 {"--views", "", "STEM ...", "only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "only the first N scenes of each split"},
                 {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"},

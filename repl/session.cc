@@ -158,8 +158,13 @@ StatusOr<const WhereModel*> Session::where_model(bool flat) {
   return LoadModel(where_models_[flat], flat ? "where2d.json" : "where.json");
 }
 
-StatusOr<const WhatModel*> Session::what_model(bool flat) {
-  return LoadModel(what_models_[flat], flat ? "what2d.json" : "what.json");
+StatusOr<const WhatModel*> Session::what_model(bool flat, bool lifted) {
+  if (flat) return LoadModel(what_models_[1], "what2d.json");
+  return lifted ? LoadModel(what_models_[2], "what_rgb.json") : LoadModel(what_models_[0], "what.json");
+}
+
+StatusOr<const WhatModel*> Session::what_model_for(const FeatureMap& map, bool flat) {
+  return what_model(flat, map.views() > 0 && map.measured_views() == 0);
 }
 
 StatusOr<const WhatGenerator*> Session::what_generator() {

@@ -112,8 +112,11 @@ class Session {
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
   StatusOr<const WhereModel*> where_model(bool flat = false);
   StatusOr<const SizeModel*> size_model(bool flat = false);
-  /// The what detector D_A, from what.json (what2d.json: the 2D baseline's).
-  StatusOr<const WhatModel*> what_model(bool flat = false);
+  /// The what detector D_A, from what.json (what2d.json: the 2D baseline's;
+  /// what_rgb.json: the one for maps lifted from colour alone).
+  StatusOr<const WhatModel*> what_model(bool flat = false, bool lifted = false);
+  /// D_A for `map`: what_rgb.json's if every view of it was lifted ("load rgb").
+  StatusOr<const WhatModel*> what_model_for(const FeatureMap& map, bool flat = false);
   /// The what generator G_A, from what_generator.json.
   StatusOr<const WhatGenerator*> what_generator();
   /// The appearance G_A drew for each object of the last imagined scene
@@ -154,7 +157,7 @@ class Session {
   std::optional<Box> referent_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
-  std::unique_ptr<WhatModel> what_models_[2];
+  std::unique_ptr<WhatModel> what_models_[3];  // 3D, 2D, lifted
   std::unique_ptr<WhatGenerator> what_generator_;
   Imagined imagined_;
   std::unique_ptr<Robot> robot_;

@@ -15,6 +15,7 @@ FeatureMap::FeatureMap(const MapGrid& grid)
 
 void FeatureMap::Clear() {
   views_ = 0;
+  measured_views_ = 0;
   std::fill(surface_.begin(), surface_.end(), 0);
   std::fill(free_.begin(), free_.end(), 0);
   std::fill(rgb_sum_.begin(), rgb_sum_.end(), 0.0f);
@@ -98,6 +99,7 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
     }
   }
   ++views_;
+  measured_views_ += guessed == nullptr;
   return Status::Ok();
 }
 

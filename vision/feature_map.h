@@ -54,6 +54,8 @@ class FeatureMap {
 
   const MapGrid& grid() const { return grid_; }
   int views() const { return views_; }
+  /// Views fused with no guessed pixels (RGB-D, not "load rgb").
+  int measured_views() const { return measured_views_; }
   size_t size() const { return surface_.size(); }
   size_t Index(int x, int y, int z) const { return (static_cast<size_t>(z) * grid_.ny + y) * grid_.nx + x; }
   Eigen::Vector3d Center(int x, int y, int z) const;
@@ -77,7 +79,7 @@ class FeatureMap {
 
  private:
   MapGrid grid_;
-  int views_ = 0;
+  int views_ = 0, measured_views_ = 0;
   std::vector<uint16_t> surface_, free_;
   std::vector<float> rgb_sum_;  // 3 per voxel
 };
