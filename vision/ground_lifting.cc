@@ -235,7 +235,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     if (region_of_root[root] < 0) region_of_root[root] = region_count++;
     label[i] = region_of_root[root];
   }
-  auto add = [&](Region& r, int u, int v) {
+  auto extend = [&](Region& r, int u, int v) {
     ++r.pixels;
     r.u0 = std::min(r.u0, u);
     r.u1 = std::max(r.u1, u);
@@ -246,13 +246,13 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   std::vector<Region> regions(static_cast<size_t>(region_count));
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u)
-      if (label[index(u, v)] >= 0) add(regions[static_cast<size_t>(label[index(u, v)])], u, v);
+      if (label[index(u, v)] >= 0) extend(regions[static_cast<size_t>(label[index(u, v)])], u, v);
   // Region k again, within the rows and columns of `within`.
   auto measure = [&](int k, const Region& within) {
     Region r;
     for (int v = within.v0; v <= within.v1; ++v)
       for (int u = within.u0; u <= within.u1; ++u)
-        if (label[index(u, v)] == k) add(r, u, v);
+        if (label[index(u, v)] == k) extend(r, u, v);
     return r;
   };
 

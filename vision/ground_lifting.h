@@ -1,17 +1,21 @@
 // Lifting one colour image without depth ("load rgb"): the known camera and
 // the ground plane, on which every object rests (z = 0).
 //
-// A pixel whose colour departs from the ground's is an object's (the
-// ground's colour is each row's median: objects cover less than half of a
-// row). A ground pixel's depth is where its ray meets z = 0. Object pixels
-// are split into regions of like colour or chromaticity (highlights join the
-// region they border most), and each region is taken for one object standing
-// on the ground, as wide as its widest row (at most 1.5): an upright
-// cylinder, a sphere, or a cube turned 15, 30 or 45 degrees from the line of
-// sight, whichever silhouette, standing where, best matches the region's
-// top and bottom rows and its widths at three heights (when a nearer object
-// hides its foot, a bottom at least as low). Each pixel gets the depth of
-// that shape's surface along its ray. Rays that meet no ground get no depth.
+// The ground is seeded by the pixels near their row's median colour (objects
+// cover less than half of a row) and grows into neighbours of a like colour
+// and of the ground's chromaticity, so soft shadows and light falling off
+// stay ground; the rest are objects'. A ground pixel's depth is where its
+// ray meets z = 0. Object pixels are split into regions of like colour or
+// chromaticity (highlights join the region they border most), and each
+// region is taken for one object standing on the ground, as wide as its
+// widest row (at most 1.5): an upright cylinder, a sphere, or a cube turned
+// 15, 30 or 45 degrees from the line of sight, whichever silhouette,
+// standing where, best matches the region's top and bottom rows and its
+// widths at three heights (when a nearer object hides its foot, a bottom at
+// least as low). A region that fits badly (touching objects of one colour)
+// is cut where its outline jumps, if its parts fit better. Each pixel gets
+// the depth of its shape's surface along its ray. Rays that meet no ground
+// get no depth.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact).
 // Deterministic; thread-safe.

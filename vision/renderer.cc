@@ -54,7 +54,7 @@ uniform vec3 gains;  // ambient, key, fill
 uniform int graded;
 uniform vec4 grade;  // exposure, saturation, gamma
 uniform vec3 white;
-uniform vec2 light_gradient;  // the lights grow by 1 + dot(xy, gradient) (world, per metre)
+uniform vec2 light_gradient;  // the lights scale by 1 + dot(xy, gradient), 0.5 to 1.5 (world, per metre)
 uniform vec3 shadow;  // the share of the key light a caster takes (0: none), blur and bias in the map's units
 uniform mat4 light_from_world;  // the depth map's coordinates and depth, 0 to 1
 uniform sampler2DShadow shadow_map;

@@ -3,8 +3,10 @@
 // One Renderer owns one OSMesa context (Mesa's llvmpipe; Create() fails if
 // another renderer answers) and draws the ground plane and the objects with
 // shading that tells metal (sharp highlights, reflections) from rubber
-// (matte). One pass yields colour, metric depth along the optical axis and
-// an instance mask. Not thread-safe: use a Renderer from one thread.
+// (matte), and the key light's soft shadows when the style asks for them (a
+// depth map rendered from the light first). One pass yields colour, metric
+// depth along the optical axis and an instance mask. Not thread-safe: use a
+// Renderer from one thread.
 #pragma once
 
 #include <memory>
