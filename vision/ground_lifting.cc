@@ -25,6 +25,7 @@ constexpr double kSplitGain = 2;           // image rows and columns of fit miss
 constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
 constexpr int kMinPart = 4;                 // rows or columns a cut leaves on either side
 constexpr size_t kMaxCuts = 4;              // the largest jumps tried
+constexpr size_t kMaxRegions = 32;          // regions fitted, and cuts made, at most
 
 int Find(std::vector<int>& parent, int i) {
   while (parent[static_cast<size_t>(i)] != i) {
@@ -195,8 +196,15 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // Highlights and reflections make small regions: each joins the region it
   // borders most (smallest first, so that chains of them end in a large one).
   std::vector<int> size(n, 0);
-  for (size_t i = 0; i < n; ++i)
-    if (object[i]) ++size[static_cast<size_t>(Find(parent, static_cast<int>(i)))];
+  std::vector<std::array<int, 4>> bounds(n, {w, -1, h, -1});  // of each root's pixels: u0, u1, v0, v1
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      if (!object[index(u, v)]) continue;
+      const size_t root = static_cast<size_t>(Find(parent, static_cast<int>(index(u, v))));
+      ++size[root];
+      std::array<int, 4>& b = bounds[root];
+      b = {std::min(b[0], u), std::max(b[1], u), std::min(b[2], v), std::max(b[3], v)};
+    }
   std::vector<int> small;
   for (size_t i = 0; i < n; ++i)
     if (object[i] && parent[i] == static_cast<int>(i) && size[i] < kMinRegion) small.push_back(static_cast<int>(i));
@@ -204,8 +212,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   for (int root : small) {
     if (Find(parent, root) != root) continue;
     std::vector<std::pair<int, int>> borders;  // (neighbour root, shared edges)
-    for (int v = 0; v < h; ++v)
-      for (int u = 0; u < w; ++u) {
+    const std::array<int, 4> b = bounds[static_cast<size_t>(root)];
+    for (int v = b[2]; v <= b[3]; ++v)
+      for (int u = b[0]; u <= b[1]; ++u) {
         if (!object[index(u, v)] || Find(parent, static_cast<int>(index(u, v))) != root) continue;
         const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
         for (int k = 0; k < 4; ++k) {
@@ -223,8 +232,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
                                        [](const auto& a, const auto& b) { return a.second < b.second; });
     const int into = best->first;
     const int merged = size[static_cast<size_t>(root)] + size[static_cast<size_t>(into)];
+    const std::array<int, 4> c = bounds[static_cast<size_t>(into)];
     Join(parent, root, into);
-    size[static_cast<size_t>(Find(parent, root))] = merged;
+    const size_t joined = static_cast<size_t>(Find(parent, root));
+    size[joined] = merged;
+    bounds[joined] = {std::min(b[0], c[0]), std::max(b[1], c[1]), std::min(b[2], c[2]), std::max(b[3], c[3])};
   }
   std::vector<int> label(n, -1);
   std::vector<int> region_of_root(n, -1);
@@ -357,9 +369,18 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     if (best.miss >= limit) best.miss = std::numeric_limits<double>::infinity();
     return best;
   };
+  // The kMaxRegions largest regions are fitted (an image of more is not a
+  // CLEVR scene: the others get no depth, and the time stays bounded).
+  std::vector<size_t> largest(regions.size());
+  std::iota(largest.begin(), largest.end(), 0);
+  const size_t fitted = std::min(largest.size(), kMaxRegions);
+  std::partial_sort(largest.begin(), largest.begin() + static_cast<std::ptrdiff_t>(fitted), largest.end(),
+                    [&](size_t a, size_t b) { return regions[a].pixels > regions[b].pixels; });
   std::vector<Fit> fits(regions.size());
-  for (size_t k = 0; k < regions.size(); ++k)
+  for (size_t i = 0; i < fitted; ++i) {
+    const size_t k = largest[i];
     if (regions[k].pixels >= kMinRegion) fits[k] = fit(static_cast<int>(k), regions[k]);
+  }
 
   // Objects of one colour that touch in the image make one region, which one
   // shape fits badly. Such a region is cut where its outline jumps (a row
@@ -367,8 +388,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // does), at the jump whose two parts fit best, if they miss by kSplitGain
   // less than the whole; the parts may be cut again.
   std::vector<int> first(static_cast<size_t>(std::max(w, h))), last(first.size());
-  for (size_t k = 0; k < regions.size(); ++k) {
-    if (regions[k].pixels < 2 * kMinRegion || fits[k].miss < kSplitGain) continue;
+  size_t cuts_left = kMaxRegions;
+  for (size_t k = 0; k < regions.size() && cuts_left > 0; ++k) {
+    if (regions[k].pixels < 2 * kMinRegion || !std::isfinite(fits[k].miss) || fits[k].miss < kSplitGain) continue;
     const Region whole = regions[k];
     const int m = static_cast<int>(regions.size());  // the label of the cut-off part
     struct Cut {
@@ -421,6 +443,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     regions.push_back(measure(m, whole));
     fits[k] = fit(static_cast<int>(k), regions[k]);
     fits.push_back(fit(m, regions.back()));
+    --cuts_left;
     --k;  // and try the first part again
   }
 

@@ -2,6 +2,7 @@
 // Startup to prompt is timed by scripts/bench (a whole process).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "control/placement.h"
@@ -19,6 +20,7 @@
 #include "world/affordance.h"
 #include "world/imagination.h"
 #include "world/intersection.h"
+#include "world/random.h"
 
 namespace els {
 namespace {
@@ -115,6 +117,23 @@ void BM_LiftRgb320(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LiftRgb320)->Unit(benchmark::kMillisecond);
+
+// The worst kind of image for the lifting: 8x8 blocks of random colours (a
+// thousand regions, none like the ground), 320x240.
+void BM_LiftRgb320Blocks(benchmark::State& state) {
+  Frame frame = SixObjectsView320();
+  Rng rng(5);
+  for (int v = 0; v < frame.rgb.height; v += 8)
+    for (int u = 0; u < frame.rgb.width; u += 8) {
+      const int colour[3] = {static_cast<int>(rng.Uniform(0, 256)), static_cast<int>(rng.Uniform(0, 256)),
+                             static_cast<int>(rng.Uniform(0, 256))};
+      for (int y = v; y < std::min(v + 8, frame.rgb.height); ++y)
+        for (int x = u; x < std::min(u + 8, frame.rgb.width); ++x)
+          for (int c = 0; c < 3; ++c) frame.rgb.at(x, y, c) = static_cast<uint8_t>(colour[c]);
+    }
+  for (auto _ : state) benchmark::DoNotOptimize(DepthFromGround(frame.rgb, frame.camera));
+}
+BENCHMARK(BM_LiftRgb320Blocks)->Unit(benchmark::kMillisecond);
 
 void BM_Propose(benchmark::State& state) {
   const Frame frame = SixObjectsView320();
