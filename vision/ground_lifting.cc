@@ -180,9 +180,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     if (d <= kJoinTolerance) return true;
     if (s < 30 || s2 < 30) return false;  // too dark to tell a colour
-    double chroma = 0;
-    for (int c = 0; c < 2; ++c) chroma += std::abs(static_cast<double>(rgb.at(u, v, c)) / s - static_cast<double>(rgb.at(u2, v2, c)) / s2);
-    return chroma <= kChromaTolerance;
+    return std::abs(Share(rgb, u, v, 0) - Share(rgb, u2, v2, 0)) + std::abs(Share(rgb, u, v, 1) - Share(rgb, u2, v2, 1)) <=
+           kChromaTolerance;
   };
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
