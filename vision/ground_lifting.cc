@@ -78,10 +78,16 @@ double WidthAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
   return hi > lo ? hi - lo : 0;
 }
 
-// Channel c's share of r + g + b at (u, v).
-double Share(const ImageRgb8& rgb, int u, int v, int c) {
+// The chromaticity at (u, v): the r and g shares of r + g + b.
+using Chroma = std::array<double, 2>;
+Chroma ChromaAt(const ImageRgb8& rgb, int u, int v) {
   const int sum = rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2);
-  return sum > 0 ? rgb.at(u, v, c) / static_cast<double>(sum) : 1.0 / 3;
+  if (sum == 0) return {1.0 / 3, 1.0 / 3};
+  return {rgb.at(u, v, 0) / static_cast<double>(sum), rgb.at(u, v, 1) / static_cast<double>(sum)};
+}
+
+bool LikeChroma(const Chroma& a, const Chroma& b) {
+  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) <= kChromaTolerance;
 }
 
 struct Region {
@@ -109,7 +115,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   std::vector<uint8_t> object(n, 1);
   std::vector<uint8_t> channel(static_cast<size_t>(w));
   std::vector<double> share(static_cast<size_t>(w));
-  std::vector<std::array<double, 2>> row_chroma(static_cast<size_t>(h));
+  std::vector<Chroma> row_chroma(static_cast<size_t>(h));
   std::vector<int> queue;
   queue.reserve(n);
   for (int v = 0; v < h; ++v) {
@@ -122,7 +128,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     // The ground's chromaticity: the median r and g shares (a median colour
     // leans towards the objects' when the ground's brightness varies).
     for (int c = 0; c < 2; ++c) {
-      for (int u = 0; u < w; ++u) share[static_cast<size_t>(u)] = Share(rgb, u, v, c);
+      for (int u = 0; u < w; ++u) share[static_cast<size_t>(u)] = ChromaAt(rgb, u, v)[static_cast<size_t>(c)];
       std::nth_element(share.begin(), share.begin() + w / 2, share.end());
       row_chroma[static_cast<size_t>(v)][static_cast<size_t>(c)] = share[static_cast<size_t>(w / 2)];
     }
@@ -143,8 +149,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     if (d > kGroundStep) return false;
     if (s < 30) return true;  // too dark to tell a colour
-    const std::array<double, 2>& ground = row_chroma[static_cast<size_t>(v2)];
-    return std::abs(Share(rgb, u2, v2, 0) - ground[0]) + std::abs(Share(rgb, u2, v2, 1) - ground[1]) <= kChromaTolerance;
+    return LikeChroma(ChromaAt(rgb, u2, v2), row_chroma[static_cast<size_t>(v2)]);
   };
   for (size_t next = 0; next < queue.size(); ++next) {
     const int u = queue[next] % w, v = queue[next] / w;
@@ -180,8 +185,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     if (d <= kJoinTolerance) return true;
     if (s < 30 || s2 < 30) return false;  // too dark to tell a colour
-    return std::abs(Share(rgb, u, v, 0) - Share(rgb, u2, v2, 0)) + std::abs(Share(rgb, u, v, 1) - Share(rgb, u2, v2, 1)) <=
-           kChromaTolerance;
+    return LikeChroma(ChromaAt(rgb, u, v), ChromaAt(rgb, u2, v2));
   };
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -252,7 +256,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     r.u1 = std::max(r.u1, u);
     r.v0 = std::min(r.v0, v);
     r.v1 = std::max(r.v1, v);
-    if (v + 1 < h && !object[index(u, v + 1)] && ground_depth(u, v + 1) > 0 && v > r.contact_v) r.contact_v = v;
+    if (v + 1 < h && !object[index(u, v + 1)] && depth.at(u, v + 1) > 0 && v > r.contact_v) r.contact_v = v;  // ground below
   };
   std::vector<Region> regions(static_cast<size_t>(region_count));
   for (int v = 0; v < h; ++v)
