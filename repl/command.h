@@ -95,6 +95,8 @@ StatusOr<bool> FlatFlag(const Args& args);
 inline constexpr FlagSpec kSpaceFlag{"--space", "", "3d|2d", "3d (default), or 2d: the paper's baseline in one reference view"};
 /// The session's feature map, or FailedPrecondition when no view is loaded.
 StatusOr<const FeatureMap*> LoadedMap(Session& session);
+/// The last imagined scene's canvas map; an error before "imagine".
+StatusOr<const FeatureMap*> ImaginedMap(Session& session);
 /// Each view (by ListViews) loaded and fused alone into a map, handed to
 /// `visit`; a progress line labelled `label`; Ctrl-C stops it. `from_rgb`:
 /// the view's depth is not used but lifted from its colour image by the

@@ -8,6 +8,7 @@
 #include "lang/file.h"
 #include "lang/parser.h"
 #include "repl/command.h"
+#include "vision/assignment.h"
 #include "vision/dataset.h"
 #include "vision/detection_eval.h"
 #include "vision/flat_space.h"
@@ -91,31 +92,43 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
-// The imagined objects' appearance (G_A) against the map's proposals.
+// The imagined scene's canvas against the map: each imagined object's crop
+// of the canvas (G_A's appearance, painted) against the proposals' crops of
+// the map, every object a different proposal, at the least total distance.
 Status Compare(Session& session, const Args&, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(canvas, ImaginedMap(session));
   const Session::Imagined& imagined = session.imagined();
-  if (imagined.appearance.empty())
-    return FailedPrecondition("nothing imagined with appearance yet: \"imagine\" a description (G_A needs "
-                              "what_generator.json)");
   ELS_ASSIGN_OR_RETURN(map, LoadedMap(session));
   ELS_ASSIGN_OR_RETURN(generator, session.what_generator());
   const std::vector<Proposal> proposals = ProposeBoxes(*map);
   if (proposals.empty()) return FailedPrecondition("the map has no proposals to compare with");
-  std::vector<Eigen::VectorXf> crops;
-  for (const Proposal& p : proposals) crops.push_back(CropFeatures(*map, p.box));
-  nlohmann::json matches = nlohmann::json::array();
-  for (size_t k = 0; k < imagined.appearance.size(); ++k) {
-    size_t best = 0;
-    double nearest = 1e300;
-    for (size_t j = 0; j < crops.size(); ++j) {
-      const double d = generator->Distance(imagined.phrases[k], imagined.appearance[k], crops[j]);
-      if (d < nearest) nearest = d, best = j;
-    }
-    reply.Line(Format("imagined %zu (\"%s\") looks most like proposal %zu: distance %.2f", k + 1,
-                      imagined.phrases[k].Describe().c_str(), best + 1, nearest));
-    matches.push_back({{"imagined", k + 1}, {"proposal", best + 1}, {"distance", nearest}});
+  Eigen::MatrixXd distance(imagined.boxes.size(), proposals.size());
+  for (size_t j = 0; j < proposals.size(); ++j) {
+    const Eigen::VectorXf seen = CropFeatures(*map, proposals[j].box);
+    for (size_t k = 0; k < imagined.boxes.size(); ++k)
+      distance(k, j) = generator->Distance(imagined.phrases[k], CropFeatures(*canvas, imagined.boxes[k]), seen);
   }
+  const std::vector<int> match = MinCostAssignment(distance);
+  nlohmann::json matches = nlohmann::json::array();
+  double total = 0;
+  int matched = 0;
+  for (size_t k = 0; k < match.size(); ++k) {
+    const std::string phrase = imagined.phrases[k].Describe();
+    if (match[k] < 0) {
+      reply.Line(Format("imagined %zu (\"%s\"): no proposal left (the map has %zu)", k + 1, phrase.c_str(),
+                        proposals.size()));
+      continue;
+    }
+    const double d = distance(k, match[k]);
+    reply.Line(Format("imagined %zu (\"%s\") is proposal %d: distance %.2f", k + 1, phrase.c_str(), match[k] + 1, d));
+    matches.push_back({{"imagined", k + 1}, {"proposal", match[k] + 1}, {"distance", d}});
+    total += d;
+    ++matched;
+  }
+  reply.Line(Format("the imagined scene against the map: mean distance %.2f over %s, each a different proposal",
+                    total / matched, Count(matched, "object").c_str()));
   reply.data()["matches"] = std::move(matches);
+  reply.data()["mean_distance"] = total / matched;
   return Status::Ok();
 }
 
@@ -464,7 +477,7 @@ void AddGroundCommands(std::vector<Command>& t) {
                "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
   t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});
   t.push_back({"compare", "", 0, 0, {},
-               "which proposal of the map each imagined object looks most like (G_A's appearance against the crops)",
+               "match the imagined scene's objects (G_A's appearance painted in its canvas) to distinct proposals of the map, nearest in features",
                Compare});
   t.push_back({"train what", "", 0, 0,
                {{"--data", "", "DIR", "a dataset with rendered views: trains on DIR/train, tests on DIR/test"},

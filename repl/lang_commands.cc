@@ -191,6 +191,7 @@ Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, 
         if (!f.ok()) break;
         appearance.phrases.push_back(tree.objects[i].attributes);
         appearance.appearance.push_back(*f);
+        appearance.boxes.push_back(o.box);
       }
       session.set_imagined(std::move(appearance));
     }

@@ -90,7 +90,12 @@ Status MapClear(Session& session, const Args&, Reply& reply) {
 
 Status MapExport(Session& session, const Args& args, Reply& reply) {
   const std::string& path = args.positional()[0];
-  const FeatureMap& map = session.map();
+  const FeatureMap* canvas = nullptr;
+  if (args.Has("--imagined")) {
+    ELS_ASSIGN_OR_RETURN(painted, ImaginedMap(session));
+    canvas = painted;
+  }
+  const FeatureMap& map = canvas ? *canvas : session.map();
   ELS_RETURN_IF_ERROR(WriteFile(path, map.ToPly()));
   const size_t n = map.Count().occupied;
   reply.Line(Format("wrote %s (%s, coloured)", path.c_str(), Count(n, "point").c_str()));
@@ -175,7 +180,9 @@ void AddMapCommands(std::vector<Command>& t) {
                LoadRgb});
   t.push_back({"map show", "", 0, 0, {}, "the 3D feature map: grid, views fused, occupied/free/unknown voxels", MapShow});
   t.push_back({"map clear", "", 0, 0, {}, "empty the map", MapClear});
-  t.push_back({"map export", "FILE", 1, 1, {}, "write the occupied voxels as coloured points (PLY)", MapExport});
+  t.push_back({"map export", "FILE", 1, 1,
+               {{"--imagined", "", "", "the last imagined scene's canvas (G_A's appearance painted) instead of the map"}},
+               "write the occupied voxels as coloured points (PLY)", MapExport});
   t.push_back({"propose", "", 0, 0,
                {{"--eval", "", "DIR", "instead: AP@0.5 (3D, 2D) of proposals from each view of a dataset split DIR"},
                 {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},

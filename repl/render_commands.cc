@@ -69,10 +69,18 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     views.push_back(view);
   }
   ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "320x240"));
-  const bool of_map = args.Has("--map");
-  if (of_map) ELS_RETURN_IF_ERROR(LoadedMap(session).status());
+  if (args.Has("--map") && args.Has("--imagined")) return args.Error("--map and --imagined: choose one");
+  const FeatureMap* voxels = nullptr;  // drawn instead of the scene
+  if (args.Has("--map")) {
+    ELS_ASSIGN_OR_RETURN(loaded, LoadedMap(session));
+    voxels = loaded;
+  } else if (args.Has("--imagined")) {
+    ELS_ASSIGN_OR_RETURN(canvas, ImaginedMap(session));
+    voxels = canvas;
+  }
+  const bool of_map = voxels != nullptr;
   const double aspect = static_cast<double>(size.first) / size.second;
-  const Framing framing = of_map ? FrameMap(session.map(), aspect) : FrameScene(session.scene(), aspect);
+  const Framing framing = of_map ? FrameMap(*voxels, aspect) : FrameScene(session.scene(), aspect);
   Renderer* renderer = nullptr;
   if (!of_map) {
     ELS_ASSIGN_OR_RETURN(created, session.renderer());
@@ -85,7 +93,7 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     if (Session::interrupted()) return Interrupted();
     const Camera camera = CameraForView(view, framing.target, framing.distance_m, size.first, size.second);
     if (of_map) {
-      tiles.push_back(RenderMap(session.map(), camera));
+      tiles.push_back(RenderMap(*voxels, camera));
     } else {
       ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
       tiles.push_back(frame.rgb);
@@ -124,7 +132,8 @@ void AddRenderCommands(std::vector<Command>& t) {
   t.push_back({"snapshot", "FILE", 1, 1,
                {{"--views", "", "AZ,EL ...", "views to show (default 0,30 90,30 180,30 270,30)"},
                 {"--size", "", "WxH", "size of each view (default 320x240)"},
-                {"--map", "", "", "show the 3D feature map's occupied voxels instead of the scene"}},
+                {"--map", "", "", "show the 3D feature map's occupied voxels instead of the scene"},
+                {"--imagined", "", "", "show the last imagined scene's canvas: G_A's appearance painted into voxels"}},
                "write one PNG with several labelled views of the scene (or of the map), the last grounded box in green",
                Snapshot});
 }

@@ -171,6 +171,33 @@ StatusOr<const WhatGenerator*> Session::what_generator() {
   return LoadModel(what_generator_, "what_generator.json");
 }
 
+void Session::set_imagined(Imagined imagined) {
+  imagined_ = std::move(imagined);
+  imagined_map_.reset();
+}
+
+const FeatureMap& Session::imagined_map() {
+  if (!imagined_map_) {
+    // A grid of the perceived map's voxels around the boxes' crops.
+    MapGrid grid;
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
+    for (const Box& b : imagined_.boxes) {
+      const Eigen::Vector3d reach(1.1 * b.half_extents.head<2>().norm(), 1.1 * b.half_extents.head<2>().norm(),
+                                  1.1 * b.half_extents.z());
+      low = low.cwiseMin(b.center - reach);
+      high = high.cwiseMax(b.center + reach);
+    }
+    low.z() = std::min(low.z(), 0.0);
+    grid.min_corner = (low / grid.voxel_m).array().floor() * grid.voxel_m;
+    const Eigen::Vector3i n = ((high - grid.min_corner) / grid.voxel_m).array().ceil().cast<int>() + 1;
+    grid.nx = n.x(), grid.ny = n.y(), grid.nz = n.z();
+    imagined_map_ = std::make_unique<FeatureMap>(grid);
+    for (size_t k = 0; k < imagined_.appearance.size(); ++k)
+      PaintCrop(imagined_.appearance[k], imagined_.boxes[k], *imagined_map_);
+  }
+  return *imagined_map_;
+}
+
 StatusOr<const SizeModel*> Session::size_model(bool flat) {
   return LoadModel(size_models_[flat], flat ? "size2d.json" : "size.json");
 }

@@ -119,14 +119,18 @@ class Session {
   StatusOr<const WhatModel*> what_model_for(const FeatureMap& map, bool flat = false);
   /// The what generator G_A, from what_generator.json.
   StatusOr<const WhatGenerator*> what_generator();
-  /// The appearance G_A drew for each object of the last imagined scene
-  /// (with the phrase that described it), for "compare".
+  /// The appearance G_A drew for each object of the last imagined scene,
+  /// with the phrase that described it and its box, for "compare".
   struct Imagined {
     std::vector<Attributes> phrases;
     std::vector<Eigen::VectorXf> appearance;
+    std::vector<Box> boxes;
   };
   const Imagined& imagined() const { return imagined_; }
-  void set_imagined(Imagined imagined) { imagined_ = std::move(imagined); }
+  void set_imagined(Imagined imagined);
+  /// The last imagined scene's canvas as a feature map: each appearance
+  /// painted at its box (PaintCrop). Built on first call after "imagine".
+  const FeatureMap& imagined_map();
   /// The arm's URDF (world/robots/iiwa7.urdf, or $ELS_ROBOT) and its chain,
   /// read on first call.
   StatusOr<const Robot*> robot();
@@ -160,6 +164,7 @@ class Session {
   std::unique_ptr<WhatModel> what_models_[3];  // 3D, 2D, lifted
   std::unique_ptr<WhatGenerator> what_generator_;
   Imagined imagined_;
+  std::unique_ptr<FeatureMap> imagined_map_;
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<KinematicChain> chain_;
   std::unique_ptr<ArmWorld> arm_world_;

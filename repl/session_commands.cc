@@ -129,6 +129,13 @@ StatusOr<const FeatureMap*> LoadedMap(Session& session) {
   return &session.map();
 }
 
+StatusOr<const FeatureMap*> ImaginedMap(Session& session) {
+  if (session.imagined().appearance.empty())
+    return FailedPrecondition("nothing imagined with appearance yet: \"imagine\" a description (G_A needs "
+                              "what_generator.json)");
+  return &session.imagined_map();
+}
+
 Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label, bool from_rgb,
                     const std::function<Status(const LoadedView&, const FeatureMap&)>& visit) {
   FeatureMap map;

@@ -24,7 +24,7 @@ target_compile_definitions(world_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
-  vision/camera_test.cc vision/clevr_public_test.cc vision/dataset_test.cc vision/feature_map_test.cc
+  vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/dataset_test.cc vision/feature_map_test.cc
   vision/flat_space_test.cc vision/grounding_test.cc vision/what_generator_test.cc
   vision/image_io_test.cc
   vision/renderer_test.cc

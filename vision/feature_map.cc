@@ -42,6 +42,12 @@ void FeatureMap::Forget(const Box& box) {
       }
 }
 
+void FeatureMap::Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour) {
+  surface_[i] = static_cast<uint16_t>(std::clamp(surface, 0, 65535));
+  free_[i] = static_cast<uint16_t>(std::clamp(free, 0, 65535));
+  for (int k = 0; k < 3; ++k) rgb_sum_[3 * i + k] = surface_[i] * colour[k];
+}
+
 Eigen::Vector3d FeatureMap::Center(int x, int y, int z) const {
   return grid_.min_corner + grid_.voxel_m * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
 }

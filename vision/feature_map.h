@@ -51,6 +51,9 @@ class FeatureMap {
   /// Forgets what the views said of the voxels whose centres lie in `box`
   /// (a robot cuts its own gripper and what it holds out of its view).
   void Forget(const Box& box);
+  /// Sets voxel i's evidence outright: weighted surface and free counts
+  /// and its colour (an imagined canvas is painted, not fused).
+  void Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour);
 
   const MapGrid& grid() const { return grid_; }
   int views() const { return views_; }

@@ -194,6 +194,49 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
   return f;
 }
 
+void PaintCrop(const Eigen::VectorXf& features, const Box& box, FeatureMap& map) {
+  const MapGrid& g = map.grid();
+  const float* colour = features.data() + 2 * kCells;
+  // The mean colour back from its hue, saturation and value.
+  const double hue = std::atan2(colour[3], colour[2]) * 3 / std::numbers::pi;  // in sixths of a turn
+  const double sat = std::clamp<double>(colour[4], 0, 1), value = std::clamp<double>(colour[5], 0, 1);
+  auto channel = [&](double n) {
+    const double k = std::fmod(n + hue + 6, 6);
+    return value - value * sat * std::clamp(std::min(k, 4 - k), 0.0, 1.0);
+  };
+  const Eigen::Vector3f mean(static_cast<float>(channel(5)), static_cast<float>(channel(3)),
+                             static_cast<float>(channel(1)));
+  const float brightness = mean.mean();
+  const float swing = brightness > 1e-3f ? std::clamp(colour[7] / brightness, 0.0f, 1.0f) : 0.0f;
+  const Eigen::Vector3d ax = box.AxisX(), ay = box.AxisY();
+  const Eigen::Vector3d half = box.half_extents * 1.1;  // the crop's cells, as CropFeatures lays them
+  const double reach = half.head<2>().norm();
+  auto index = [&](double v, double lo, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - lo) / g.voxel_m)), 0, n - 1);
+  };
+  const Eigen::Vector3d& c = box.center;
+  for (int z = index(c.z() - half.z(), g.min_corner.z(), g.nz); z <= index(c.z() + half.z(), g.min_corner.z(), g.nz); ++z)
+    for (int y = index(c.y() - reach, g.min_corner.y(), g.ny); y <= index(c.y() + reach, g.min_corner.y(), g.ny); ++y)
+      for (int x = index(c.x() - reach, g.min_corner.x(), g.nx); x <= index(c.x() + reach, g.min_corner.x(), g.nx); ++x) {
+        const Eigen::Vector3d d = map.Center(x, y, z) - c;
+        int cell[3];
+        const double q[3] = {d.dot(ax) / half.x(), d.dot(ay) / half.y(), d.z() / half.z()};
+        bool inside = true;
+        for (int a = 0; a < 3; ++a) {
+          inside = inside && std::abs(q[a]) <= 1;
+          cell[a] = std::clamp(static_cast<int>(std::floor((q[a] + 1) / 2 * kCropCells)), 0, kCropCells - 1);
+        }
+        if (!inside) continue;
+        const int at = (cell[2] * kCropCells + cell[1]) * kCropCells + cell[0];
+        // The cell's likeliest state: occupied, seen free or unknown.
+        const float occupied = features[at], free = features[kCells + at], unknown = 1 - occupied - free;
+        const bool is_occupied = occupied >= free && occupied >= unknown, is_free = !is_occupied && free >= unknown;
+        const float shade = 1 + ((x + y + z) % 2 ? swing : -swing);
+        map.Paint(map.Index(x, y, z), is_occupied ? FeatureMap::kMeasured : 0, is_free ? FeatureMap::kMeasured : 0,
+                  (mean * shade).cwiseMin(1.0f));
+      }
+}
+
 Eigen::VectorXf ImageCropFeatures(const ImageRgb8& image, const Box& rect) {
   Eigen::VectorXf f = Eigen::VectorXf::Zero(kFeatures);
   const int u0 = std::clamp(static_cast<int>(rect.center.x() - rect.half_extents.x()), 0, image.width - 1);

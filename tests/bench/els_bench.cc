@@ -240,6 +240,22 @@ void BM_Imagine4(benchmark::State& state) {
 }
 BENCHMARK(BM_Imagine4)->Unit(benchmark::kMillisecond);
 
+// A typed description imagined and compared with one loaded 320x240 view:
+// imagining, G_A's draws, painting the canvas, proposals, the crops of both
+// maps, the assignment, the reply (shipped models).
+void BM_SessionImagineCompare(benchmark::State& state) {
+  const std::string dir = std::filesystem::temp_directory_path() / "els_bench_compare";
+  std::filesystem::create_directories(dir);
+  Session session(SessionOptions{});
+  const std::string imagine = std::string("imagine ") + kFourObjects;
+  for (const std::string& line : {imagine, "render --view 30,40 --size 320x240 -o " + dir + "/v",
+                                  "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json"})
+    if (!session.Run(line).ok()) state.SkipWithError(("failed: " + line).c_str());
+  for (auto _ : state) benchmark::DoNotOptimize(session.Run(imagine + "; compare"));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_SessionImagineCompare)->Unit(benchmark::kMillisecond);
+
 // afford on 4 objects: an affordable description, and an impossible one
 // (200 canvases, then the search for a minimal conflict).
 void BM_Afford4(benchmark::State& state) {

@@ -3,9 +3,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <thread>
+
+#include "world/random.h"
 
 namespace els {
 namespace {
@@ -78,6 +84,60 @@ TEST(SessionTest, SameSeedSameOutput) {
   ASSERT_TRUE(a.session.Run("set seed 9; scene generate; scene show").ok());
   ASSERT_TRUE(b.session.Run("set seed 9; scene generate; scene show").ok());
   EXPECT_EQ(a.out, b.out);
+}
+
+// An imagined scene, rendered and loaded, is compared with its own map: each
+// imagined object should be matched by appearance alone (G_A's draw painted
+// in the canvas, against the proposals' crops) to the proposal at its own
+// place. Some objects have none (hidden, or a proposal off by more than
+// 0.35 m); of those that do, at least 85% (27 of 29 measured) must be matched to it.
+TEST(SessionTest, CompareMatchesAnImaginedSceneToItsOwnRender) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "els_compare_test").string();
+  std::filesystem::create_directories(dir);
+  const char* colours[] = {"red", "blue", "green", "yellow", "purple", "cyan", "gray", "brown"};
+  const char* shapes[] = {"cube", "sphere", "cylinder"};
+  const char* relations[] = {"left of", "right of", "behind", "in front of"};
+  Rng rng(11);
+  int own = 0, matched = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    std::vector<std::string> objects;
+    const int n = 2 + trial % 3;
+    while (static_cast<int>(objects.size()) < n) {
+      const std::string o = std::string(colours[rng.Index(8)]) + " " + shapes[rng.Index(3)];
+      if (std::find(objects.begin(), objects.end(), o) == objects.end()) objects.push_back(o);
+    }
+    std::string text;
+    for (int i = 1; i < n; ++i)
+      text += std::string(i > 1 ? ", " : "") + "a " + objects[i] + " is " + relations[rng.Index(4)] +
+              (i > 1 ? " the " : " a ") + objects[rng.Index(i)];
+    Captured c(true);
+    const std::string prefix = dir + "/v";
+    ASSERT_TRUE(c.session
+                    .Run("set seed " + std::to_string(trial) + "; imagine " + text + "; render -o " + prefix +
+                         " --view " + std::to_string(70 * trial % 360) + ",40; load rgbd " + prefix + "_rgb.png " +
+                         prefix + "_depth.png " + prefix + "_camera.json; propose; compare")
+                    .ok())
+        << text;
+    ASSERT_EQ(c.out.size(), 6u);
+    const nlohmann::json scene = nlohmann::json::parse(c.out[1])["scene"],
+                         proposals = nlohmann::json::parse(c.out[4])["proposals"],
+                         matches = nlohmann::json::parse(c.out[5])["matches"];
+    auto near = [](const nlohmann::json& a, const nlohmann::json& b) {
+      return std::hypot(a[0].get<double>() - b[0].get<double>(), a[1].get<double>() - b[1].get<double>()) < 0.35;
+    };
+    for (const nlohmann::json& m : matches) {
+      const nlohmann::json& centre = scene[m["imagined"].get<int>() - 1]["center"];
+      if (std::none_of(proposals.begin(), proposals.end(),
+                       [&](const nlohmann::json& p) { return near(centre, p["box"]["center"]); }))
+        continue;
+      ++own;
+      matched += near(centre, proposals[m["proposal"].get<int>() - 1]["box"]["center"]);
+    }
+  }
+  std::filesystem::remove_all(dir);
+  std::printf("compare: %d of %d imagined objects with a proposal of their own matched to it\n", matched, own);
+  EXPECT_GE(own, 20);
+  EXPECT_GE(matched, 0.85 * own);
 }
 
 TEST(SessionTest, IncompleteInputAsksForMore) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "lang/file.h"
@@ -50,6 +52,58 @@ TEST(WhatGeneratorTest, DrawsOfAPhraseReadAsThatPhraseToD_A) {
     }
     EXPECT_GE(right, 43) << phrase.Describe();
     EXPECT_LE(wrong_colour, 5) << phrase.Describe();
+  }
+}
+
+// Painted into a map at a box as tall as it drew, a draw crops back to what
+// D_A reads as the phrase (43 of 50, and within 2 of as often as the draw
+// itself), to each cell's likeliest state (but where the cell's centre
+// falls in a voxel centred in the next cell) and to the hue, saturation
+// and value it drew.
+TEST(WhatGeneratorTest, PaintedDrawsCropBackToThePhrase) {
+  const Shipped m;
+  Rng rng(3);
+  MapGrid grid;
+  grid.min_corner = {-1, -1, 0};
+  grid.nx = grid.ny = 40;
+  grid.nz = 32;
+  FeatureMap map(grid);
+  constexpr int kCells = kCropCellFeatures / 2, kColour = kCropCellFeatures;
+  for (const Attributes& phrase : {Phrase("cube", "red"), Phrase("sphere", "blue", "large"),
+                                   Phrase("cylinder", "purple", "small"), Phrase("bowl", "green"),
+                                   Phrase("cube", "yellow", "", "metal")}) {
+    int painted = 0, drawn = 0, cells_differ = 0;
+    double colour_error = 0;
+    auto reads = [&](const Eigen::VectorXf& f) {
+      bool all = true;
+      for (const std::string* w : {&phrase.shape, &phrase.color, &phrase.size})
+        if (!w->empty()) all = all && m.what.WordProbability(*w, f).value() > 0.5;
+      return all;
+    };
+    for (int k = 0; k < 50; ++k) {
+      const Eigen::VectorXf f = m.generator.Sample(phrase, rng).value();
+      const double h = std::clamp<double>(f[kCropFeatures - 2], 0.2, 0.9);
+      const Box box{{0.1, -0.05, h}, {h, h, h}, 0.3};
+      map.Clear();
+      PaintCrop(f, box, map);
+      const Eigen::VectorXf back = CropFeatures(map, box);
+      painted += reads(back);
+      drawn += reads(f);
+      for (int c = 0; c < kCells; ++c) {
+        const float occupied = f[c], free = f[kCells + c], unknown = 1 - occupied - free;
+        const bool is_occupied = occupied >= free && occupied >= unknown;
+        cells_differ += (back[c] == 1) != is_occupied;
+      }
+      const double hue = std::remainder(std::atan2(back[kColour + 3], back[kColour + 2]) -
+                                            std::atan2(f[kColour + 3], f[kColour + 2]), 2 * M_PI);
+      for (double e : {hue, static_cast<double>(back[kColour + 4] - std::clamp(f[kColour + 4], 0.0f, 1.0f)),
+                       static_cast<double>(back[kColour + 5] - std::clamp(f[kColour + 5], 0.0f, 1.0f))})
+        colour_error = std::max(colour_error, std::abs(e));
+    }
+    EXPECT_GE(painted, 43) << phrase.Describe();
+    EXPECT_GE(painted, drawn - 2) << phrase.Describe();
+    EXPECT_LT(cells_differ, 50 * kCells / 20) << phrase.Describe();
+    EXPECT_LT(colour_error, 0.05) << phrase.Describe();
   }
 }
 
