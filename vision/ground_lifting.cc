@@ -14,12 +14,14 @@ namespace els {
 namespace {
 
 constexpr double kMaxSize = 1.5;            // no CLEVR object is wider or taller
-constexpr double kMinSize = 0.3;
+constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two: a small and a large object's width and height
 constexpr int kGroundColourTolerance = 28;  // from the row's median, summed over the channels (0..765)
 constexpr int kGroundStep = 9;              // the ground grows into neighbours at most this different (0..765)
 constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
 constexpr double kChromaTolerance = 0.05;   // or their r, g shares of r + g + b differ by at most this
 constexpr double kWidthWeight = 0.5;        // of a pixel of width misfit, against one of the top or bottom row
+constexpr double kHiddenExcess = 0.25;      // of a pixel a silhouette is wider than a region hidden at its side
+constexpr double kHiddenSide = 0.2;         // share of a region's rows that end at another region: hidden there
 constexpr int kMinRegion = 40;              // pixels; smaller regions join the neighbour they border most
 constexpr double kSplitGain = 2;           // image rows and columns of fit misses a cut must save
 constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
@@ -339,7 +341,18 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     std::fill(row_width.begin(), row_width.end(), 0);
     for (int v = r.v0; v <= r.v1; ++v)
       for (int u = r.u0; u <= r.u1; ++u) row_width[static_cast<size_t>(v)] += label[index(u, v)] == k;
-    const int width_px = *std::max_element(row_width.begin(), row_width.end());
+    // A nearer object may hide a side: then the silhouette may be wider than the region.
+    int side_blocked = 0;  // rows whose left or right end borders another region
+    for (int v = r.v0; v <= r.v1; ++v) {
+      int a = r.u0, b = r.u1;
+      while (a <= r.u1 && label[index(a, v)] != k) ++a;
+      while (b >= r.u0 && label[index(b, v)] != k) --b;
+      if (a > b) continue;
+      const bool left = a > 0 && label[index(a - 1, v)] >= 0 && label[index(a - 1, v)] != k;
+      const bool right = b + 1 < w && label[index(b + 1, v)] >= 0 && label[index(b + 1, v)] != k;
+      side_blocked += left || right;
+    }
+    const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
     const double mid_u = 0.5 * (r.u0 + r.u1);
     const bool foot_seen = r.contact_v >= r.v1 - 2;
     for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
@@ -348,26 +361,20 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const Eigen::Vector3d g = ray(mid_u, v);
       if (g.z() >= -1e-9) continue;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
-      const double distance = (foot - origin).dot(R.col(2));
-      for (int kind = kCylinder; kind < kKinds; ++kind) {
-        // The width whose silhouette is as wide as the region (perspective
-        // makes that a little nonlinear: two refinements).
-        double s = std::clamp(width_px * distance / camera.fx, kMinSize, kMaxSize);
-        Extent e = silhouette(kind, foot, s);
-        for (int refine = 0; refine < 2 && e.right > e.left; ++refine) {
-          s = std::clamp(s * width_px / (e.right - e.left), kMinSize, kMaxSize);
-          e = silhouette(kind, foot, s);
+      for (int kind = kCylinder; kind < kKinds; ++kind)
+        for (double size : kSizes) {
+          const Extent e = silhouette(kind, foot, size);
+          double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
+          if (miss >= best.miss) continue;
+          // And its width at a quarter, half and three quarters of its height.
+          ConvexHull(projected, hull);
+          for (double f : {0.25, 0.5, 0.75}) {
+            const int row = r.v0 + static_cast<int>(f * (r.v1 - r.v0));
+            const double excess = WidthAtRow(hull, row + 0.5) - row_width[static_cast<size_t>(row)];
+            miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
+          }
+          if (miss < best.miss) best = {miss, kind, size, foot};
         }
-        double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
-        if (miss >= best.miss) continue;
-        // And its width at a quarter, half and three quarters of its height.
-        ConvexHull(projected, hull);
-        for (double f : {0.25, 0.5, 0.75}) {
-          const int row = r.v0 + static_cast<int>(f * (r.v1 - r.v0));
-          miss += kWidthWeight * std::abs(WidthAtRow(hull, row + 0.5) - row_width[static_cast<size_t>(row)]);
-        }
-        if (miss < best.miss) best = {miss, kind, s, foot};
-      }
     }
     if (best.miss >= limit) best.miss = std::numeric_limits<double>::infinity();
     return best;

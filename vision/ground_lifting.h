@@ -7,12 +7,13 @@
 // stay ground; the rest are objects'. A ground pixel's depth is where its
 // ray meets z = 0. Object pixels are split into regions of like colour or
 // chromaticity (highlights join the region they border most), and each
-// region is taken for one object standing on the ground, as wide as its
-// widest row (at most 1.5): an upright cylinder, a sphere, or a cube turned
-// 15, 30 or 45 degrees from the line of sight, whichever silhouette,
-// standing where, best matches the region's top and bottom rows and its
-// widths at three heights (when a nearer object hides its foot, a bottom at
-// least as low). A region that fits badly (touching objects of one colour)
+// region is taken for one object standing on the ground, of one of CLEVR's
+// two sizes (as wide as tall: 0.7 or 1.4): an upright cylinder, a sphere, or
+// a cube turned 15, 30 or 45 degrees from the line of sight, whichever
+// silhouette, standing where, best matches the region's top and bottom rows
+// and its widths at three heights (when a nearer object hides its foot, a
+// bottom at least as low; when another region borders a fifth of its rows'
+// ends, so may hide a side, wider costs a quarter of narrower). A region that fits badly (touching objects of one colour)
 // is cut where its outline jumps, if its parts fit better. Each pixel gets
 // the depth of its shape's surface along its ray. Rays that meet no ground
 // get no depth.

@@ -193,6 +193,23 @@ TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
   }
 }
 
+// An object whose foot and one side a nearer one hides is still lifted to
+// where it stands: its size is one of CLEVR's two, so its top row places it,
+// and a silhouette wider than the region it shows costs little.
+TEST(GroundLiftingTest, AnObjectHalfHiddenByANearerOneIsPlaced) {
+  for (double x : {1.0, -1.0}) {
+    Scene scene;
+    scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
+    scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 0.8, 0.3));
+    const Frame frame = View(scene, 0, 30);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    double best = 0;
+    for (const Proposal& p : ProposeBoxes(map)) best = std::max(best, Iou3d(p.box, scene.object(1).box));
+    EXPECT_GT(best, 0.5) << "the red cube at x " << x;
+  }
+}
+
 TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
