@@ -13,7 +13,6 @@
 namespace els {
 namespace {
 
-constexpr double kMaxSize = 1.5;            // no CLEVR object is wider or taller
 constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two: a small and a large object's width and height
 constexpr int kGroundColourTolerance = 28;  // from the row's median, summed over the channels (0..765)
 constexpr int kGroundStep = 9;              // the ground grows into neighbours at most this different (0..765)
@@ -502,12 +501,6 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             const double top = (size - o.z()) / d.z();
             if ((o + top * d).head<2>().norm() <= radius) t = top;
           }
-        }
-        if (t < 0) {  // outside the shape: on the upright plane through its axis, facing the camera
-          const Eigen::Vector3d facing = Eigen::Vector3d(o.x(), o.y(), 0).normalized();
-          const double along = facing.dot(d);
-          if (along < -1e-9) t = -facing.dot(o) / along;
-          if (t > 0 && (o.z() + t * d.z() < 0 || o.z() + t * d.z() > kMaxSize)) t = -1;
         }
         if (t > 0) depth.at(u, v) = static_cast<float>(t);
       }

@@ -13,10 +13,12 @@
 // silhouette, standing where, best matches the region's top and bottom rows
 // and its widths at three heights (when a nearer object hides its foot, a
 // bottom at least as low; when another region borders a fifth of its rows'
-// ends, so may hide a side, wider costs a quarter of narrower). A region that fits badly (touching objects of one colour)
-// is cut where its outline jumps, if its parts fit better. Each pixel gets
-// the depth of its shape's surface along its ray. Rays that meet no ground
-// get no depth.
+// ends, so may hide a side, wider costs a quarter of narrower). A region
+// that fits badly (touching objects of one colour) is cut where its outline
+// jumps, if its parts fit better. Each pixel gets
+// the depth of its shape's surface along its ray; one whose ray misses the
+// shape (a shadow or a neighbour taken into the region) gets none, nor do
+// rays that meet no ground.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact).
 // Deterministic; thread-safe.
