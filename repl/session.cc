@@ -1,5 +1,6 @@
 #include "repl/session.h"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 
@@ -178,7 +179,8 @@ void Session::set_imagined(Imagined imagined) {
 
 const FeatureMap& Session::imagined_map() {
   if (!imagined_map_) {
-    // A grid of the perceived map's voxels around the boxes' crops.
+    // A grid of the perceived map's voxels around the boxes' crops, at most
+    // 16 x 16 x 3 m (a long chain of relations may reach further: cut off).
     MapGrid grid;
     Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
     for (const Box& b : imagined_.boxes) {
@@ -190,7 +192,7 @@ const FeatureMap& Session::imagined_map() {
     low.z() = std::min(low.z(), 0.0);
     grid.min_corner = (low / grid.voxel_m).array().floor() * grid.voxel_m;
     const Eigen::Vector3i n = ((high - grid.min_corner) / grid.voxel_m).array().ceil().cast<int>() + 1;
-    grid.nx = n.x(), grid.ny = n.y(), grid.nz = n.z();
+    grid.nx = std::min(n.x(), 320), grid.ny = std::min(n.y(), 320), grid.nz = std::min(n.z(), 60);
     imagined_map_ = std::make_unique<FeatureMap>(grid);
     for (size_t k = 0; k < imagined_.appearance.size(); ++k)
       PaintCrop(imagined_.appearance[k], imagined_.boxes[k], *imagined_map_);
