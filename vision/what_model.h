@@ -46,10 +46,10 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box);
 
 /// Paints crop features (an appearance G_A drew) into the voxels of `box`
 /// in `map`, so that CropFeatures reads them back: each voxel takes its
-/// cell's occupied and seen-free values as evidence (out of
-/// FeatureMap::kMeasured), an occupied one the mean colour's hue,
-/// saturation and value, lightened and darkened in a checkerboard to the
-/// brightness spread. Highlights and glints are not painted.
+/// cell's likeliest state (occupied, seen free or unknown, as one
+/// measurement), an occupied one the mean colour's hue, saturation and
+/// value, lightened and darkened in a checkerboard to the brightness
+/// spread. Highlights and glints are not painted.
 void PaintCrop(const Eigen::VectorXf& features, const Box& box, FeatureMap& map);
 
 /// The 2D baseline's features of an image rectangle (a flat box in pixels,
