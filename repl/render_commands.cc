@@ -98,7 +98,8 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
       ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
       tiles.push_back(frame.rgb);
     }
-    if (session.referent()) DrawBox(tiles.back(), *session.referent(), camera, {40, 255, 40});
+    // The grounded box is in the loaded cameras' world, not the imagined canvas.
+    if (session.referent() && !args.Has("--imagined")) DrawBox(tiles.back(), *session.referent(), camera, {40, 255, 40});
     labels.push_back(Format("az %g el %g", view.azimuth_deg, view.elevation_deg));
   }
   ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, labels));

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "vision/image_io.h"
 #include "world/random.h"
 
 namespace els {
@@ -138,6 +139,31 @@ TEST(SessionTest, CompareMatchesAnImaginedSceneToItsOwnRender) {
   std::printf("compare: %d of %d imagined objects with a proposal of their own matched to it\n", matched, own);
   EXPECT_GE(own, 20);
   EXPECT_GE(matched, 0.85 * own);
+}
+
+// The grounded box belongs to the loaded cameras' world: "snapshot --map"
+// draws it, "snapshot --imagined" (another world, the canvas) does not.
+TEST(SessionTest, TheImaginedCanvasIsDrawnWithoutTheGroundedBox) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "els_canvas_test").string();
+  std::filesystem::create_directories(dir);
+  Captured c;
+  ASSERT_TRUE(c.session
+                  .Run("scene generate --seed 7; render -o " + dir + "/v; load rgbd " + dir + "/v_rgb.png " + dir +
+                       "/v_depth.png " + dir + "/v_camera.json; ground the purple cube right of the gray cube; "
+                       "imagine a red cube is left of a blue sphere; snapshot " + dir + "/map.png --map; snapshot " +
+                       dir + "/canvas.png --imagined")
+                  .ok());
+  auto green = [](const std::string& path) {
+    const ImageRgb8 image = ReadRgbPng(path).value();
+    int n = 0;
+    for (int v = 0; v < image.height; ++v)
+      for (int u = 0; u < image.width; ++u)
+        n += image.at(u, v, 0) == 40 && image.at(u, v, 1) == 255 && image.at(u, v, 2) == 40;
+    return n;
+  };
+  EXPECT_GT(green(dir + "/map.png"), 100);
+  EXPECT_EQ(green(dir + "/canvas.png"), 0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SessionTest, IncompleteInputAsksForMore) {
