@@ -102,11 +102,12 @@ Status Compare(Session& session, const Args&, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(generator, session.what_generator());
   const std::vector<Proposal> proposals = ProposeBoxes(*map);
   if (proposals.empty()) return FailedPrecondition("the map has no proposals to compare with");
-  Eigen::MatrixXd distance(imagined.boxes.size(), proposals.size());
+  std::vector<Eigen::VectorXf> drawn;
+  for (const Box& box : imagined.boxes) drawn.push_back(CropFeatures(*canvas, box));
+  Eigen::MatrixXd distance(drawn.size(), proposals.size());
   for (size_t j = 0; j < proposals.size(); ++j) {
     const Eigen::VectorXf seen = CropFeatures(*map, proposals[j].box);
-    for (size_t k = 0; k < imagined.boxes.size(); ++k)
-      distance(k, j) = generator->Distance(imagined.phrases[k], CropFeatures(*canvas, imagined.boxes[k]), seen);
+    for (size_t k = 0; k < drawn.size(); ++k) distance(k, j) = generator->Distance(imagined.phrases[k], drawn[k], seen);
   }
   const std::vector<int> match = MinCostAssignment(distance);
   nlohmann::json matches = nlohmann::json::array();
