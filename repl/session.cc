@@ -184,8 +184,8 @@ const FeatureMap& Session::imagined_map() {
     MapGrid grid;
     Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
     for (const Box& b : imagined_.boxes) {
-      const Eigen::Vector3d reach(1.1 * b.half_extents.head<2>().norm(), 1.1 * b.half_extents.head<2>().norm(),
-                                  1.1 * b.half_extents.z());
+      const double across = b.half_extents.head<2>().norm();
+      const Eigen::Vector3d reach = 1.1 * Eigen::Vector3d(across, across, b.half_extents.z());
       low = low.cwiseMin(b.center - reach);
       high = high.cwiseMax(b.center + reach);
     }

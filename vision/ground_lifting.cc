@@ -337,19 +337,22 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
     Fit best;
     best.miss = limit;
-    std::fill(row_width.begin(), row_width.end(), 0);
-    for (int v = r.v0; v <= r.v1; ++v)
-      for (int u = r.u0; u <= r.u1; ++u) row_width[static_cast<size_t>(v)] += label[index(u, v)] == k;
-    // A nearer object may hide a side: then the silhouette may be wider than the region.
-    int side_blocked = 0;  // rows whose left or right end borders another region
+    // Each row's width; and, as a nearer object may hide a side (then the
+    // silhouette may be wider than the region), the rows whose left or right
+    // end borders another region.
+    int side_blocked = 0;
     for (int v = r.v0; v <= r.v1; ++v) {
-      int a = r.u0, b = r.u1;
-      while (a <= r.u1 && label[index(a, v)] != k) ++a;
-      while (b >= r.u0 && label[index(b, v)] != k) --b;
-      if (a > b) continue;
-      const bool left = a > 0 && label[index(a - 1, v)] >= 0 && label[index(a - 1, v)] != k;
-      const bool right = b + 1 < w && label[index(b + 1, v)] >= 0 && label[index(b + 1, v)] != k;
-      side_blocked += left || right;
+      int count = 0, a = -1, b = -1;
+      for (int u = r.u0; u <= r.u1; ++u)
+        if (label[index(u, v)] == k) {
+          ++count;
+          if (a < 0) a = u;
+          b = u;
+        }
+      row_width[static_cast<size_t>(v)] = count;
+      if (count == 0) continue;
+      auto other = [&](int u) { return u >= 0 && u < w && label[index(u, v)] >= 0 && label[index(u, v)] != k; };
+      side_blocked += other(a - 1) || other(b + 1);
     }
     const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
     const double mid_u = 0.5 * (r.u0 + r.u1);

@@ -458,12 +458,8 @@ bool OsMesaRenderer::RenderShadowMap(const Scene& scene, Eigen::Matrix4f& light_
     const Eigen::Vector3d y = z.cross(x);
     // Bounds of the casters and of their shadows on the ground.
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (size_t i = 0; i < scene.size(); ++i) {
-      const Box& box = scene.object(i).box;
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(box.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d corner =
-            box.center + R * box.half_extents.cwiseProduct(Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1));
+    for (const Object& o : scene.objects()) {
+      for (const Eigen::Vector3d& corner : o.box.Corners()) {
         for (const Eigen::Vector3d& p : {corner, Eigen::Vector3d(corner - (corner.z() / k.z()) * k)}) {
           const Eigen::Vector3d l(x.dot(p), y.dot(p), z.dot(p));
           lo = lo.cwiseMin(l);
