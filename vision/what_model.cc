@@ -18,6 +18,9 @@ constexpr int kCells = kCropCellFeatures / 2;
 constexpr int kColourFeatures = kCropColourFeatures;
 constexpr int kHueFeatures = kCropHueFeatures;  // the first colour features: hue, saturation, value
 constexpr int kFeatures = kCropFeatures;
+// A proposal overlapping an object by this much but less than 0.5 is
+// neither that object nor empty, and is not trained on.
+constexpr double kIgnoredIou = 0.25;
 
 // Which features a word's template may use: colours hue, saturation and
 // value; materials all colour statistics; sizes the size, shapes and "object" the cells and the
@@ -104,8 +107,13 @@ void AddViewExamples(const Scene& scene, const std::vector<int>& visible, const 
   for (int i : visible) out.push_back({CropFeatures(map, scene.object(i).box), Words(scene.object(i))});
   for (const Proposal& p : ProposeBoxes(map)) {
     std::vector<std::string> words;
-    for (int i : visible)
-      if (Iou3d(p.box, scene.object(i).box) >= 0.5) words = Words(scene.object(i));
+    double best = 0;
+    for (int i : visible) {
+      const double iou = Iou3d(p.box, scene.object(i).box);
+      if (iou >= 0.5) words = Words(scene.object(i));
+      best = std::max(best, iou);
+    }
+    if (best >= kIgnoredIou && best < 0.5) continue;
     out.push_back({CropFeatures(map, p.box), words});
   }
   for (int e = 0, tries = 0; e < 2 && tries < 50; ++tries) {
@@ -129,8 +137,13 @@ void AddImageExamples(const Scene& scene, const std::vector<int>& visible, const
   for (const Proposal& p : ProposeBoxes(map)) {
     const Box rect = ImageRect(p.box, camera);
     std::vector<std::string> words;
-    for (size_t k = 0; k < visible.size(); ++k)
-      if (Iou2d(rect, rects[k]) >= 0.5) words = Words(scene.object(visible[k]));
+    double best = 0;
+    for (size_t k = 0; k < visible.size(); ++k) {
+      const double iou = Iou2d(rect, rects[k]);
+      if (iou >= 0.5) words = Words(scene.object(visible[k]));
+      best = std::max(best, iou);
+    }
+    if (best >= kIgnoredIou && best < 0.5) continue;
     out.push_back({ImageCropFeatures(rgb, rect), words});
   }
   for (int e = 0, tries = 0; e < 2 && tries < 50; ++tries) {

@@ -66,13 +66,14 @@ struct WhatExample {
 
 /// The training crops of one view fused into `map`: every visible object
 /// of `scene` at its true box; every proposal, as the object it overlaps by
-/// a 3D IoU of 0.5 or more, else as no object; and two empty random boxes.
+/// a 3D IoU of 0.5 or more, as no object if it overlaps none by 0.25 (in
+/// between it is left out: neither); and two empty random boxes.
 void AddViewExamples(const Scene& scene, const std::vector<int>& visible, const FeatureMap& map, Rng& rng,
                      std::vector<WhatExample>& out);
 
 /// The same for the 2D baseline: image crops of `rgb` at the true boxes'
 /// rectangles, at the proposals' rectangles (matched by a 2D IoU of 0.5 or
-/// more) and at two empty random rectangles.
+/// more, left out from 0.25) and at two empty random rectangles.
 void AddImageExamples(const Scene& scene, const std::vector<int>& visible, const FeatureMap& map, const ImageRgb8& rgb,
                       const Camera& camera, Rng& rng, std::vector<WhatExample>& out);
 
