@@ -94,10 +94,11 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
         const double measured = depth.pixels[pixel];
         if (measured <= 0) continue;
         const double sdf = measured - p.z();
-        const int weight = guessed != nullptr && guessed->pixels[pixel] != 0 ? 1 : kMeasured;
+        const bool guess = guessed != nullptr && guessed->pixels[pixel] != 0;
+        const int weight = guess ? 1 : kMeasured;
         if (sdf > margin) {
           free_[i] = static_cast<uint16_t>(free_[i] + weight);
-        } else if (sdf >= -margin) {
+        } else if (sdf >= (guess ? -grid_.guessed_reach_m : -margin)) {
           surface_[i] = static_cast<uint16_t>(surface_[i] + weight);
           for (int c = 0; c < 3; ++c) rgb_sum_[3 * i + c] += weight * (rgb.pixels[3 * pixel + c] / 255.0f);
         }

@@ -6,7 +6,9 @@
 // Fusion is projective: every voxel centre is projected into the view and
 // compared with the depth measured at that pixel:
 //   - surface: the centre lies within `margin` of the measured depth
-//     (counts views);
+//     (counts views), or, behind a guessed depth, within `guessed_reach`
+//     (a lifted surface is often a few centimetres too near; a face seen
+//     at a grazing angle, like a top, would fall between voxel centres);
 //   - free: it lies more than `margin` in front of it (counts views that
 //     saw through it);
 //   - colour: the mean sRGB colour of its surface observations;
@@ -33,6 +35,7 @@ struct MapGrid {
   double voxel_m = 0.05;
   int nx = 160, ny = 160, nz = 40;        // 8 x 8 x 2 m
   double margin_m = 0.05;                 // surface band half-width
+  double guessed_reach_m = 0.15;          // how far behind a guessed depth its band reaches
 };
 
 class FeatureMap {

@@ -108,6 +108,26 @@ TEST(FeatureMapTest, AGuessedDepthDoesNotOverruleAMeasuredOne) {
   EXPECT_FALSE(twice.occupied(front));
 }
 
+// A guessed depth is a few centimetres off (see MapGrid::guessed_reach_m), so its
+// surface reaches further behind it than a measured one's: the cube's face
+// is found inside the cube, though not as deep as its middle.
+TEST(FeatureMapTest, AGuessedSurfaceReachesFurtherBehindIt) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
+  const Frame frame = View(scene, 0, 30);  // sees the front face, y = -0.5
+  ImageMask guessed(frame.mask.width, frame.mask.height, 1);
+  for (size_t i = 0; i < guessed.pixels.size(); ++i) guessed.pixels[i] = frame.mask.pixels[i] != 0;
+  FeatureMap measured, guess;
+  ASSERT_TRUE(measured.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  ASSERT_TRUE(guess.Fuse(frame.rgb, frame.depth, frame.camera, &guessed).ok());
+  const Eigen::Vector3d behind(0.3, -0.5 + 0.1, 0.7), deep(0.3, -0.5 + 0.25, 0.7);
+  EXPECT_FALSE(measured.occupied(VoxelAt(measured, behind)));
+  EXPECT_TRUE(guess.occupied(VoxelAt(guess, behind)));
+  EXPECT_GT(guess.color(VoxelAt(guess, behind)).x(), 0.4f);  // the face's red
+  EXPECT_FALSE(guess.occupied(VoxelAt(guess, deep)));
+  EXPECT_TRUE(guess.occupied(VoxelAt(guess, {0.3, -0.5 + 0.01, 0.7})));
+}
+
 TEST(FeatureMapTest, PlyListsEveryOccupiedVoxel) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kGreen, SizeClass::kSmall, Material::kRubber, 0, 0, 0));
