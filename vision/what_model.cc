@@ -21,6 +21,9 @@ constexpr int kFeatures = kCropFeatures;
 // A proposal overlapping an object by this much but less than 0.5 is
 // neither that object nor empty, and is not trained on.
 constexpr double kIgnoredIou = 0.25;
+// An empty box keeps this far (metres) from every object, so that a surface
+// lifted a little off its object is not taken for nothing.
+constexpr double kEmptyClearance = 0.3;
 
 // Which features a word's template may use: colours hue, saturation and
 // value; materials all colour statistics; sizes the size, shapes and "object" the cells and the
@@ -119,8 +122,10 @@ void AddViewExamples(const Scene& scene, const std::vector<int>& visible, const 
   for (int e = 0, tries = 0; e < 2 && tries < 50; ++tries) {
     const double r = rng.Uniform() < 0.5 ? 0.35 : 0.7;
     const Box empty{{rng.Uniform(-3.5, 3.5), rng.Uniform(-3.5, 3.5), r}, {r, r, r}, rng.Uniform(0, 1.6)};
+    Box clear = empty;
+    clear.half_extents.head<2>().array() += kEmptyClearance;
     if (std::any_of(scene.objects().begin(), scene.objects().end(),
-                    [&empty](const Object& o) { return Interpenetrate(empty, o.box); }))
+                    [&clear](const Object& o) { return Interpenetrate(clear, o.box); }))
       continue;
     out.push_back({CropFeatures(map, empty), {}});
     ++e;
