@@ -26,6 +26,10 @@ constexpr double kSplitGain = 2;           // image rows and columns of fit miss
 constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
 constexpr int kMinPart = 4;                 // rows or columns a cut leaves on either side
 constexpr size_t kMaxCuts = 4;              // the largest jumps tried
+constexpr double kGroundCost = 3;          // region pixels a cover must gain for each ground pixel it takes
+constexpr double kPeelShare = 0.5;          // of the whole's miss the part a silhouette covers may miss, at most
+constexpr int kCoverMargin = 2;             // pixels around a cover that are its (its rim)
+constexpr int kCoverSlack = 3;              // pixels a cover may reach past its region's top, left and right
 constexpr size_t kMaxRegions = 32;          // regions fitted, and cuts made, at most
 
 int Find(std::vector<int>& parent, int i) {
@@ -65,8 +69,8 @@ void ConvexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& h
   hull.resize(k > 1 ? k - 1 : k);
 }
 
-// How wide a convex polygon is along the image row y.
-double WidthAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
+// Where a convex polygon crosses the image row y: [lo, hi], empty if lo > hi.
+std::pair<double, double> SpanAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (size_t i = 0; i < hull.size(); ++i) {
     const Eigen::Vector2d& a = hull[i];
@@ -76,6 +80,12 @@ double WidthAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
     lo = std::min(lo, x);
     hi = std::max(hi, x);
   }
+  return {lo, hi};
+}
+
+// How wide a convex polygon is along the image row y.
+double WidthAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
+  const auto [lo, hi] = SpanAtRow(hull, y);
   return hi > lo ? hi - lo : 0;
 }
 
@@ -285,8 +295,18 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // The image extent of the silhouette of a shape of width `size` (a cube's
   // side) standing at `foot`; its projected points are left in `projected`.
   std::vector<Eigen::Vector2d> projected, hull;
+  constexpr int kSamples = 16;  // around a circle
+  std::array<Eigen::Vector2d, kSamples> circle;
+  std::array<Eigen::Vector2d, kSamples / 2> latitude;  // a sphere's: (cos, sin) from its bottom to its top
+  for (int i = 0; i < kSamples; ++i) {
+    const double a = 2 * std::numbers::pi * i / kSamples;
+    circle[static_cast<size_t>(i)] = {std::cos(a), std::sin(a)};
+    if (i < kSamples / 2) {
+      const double b = std::numbers::pi * (i + 0.5) / (kSamples / 2) - std::numbers::pi / 2;
+      latitude[static_cast<size_t>(i)] = {std::cos(b), std::sin(b)};
+    }
+  }
   auto silhouette = [&](int kind, const Eigen::Vector3d& foot, double size) {
-    constexpr int kSamples = 16;
     projected.clear();
     constexpr double kInf = std::numeric_limits<double>::infinity();
     Extent e{kInf, -kInf, kInf, -kInf};
@@ -309,18 +329,14 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
       return e;
     }
-    for (int i = 0; i < kSamples; ++i) {
-      const double a = 2 * std::numbers::pi * i / kSamples;
-      const Eigen::Vector3d ring(radius * std::cos(a), radius * std::sin(a), 0);
+    for (const Eigen::Vector2d& c : circle) {
+      const Eigen::Vector3d ring(radius * c.x(), radius * c.y(), 0);
       if (kind == kCylinder) {
         add(foot + ring);
         add(foot + ring + Eigen::Vector3d(0, 0, size));
         continue;
       }
-      for (int k = 0; k < kSamples / 2; ++k) {
-        const double b = std::numbers::pi * (k + 0.5) / (kSamples / 2) - std::numbers::pi / 2;
-        add(foot + Eigen::Vector3d(0, 0, radius * (1 + std::sin(b))) + std::cos(b) * ring);
-      }
+      for (const Eigen::Vector2d& l : latitude) add(foot + Eigen::Vector3d(0, 0, radius * (1 + l.y())) + l.x() * ring);
     }
     add(foot);
     add(foot + Eigen::Vector3d(0, 0, size));
@@ -394,11 +410,80 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     if (regions[k].pixels >= kMinRegion) fits[k] = fit(static_cast<int>(k), regions[k]);
   }
 
+  // Of region k within `r`, the part one silhouette covers best: the most
+  // region pixels less kGroundCost per ground pixel (pixels of other regions
+  // may hide it and cost nothing). Left in `cover_hull`; false if none gains.
+  std::vector<int> ground_before(static_cast<size_t>(h) * (w + 1), 0);  // row v's ground pixels left of u
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * (w + 1) + u;
+      ground_before[i + 1] = ground_before[i] + !object[index(u, v)];
+    }
+  std::vector<int> region_before;  // likewise of region k, within r
+  std::vector<Eigen::Vector2d> cover_hull;
+  auto columns = [w](const std::vector<Eigen::Vector2d>& polygon, int v) {  // pixels whose centres it holds
+    const auto [lo, hi] = SpanAtRow(polygon, v + 0.5);
+    if (!(lo <= hi)) return std::pair<int, int>(1, 0);
+    return std::pair<int, int>(std::max(0, static_cast<int>(std::ceil(lo - 0.5))),
+                               std::min(w - 1, static_cast<int>(std::floor(hi - 0.5))));
+  };
+  auto cover = [&](int k, const Region& r) {
+    const int stride = r.u1 - r.u0 + 2;
+    region_before.assign(static_cast<size_t>(r.v1 - r.v0 + 1) * stride, 0);
+    for (int v = r.v0; v <= r.v1; ++v)
+      for (int u = r.u0; u <= r.u1; ++u) {
+        const size_t i = static_cast<size_t>(v - r.v0) * stride + (u - r.u0);
+        region_before[i + 1] = region_before[i] + (label[index(u, v)] == k);
+      }
+    double best = 0;
+    int best_u = -1, best_v = -1;
+    auto try_foot = [&](int u, int v) {
+      const Eigen::Vector3d g = ray(u, v);
+      if (g.z() >= -1e-9) return;
+      const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
+      for (int kind = kCylinder; kind < kKinds; ++kind)
+        for (double size : kSizes) {
+          // Its top's centre is no higher in the image than its top: a cheap test first.
+          const Eigen::Vector3d top = R.transpose() * (foot + Eigen::Vector3d(0, 0, size) - origin);
+          if (top.z() <= 1e-9 || camera.fy * top.y() / top.z() + camera.cy < r.v0 - kCoverSlack) continue;
+          const Extent e = silhouette(kind, foot, size);
+          if (e.top < r.v0 - kCoverSlack || e.left < r.u0 - kCoverSlack || e.right > r.u1 + kCoverSlack) continue;
+          ConvexHull(projected, hull);
+          double gain = 0;
+          for (int row = std::max(0, static_cast<int>(std::ceil(e.top - 0.5))),
+                   end = std::min(h - 1, static_cast<int>(std::floor(e.bottom - 0.5)));
+               row <= end; ++row) {
+            const auto [a, b] = columns(hull, row);
+            if (a > b) continue;
+            const size_t g0 = static_cast<size_t>(row) * (w + 1);
+            gain -= kGroundCost * (ground_before[g0 + b + 1] - ground_before[g0 + a]);
+            const int ra = std::max(a, r.u0), rb = std::min(b, r.u1);
+            if (row < r.v0 || row > r.v1 || ra > rb) continue;
+            const size_t r0 = static_cast<size_t>(row - r.v0) * stride;
+            gain += region_before[r0 + rb - r.u0 + 1] - region_before[r0 + ra - r.u0];
+          }
+          if (gain > best) best = gain, best_u = u, best_v = v, cover_hull = hull;
+        }
+    };
+    // Feet on a coarse grid of the region's pixels, then every pixel around the best.
+    const int step = std::max(1, (r.v1 - r.v0) / 16);
+    for (int v = r.v0; v <= std::min(h - 1, r.v1 + step); v += step)
+      for (int u = r.u0; u <= r.u1; u += step) try_foot(u, v);
+    if (best_u < 0) return false;
+    const int cu = best_u, cv = best_v;
+    for (int v = std::max(0, cv - step + 1); v <= std::min(h - 1, cv + step - 1); ++v)
+      for (int u = std::max(0, cu - step + 1); u <= std::min(w - 1, cu + step - 1); ++u) try_foot(u, v);
+    return true;
+  };
+
   // Objects of one colour that touch in the image make one region, which one
   // shape fits badly. Such a region is cut where its outline jumps (a row
   // where its left or right end moves, or a column where its top or bottom
   // does), at the jump whose two parts fit best, if they miss by kSplitGain
-  // less than the whole; the parts may be cut again.
+  // less than the whole; or along the silhouette that covers it best, if
+  // the part it covers alone misses by less than that and by at most
+  // kPeelShare of the whole (the rest is a farther object it hides, which
+  // may fit badly); the parts may be cut again.
   std::vector<int> first(static_cast<size_t>(std::max(w, h))), last(first.size());
   size_t cuts_left = kMaxRegions;
   for (size_t k = 0; k < regions.size() && cuts_left > 0; ++k) {
@@ -449,8 +534,52 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
       relabel({cut.rows, std::numeric_limits<int>::min()}, m, static_cast<int>(k));
     }
-    if (!chosen) continue;
-    relabel(*chosen, static_cast<int>(k), m);
+    // Or along the silhouette that covers it best (a nearer object: its
+    // pixels one part, the rest the other).
+    auto peel = [&](int from, int to) {
+      for (int v = whole.v0; v <= whole.v1; ++v) {
+        int a = w, b = -1;  // the cover's columns within kCoverMargin of row v
+        for (int dv = -kCoverMargin; dv <= kCoverMargin; ++dv) {
+          const auto [a2, b2] = columns(cover_hull, v + dv);
+          if (a2 <= b2) a = std::min(a, a2 - kCoverMargin), b = std::max(b, b2 + kCoverMargin);
+        }
+        for (int u = whole.u0; u <= whole.u1; ++u)
+          if (label[index(u, v)] == from && (u < a || u > b)) label[index(u, v)] = to;
+      }
+      // The largest connected piece is the other part; the rest stays.
+      std::vector<int> piece, largest_piece;
+      for (int v = whole.v0; v <= whole.v1; ++v)
+        for (int u = whole.u0; u <= whole.u1; ++u) {
+          if (label[index(u, v)] != to) continue;
+          piece.assign(1, static_cast<int>(index(u, v)));
+          label[index(u, v)] = from;
+          for (size_t next = 0; next < piece.size(); ++next) {
+            const int pu = piece[next] % w, pv = piece[next] / w;
+            const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+            for (int d = 0; d < 4; ++d) {
+              const int u2 = pu + du[d], v2 = pv + dv[d];
+              if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || label[index(u2, v2)] != to) continue;
+              label[index(u2, v2)] = from;
+              piece.push_back(static_cast<int>(index(u2, v2)));
+            }
+          }
+          if (piece.size() > largest_piece.size()) std::swap(piece, largest_piece);
+        }
+      for (int i : largest_piece) label[static_cast<size_t>(i)] = to;
+    };
+    bool peeled = false;
+    if (cover(static_cast<int>(k), whole)) {
+      peel(static_cast<int>(k), m);
+      const Region a = measure(static_cast<int>(k), whole), b = measure(m, whole);
+      if (a.pixels >= kMinRegion && b.pixels >= kMinRegion) {
+        const double miss_a = fit(static_cast<int>(k), a, std::min(best, kPeelShare * fits[k].miss)).miss;
+        if (std::isfinite(miss_a)) best = miss_a, peeled = true;
+      }
+      relabel({true, std::numeric_limits<int>::min()}, m, static_cast<int>(k));
+    }
+    if (peeled) peel(static_cast<int>(k), m);
+    else if (chosen) relabel(*chosen, static_cast<int>(k), m);
+    else continue;
     regions[k] = measure(static_cast<int>(k), whole);
     regions.push_back(measure(m, whole));
     fits[k] = fit(static_cast<int>(k), regions[k]);

@@ -14,8 +14,10 @@
 // and its widths at three heights (when a nearer object hides its foot, a
 // bottom at least as low; when another region borders a fifth of its rows'
 // ends, so may hide a side, wider costs a quarter of narrower). A region
-// that fits badly (touching objects of one colour) is cut where its outline
-// jumps, if its parts fit better. Each pixel gets
+// that fits badly (touching objects of one colour, or a metal one mirroring
+// its neighbour) is cut where its outline jumps, if its parts fit better, or
+// along the silhouette that covers most of it and little ground (a nearer
+// object), if that part alone fits better. Each pixel gets
 // the depth of its shape's surface along its ray; one whose ray misses the
 // shape (a shadow or a neighbour taken into the region) gets none, nor do
 // rays that meet no ground.

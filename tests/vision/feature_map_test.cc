@@ -230,6 +230,25 @@ TEST(GroundLiftingTest, AnObjectHalfHiddenByANearerOneIsPlaced) {
   }
 }
 
+// Two objects of one colour, one partly behind the other, make one region
+// of the image; the nearer one's silhouette peels the farther one off it.
+TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
+  for (double x : {0.8, -0.8}) {
+    Scene scene;
+    scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
+    scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, 0.5, 0));
+    const Frame frame = View(scene, 0, 30);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    const std::vector<Proposal> proposals = ProposeBoxes(map);
+    for (int i = 0; i < 2; ++i) {
+      double best = 0;
+      for (const Proposal& p : proposals) best = std::max(best, Iou3d(p.box, scene.object(i).box));
+      EXPECT_GT(best, 0.5) << scene.object(i).Description() << " with the sphere at x " << x;
+    }
+  }
+}
+
 TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
