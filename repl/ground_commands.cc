@@ -393,6 +393,7 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
     int total = 0, answered = 0, right = 0;
   };
   Tally kinds[2];
+  int ambiguous = 0, unfitted = 0;  // answers withheld
   ELS_RETURN_IF_ERROR(FuseEachView(session, views, "ground --eval", args.Has("--rgb"), [&](const LoadedView& view, const FeatureMap& map) {
     std::vector<Box> candidates;
     if (gt_boxes) {
@@ -410,7 +411,10 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
       const Grounding& grounding = *found;
       Tally& t = kinds[refexp.relational];
       ++t.total;
-      if (grounding.ranked.empty() || grounding.ambiguous) continue;
+      if (grounding.ranked.empty() || grounding.ambiguous) {
+        ++(grounding.ambiguous ? ambiguous : unfitted);
+        continue;
+      }
       ++t.answered;
       const int chosen = grounding.ranked[0].boxes[grounding.referent];
       const Box& target = view.scene.object(refexp.target).box;
@@ -433,6 +437,8 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
     reply.Line(Format("  %-10s F1 %.3f (precision %.3f, recall %.3f) over %d expressions", name, f, p, r, t.total));
     reply.data()[name] = {{"f1", f}, {"precision", p}, {"recall", r}, {"expressions", t.total}};
   }
+  reply.Line(Format("  withheld   %d ambiguous, %d with nothing that fits", ambiguous, unfitted));
+  reply.data()["withheld"] = {{"ambiguous", ambiguous}, {"nothing_fits", unfitted}};
   reply.Line(Format("referential detection in %s from %s, one %s each: %zu views of %s", space, from,
                     args.Has("--rgb") ? "RGB view lifted by the ground plane" : "RGB-D view", views.size(),
                     split.c_str()));
