@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "vision/ground_lifting.h"
@@ -213,39 +214,39 @@ TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
   }
 }
 
+// A large blue cylinder and `behind` at (x, y), both seen from azimuth 0,
+// elevation 30 and lifted from colour alone: the best 3D IoU of a proposal
+// with each of the two.
+std::array<double, 2> LiftBehindACylinder(const Object& behind) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
+  scene.Add(behind);
+  const Frame frame = View(scene, 0, 30);
+  FeatureMap map;
+  EXPECT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+  std::array<double, 2> best{};
+  for (const Proposal& p : ProposeBoxes(map))
+    for (size_t i = 0; i < 2; ++i) best[i] = std::max(best[i], Iou3d(p.box, scene.object(static_cast<int>(i)).box));
+  return best;
+}
+
 // An object whose foot and one side a nearer one hides is still lifted to
 // where it stands: its size is one of CLEVR's two, so its top row places it,
 // and a silhouette wider than the region it shows costs little.
 TEST(GroundLiftingTest, AnObjectHalfHiddenByANearerOneIsPlaced) {
-  for (double x : {1.0, -1.0}) {
-    Scene scene;
-    scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
-    scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 0.8, 0.3));
-    const Frame frame = View(scene, 0, 30);
-    FeatureMap map;
-    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
-    double best = 0;
-    for (const Proposal& p : ProposeBoxes(map)) best = std::max(best, Iou3d(p.box, scene.object(1).box));
-    EXPECT_GT(best, 0.5) << "the red cube at x " << x;
-  }
+  for (double x : {1.0, -1.0})
+    EXPECT_GT(LiftBehindACylinder(MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 0.8, 0.3))[1], 0.5)
+        << "the red cube at x " << x;
 }
 
 // Two objects of one colour, one partly behind the other, make one region
 // of the image; the nearer one's silhouette peels the farther one off it.
 TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
   for (double x : {0.8, -0.8}) {
-    Scene scene;
-    scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
-    scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, 0.5, 0));
-    const Frame frame = View(scene, 0, 30);
-    FeatureMap map;
-    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
-    const std::vector<Proposal> proposals = ProposeBoxes(map);
-    for (int i = 0; i < 2; ++i) {
-      double best = 0;
-      for (const Proposal& p : proposals) best = std::max(best, Iou3d(p.box, scene.object(i).box));
-      EXPECT_GT(best, 0.5) << scene.object(i).Description() << " with the sphere at x " << x;
-    }
+    const std::array<double, 2> best =
+        LiftBehindACylinder(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, 0.5, 0));
+    EXPECT_GT(best[0], 0.5) << "the cylinder, with the sphere at x " << x;
+    EXPECT_GT(best[1], 0.5) << "the sphere at x " << x;
   }
 }
 
