@@ -287,10 +287,10 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   struct Extent {
     double top, bottom, left, right;  // image rows and columns
   };
-  enum Kind { kCylinder, kSphere, kCube15, kCube30, kCube45, kKinds };
+  enum Kind { kCylinder, kSphere, kCube0, kCube15, kCube30, kCube45, kKinds };
   // A cube's yaw: the line of sight to its foot, turned.
   auto cube_yaw = [&](int kind, const Eigen::Vector3d& foot) {
-    return std::atan2(foot.y() - origin.y(), foot.x() - origin.x()) + (kind - kSphere) * std::numbers::pi / 12;
+    return std::atan2(foot.y() - origin.y(), foot.x() - origin.x()) + (kind - kCube0) * std::numbers::pi / 12;
   };
   // The image extent of the silhouette of a shape of width `size` (a cube's
   // side) standing at `foot`; its projected points are left in `projected`.
@@ -321,7 +321,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       e.right = std::max(e.right, u);
     };
     const double radius = size / 2;
-    if (kind >= kCube15) {
+    if (kind >= kCube0) {
       const double yaw = cube_yaw(kind, foot), c = std::cos(yaw), s = std::sin(yaw);
       for (int i = 0; i < 8; ++i) {
         const double x = (i & 1 ? 1 : -1) * radius, y = (i & 2 ? 1 : -1) * radius;
@@ -384,9 +384,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           const Extent e = silhouette(kind, foot, size);
           double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
           if (miss >= best.miss) continue;
-          // And its width at a quarter, half and three quarters of its height.
+          // And its width at a tenth, a quarter, half and three quarters of
+          // its height (near the top a cube square to the line of sight is
+          // as wide as it is lower down; a cylinder's top narrows).
           ConvexHull(projected, hull);
-          for (double f : {0.25, 0.5, 0.75}) {
+          for (double f : {0.1, 0.25, 0.5, 0.75}) {
             const int row = r.v0 + static_cast<int>(f * (r.v1 - r.v0));
             const double excess = WidthAtRow(hull, row + 0.5) - row_width[static_cast<size_t>(row)];
             miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
@@ -601,7 +603,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         if (label[index(u, v)] != static_cast<int>(k)) continue;
         const Eigen::Vector3d d = ray(u, v);
         double t = -1;
-        if (kind >= kCube15) {  // the slabs of the cube, in its own axes
+        if (kind >= kCube0) {  // the slabs of the cube, in its own axes
           const double yaw = cube_yaw(kind, centre), c = std::cos(yaw), sn = std::sin(yaw);
           const Eigen::Vector3d ol(c * o.x() + sn * o.y(), -sn * o.x() + c * o.y(), o.z() - radius);
           const Eigen::Vector3d dl(c * d.x() + sn * d.y(), -sn * d.x() + c * d.y(), d.z());

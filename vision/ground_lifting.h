@@ -9,9 +9,9 @@
 // chromaticity (highlights join the region they border most), and each
 // region is taken for one object standing on the ground, of one of CLEVR's
 // two sizes (as wide as tall: 0.7 or 1.4): an upright cylinder, a sphere, or
-// a cube turned 15, 30 or 45 degrees from the line of sight, whichever
+// a cube turned 0, 15, 30 or 45 degrees from the line of sight, whichever
 // silhouette, standing where, best matches the region's top and bottom rows
-// and its widths at three heights (when a nearer object hides its foot, a
+// and its widths at four heights (when a nearer object hides its foot, a
 // bottom at least as low; when another region borders a fifth of its rows'
 // ends, so may hide a side, wider costs a quarter of narrower). A region
 // that fits badly (touching objects of one colour, or a metal one mirroring
