@@ -21,6 +21,7 @@
 #include "world/imagination.h"
 #include "world/intersection.h"
 #include "world/random.h"
+#include "tests/temp_path.h"
 
 namespace els {
 namespace {
@@ -146,7 +147,7 @@ BENCHMARK(BM_Propose)->Unit(benchmark::kMillisecond);
 // A typed referring expression in a session with one loaded 320x240 view:
 // proposals, D_A crops of each, the search, the reply (shipped models).
 void BM_SessionGround(benchmark::State& state) {
-  const std::string dir = std::filesystem::temp_directory_path() / "els_bench_ground";
+  const std::string dir = TempPath("els_bench_ground");
   std::filesystem::create_directories(dir);
   Session session(SessionOptions{});
   for (const std::string& line : {std::string("scene generate --seed 7"), "render --view 30,40 --size 320x240 -o " + dir + "/v",
@@ -196,7 +197,7 @@ BENCHMARK(BM_SessionInstruction)->Unit(benchmark::kMillisecond)->UseRealTime()->
 // The whole "load rgbd" command on a 320x240 view into the session's map:
 // reading two PNGs and the camera file, fusing, counting for the reply.
 void BM_SessionLoadRgbd(benchmark::State& state) {
-  const std::string dir = std::filesystem::temp_directory_path() / "els_bench_load";
+  const std::string dir = TempPath("els_bench_load");
   std::filesystem::create_directories(dir);
   Session session(SessionOptions{});
   const std::string load = "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json";
@@ -244,7 +245,7 @@ BENCHMARK(BM_Imagine4)->Unit(benchmark::kMillisecond);
 // imagining, G_A's draws, painting the canvas, proposals, the crops of both
 // maps, the assignment, the reply (shipped models).
 void BM_SessionImagineCompare(benchmark::State& state) {
-  const std::string dir = std::filesystem::temp_directory_path() / "els_bench_compare";
+  const std::string dir = TempPath("els_bench_compare");
   std::filesystem::create_directories(dir);
   Session session(SessionOptions{});
   const std::string imagine = std::string("imagine ") + kFourObjects;

@@ -13,6 +13,7 @@
 
 #include "vision/image_io.h"
 #include "world/random.h"
+#include "tests/temp_path.h"
 
 namespace els {
 namespace {
@@ -93,7 +94,7 @@ TEST(SessionTest, SameSeedSameOutput) {
 // place. Some objects have none (hidden, or a proposal off by more than
 // 0.35 m); of those that do, at least 85% (27 of 29 measured) must be matched to it.
 TEST(SessionTest, CompareMatchesAnImaginedSceneToItsOwnRender) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "els_compare_test").string();
+  const std::string dir = TempPath("els_compare_test").string();
   std::filesystem::create_directories(dir);
   const char* colours[] = {"red", "blue", "green", "yellow", "purple", "cyan", "gray", "brown"};
   const char* shapes[] = {"cube", "sphere", "cylinder"};
@@ -144,7 +145,7 @@ TEST(SessionTest, CompareMatchesAnImaginedSceneToItsOwnRender) {
 // The grounded box belongs to the loaded cameras' world: "snapshot --map"
 // draws it, "snapshot --imagined" (another world, the canvas) does not.
 TEST(SessionTest, TheImaginedCanvasIsDrawnWithoutTheGroundedBox) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "els_canvas_test").string();
+  const std::string dir = TempPath("els_canvas_test").string();
   std::filesystem::create_directories(dir);
   Captured c;
   ASSERT_TRUE(c.session

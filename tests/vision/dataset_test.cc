@@ -10,6 +10,7 @@
 #include "lang/parser.h"
 #include "world/relations.h"
 #include "world/scene_json.h"
+#include "tests/temp_path.h"
 
 namespace els {
 namespace {
@@ -36,7 +37,7 @@ DatasetOptions Small() {
 }
 
 TEST(DatasetTest, ShardsWriteExactlyTheFilesOfOneRun) {
-  const fs::path root = fs::temp_directory_path() / "els_dataset_test";
+  const fs::path root = TempPath("els_dataset_test");
   fs::remove_all(root);
   StatusOr<DatasetSummary> whole = GenerateDataset((root / "whole").string(), Small());
   ASSERT_TRUE(whole.ok()) << whole.status().message();
@@ -56,7 +57,7 @@ TEST(DatasetTest, ShardsWriteExactlyTheFilesOfOneRun) {
 }
 
 TEST(DatasetTest, DescriptionsStateRelationsThatHold) {
-  const fs::path root = fs::temp_directory_path() / "els_dataset_test_descriptions";
+  const fs::path root = TempPath("els_dataset_test_descriptions");
   fs::remove_all(root);
   DatasetOptions o = Small();
   o.descriptions = 6;

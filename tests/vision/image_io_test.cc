@@ -3,11 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "lang/file.h"
+#include "tests/temp_path.h"
 
 namespace els {
 namespace {
 
-std::string Temp(const char* name) { return std::string("/tmp/els_image_io_test_") + name; }
+std::string Temp(const char* name) { return TempPath(std::string("els_image_io_test_") + name).string(); }
 
 TEST(ImageIoTest, RgbRoundTripsExactly) {
   ImageRgb8 image(7, 5, 3);
