@@ -426,8 +426,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   auto columns = [w](const std::vector<Eigen::Vector2d>& polygon, int v) {  // pixels whose centres it holds
     const auto [lo, hi] = SpanAtRow(polygon, v + 0.5);
     if (!(lo <= hi)) return std::pair<int, int>(1, 0);
-    return std::pair<int, int>(std::max(0, static_cast<int>(std::ceil(lo - 0.5))),
-                               std::min(w - 1, static_cast<int>(std::floor(hi - 0.5))));
+    return std::pair<int, int>(static_cast<int>(std::ceil(std::clamp(lo - 0.5, 0.0, w + 0.0))),
+                               static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, w - 1.0))));
   };
   auto cover = [&](int k, const Region& r) {
     const int stride = r.u1 - r.u0 + 2;
@@ -452,8 +452,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           if (e.top < r.v0 - kCoverSlack || e.left < r.u0 - kCoverSlack || e.right > r.u1 + kCoverSlack) continue;
           ConvexHull(projected, hull);
           double gain = 0;
-          for (int row = std::max(0, static_cast<int>(std::ceil(e.top - 0.5))),
-                   end = std::min(h - 1, static_cast<int>(std::floor(e.bottom - 0.5)));
+          for (int row = static_cast<int>(std::ceil(std::clamp(e.top - 0.5, 0.0, h + 0.0))),
+                   end = static_cast<int>(std::floor(std::clamp(e.bottom - 0.5, -1.0, h - 1.0)));
                row <= end; ++row) {
             const auto [a, b] = columns(hull, row);
             if (a > b) continue;
