@@ -412,9 +412,6 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     if (regions[k].pixels >= kMinRegion) fits[k] = fit(static_cast<int>(k), regions[k]);
   }
 
-  // Of region k within `r`, the part one silhouette covers best: the most
-  // region pixels less kGroundCost per ground pixel (pixels of other regions
-  // may hide it and cost nothing). Left in `cover_hull`; false if none gains.
   std::vector<int> ground_before(static_cast<size_t>(h) * (w + 1), 0);  // row v's ground pixels left of u
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
@@ -429,6 +426,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     return std::pair<int, int>(static_cast<int>(std::ceil(std::clamp(lo - 0.5, 0.0, w + 0.0))),
                                static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, w - 1.0))));
   };
+  // Of region k within `r`, the part one silhouette covers best: the most
+  // region pixels less kGroundCost per ground pixel (pixels of other regions
+  // may hide it and cost nothing). Left in `cover_hull`; false if none gains.
   auto cover = [&](int k, const Region& r) {
     const int stride = r.u1 - r.u0 + 2;
     region_before.assign(static_cast<size_t>(r.v1 - r.v0 + 1) * stride, 0);
@@ -487,6 +487,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // kPeelShare of the whole (the rest is a farther object it hides, which
   // may fit badly); the parts may be cut again.
   std::vector<int> first(static_cast<size_t>(std::max(w, h))), last(first.size());
+  std::vector<int> piece, largest_piece;  // pixels of a peel's remainder
   size_t cuts_left = kMaxRegions;
   for (size_t k = 0; k < regions.size() && cuts_left > 0; ++k) {
     if (regions[k].pixels < 2 * kMinRegion || !std::isfinite(fits[k].miss) || fits[k].miss < kSplitGain) continue;
@@ -549,7 +550,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           if (label[index(u, v)] == from && (u < a || u > b)) label[index(u, v)] = to;
       }
       // The largest connected piece is the other part; the rest stays.
-      std::vector<int> piece, largest_piece;
+      largest_piece.clear();
       for (int v = whole.v0; v <= whole.v1; ++v)
         for (int u = whole.u0; u <= whole.u1; ++u) {
           if (label[index(u, v)] != to) continue;
@@ -574,14 +575,14 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       peel(static_cast<int>(k), m);
       const Region a = measure(static_cast<int>(k), whole), b = measure(m, whole);
       if (a.pixels >= kMinRegion && b.pixels >= kMinRegion) {
-        const double miss_a = fit(static_cast<int>(k), a, std::min(best, kPeelShare * fits[k].miss)).miss;
-        if (std::isfinite(miss_a)) best = miss_a, peeled = true;
+        peeled = std::isfinite(fit(static_cast<int>(k), a, std::min(best, kPeelShare * fits[k].miss)).miss);
       }
-      relabel({true, std::numeric_limits<int>::min()}, m, static_cast<int>(k));
+      if (!peeled) relabel({true, std::numeric_limits<int>::min()}, m, static_cast<int>(k));
     }
-    if (peeled) peel(static_cast<int>(k), m);
-    else if (chosen) relabel(*chosen, static_cast<int>(k), m);
-    else continue;
+    if (!peeled) {
+      if (!chosen) continue;
+      relabel(*chosen, static_cast<int>(k), m);
+    }
     regions[k] = measure(static_cast<int>(k), whole);
     regions.push_back(measure(m, whole));
     fits[k] = fit(static_cast<int>(k), regions[k]);
