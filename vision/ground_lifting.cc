@@ -14,7 +14,7 @@ namespace els {
 namespace {
 
 constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two: a small and a large object's width and height
-constexpr int kGroundColourTolerance = 28;  // from the row's median, summed over the channels (0..765)
+constexpr int kGroundColourTolerance = 6;   // from the row's median, summed over the channels (0..765)
 constexpr int kGroundStep = 9;              // the ground grows into neighbours at most this different (0..765)
 constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
 constexpr double kChromaTolerance = 0.05;   // or their r, g shares of r + g + b differ by at most this

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "vision/detection_eval.h"
@@ -322,6 +323,9 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
                      .cwiseInverse();
   X = ((X.rowwise() - model.mean_.transpose()).array().rowwise() * model.scale_.transpose().array()).matrix();
   // All words at once: W (features x words), full-batch Adam on cross-entropy.
+  // Each word keeps the epoch of its lowest objective (cross-entropy and the
+  // L2 term): at a constant step it spikes now and then, and the last epoch
+  // may fall on a spike.
   Eigen::MatrixXf W = Eigen::MatrixXf::Zero(kFeatures, m), mw = W, vw = W, mask(kFeatures, m);
   for (int w = 0; w < m; ++w) mask.col(w) = FeatureMask(model.words_[w]);
   // "object" learns from every crop; the attribute words only from crops of
@@ -332,10 +336,23 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
   const Eigen::RowVectorXf counts = weight.colwise().sum().cwiseMax(1.0f);
   Eigen::RowVectorXf b = Eigen::RowVectorXf::Zero(m), mb = b, vb = b;
   const float beta1 = 0.9f, beta2 = 0.999f, eps = 1e-8f, rate = static_cast<float>(o.learning_rate);
-  Eigen::MatrixXf P(n, m);
+  Eigen::MatrixXf P(n, m), best_W = W;
+  Eigen::RowVectorXf best_b = b, best_objective = Eigen::RowVectorXf::Constant(m, std::numeric_limits<float>::infinity());
   for (int epoch = 1; epoch <= o.epochs; ++epoch) {
     P.noalias() = X * W;
-    P = ((P.rowwise() + b).array().exp() + 1).inverse();  // 1 - sigmoid
+    P.rowwise() += b;
+    // Cross-entropy is softplus(-z) where the word holds, softplus(z) where not.
+    const Eigen::ArrayXXf z = P.array() * (1 - 2 * Y.array());
+    const Eigen::RowVectorXf loss =
+        ((z.max(0) + (-z.abs()).exp().log1p()) * weight.array()).colwise().sum() / counts.array();
+    for (int w = 0; w < m; ++w) {
+      const float objective = loss[w] + 0.5f * static_cast<float>(o.l2) * W.col(w).squaredNorm();
+      if (objective >= best_objective[w]) continue;
+      best_objective[w] = objective;
+      best_W.col(w) = W.col(w);
+      best_b[w] = b[w];
+    }
+    P = (P.array().exp() + 1).inverse();  // 1 - sigmoid
     P = ((1 - P.array()).matrix() - Y).cwiseProduct(weight);  // (sigmoid - y) where it counts
     P = P.array().rowwise() / counts.array();
     const Eigen::MatrixXf gw = (X.transpose() * P + static_cast<float>(o.l2) * W).cwiseProduct(mask);
@@ -349,8 +366,8 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
     b -= (rate * (mb / c1).array() / ((vb / c2).array().sqrt() + eps)).matrix();
   }
   for (int w = 0; w < m; ++w) {
-    model.templates_.push_back(W.col(w));
-    model.biases_.push_back(b[w]);
+    model.templates_.push_back(best_W.col(w));
+    model.biases_.push_back(best_b[w]);
   }
   return model;
 }

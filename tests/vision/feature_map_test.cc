@@ -250,6 +250,31 @@ TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
   }
 }
 
+// A gray object's shaded sides come within a few levels of the gray ground's
+// colour: the ground is seeded only by pixels of its row's median colour
+// (within 6 of 765), so a side a little off it stays the object's. (Not so a
+// gray sphere: its shading crosses the ground's colour along its outline and
+// the ground grows over it in small steps; that is not asked for here.)
+TEST(GroundLiftingTest, AGrayObjectsSidesAreNotGround) {
+  for (Shape shape : {Shape::kCylinder, Shape::kCube}) {
+    for (double azimuth : {90.0, 200.0}) {
+      Scene scene;
+      scene.Add(MakeObject(shape, Color::kGray, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, 0.4));
+      const Frame frame = View(scene, azimuth, 40);
+      ImageMask guessed;
+      (void)DepthFromGround(frame.rgb, frame.camera, &guessed);
+      int object = 0, called_object = 0;
+      for (size_t i = 0; i < guessed.pixels.size(); ++i) {
+        if (frame.mask.pixels[i] == 0) continue;
+        ++object;
+        called_object += guessed.pixels[i] != 0;
+      }
+      EXPECT_GT(called_object, 0.95 * object)
+          << scene.object(0).Description() << " from azimuth " << azimuth << ": " << called_object << " of " << object;
+    }
+  }
+}
+
 TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
