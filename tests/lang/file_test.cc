@@ -2,15 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include "tests/temp_path.h"
 
 namespace els {
 namespace {
-
-std::string TempPath(const char* name) {
-  const char* dir = std::getenv("TEST_TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/els_file_test_" + name;
-}
 
 TEST(FileTest, WriteThenReadGivesTheSameBytes) {
   const std::string path = TempPath("roundtrip");

@@ -250,6 +250,18 @@ TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
   }
 }
 
+// Of the pixels the render shows as an object's (`object`) or as ground its
+// rays meet (otherwise): how many the lifting called an object's, and of how many.
+std::pair<int, int> CalledObject(const Frame& frame, const ImageMask& guessed, bool object) {
+  int called = 0, all = 0;
+  for (size_t i = 0; i < guessed.pixels.size(); ++i) {
+    if (object ? frame.mask.pixels[i] == 0 : frame.mask.pixels[i] != 0 || frame.depth.pixels[i] <= 0) continue;
+    ++all;
+    called += guessed.pixels[i] != 0;
+  }
+  return {called, all};
+}
+
 // A gray object's shaded sides come within a few levels of the gray ground's
 // colour: the ground is seeded only by pixels of its row's median colour
 // (within 6 of 765), so a side a little off it stays the object's. (Not so a
@@ -263,12 +275,7 @@ TEST(GroundLiftingTest, AGrayObjectsSidesAreNotGround) {
       const Frame frame = View(scene, azimuth, 40);
       ImageMask guessed;
       (void)DepthFromGround(frame.rgb, frame.camera, &guessed);
-      int object = 0, called_object = 0;
-      for (size_t i = 0; i < guessed.pixels.size(); ++i) {
-        if (frame.mask.pixels[i] == 0) continue;
-        ++object;
-        called_object += guessed.pixels[i] != 0;
-      }
+      const auto [called_object, object] = CalledObject(frame, guessed, true);
       EXPECT_GT(called_object, 0.95 * object)
           << scene.object(0).Description() << " from azimuth " << azimuth << ": " << called_object << " of " << object;
     }
@@ -288,12 +295,7 @@ TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
   TheRenderer().SetStyle(RenderStyle{});
   ImageMask guessed;
   const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera, &guessed);
-  int ground = 0, called_object = 0;
-  for (size_t i = 0; i < guessed.pixels.size(); ++i) {
-    if (frame.mask.pixels[i] != 0 || frame.depth.pixels[i] <= 0) continue;
-    ++ground;
-    called_object += guessed.pixels[i] != 0;
-  }
+  const auto [called_object, ground] = CalledObject(frame, guessed, false);
   EXPECT_LT(called_object, 0.01 * ground) << called_object << " of " << ground << " ground pixels";
   FeatureMap map;
   ASSERT_TRUE(map.Fuse(frame.rgb, lifted, frame.camera, &guessed).ok());
