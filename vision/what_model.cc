@@ -89,10 +89,16 @@ void ColourStatistics(const std::vector<Eigen::Vector3d>& colours, float* out) {
     else hue = 4 + (rgb.x() - rgb.y()) / (top - low);
   }
   hue *= std::numbers::pi / 3;
+  // A linear template over cos and sin of the hue is one bump half a turn
+  // wide; its second and third harmonics let it be narrower (brown lies
+  // between red and yellow). They are weighed by the saturation, as the
+  // hue of a gray is a faint tint.
   const float colour[kColourFeatures] = {
       static_cast<float>(sat * std::cos(hue)), static_cast<float>(sat * std::sin(hue)),
       static_cast<float>(std::cos(hue)),       static_cast<float>(std::sin(hue)),
       static_cast<float>(sat),                 static_cast<float>(top),
+      static_cast<float>(sat * std::cos(2 * hue)), static_cast<float>(sat * std::sin(2 * hue)),
+      static_cast<float>(sat * std::cos(3 * hue)), static_cast<float>(sat * std::sin(3 * hue)),
       static_cast<float>(saturation / n),      static_cast<float>(spread),
       static_cast<float>(highlights / n),      static_cast<float>(spread / (b + 1e-3)),
       static_cast<float>(glints / n + whites / n), static_cast<float>(top_bright - b)};
@@ -226,7 +232,10 @@ void PaintCrop(const Eigen::VectorXf& features, const Box& box, FeatureMap& map)
   const Eigen::Vector3f mean(static_cast<float>(channel(5)), static_cast<float>(channel(3)),
                              static_cast<float>(channel(1)));
   const float brightness = mean.mean();
-  const float swing = brightness > 1e-3f ? std::clamp(colour[7] / brightness, 0.0f, 1.0f) : 0.0f;
+  // Lightened no further than white, so that the mean colour crops back.
+  const float swing = brightness > 1e-3f ? std::clamp(std::min(colour[kHueFeatures + 1] / brightness,
+                                                               1 / mean.maxCoeff() - 1), 0.0f, 1.0f)
+                                         : 0.0f;
   const Eigen::Vector3d ax = box.AxisX(), ay = box.AxisY();
   const Eigen::Vector3d half = box.half_extents * 1.1;  // the crop's cells, as CropFeatures lays them
   const double reach = half.head<2>().norm();

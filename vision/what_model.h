@@ -4,13 +4,14 @@
 // The box's crop of the map is resampled to 8x8x8 cells in the box's own
 // frame (occupied and seen-free at each cell's centre), plus colour
 // statistics of its occupied voxels (hue, saturation and value of their mean
-// colour, brightness spread, highlights, glints) and its size. Each word has a
+// colour, the hue's second and third harmonics weighed by the saturation,
+// brightness spread, highlights, glints) and its size. Each word has a
 // linear template over these standardised features, sigmoid(<template,
 // features> + bias), trained by logistic regression on crops at
 // ground-truth boxes: "object" tells objects from empty random boxes; each
 // attribute word (colours, shapes, sizes, materials) tells, among objects,
 // those with it from the others, p(word | object), over its own features
-// (hue, saturation and value for colours, all colour statistics for
+// (hue, its harmonics, saturation and value for colours, all colour statistics for
 // materials, cells and size for shapes and "object", size for sizes). A noun phrase scores p(object) times the product of its
 // words' probabilities, so combinations never seen in training work.
 // Thread-safe for reads.
@@ -35,10 +36,11 @@ namespace els {
 
 inline constexpr int kCropCells = 8;
 // The layout of crop features: occupied then seen-free per cell, colour
-// statistics (hue, saturation and value first), size (half-height, squared).
+// statistics (hue, saturation, value and the hue's harmonics first), size
+// (half-height, squared).
 inline constexpr int kCropCellFeatures = 2 * kCropCells * kCropCells * kCropCells;
-inline constexpr int kCropColourFeatures = 12;
-inline constexpr int kCropHueFeatures = 6;
+inline constexpr int kCropColourFeatures = 16;
+inline constexpr int kCropHueFeatures = 10;
 inline constexpr int kCropFeatures = kCropCellFeatures + kCropColourFeatures + 2;
 
 /// The features of `box`'s crop of `map`.
@@ -48,8 +50,8 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box);
 /// in `map`, so that CropFeatures reads them back: each voxel takes its
 /// cell's likeliest state (occupied, seen free or unknown, as one
 /// measurement), an occupied one the mean colour's hue, saturation and
-/// value, lightened and darkened in a checkerboard to the brightness
-/// spread. Highlights and glints are not painted.
+/// value, lightened (no further than white) and darkened in a checkerboard
+/// to the brightness spread. Highlights and glints are not painted.
 void PaintCrop(const Eigen::VectorXf& features, const Box& box, FeatureMap& map);
 
 /// The 2D baseline's features of an image rectangle (a flat box in pixels,

@@ -72,6 +72,30 @@ TEST(WhatModelTest, NamesColoursAndShapesOfHeldOutScenes) {
   EXPECT_GE(right, total * 85 / 100) << right << " of " << total;
 }
 
+// Brown lies between red and yellow in hue: a template over cos and sin of
+// the hue alone is too wide a bump to tell it from both.
+TEST(WhatModelTest, TellsBrownFromRedAndYellow) {
+  int right = 0, total = 0;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const Scene scene = GenerateScene(GeneratorOptions{}, 900 + seed).value();
+    FeatureMap map;
+    std::vector<int> visible;
+    Fuse(scene, {18.0 * seed, 50}, map, &visible);
+    for (int i : visible) {
+      const std::string colour(Name(scene.object(i).color));
+      if (colour != "brown" && colour != "red" && colour != "yellow") continue;
+      const Eigen::VectorXf f = CropFeatures(map, scene.object(i).box);
+      bool all = true;
+      for (const char* word : {"brown", "red", "yellow"})
+        all = all && (TestWhatModel().WordProbability(word, f).value() > 0.5) == (colour == word);
+      right += all;
+      ++total;
+    }
+  }
+  EXPECT_GE(total, 40);
+  EXPECT_GE(right, total * 95 / 100) << right << " of " << total;
+}
+
 TEST(WhatModelTest, AnEmptyBoxIsNoObjectAndAPhraseIsAProduct) {
   const Scene scene = GenerateScene(GeneratorOptions{}, 77).value();
   FeatureMap map;
@@ -151,7 +175,7 @@ TEST(ImageCropFeaturesTest, ForegroundAndItsHue) {
   EXPECT_NEAR(foreground / 256, 200.0 / 600.0, 0.05);  // 10x20 red pixels of about 20x30
   EXPECT_NEAR(f[1024 + 2], 1.0, 1e-3);  // cos(hue) of red
   EXPECT_NEAR(f[1024 + 3], 0.0, 1e-3);  // sin(hue)
-  EXPECT_NEAR(f[1036], 30.0 / 40, 1e-6);  // the rectangle's height in the image
+  EXPECT_NEAR(f[kCropFeatures - 2], 30.0 / 40, 1e-6);  // the rectangle's height in the image
 }
 
 // The 2D baseline (the shipped 2D D_A) grounds an attribute phrase among
