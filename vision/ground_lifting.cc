@@ -31,6 +31,9 @@ constexpr double kPeelShare = 0.5;          // of the whole's miss the part a si
 constexpr int kCoverMargin = 2;             // pixels around a cover that are its (its rim)
 constexpr int kCoverSlack = 3;              // pixels a cover may reach past its region's top, left and right
 constexpr size_t kMaxRegions = 32;          // regions fitted, and cuts made, at most
+constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
+constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
+constexpr double kMinShading = 5;           // brightness spread (0..765) across a side below which shading tells nothing
 
 int Find(std::vector<int>& parent, int i) {
   while (parent[static_cast<size_t>(i)] != i) {
@@ -349,10 +352,38 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   };
   std::vector<int> row_width(static_cast<size_t>(h));
+  std::vector<double> profile;
+  // Whether region k's side is shaded like a cylinder's (brightness varying
+  // smoothly across it) rather than a cube's (one or two flat faces): of the
+  // columns' mean brightness between 40% and 90% of its height, the share of
+  // the variance that the best two flat pieces leave. -1: too even to tell.
+  auto shaded_round = [&](int k, const Region& r) {
+    profile.clear();
+    const int top = r.v0 + static_cast<int>(0.4 * (r.v1 - r.v0)), bottom = r.v0 + static_cast<int>(0.9 * (r.v1 - r.v0));
+    for (int u = r.u0; u <= r.u1; ++u) {
+      int sum = 0, count = 0;
+      for (int v = top; v <= bottom; ++v)
+        if (label[index(u, v)] == k) sum += rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2), ++count;
+      if (count >= 3) profile.push_back(static_cast<double>(sum) / count);
+    }
+    if (profile.size() < 6) return -1;
+    const size_t m = profile.size() - 2;  // its outer columns, half outline, left out
+    double total = 0, square = 0;
+    for (size_t i = 1; i <= m; ++i) total += profile[i], square += profile[i] * profile[i];
+    const double variance = square - total * total / m;
+    if (variance < kMinShading * kMinShading * m) return -1;
+    double left = 0, left_square = 0, best = variance;
+    for (size_t i = 1; i < m; ++i) {  // the first i columns one face, the rest the other
+      left += profile[i], left_square += profile[i] * profile[i];
+      const double right = total - left, right_square = square - left_square;
+      best = std::min(best, left_square - left * left / i + right_square - right * right / (m - i));
+    }
+    return best >= kCurvedShare * variance ? 1 : 0;
+  };
   // The best fit of region k missing by less than `limit` (else a miss of infinity).
   auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
-    Fit best;
-    best.miss = limit;
+    Fit best, round, square;  // the best of all, of cylinders, of cubes
+    best.miss = round.miss = square.miss = limit;
     // Each row's width; and, as a nearer object may hide a side (then the
     // silhouette may be wider than the region), the rows whose left or right
     // end borders another region.
@@ -375,7 +406,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const bool foot_seen = r.contact_v >= r.v1 - 2;
     for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
       // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
-      if (foot_seen && v - r.v1 > best.miss) break;
+      if (foot_seen && v - r.v1 > best.miss + kTieMargin) break;
       const Eigen::Vector3d g = ray(mid_u, v);
       if (g.z() >= -1e-9) continue;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
@@ -383,7 +414,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         for (double size : kSizes) {
           const Extent e = silhouette(kind, foot, size);
           double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
-          if (miss >= best.miss) continue;
+          Fit* rival = kind == kCylinder ? &round : kind >= kCube0 ? &square : nullptr;
+          if (miss >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
           // And its width at a tenth, a quarter, half and three quarters of
           // its height (near the top a cube square to the line of sight is
           // as wide as it is lower down; a cylinder's top narrows).
@@ -393,8 +425,14 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             const double excess = WidthAtRow(hull, row + 0.5) - row_width[static_cast<size_t>(row)];
             miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
           }
+          if (rival && miss < rival->miss) *rival = {miss, kind, size, foot};
           if (miss < best.miss) best = {miss, kind, size, foot};
         }
+    }
+    // A cube and a cylinder whose silhouettes fit about as well: shading decides.
+    if (best.miss < limit && best.kind != kSphere && std::abs(round.miss - square.miss) < kTieMargin) {
+      const int shading = shaded_round(k, r);
+      if (shading >= 0) best = shading ? round : square;
     }
     if (best.miss >= limit) best.miss = std::numeric_limits<double>::infinity();
     return best;

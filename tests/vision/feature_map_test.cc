@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "vision/ground_lifting.h"
 #include "vision/proposals.h"
@@ -278,6 +279,36 @@ TEST(GroundLiftingTest, AGrayObjectsSidesAreNotGround) {
       const auto [called_object, object] = CalledObject(frame, guessed, true);
       EXPECT_GT(called_object, 0.95 * object)
           << scene.object(0).Description() << " from azimuth " << azimuth << ": " << called_object << " of " << object;
+    }
+  }
+}
+
+// Seen from low, a small cylinder and a cube square to the line of sight
+// have nearly one silhouette; when their fits tie, the shading across the
+// side decides (smooth on a cylinder, flat on a cube's face). Told by the
+// lifted surface along the object's middle row: a cylinder's bulges towards
+// the camera at its centre, a square cube's face is flat.
+TEST(GroundLiftingTest, ShadingTellsACylinderFromASquareCube) {
+  for (Shape shape : {Shape::kCylinder, Shape::kCube}) {
+    for (double azimuth : {0.0, 50.0, 100.0, 150.0, 200.0, 250.0, 300.0}) {
+      Scene scene;
+      const double a = (azimuth + 90) * std::numbers::pi / 180;  // square to a camera at this azimuth
+      scene.Add(MakeObject(shape, Color::kGreen, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, a));
+      for (double x : {-3.0, 3.0})  // far apart, so that it is as small in the view as in CLEVR's
+        scene.Add(MakeObject(Shape::kSphere, Color::kRed, SizeClass::kSmall, Material::kRubber, x, x, 0));
+      const Frame frame = View(scene, azimuth, 12);
+      const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera);
+      int v0 = frame.rgb.height, v1 = -1;
+      for (int v = 0; v < frame.rgb.height; ++v)
+        for (int u = 0; u < frame.rgb.width; ++u)
+          if (frame.mask.at(u, v) == 1) v0 = std::min(v0, v), v1 = std::max(v1, v);
+      const int v = (v0 + 3 * v1) / 4;  // on the side, below the top
+      int u0 = frame.rgb.width, u1 = -1;
+      for (int u = 0; u < frame.rgb.width; ++u)
+        if (frame.mask.at(u, v) == 1) u0 = std::min(u0, u), u1 = std::max(u1, u);
+      const double centre = lifted.at((u0 + u1) / 2, v), sides = 0.5 * (lifted.at(u0 + (u1 - u0) / 5, v) + lifted.at(u1 - (u1 - u0) / 5, v));
+      EXPECT_EQ(sides - centre > 0.01, shape == Shape::kCylinder)
+          << Name(shape) << " from azimuth " << azimuth << ": depth " << centre << " at the centre, " << sides << " beside it";
     }
   }
 }
