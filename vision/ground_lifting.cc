@@ -367,7 +367,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       if (count >= 3) profile.push_back(static_cast<double>(sum) / count);
     }
     if (profile.size() < 6) return -1;
-    const size_t m = profile.size() - 2;  // its outer columns, half outline, left out
+    const size_t m = profile.size() - 2;  // without the first and last column (half outline)
     double total = 0, square = 0;
     for (size_t i = 1; i <= m; ++i) total += profile[i], square += profile[i] * profile[i];
     const double variance = square - total * total / m;
