@@ -139,8 +139,13 @@ TEST(GroundingTest, RelationsPickTheReferentAndTwinsAreAmbiguous) {
   ASSERT_FALSE(left.ranked.empty());
   EXPECT_FALSE(left.ambiguous);
   EXPECT_EQ(left.ranked[0].boxes[left.referent], 0);
-  EXPECT_EQ(ground("the red cube").ranked[0].boxes[0], 0);
-  EXPECT_EQ(ground("the cube right of the sphere").ranked[0].boxes[0], 1);
+  auto first = [&](const char* text) {  // the best assignment's box for the first noun phrase; -1 if none
+    const Grounding g = ground(text);
+    EXPECT_FALSE(g.ranked.empty()) << text;
+    return g.ranked.empty() ? -1 : g.ranked[0].boxes[0];
+  };
+  EXPECT_EQ(first("the red cube"), 0);
+  EXPECT_EQ(first("the cube right of the sphere"), 1);
   EXPECT_TRUE(ground("the cube").ambiguous);
   EXPECT_TRUE(ground("the green cylinder").ranked.empty());
   EXPECT_FALSE(Ground(ParseUtterance("a cube is left of a ball").value(), boxes, map, TestWhatModel(),
