@@ -382,8 +382,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   };
   // The best fit of region k missing by less than `limit` (else a miss of infinity).
   auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
-    Fit best, round, square;  // the best of all, of cylinders, of cubes
-    best.miss = round.miss = square.miss = limit;
+    Fit best, cylinder, cube;  // the best of all, of cylinders, of cubes
+    best.miss = cylinder.miss = cube.miss = limit;
     // Each row's width; and, as a nearer object may hide a side (then the
     // silhouette may be wider than the region), the rows whose left or right
     // end borders another region.
@@ -414,7 +414,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         for (double size : kSizes) {
           const Extent e = silhouette(kind, foot, size);
           double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
-          Fit* rival = kind == kCylinder ? &round : kind >= kCube0 ? &square : nullptr;
+          Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube0 ? &cube : nullptr;
           if (miss >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
           // And its width at a tenth, a quarter, half and three quarters of
           // its height (near the top a cube square to the line of sight is
@@ -430,9 +430,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         }
     }
     // A cube and a cylinder whose silhouettes fit about as well: shading decides.
-    if (best.miss < limit && best.kind != kSphere && std::abs(round.miss - square.miss) < kTieMargin) {
+    if (best.miss < limit && best.kind != kSphere && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
       const int shading = shaded_round(k, r);
-      if (shading >= 0) best = shading ? round : square;
+      if (shading >= 0) best = shading ? cylinder : cube;
     }
     if (best.miss >= limit) best.miss = std::numeric_limits<double>::infinity();
     return best;

@@ -18,6 +18,7 @@ namespace {
 constexpr int kCells = kCropCellFeatures / 2;
 constexpr int kColourFeatures = kCropColourFeatures;
 constexpr int kHueFeatures = kCropHueFeatures;  // the first colour features: hue, saturation, value
+constexpr int kSpreadFeature = kHueFeatures + 1;  // the colour features' brightness spread
 constexpr int kFeatures = kCropFeatures;
 // A proposal overlapping an object by this much but less than 0.5 is
 // neither that object nor empty, and is not trained on.
@@ -233,7 +234,7 @@ void PaintCrop(const Eigen::VectorXf& features, const Box& box, FeatureMap& map)
                              static_cast<float>(channel(1)));
   const float brightness = mean.mean();
   // Lightened no further than white, so that the mean colour crops back.
-  const float swing = brightness > 1e-3f ? std::clamp(std::min(colour[kHueFeatures + 1] / brightness,
+  const float swing = brightness > 1e-3f ? std::clamp(std::min(colour[kSpreadFeature] / brightness,
                                                                1 / mean.maxCoeff() - 1), 0.0f, 1.0f)
                                          : 0.0f;
   const Eigen::Vector3d ax = box.AxisX(), ay = box.AxisY();

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <numbers>
 
 #include "lang/file.h"
@@ -54,21 +55,28 @@ const WhatModel& TestWhatModel() {
   return model;
 }
 
-TEST(WhatModelTest, NamesColoursAndShapesOfHeldOutScenes) {
-  int right = 0, total = 0;
-  for (uint64_t seed = 0; seed < 6; ++seed) {
+// Each visible object of `scenes` held-out generated scenes, scene s seen
+// from view(s), with its crop's features.
+void ForEachHeldOutCrop(int scenes, const std::function<View(uint64_t)>& view,
+                        const std::function<void(const Object&, const Eigen::VectorXf&)>& visit) {
+  for (uint64_t seed = 0; seed < static_cast<uint64_t>(scenes); ++seed) {
     const Scene scene = GenerateScene(GeneratorOptions{}, 900 + seed).value();
     FeatureMap map;
     std::vector<int> visible;
-    Fuse(scene, {45.0 * seed, 30}, map, &visible);  // an elevation not trained on
-    for (int i : visible) {
-      const Eigen::VectorXf f = CropFeatures(map, scene.object(i).box);
-      for (const std::string word : {std::string(Name(scene.object(i).color)), std::string(Name(scene.object(i).shape))}) {
-        ++total;
-        right += TestWhatModel().WordProbability(word, f).value() > 0.5;
-      }
-    }
+    Fuse(scene, view(seed), map, &visible);
+    for (int i : visible) visit(scene.object(i), CropFeatures(map, scene.object(i).box));
   }
+}
+
+TEST(WhatModelTest, NamesColoursAndShapesOfHeldOutScenes) {
+  int right = 0, total = 0;
+  // At an elevation not trained on.
+  ForEachHeldOutCrop(6, [](uint64_t seed) { return View{45.0 * seed, 30}; }, [&](const Object& o, const Eigen::VectorXf& f) {
+    for (const std::string word : {std::string(Name(o.color)), std::string(Name(o.shape))}) {
+      ++total;
+      right += TestWhatModel().WordProbability(word, f).value() > 0.5;
+    }
+  });
   EXPECT_GE(right, total * 85 / 100) << right << " of " << total;
 }
 
@@ -76,22 +84,15 @@ TEST(WhatModelTest, NamesColoursAndShapesOfHeldOutScenes) {
 // the hue alone is too wide a bump to tell it from both.
 TEST(WhatModelTest, TellsBrownFromRedAndYellow) {
   int right = 0, total = 0;
-  for (uint64_t seed = 0; seed < 20; ++seed) {
-    const Scene scene = GenerateScene(GeneratorOptions{}, 900 + seed).value();
-    FeatureMap map;
-    std::vector<int> visible;
-    Fuse(scene, {18.0 * seed, 50}, map, &visible);
-    for (int i : visible) {
-      const std::string colour(Name(scene.object(i).color));
-      if (colour != "brown" && colour != "red" && colour != "yellow") continue;
-      const Eigen::VectorXf f = CropFeatures(map, scene.object(i).box);
-      bool all = true;
-      for (const char* word : {"brown", "red", "yellow"})
-        all = all && (TestWhatModel().WordProbability(word, f).value() > 0.5) == (colour == word);
-      right += all;
-      ++total;
-    }
-  }
+  ForEachHeldOutCrop(20, [](uint64_t seed) { return View{18.0 * seed, 50}; }, [&](const Object& o, const Eigen::VectorXf& f) {
+    const std::string colour(Name(o.color));
+    if (colour != "brown" && colour != "red" && colour != "yellow") return;
+    bool all = true;
+    for (const char* word : {"brown", "red", "yellow"})
+      all = all && (TestWhatModel().WordProbability(word, f).value() > 0.5) == (colour == word);
+    right += all;
+    ++total;
+  });
   EXPECT_GE(total, 40);
   EXPECT_GE(right, total * 95 / 100) << right << " of " << total;
 }
