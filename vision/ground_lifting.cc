@@ -19,6 +19,8 @@ constexpr int kGroundStep = 9;              // the ground grows into neighbours 
 constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
 constexpr double kChromaTolerance = 0.05;   // or their r, g shares of r + g + b differ by at most this
 constexpr double kWidthWeight = 0.5;        // of a pixel of width misfit, against one of the top or bottom row
+constexpr double kShiftWeight = 0.5;        // of a pixel a silhouette's middle sits off the region's, likewise
+constexpr int kCubeYaws = 12;               // a cube's turns from the line of sight tried, over a quarter turn
 constexpr double kHiddenExcess = 0.25;      // of a pixel a silhouette is wider than a region hidden at its side
 constexpr double kHiddenSide = 0.2;         // share of a region's rows that end at another region: hidden there
 constexpr int kMinRegion = 40;              // pixels; smaller regions join the neighbour they border most
@@ -84,12 +86,6 @@ std::pair<double, double> SpanAtRow(const std::vector<Eigen::Vector2d>& hull, do
     hi = std::max(hi, x);
   }
   return {lo, hi};
-}
-
-// How wide a convex polygon is along the image row y.
-double WidthAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
-  const auto [lo, hi] = SpanAtRow(hull, y);
-  return hi > lo ? hi - lo : 0;
 }
 
 // The chromaticity at (u, v): the r and g shares of r + g + b.
@@ -290,10 +286,10 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   struct Extent {
     double top, bottom, left, right;  // image rows and columns
   };
-  enum Kind { kCylinder, kSphere, kCube0, kCube15, kCube30, kCube45, kKinds };
+  enum Kind { kCylinder, kSphere, kCube, kKinds = kCube + kCubeYaws };  // kCube + i: a cube turned i steps
   // A cube's yaw: the line of sight to its foot, turned.
   auto cube_yaw = [&](int kind, const Eigen::Vector3d& foot) {
-    return std::atan2(foot.y() - origin.y(), foot.x() - origin.x()) + (kind - kCube0) * std::numbers::pi / 12;
+    return std::atan2(foot.y() - origin.y(), foot.x() - origin.x()) + (kind - kCube) * std::numbers::pi / (2 * kCubeYaws);
   };
   // The image extent of the silhouette of a shape of width `size` (a cube's
   // side) standing at `foot`; its projected points are left in `projected`.
@@ -324,7 +320,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       e.right = std::max(e.right, u);
     };
     const double radius = size / 2;
-    if (kind >= kCube0) {
+    if (kind >= kCube) {
       const double yaw = cube_yaw(kind, foot), c = std::cos(yaw), s = std::sin(yaw);
       for (int i = 0; i < 8; ++i) {
         const double x = (i & 1 ? 1 : -1) * radius, y = (i & 2 ? 1 : -1) * radius;
@@ -351,7 +347,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     double size = 0;
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   };
-  std::vector<int> row_width(static_cast<size_t>(h));
+  std::vector<int> row_width(static_cast<size_t>(h)), row_first(static_cast<size_t>(h)), row_last(static_cast<size_t>(h));
+  std::vector<uint8_t> first_hidden(static_cast<size_t>(h)), last_hidden(static_cast<size_t>(h));
   std::vector<double> profile;
   // Whether region k's side is shaded like a cylinder's (brightness varying
   // smoothly across it) rather than a cube's (one or two flat faces): of the
@@ -397,8 +394,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           b = u;
         }
       row_width[static_cast<size_t>(v)] = count;
+      row_first[static_cast<size_t>(v)] = a;
+      row_last[static_cast<size_t>(v)] = b;
       if (count == 0) continue;
       auto other = [&](int u) { return u >= 0 && u < w && label[index(u, v)] >= 0 && label[index(u, v)] != k; };
+      first_hidden[static_cast<size_t>(v)] = other(a - 1);
+      last_hidden[static_cast<size_t>(v)] = other(b + 1);
       side_blocked += other(a - 1) || other(b + 1);
     }
     const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
@@ -414,16 +415,22 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         for (double size : kSizes) {
           const Extent e = silhouette(kind, foot, size);
           double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
-          Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube0 ? &cube : nullptr;
+          Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube ? &cube : nullptr;
           if (miss >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
-          // And its width at a tenth, a quarter, half and three quarters of
-          // its height (near the top a cube square to the line of sight is
-          // as wide as it is lower down; a cylinder's top narrows).
+          // And its width and middle at a tenth, a quarter, half and three
+          // quarters of its height (near the top a cube square to the line
+          // of sight is as wide as it is lower down; a cylinder's top
+          // narrows; a turned cube leans to one side). A middle off towards
+          // an end that borders another region costs nothing.
           ConvexHull(projected, hull);
           for (double f : {0.1, 0.25, 0.5, 0.75}) {
-            const int row = r.v0 + static_cast<int>(f * (r.v1 - r.v0));
-            const double excess = WidthAtRow(hull, row + 0.5) - row_width[static_cast<size_t>(row)];
+            const size_t row = static_cast<size_t>(r.v0 + static_cast<int>(f * (r.v1 - r.v0)));
+            const auto [lo, hi] = SpanAtRow(hull, row + 0.5);
+            const double excess = (hi > lo ? hi - lo : 0) - row_width[row];
             miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
+            if (row_width[row] == 0 || !(hi > lo)) continue;
+            const double shift = 0.5 * (lo + hi) - 0.5 * (row_first[row] + row_last[row] + 1);
+            if (!(shift < 0 ? first_hidden[row] : last_hidden[row])) miss += kShiftWeight * std::abs(shift);
           }
           if (rival && miss < rival->miss) *rival = {miss, kind, size, foot};
           if (miss < best.miss) best = {miss, kind, size, foot};
@@ -481,7 +488,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const Eigen::Vector3d g = ray(u, v);
       if (g.z() >= -1e-9) return;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
-      for (int kind = kCylinder; kind < kKinds; ++kind)
+      for (int kind = kCylinder; kind < kKinds; kind += kind < kCube ? 1 : 2)  // cubes 15 degrees apart
         for (double size : kSizes) {
           // Its top's centre is no higher in the image than its top: a cheap test first.
           const Eigen::Vector3d top = R.transpose() * (foot + Eigen::Vector3d(0, 0, size) - origin);
@@ -637,15 +644,15 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const Eigen::Vector3d centre = fits[k].centre;
     const double radius = size / 2;
     const Eigen::Vector3d o = origin - centre;
+    const double yaw = kind >= kCube ? cube_yaw(kind, centre) : 0, cos_yaw = std::cos(yaw), sin_yaw = std::sin(yaw);
     for (int v = r.v0; v <= r.v1; ++v)
       for (int u = r.u0; u <= r.u1; ++u) {
         if (label[index(u, v)] != static_cast<int>(k)) continue;
         const Eigen::Vector3d d = ray(u, v);
         double t = -1;
-        if (kind >= kCube0) {  // the slabs of the cube, in its own axes
-          const double yaw = cube_yaw(kind, centre), c = std::cos(yaw), sn = std::sin(yaw);
-          const Eigen::Vector3d ol(c * o.x() + sn * o.y(), -sn * o.x() + c * o.y(), o.z() - radius);
-          const Eigen::Vector3d dl(c * d.x() + sn * d.y(), -sn * d.x() + c * d.y(), d.z());
+        if (kind >= kCube) {  // the slabs of the cube, in its own axes
+          const Eigen::Vector3d ol(cos_yaw * o.x() + sin_yaw * o.y(), -sin_yaw * o.x() + cos_yaw * o.y(), o.z() - radius);
+          const Eigen::Vector3d dl(cos_yaw * d.x() + sin_yaw * d.y(), -sin_yaw * d.x() + cos_yaw * d.y(), d.z());
           double t0 = 0, t1 = std::numeric_limits<double>::infinity();
           for (int axis = 0; axis < 3; ++axis) {
             if (std::abs(dl[axis]) < 1e-12) {

@@ -9,11 +9,12 @@
 // chromaticity (highlights join the region they border most), and each
 // region is taken for one object standing on the ground, of one of CLEVR's
 // two sizes (as wide as tall: 0.7 or 1.4): an upright cylinder, a sphere, or
-// a cube turned 0, 15, 30 or 45 degrees from the line of sight, whichever
+// a cube turned from the line of sight in steps of 7.5 degrees, whichever
 // silhouette, standing where, best matches the region's top and bottom rows
-// and its widths at four heights (when a nearer object hides its foot, a
-// bottom at least as low; when another region borders a fifth of its rows'
-// ends, so may hide a side, wider costs a quarter of narrower). A region
+// and its widths and middles at four heights (when a nearer object hides its
+// foot, a bottom at least as low; when another region borders a fifth of its
+// rows' ends, so may hide a side, wider costs a quarter of narrower, and a
+// middle off towards such an end costs nothing). A region
 // that fits badly (touching objects of one colour, or a metal one mirroring
 // its neighbour) is cut where its outline jumps, if its parts fit better, or
 // along the silhouette that covers most of it and little ground (a nearer

@@ -181,7 +181,7 @@ namespace {
 
 // Lifting colour alone by the ground plane: the ground's depth is exact, a
 // lone object's pixels are told from the ground and put near their true
-// depth (a cube is fitted at yaws 15 degrees apart, so less closely), and the
+// depth (a cube, fitted at turns 7.5 degrees apart, less closely), and the
 // lifted map proposes the object where it stands.
 TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
   for (Shape shape : {Shape::kSphere, Shape::kCylinder, Shape::kCube}) {
@@ -333,6 +333,40 @@ TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
   const std::vector<Proposal> proposals = ProposeBoxes(map);
   ASSERT_FALSE(proposals.empty());
   EXPECT_GT(Iou3d(proposals[0].box, scene.object(0).box), 0.5) << proposals[0].box.center.transpose();
+}
+
+// A cube may stand turned any way: its silhouette is fitted at turns 7.5
+// degrees apart, and a turned cube leans to one side (its middle moves with
+// the height), which tells a turn from its mirror image. Over turns 5
+// degrees apart, small and large, as small in the view as in CLEVR's: the
+// share of its pixels lifted within 5 cm of their true depth (0.58 with
+// turns 15 degrees apart over an eighth of a turn and widths alone, 0.61
+// with 7.5 degrees over a quarter turn and widths alone).
+TEST(GroundLiftingTest, ACubeTurnedAnyWayIsLiftedNearItsTrueDepth) {
+  double share = 0;
+  int poses = 0;
+  for (int yaw_deg = 0; yaw_deg < 90; yaw_deg += 5) {
+    for (SizeClass size : {SizeClass::kSmall, SizeClass::kLarge}) {
+      Scene scene;
+      scene.Add(MakeObject(Shape::kCube, Color::kRed, size, Material::kRubber, 0.3, 0.2, yaw_deg * std::numbers::pi / 180));
+      for (double x : {-3.0, 3.0})  // far apart, so that the cube is as small in the view as in CLEVR's
+        scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, x, 0));
+      const Frame frame = View(scene, 0, 30);
+      const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera);
+      int object = 0, near = 0;
+      for (size_t i = 0; i < frame.mask.pixels.size(); ++i) {
+        if (frame.mask.pixels[i] != 1 || frame.depth.pixels[i] <= 0) continue;
+        ++object;
+        near += lifted.pixels[i] > 0 && std::abs(lifted.pixels[i] - frame.depth.pixels[i]) < 0.05f;
+      }
+      ASSERT_GT(object, 0);
+      share += static_cast<double>(near) / object;
+      ++poses;
+    }
+  }
+  share /= poses;
+  std::printf("a turned cube's pixels lifted within 5 cm: %.3f (mean of %d poses)\n", share, poses);
+  EXPECT_GT(share, 0.7);
 }
 
 }  // namespace
