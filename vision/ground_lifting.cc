@@ -437,7 +437,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         }
     }
     // A cube and a cylinder whose silhouettes fit about as well: shading decides.
-    if (best.miss < limit && best.kind != kSphere && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
+    if (best.kind != kSphere && cylinder.miss < limit && cube.miss < limit && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
       const int shading = shaded_round(k, r);
       if (shading >= 0) best = shading ? cylinder : cube;
     }
