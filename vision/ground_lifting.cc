@@ -25,6 +25,9 @@ constexpr double kHiddenExcess = 0.25;      // of a pixel a silhouette is wider 
 constexpr double kHiddenSide = 0.2;         // share of a region's rows that end at another region: hidden there
 constexpr int kMinRegion = 40;              // pixels; smaller regions join the neighbour they border most
 constexpr double kSplitGain = 2;           // image rows and columns of fit misses a cut must save
+constexpr int kMinBorder = 4;               // edges two regions share, at least, to be joined
+constexpr double kMinTint = 0.03;           // a region's mean chromaticity this far from gray has a hue
+constexpr double kMaxHueTurn = 0.5;         // radians between two regions' hues, at most, to be joined
 constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
 constexpr int kMinPart = 4;                 // rows or columns a cut leaves on either side
 constexpr size_t kMaxCuts = 4;              // the largest jumps tried
@@ -32,7 +35,7 @@ constexpr double kGroundCost = 3;          // region pixels a cover must gain fo
 constexpr double kPeelShare = 0.5;          // of the whole's miss the part a silhouette covers may miss, at most
 constexpr int kCoverMargin = 2;             // pixels around a cover that are its (its rim)
 constexpr int kCoverSlack = 3;              // pixels a cover may reach past its region's top, left and right
-constexpr size_t kMaxRegions = 32;          // regions fitted, and cuts made, at most
+constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and joins tried, at most
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
 constexpr double kMinShading = 5;           // brightness spread (0..765) across a side below which shading tells nothing
@@ -411,9 +414,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const Eigen::Vector3d g = ray(mid_u, v);
       if (g.z() >= -1e-9) continue;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
+      double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
       for (int kind = kCylinder; kind < kKinds; ++kind)
         for (double size : kSizes) {
           const Extent e = silhouette(kind, foot, size);
+          highest = std::min(highest, e.top);
           double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
           Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube ? &cube : nullptr;
           if (miss >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
@@ -435,6 +440,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           if (rival && miss < rival->miss) *rival = {miss, kind, size, foot};
           if (miss < best.miss) best = {miss, kind, size, foot};
         }
+      // Nearer feet put every top lower still (the camera is above the objects' tops).
+      if (highest - r.v0 > best.miss + kTieMargin) break;
     }
     // A cube and a cylinder whose silhouettes fit about as well: shading decides.
     if (best.kind != kSphere && cylinder.miss < limit && cube.miss < limit && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
@@ -634,6 +641,65 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     fits.push_back(fit(m, regions.back()));
     --cuts_left;
     --k;  // and try the first part again
+  }
+
+  // A metal object's lit top and shaded side can differ in colour enough to
+  // be two regions, each fitting badly or not at all (a top alone looks like
+  // a sphere): two regions that share kMinBorder edges and a hue are joined
+  // when one shape fits them together by kSplitGain better than the two alone.
+  std::vector<Eigen::Vector2d> tint(regions.size(), Eigen::Vector2d::Zero());  // mean chromaticity, less gray's
+  std::vector<int> tinted(regions.size(), 0);
+  std::vector<std::pair<int, int>> edges;  // between regions a < b, one per pixel edge
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const int a = label[index(u, v)];
+      if (a < 0) continue;
+      if (rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) >= 60) {  // bright enough to tell a colour
+        const Chroma c = ChromaAt(rgb, u, v);
+        tint[static_cast<size_t>(a)] += Eigen::Vector2d(c[0] - 1.0 / 3, c[1] - 1.0 / 3);
+        ++tinted[static_cast<size_t>(a)];
+      }
+      for (const auto& [u2, v2] : {std::pair(u + 1, v), std::pair(u, v + 1)}) {
+        if (u2 >= w || v2 >= h) continue;
+        const int b = label[index(u2, v2)];
+        if (b < 0 || b == a) continue;
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::pair<int, int>> borders;  // regions a < b that share kMinBorder edges
+  for (size_t i = 0, j = 0; i < edges.size(); i = j) {
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i >= static_cast<size_t>(kMinBorder)) borders.push_back(edges[i]);
+  }
+  for (size_t k = 0; k < regions.size(); ++k)
+    if (tinted[k] > 0) tint[k] /= tinted[k];
+  auto like_hue = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& y) {
+    if (x.norm() < kMinTint || y.norm() < kMinTint) return x.norm() < kMinTint && y.norm() < kMinTint;  // grays
+    return x.dot(y) > std::cos(kMaxHueTurn) * x.norm() * y.norm();
+  };
+  size_t joins_left = kMaxRegions;
+  for (const auto& [a, b] : borders) {
+    const size_t ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
+    if (joins_left == 0) break;
+    if (regions[ia].pixels < kMinRegion || regions[ib].pixels < kMinRegion || !like_hue(tint[ia], tint[ib])) continue;
+    --joins_left;
+    Region whole = regions[ia];
+    const Region part = regions[ib];
+    whole.u0 = std::min(whole.u0, part.u0), whole.u1 = std::max(whole.u1, part.u1);
+    whole.v0 = std::min(whole.v0, part.v0), whole.v1 = std::max(whole.v1, part.v1);
+    piece.clear();
+    for (int v = part.v0; v <= part.v1; ++v)
+      for (int u = part.u0; u <= part.u1; ++u)
+        if (label[index(u, v)] == b) label[index(u, v)] = a, piece.push_back(static_cast<int>(index(u, v)));
+    const Region joined = measure(a, whole);
+    const Fit both = fit(a, joined, fits[ia].miss + fits[ib].miss - kSplitGain);
+    if (std::isfinite(both.miss)) {
+      regions[ia] = joined, fits[ia] = both;
+      regions[ib] = Region(), fits[ib] = Fit();
+    } else {
+      for (int i : piece) label[static_cast<size_t>(i)] = b;
+    }
   }
 
   for (size_t k = 0; k < regions.size(); ++k) {

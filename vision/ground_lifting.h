@@ -18,7 +18,9 @@
 // that fits badly (touching objects of one colour, or a metal one mirroring
 // its neighbour) is cut where its outline jumps, if its parts fit better, or
 // along the silhouette that covers most of it and little ground (a nearer
-// object), if that part alone fits better. Each pixel gets
+// object), if that part alone fits better. Two bordering regions of one
+// hue (a metal object's lit top and shaded side) are joined if one shape
+// fits them together better than each alone. Each pixel gets
 // the depth of its shape's surface along its ray; one whose ray misses the
 // shape (a shadow or a neighbour taken into the region) gets none, nor do
 // rays that meet no ground.

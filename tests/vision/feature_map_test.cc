@@ -369,5 +369,26 @@ TEST(GroundLiftingTest, ACubeTurnedAnyWayIsLiftedNearItsTrueDepth) {
   EXPECT_GT(share, 0.7);
 }
 
+// Seen from 60 degrees, a small metal object's lit top and shaded side are
+// two regions of the image; joined (they share a hue, and one shape fits
+// them together better), the object is lifted whole. The best proposal's IoU
+// with it was 0.56 (cylinders) and 0.68 (cubes) with each region fitted
+// alone, 0.70 and 0.80 joined.
+TEST(GroundLiftingTest, AMetalObjectsTopAndSideAreOneObject) {
+  for (Color color : {Color::kRed, Color::kGreen})
+    for (Shape shape : {Shape::kCylinder, Shape::kCube}) {
+      Scene scene;
+      scene.Add(MakeObject(shape, color, SizeClass::kSmall, Material::kMetal, 0.3, 0.2, 0.4));
+      for (double x : {-3.0, 3.0})  // far apart, so that it is as small in the view as in CLEVR's
+        scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, x, 0));
+      const Frame frame = View(scene, 180, 60);
+      FeatureMap map;
+      ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+      double best = 0;
+      for (const Proposal& p : ProposeBoxes(map)) best = std::max(best, Iou3d(p.box, scene.object(0).box));
+      EXPECT_GT(best, shape == Shape::kCylinder ? 0.65 : 0.75) << scene.object(0).Description();
+    }
+}
+
 }  // namespace
 }  // namespace els
