@@ -73,7 +73,7 @@ Status MapShow(Session& session, const Args&, Reply& reply) {
                     high.z()));
   reply.Line(Format("%s fused; %zu occupied, %zu seen free, %zu unknown", Count(map.views(), "view").c_str(),
                     counts.occupied, counts.free, counts.unknown));
-  reply.Line("channels: surface (views that put a surface there), free (views that saw through), mean colour");
+  reply.Line("channels: surface (views that put a surface there), free (views that saw through), mean colour, inside (views whose lifted shape holds it)");
   reply.data()["views"] = map.views();
   reply.data()["occupied"] = counts.occupied;
   reply.data()["free"] = counts.free;

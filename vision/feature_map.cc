@@ -11,6 +11,7 @@ FeatureMap::FeatureMap(const MapGrid& grid)
     : grid_(grid),
       surface_(static_cast<size_t>(grid.nx) * grid.ny * grid.nz, 0),
       free_(surface_.size(), 0),
+      inside_(surface_.size(), 0),
       rgb_sum_(3 * surface_.size(), 0.0f) {}
 
 void FeatureMap::Clear() {
@@ -18,6 +19,7 @@ void FeatureMap::Clear() {
   measured_views_ = 0;
   std::fill(surface_.begin(), surface_.end(), 0);
   std::fill(free_.begin(), free_.end(), 0);
+  std::fill(inside_.begin(), inside_.end(), 0);
   std::fill(rgb_sum_.begin(), rgb_sum_.end(), 0.0f);
 }
 
@@ -37,7 +39,7 @@ void FeatureMap::Forget(const Box& box) {
             std::abs(p.z()) > box.half_extents.z())
           continue;
         const size_t i = Index(x, y, z);
-        surface_[i] = free_[i] = 0;
+        surface_[i] = free_[i] = inside_[i] = 0;
         for (int k = 0; k < 3; ++k) rgb_sum_[3 * i + k] = 0;
       }
 }
@@ -45,6 +47,7 @@ void FeatureMap::Forget(const Box& box) {
 void FeatureMap::Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour) {
   surface_[i] = static_cast<uint16_t>(std::clamp(surface, 0, 65535));
   free_[i] = static_cast<uint16_t>(std::clamp(free, 0, 65535));
+  inside_[i] = 0;
   for (int k = 0; k < 3; ++k) rgb_sum_[3 * i + k] = surface_[i] * colour[k];
 }
 
@@ -57,7 +60,8 @@ Eigen::Vector3f FeatureMap::color(size_t i) const {
   return Eigen::Vector3f(rgb_sum_[3 * i], rgb_sum_[3 * i + 1], rgb_sum_[3 * i + 2]) / surface_[i];
 }
 
-Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed) {
+Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed,
+                        const ImageDepth* through) {
   if (rgb.channels != 3) return InvalidArgument("the colour image must have 3 channels");
   if (depth.channels != 1) return InvalidArgument("the depth image must have 1 channel");
   if (rgb.width != depth.width || rgb.height != depth.height)
@@ -71,6 +75,8 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
     if (!(d >= 0 && std::isfinite(d))) return InvalidArgument("the depth image has a negative or non-finite value");
   if (guessed != nullptr && (guessed->width != depth.width || guessed->height != depth.height))
     return InvalidArgument("the mask of guessed depths is not the depth image's size");
+  if (through != nullptr && (through->width != depth.width || through->height != depth.height))
+    return InvalidArgument("the image of guessed shapes' depths is not the depth image's size");
   if (views_ >= std::numeric_limits<uint16_t>::max() / kMeasured)  // each could count kMeasured in one voxel
     return FailedPrecondition("the map holds as many views as it can");
   // Camera coordinates of voxel (x, y, z): base + x*dx + y*dy + z*dz.
@@ -101,6 +107,8 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
         } else if (sdf >= (guess ? -grid_.guessed_reach_m : -margin)) {
           surface_[i] = static_cast<uint16_t>(surface_[i] + weight);
           for (int c = 0; c < 3; ++c) rgb_sum_[3 * i + c] += weight * (rgb.pixels[3 * pixel + c] / 255.0f);
+        } else if (guess && through != nullptr && sdf >= -through->pixels[pixel]) {
+          inside_[i] = static_cast<uint16_t>(inside_[i] + weight);
         }
       }
     }

@@ -12,9 +12,12 @@
 //   - free: it lies more than `margin` in front of it (counts views that
 //     saw through it);
 //   - colour: the mean sRGB colour of its surface observations;
+//   - inside: behind a guessed depth's band, still within the shape the
+//     guess came from ("load rgb" fits whole shapes; counts views);
 // anything else (behind a surface, outside the image, no depth) is unknown
 // for that view. A voxel is occupied when more views saw a surface in it
-// than saw through it. Fusing several views of one scene adds evidence.
+// than saw through it (the inside channel is only read by the what
+// detector's crops of maps of lifted views alone). Fusing several views of one scene adds evidence.
 // Not thread-safe.
 #pragma once
 
@@ -46,8 +49,12 @@ class FeatureMap {
   /// depths must be finite and non-negative (0 = none). Pixels non-zero in
   /// `guessed` (if given, of the same size) have a depth that was guessed,
   /// not measured: what they say of a voxel weighs a quarter of a
-  /// measurement, so a guess does not overrule a view that measured.
-  Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed = nullptr);
+  /// measurement, so a guess does not overrule a view that measured. For a
+  /// guessed pixel, `through` (if given) says how far behind its depth the
+  /// ray stays inside the guessed shape: voxels there, behind the surface
+  /// band, count as that shape's hidden inside (`inside`).
+  Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed = nullptr,
+              const ImageDepth* through = nullptr);
 
   /// Forgets every view.
   void Clear();
@@ -72,6 +79,9 @@ class FeatureMap {
   int surface(size_t i) const { return surface_[i]; }
   int free(size_t i) const { return free_[i]; }
   bool occupied(size_t i) const { return surface_[i] > free_[i]; }
+  /// Views whose guessed shape held voxel i hidden inside it, weighted as
+  /// guesses; it stays unknown for occupancy (proposals do not read it).
+  int inside(size_t i) const { return inside_[i]; }
   /// Mean sRGB colour in [0, 1] of the voxel's surface observations.
   Eigen::Vector3f color(size_t i) const;
 
@@ -86,7 +96,7 @@ class FeatureMap {
  private:
   MapGrid grid_;
   int views_ = 0, measured_views_ = 0;
-  std::vector<uint16_t> surface_, free_;
+  std::vector<uint16_t> surface_, free_, inside_;
   std::vector<float> rgb_sum_;  // 3 per voxel
 };
 

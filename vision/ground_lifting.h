@@ -25,7 +25,9 @@
 // shape (a shadow or a neighbour taken into the region) gets none, nor do
 // rays that meet no ground.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
-// pixels whose depth is a guess: the objects' (the ground's is exact).
+// pixels whose depth is a guess: the objects' (the ground's is exact); in
+// `thickness`, how far behind its depth each object pixel's ray stays inside
+// its shape (0 elsewhere), so that the fusion fills the hidden back.
 // Deterministic; thread-safe.
 #pragma once
 
@@ -36,10 +38,11 @@
 
 namespace els {
 
-ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed = nullptr);
+ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed = nullptr,
+                           ImageDepth* thickness = nullptr);
 
-/// DepthFromGround fused into `map`, the object pixels as guesses ("load
-/// rgb"); returns the lifted depth.
+/// DepthFromGround fused into `map`, the object pixels as guesses reaching
+/// through their shapes ("load rgb"); returns the lifted depth.
 StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera);
 
 }  // namespace els

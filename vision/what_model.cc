@@ -180,7 +180,9 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
     index = map.Index(x, y, z);
     return true;
   };
-  // 8x8x8 cells over the box, 10% larger than it.
+  // 8x8x8 cells over the box, 10% larger than it. A map of lifted views
+  // alone (its D_A is trained on such maps) also counts its shapes' insides.
+  const bool lifted = map.measured_views() == 0;
   const Eigen::Vector3d half = box.half_extents * 1.1;
   for (int k = 0; k < kCropCells; ++k)
     for (int j = 0; j < kCropCells; ++j)
@@ -191,7 +193,7 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
         const int cell = (k * kCropCells + j) * kCropCells + i;
         size_t index;
         if (!voxel(p, index)) continue;
-        if (map.occupied(index)) {
+        if (map.occupied(index) || (lifted && map.inside(index) > map.free(index))) {
           f[cell] = 1;
         } else if (map.free(index) > 0) {
           f[kCells + cell] = 1;

@@ -43,7 +43,8 @@ inline constexpr int kCropColourFeatures = 16;
 inline constexpr int kCropHueFeatures = 10;
 inline constexpr int kCropFeatures = kCropCellFeatures + kCropColourFeatures + 2;
 
-/// The features of `box`'s crop of `map`.
+/// The features of `box`'s crop of `map`. Of a map of "load rgb" views
+/// alone, a cell inside a lifted shape counts as occupied.
 Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box);
 
 /// Paints crop features (an appearance G_A drew) into the voxels of `box`

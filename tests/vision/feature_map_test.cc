@@ -390,5 +390,30 @@ TEST(GroundLiftingTest, AMetalObjectsTopAndSideAreOneObject) {
     }
 }
 
+// "load rgb" fits whole shapes: the voxels its guess hides inside a lifted
+// shape are marked inside (not occupied: proposals read occupancy only), and
+// those behind the shape are not.
+TEST(GroundLiftingTest, ALiftedShapesHiddenInsideIsMarked) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
+  for (double x : {-3.0, 3.0})  // far apart, so that the cube is as small in the view as in CLEVR's
+    scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, x, 0));
+  const Frame frame = View(scene, 0, 30);
+  FeatureMap map;
+  ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+  const MapGrid& g = map.grid();
+  auto at = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = (p - g.min_corner) / g.voxel_m;
+    return map.Index(static_cast<int>(q.x()), static_cast<int>(q.y()), static_cast<int>(q.z()));
+  };
+  const Eigen::Vector3d centre = scene.object(0).box.center;  // the camera looks along +y
+  EXPECT_GT(map.inside(at(centre)), 0);
+  EXPECT_FALSE(map.occupied(at(centre)));
+  EXPECT_EQ(map.inside(at(centre + Eigen::Vector3d(0, 1.2, 0))), 0) << "behind the cube";
+  FeatureMap surfaces;  // the same depths without the shapes' insides
+  ASSERT_TRUE(surfaces.Fuse(frame.rgb, DepthFromGround(frame.rgb, frame.camera), frame.camera).ok());
+  EXPECT_EQ(surfaces.inside(at(centre)), 0);
+}
+
 }  // namespace
 }  // namespace els
