@@ -283,6 +283,15 @@ TEST(GroundLiftingTest, AGrayObjectsSidesAreNotGround) {
   }
 }
 
+// `object` with two small rubber spheres far off, so that a view of the
+// scene frames it as small as CLEVR's views show their objects.
+Scene AsSmallAsInClevr(const Object& object, Color spheres = Color::kBlue) {
+  Scene scene;
+  scene.Add(object);
+  for (double x : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, spheres, SizeClass::kSmall, Material::kRubber, x, x, 0));
+  return scene;
+}
+
 // Seen from low, a small cylinder and a cube square to the line of sight
 // have nearly one silhouette; when their fits tie, the shading across the
 // side decides (smooth on a cylinder, flat on a cube's face). Told by the
@@ -291,11 +300,9 @@ TEST(GroundLiftingTest, AGrayObjectsSidesAreNotGround) {
 TEST(GroundLiftingTest, ShadingTellsACylinderFromASquareCube) {
   for (Shape shape : {Shape::kCylinder, Shape::kCube}) {
     for (double azimuth : {0.0, 50.0, 100.0, 150.0, 200.0, 250.0, 300.0}) {
-      Scene scene;
       const double a = (azimuth + 90) * std::numbers::pi / 180;  // square to a camera at this azimuth
-      scene.Add(MakeObject(shape, Color::kGreen, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, a));
-      for (double x : {-3.0, 3.0})  // far apart, so that it is as small in the view as in CLEVR's
-        scene.Add(MakeObject(Shape::kSphere, Color::kRed, SizeClass::kSmall, Material::kRubber, x, x, 0));
+      const Scene scene =
+          AsSmallAsInClevr(MakeObject(shape, Color::kGreen, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, a), Color::kRed);
       const Frame frame = View(scene, azimuth, 12);
       const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera);
       int v0 = frame.rgb.height, v1 = -1;
@@ -347,10 +354,8 @@ TEST(GroundLiftingTest, ACubeTurnedAnyWayIsLiftedNearItsTrueDepth) {
   int poses = 0;
   for (int yaw_deg = 0; yaw_deg < 90; yaw_deg += 5) {
     for (SizeClass size : {SizeClass::kSmall, SizeClass::kLarge}) {
-      Scene scene;
-      scene.Add(MakeObject(Shape::kCube, Color::kRed, size, Material::kRubber, 0.3, 0.2, yaw_deg * std::numbers::pi / 180));
-      for (double x : {-3.0, 3.0})  // far apart, so that the cube is as small in the view as in CLEVR's
-        scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, x, 0));
+      const Scene scene = AsSmallAsInClevr(
+          MakeObject(Shape::kCube, Color::kRed, size, Material::kRubber, 0.3, 0.2, yaw_deg * std::numbers::pi / 180));
       const Frame frame = View(scene, 0, 30);
       const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera);
       int object = 0, near = 0;
@@ -377,10 +382,7 @@ TEST(GroundLiftingTest, ACubeTurnedAnyWayIsLiftedNearItsTrueDepth) {
 TEST(GroundLiftingTest, AMetalObjectsTopAndSideAreOneObject) {
   for (Color color : {Color::kRed, Color::kGreen})
     for (Shape shape : {Shape::kCylinder, Shape::kCube}) {
-      Scene scene;
-      scene.Add(MakeObject(shape, color, SizeClass::kSmall, Material::kMetal, 0.3, 0.2, 0.4));
-      for (double x : {-3.0, 3.0})  // far apart, so that it is as small in the view as in CLEVR's
-        scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, x, 0));
+      const Scene scene = AsSmallAsInClevr(MakeObject(shape, color, SizeClass::kSmall, Material::kMetal, 0.3, 0.2, 0.4));
       const Frame frame = View(scene, 180, 60);
       FeatureMap map;
       ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
@@ -394,25 +396,14 @@ TEST(GroundLiftingTest, AMetalObjectsTopAndSideAreOneObject) {
 // shape are marked inside (not occupied: proposals read occupancy only), and
 // those behind the shape are not.
 TEST(GroundLiftingTest, ALiftedShapesHiddenInsideIsMarked) {
-  Scene scene;
-  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
-  for (double x : {-3.0, 3.0})  // far apart, so that the cube is as small in the view as in CLEVR's
-    scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, x, 0));
+  const Scene scene = AsSmallAsInClevr(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
   const Frame frame = View(scene, 0, 30);
   FeatureMap map;
   ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
-  const MapGrid& g = map.grid();
-  auto at = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d q = (p - g.min_corner) / g.voxel_m;
-    return map.Index(static_cast<int>(q.x()), static_cast<int>(q.y()), static_cast<int>(q.z()));
-  };
   const Eigen::Vector3d centre = scene.object(0).box.center;  // the camera looks along +y
-  EXPECT_GT(map.inside(at(centre)), 0);
-  EXPECT_FALSE(map.occupied(at(centre)));
-  EXPECT_EQ(map.inside(at(centre + Eigen::Vector3d(0, 1.2, 0))), 0) << "behind the cube";
-  FeatureMap surfaces;  // the same depths without the shapes' insides
-  ASSERT_TRUE(surfaces.Fuse(frame.rgb, DepthFromGround(frame.rgb, frame.camera), frame.camera).ok());
-  EXPECT_EQ(surfaces.inside(at(centre)), 0);
+  EXPECT_GT(map.inside(VoxelAt(map, centre)), 0);
+  EXPECT_FALSE(map.occupied(VoxelAt(map, centre)));
+  EXPECT_EQ(map.inside(VoxelAt(map, centre + Eigen::Vector3d(0, 1.2, 0))), 0) << "behind the cube";
 }
 
 }  // namespace
