@@ -27,6 +27,9 @@ constexpr int kMinRegion = 40;              // pixels; smaller regions join the 
 constexpr double kSplitGain = 2;           // image rows and columns of fit misses a cut must save
 constexpr int kMinBorder = 4;               // edges two regions share, at least, to be joined
 constexpr double kMinTint = 0.03;           // a region's mean chromaticity this far from gray has a hue
+constexpr double kMinHue = 0.06;            // a region's tint this far from gray: shadows it took in are trimmed
+constexpr double kFringeHue = 0.3;          // a pixel with less of its region's tint than this share is without it
+constexpr double kMaxFringe = 0.15;         // of a region's pixels its trimmed shadows may be, at most
 constexpr double kMaxHueTurn = 0.5;         // radians between two regions' hues, at most, to be joined
 constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
 constexpr int kMinPart = 4;                 // rows or columns a cut leaves on either side
@@ -97,6 +100,12 @@ Chroma ChromaAt(const ImageRgb8& rgb, int u, int v) {
   const int sum = rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2);
   if (sum == 0) return {1.0 / 3, 1.0 / 3};
   return {rgb.at(u, v, 0) / static_cast<double>(sum), rgb.at(u, v, 1) / static_cast<double>(sum)};
+}
+
+// The chromaticity at (u, v) less gray's.
+Eigen::Vector2d TintAt(const ImageRgb8& rgb, int u, int v) {
+  const Chroma c = ChromaAt(rgb, u, v);
+  return {c[0] - 1.0 / 3, c[1] - 1.0 / 3};
 }
 
 bool LikeChroma(const Chroma& a, const Chroma& b) {
@@ -174,10 +183,6 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       object[index(u2, v2)] = 0;
       queue.push_back(static_cast<int>(index(u2, v2)));
     }
-  }
-  if (guessed != nullptr) {
-    *guessed = ImageMask(w, h, 1);
-    guessed->pixels = object;
   }
   // The ground: where each ray meets z = 0.
   auto ground_depth = [&](int u, int v) {
@@ -263,6 +268,75 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const size_t root = static_cast<size_t>(Find(parent, static_cast<int>(i)));
     if (region_of_root[root] < 0) region_of_root[root] = region_count++;
     label[i] = region_of_root[root];
+  }
+  // Each region's mean tint, over its pixels bright enough to tell a colour.
+  auto mean_tints = [&](size_t regions) {
+    std::vector<Eigen::Vector2d> tint(regions, Eigen::Vector2d::Zero());
+    std::vector<int> tinted(regions, 0);
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        const int k = label[index(u, v)];
+        if (k < 0 || rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) < 60) continue;
+        tint[static_cast<size_t>(k)] += TintAt(rgb, u, v);
+        ++tinted[static_cast<size_t>(k)];
+      }
+    for (size_t k = 0; k < regions; ++k)
+      if (tinted[k] > 0) tint[k] /= tinted[k];
+    return tint;
+  };
+  // A region of a hue that reaches the ground through pixels of the
+  // ground's chromaticity took in a shadow (chained through the soft edge
+  // between them): those pixels are ground, unless they are too many of
+  // the region's (a metal object mirroring the ground).
+  {
+    const std::vector<Eigen::Vector2d> tint = mean_tints(static_cast<size_t>(region_count));
+    auto unhued = [&](int u, int v) {  // an object pixel with the ground's chromaticity, not its region's tint
+      const int k = label[index(u, v)];
+      if (k < 0) return false;
+      const Eigen::Vector2d& t = tint[static_cast<size_t>(k)];
+      return t.norm() >= kMinHue && TintAt(rgb, u, v).dot(t) < kFringeHue * t.squaredNorm() &&
+             LikeChroma(ChromaAt(rgb, u, v), row_chroma[static_cast<size_t>(v)]);
+    };
+    queue.clear();
+    const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        if (!unhued(u, v)) continue;
+        bool ground = false;
+        for (int d = 0; d < 4; ++d) {
+          const int u2 = u + du[d], v2 = v + dv[d];
+          ground = ground || (u2 >= 0 && v2 >= 0 && u2 < w && v2 < h && !object[index(u2, v2)] && depth.at(u2, v2) > 0);
+        }
+        if (ground) queue.push_back(static_cast<int>(index(u, v)));
+      }
+    std::vector<uint8_t> fringe(n, 0);
+    std::vector<int> trimmed(static_cast<size_t>(region_count), 0);
+    for (int i : queue) fringe[static_cast<size_t>(i)] = 1;
+    for (size_t next = 0; next < queue.size(); ++next) {
+      const int u = queue[next] % w, v = queue[next] / w;
+      ++trimmed[static_cast<size_t>(label[index(u, v)])];
+      for (int d = 0; d < 4; ++d) {
+        const int u2 = u + du[d], v2 = v + dv[d];
+        if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || fringe[index(u2, v2)]) continue;
+        if (label[index(u2, v2)] != label[index(u, v)] || !unhued(u2, v2)) continue;
+        fringe[index(u2, v2)] = 1;
+        queue.push_back(static_cast<int>(index(u2, v2)));
+      }
+    }
+    std::vector<int> pixels(static_cast<size_t>(region_count), 0);
+    for (size_t i = 0; i < n; ++i)
+      if (label[i] >= 0) ++pixels[static_cast<size_t>(label[i])];
+    for (int i : queue) {
+      const int k = label[static_cast<size_t>(i)];
+      if (trimmed[static_cast<size_t>(k)] > kMaxFringe * pixels[static_cast<size_t>(k)]) continue;
+      label[static_cast<size_t>(i)] = -1;
+      object[static_cast<size_t>(i)] = 0;
+      depth.at(i % w, i / w) = static_cast<float>(ground_depth(i % w, i / w));
+    }
+  }
+  if (guessed != nullptr) {
+    *guessed = ImageMask(w, h, 1);
+    guessed->pixels = object;
   }
   auto extend = [&](Region& r, int u, int v) {
     ++r.pixels;
@@ -460,6 +534,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   std::partial_sort(largest.begin(), largest.begin() + static_cast<std::ptrdiff_t>(fitted), largest.end(),
                     [&](size_t a, size_t b) { return regions[a].pixels > regions[b].pixels; });
   std::vector<Fit> fits(regions.size());
+  std::vector<size_t> cut_from(regions.size());  // the region a part was cut from
+  std::iota(cut_from.begin(), cut_from.end(), 0);
   for (size_t i = 0; i < fitted; ++i) {
     const size_t k = largest[i];
     if (regions[k].pixels >= kMinRegion) fits[k] = fit(static_cast<int>(k), regions[k]);
@@ -541,6 +617,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // may fit badly); the parts may be cut again.
   std::vector<int> first(static_cast<size_t>(std::max(w, h))), last(first.size());
   std::vector<int> piece, largest_piece;  // pixels of a peel's remainder
+  std::vector<std::vector<int>> other_pieces;
   size_t cuts_left = kMaxRegions;
   for (size_t k = 0; k < regions.size() && cuts_left > 0; ++k) {
     if (regions[k].pixels < 2 * kMinRegion || !std::isfinite(fits[k].miss) || fits[k].miss < kSplitGain) continue;
@@ -602,8 +679,10 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         for (int u = whole.u0; u <= whole.u1; ++u)
           if (label[index(u, v)] == from && (u < a || u > b)) label[index(u, v)] = to;
       }
-      // The largest connected piece is the other part; the rest stays.
+      // The largest connected piece is the other part, other pieces of
+      // kMinRegion more parts; the rest stays.
       largest_piece.clear();
+      other_pieces.clear();
       for (int v = whole.v0; v <= whole.v1; ++v)
         for (int u = whole.u0; u <= whole.u1; ++u) {
           if (label[index(u, v)] != to) continue;
@@ -620,8 +699,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             }
           }
           if (piece.size() > largest_piece.size()) std::swap(piece, largest_piece);
+          if (piece.size() >= static_cast<size_t>(kMinRegion)) other_pieces.push_back(piece);
         }
       for (int i : largest_piece) label[static_cast<size_t>(i)] = to;
+      for (size_t j = 0; j < other_pieces.size(); ++j)
+        for (int i : other_pieces[j]) label[static_cast<size_t>(i)] = to + 1 + static_cast<int>(j);
     };
     bool peeled = false;
     if (cover(static_cast<int>(k), whole)) {
@@ -630,16 +712,21 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       if (a.pixels >= kMinRegion && b.pixels >= kMinRegion) {
         peeled = std::isfinite(fit(static_cast<int>(k), a, std::min(best, kPeelShare * fits[k].miss)).miss);
       }
-      if (!peeled) relabel({true, std::numeric_limits<int>::min()}, m, static_cast<int>(k));
+      if (!peeled)
+        for (int j = 0; j <= static_cast<int>(other_pieces.size()); ++j)
+          relabel({true, std::numeric_limits<int>::min()}, m + j, static_cast<int>(k));
     }
     if (!peeled) {
       if (!chosen) continue;
       relabel(*chosen, static_cast<int>(k), m);
     }
     regions[k] = measure(static_cast<int>(k), whole);
-    regions.push_back(measure(m, whole));
     fits[k] = fit(static_cast<int>(k), regions[k]);
-    fits.push_back(fit(m, regions.back()));
+    for (int j = 0; j <= (peeled ? static_cast<int>(other_pieces.size()) : 0); ++j) {
+      regions.push_back(measure(m + j, whole));
+      cut_from.push_back(cut_from[k]);
+      fits.push_back(fit(m + j, regions.back()));
+    }
     --cuts_left;
     --k;  // and try the first part again
   }
@@ -647,19 +734,14 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // A metal object's lit top and shaded side can differ in colour enough to
   // be two regions, each fitting badly or not at all (a top alone looks like
   // a sphere): two regions that share kMinBorder edges and a hue are joined
-  // when one shape fits them together by kSplitGain better than the two alone.
-  std::vector<Eigen::Vector2d> tint(regions.size(), Eigen::Vector2d::Zero());  // mean chromaticity, less gray's
-  std::vector<int> tinted(regions.size(), 0);
+  // when one shape fits them together by kSplitGain better than the two alone
+  // (parts of one cut are not: the cut decided).
+  const std::vector<Eigen::Vector2d> tint = mean_tints(regions.size());
   std::vector<std::pair<int, int>> edges;  // between regions a < b, one per pixel edge
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const int a = label[index(u, v)];
       if (a < 0) continue;
-      if (rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) >= 60) {  // bright enough to tell a colour
-        const Chroma c = ChromaAt(rgb, u, v);
-        tint[static_cast<size_t>(a)] += Eigen::Vector2d(c[0] - 1.0 / 3, c[1] - 1.0 / 3);
-        ++tinted[static_cast<size_t>(a)];
-      }
       for (const auto& [u2, v2] : {std::pair(u + 1, v), std::pair(u, v + 1)}) {
         if (u2 >= w || v2 >= h) continue;
         const int b = label[index(u2, v2)];
@@ -673,8 +755,6 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     while (j < edges.size() && edges[j] == edges[i]) ++j;
     if (j - i >= static_cast<size_t>(kMinBorder)) borders.push_back(edges[i]);
   }
-  for (size_t k = 0; k < regions.size(); ++k)
-    if (tinted[k] > 0) tint[k] /= tinted[k];
   auto like_hue = [&](const Eigen::Vector2d& x, const Eigen::Vector2d& y) {
     if (x.norm() < kMinTint || y.norm() < kMinTint) return x.norm() < kMinTint && y.norm() < kMinTint;  // grays
     return x.dot(y) > std::cos(kMaxHueTurn) * x.norm() * y.norm();
@@ -683,7 +763,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   for (const auto& [a, b] : borders) {
     const size_t ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
     if (joins_left == 0) break;
-    if (regions[ia].pixels < kMinRegion || regions[ib].pixels < kMinRegion || !like_hue(tint[ia], tint[ib])) continue;
+    if (regions[ia].pixels < kMinRegion || regions[ib].pixels < kMinRegion || cut_from[ia] == cut_from[ib] ||
+        !like_hue(tint[ia], tint[ib]))
+      continue;
     --joins_left;
     Region whole = regions[ia];
     const Region part = regions[ib];

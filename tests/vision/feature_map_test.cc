@@ -251,6 +251,23 @@ TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
   }
 }
 
+// A sphere behind a cylinder of its colour on either side: the cylinder's
+// silhouette peels both off, each a part of its own.
+TEST(GroundLiftingTest, TwoObjectsBehindOneOfTheirColourAreEachOne) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
+  for (double x : {0.8, -0.8}) scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, 0.5, 0));
+  const Frame frame = View(scene, 0, 30);
+  FeatureMap map;
+  ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+  const std::vector<Proposal> proposals = ProposeBoxes(map);
+  for (int i = 0; i < 3; ++i) {
+    double best = 0;
+    for (const Proposal& p : proposals) best = std::max(best, Iou3d(p.box, scene.object(i).box));
+    EXPECT_GT(best, 0.5) << scene.object(i).Description();
+  }
+}
+
 // Of the pixels the render shows as an object's (`object`) or as ground its
 // rays meet (otherwise): how many the lifting called an object's, and of how many.
 std::pair<int, int> CalledObject(const Frame& frame, const ImageMask& guessed, bool object) {
@@ -340,6 +357,65 @@ TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
   const std::vector<Proposal> proposals = ProposeBoxes(map);
   ASSERT_FALSE(proposals.empty());
   EXPECT_GT(Iou3d(proposals[0].box, scene.object(0).box), 0.5) << proposals[0].box.center.transpose();
+}
+
+// `frame` rendered at twice its size, then each 2 x 2 block's colour
+// averaged: the soft edges of an anti-aliased render (Blender's, CLEVR's).
+// The mask keeps a block's object only where all four pixels agree (else
+// kMixed).
+constexpr uint8_t kMixed = 255;
+Frame Halved(const Frame& big) {
+  Frame frame;
+  frame.camera = big.camera;
+  frame.camera.width /= 2, frame.camera.height /= 2;
+  frame.camera.fx /= 2, frame.camera.fy /= 2, frame.camera.cx /= 2, frame.camera.cy /= 2;
+  const int w = frame.camera.width, h = frame.camera.height;
+  frame.rgb = ImageRgb8(w, h, 3);
+  frame.depth = ImageDepth(w, h, 1, 0.0f);
+  frame.mask = ImageMask(w, h, 1);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      for (int c = 0; c < 3; ++c) {
+        int sum = 2;
+        for (int i = 0; i < 4; ++i) sum += big.rgb.at(2 * u + i % 2, 2 * v + i / 2, c);
+        frame.rgb.at(u, v, c) = static_cast<uint8_t>(sum / 4);
+      }
+      const uint8_t m = big.mask.at(2 * u, 2 * v);
+      bool same = true;
+      for (int i = 1; i < 4; ++i) same = same && big.mask.at(2 * u + i % 2, 2 * v + i / 2) == m;
+      frame.mask.at(u, v) = same ? m : kMixed;
+      frame.depth.at(u, v) = big.depth.at(2 * u, 2 * v);
+    }
+  return frame;
+}
+
+// In an anti-aliased image a hard shadow beside an object chains to it
+// through the soft edge between them: the shadow's pixels have the
+// ground's chromaticity, not the object's hue, and reach the ground through
+// each other, so they are trimmed back to ground and the object is lifted
+// as it stands. (Untrimmed, 1390, 1023 and 2452 of the ground's pixels were
+// called the object's, and the best proposal's IoU was 0.81, 0.72, 0.81.)
+TEST(GroundLiftingTest, AShadowChainedToAnObjectThroughASoftEdgeIsGround) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
+  for (const Eigen::Vector3f& key : {Eigen::Vector3f(1, -0.5f, 1), Eigen::Vector3f(0, -1, 1), Eigen::Vector3f(1, -0.3f, 0.8f)}) {
+    RenderStyle style;
+    style.key = key;
+    style.shadow = 0.9f;
+    style.shadow_blur = 0.01f;
+    TheRenderer().SetStyle(style);
+    const Frame frame = Halved(View(scene, 30, 30, 640, 480));
+    TheRenderer().SetStyle(RenderStyle{});
+    ImageMask guessed;
+    const ImageDepth lifted = DepthFromGround(frame.rgb, frame.camera, &guessed);
+    const auto [called_object, ground] = CalledObject(frame, guessed, false);
+    EXPECT_LT(called_object, 0.01 * ground) << "key light " << key.transpose() << ": " << called_object << " of " << ground;
+    FeatureMap map;
+    ASSERT_TRUE(map.Fuse(frame.rgb, lifted, frame.camera, &guessed).ok());
+    const std::vector<Proposal> proposals = ProposeBoxes(map);
+    ASSERT_FALSE(proposals.empty());
+    EXPECT_GT(Iou3d(proposals[0].box, scene.object(0).box), 0.5) << "key light " << key.transpose();
+  }
 }
 
 // A cube may stand turned any way: its silhouette is fitted at turns 7.5
