@@ -165,7 +165,7 @@ StatusOr<const WhatModel*> Session::what_model(bool flat, bool lifted) {
 }
 
 StatusOr<const WhatModel*> Session::what_model_for(const FeatureMap& map, bool flat) {
-  return what_model(flat, map.views() > 0 && map.measured_views() == 0);
+  return what_model(flat, map.lifted_only());
 }
 
 StatusOr<const WhatGenerator*> Session::what_generator() {

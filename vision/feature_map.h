@@ -69,6 +69,8 @@ class FeatureMap {
   int views() const { return views_; }
   /// Views fused with no guessed pixels (RGB-D, not "load rgb").
   int measured_views() const { return measured_views_; }
+  /// Whether every view fused was lifted from colour alone ("load rgb").
+  bool lifted_only() const { return views_ > 0 && measured_views_ == 0; }
   size_t size() const { return surface_.size(); }
   size_t Index(int x, int y, int z) const { return (static_cast<size_t>(z) * grid_.ny + y) * grid_.nx + x; }
   Eigen::Vector3d Center(int x, int y, int z) const;

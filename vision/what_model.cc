@@ -182,7 +182,7 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
   };
   // 8x8x8 cells over the box, 10% larger than it. A map of lifted views
   // alone (its D_A is trained on such maps) also counts its shapes' insides.
-  const bool lifted = map.measured_views() == 0;
+  const bool lifted = map.lifted_only();
   const Eigen::Vector3d half = box.half_extents * 1.1;
   for (int k = 0; k < kCropCells; ++k)
     for (int j = 0; j < kCropCells; ++j)
