@@ -29,7 +29,8 @@ constexpr int kMinBorder = 4;               // edges two regions share, at least
 constexpr double kMinTint = 0.03;           // a region's mean chromaticity this far from gray has a hue
 constexpr double kMinHue = 0.06;            // a region's tint this far from gray: shadows it took in are trimmed
 constexpr double kFringeHue = 0.3;          // a pixel with less of its region's tint than this share is without it
-constexpr double kMaxFringe = 0.15;         // of a region's pixels its trimmed shadows may be, at most
+constexpr double kMaxFringe = 0.15;         // of a region's pixels its trimmed fringe may be, unless it is a shadow
+constexpr double kMaxLit = 0.02;            // of them as bright as the ground, at most, for a shadow of any share
 constexpr double kMaxHueTurn = 0.5;         // radians between two regions' hues, at most, to be joined
 constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
 constexpr int kMinPart = 4;                 // rows or columns a cut leaves on either side
@@ -139,6 +140,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   std::vector<uint8_t> channel(static_cast<size_t>(w));
   std::vector<double> share(static_cast<size_t>(w));
   std::vector<Chroma> row_chroma(static_cast<size_t>(h));
+  std::vector<int> row_brightness(static_cast<size_t>(h));  // the sum of the median colour's channels
   std::vector<int> queue;
   queue.reserve(n);
   for (int v = 0; v < h; ++v) {
@@ -148,6 +150,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       std::nth_element(channel.begin(), channel.begin() + w / 2, channel.end());
       median[static_cast<size_t>(c)] = channel[static_cast<size_t>(w / 2)];
     }
+    row_brightness[static_cast<size_t>(v)] = median[0] + median[1] + median[2];
     // The ground's chromaticity: the median r and g shares (a median colour
     // leans towards the objects' when the ground's brightness varies).
     for (int c = 0; c < 2; ++c) {
@@ -286,8 +289,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   };
   // A region of a hue that reaches the ground through pixels of the
   // ground's chromaticity took in a shadow (chained through the soft edge
-  // between them): those pixels are ground, unless they are too many of
-  // the region's (a metal object mirroring the ground).
+  // between them): those pixels are ground, unless some are as bright as
+  // the ground and they are many of the region's (a metal object mirroring
+  // the ground, or a gray object merged with a hued one).
   {
     const std::vector<Eigen::Vector2d> tint = mean_tints(static_cast<size_t>(region_count));
     auto unhued = [&](int u, int v) {  // an object pixel with the ground's chromaticity, not its region's tint
@@ -310,11 +314,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         if (ground) queue.push_back(static_cast<int>(index(u, v)));
       }
     std::vector<uint8_t> fringe(n, 0);
-    std::vector<int> trimmed(static_cast<size_t>(region_count), 0);
+    std::vector<int> trimmed(static_cast<size_t>(region_count), 0), lit(static_cast<size_t>(region_count), 0);  // of them, as bright as the ground
     for (int i : queue) fringe[static_cast<size_t>(i)] = 1;
     for (size_t next = 0; next < queue.size(); ++next) {
       const int u = queue[next] % w, v = queue[next] / w;
       ++trimmed[static_cast<size_t>(label[index(u, v)])];
+      lit[static_cast<size_t>(label[index(u, v)])] += rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) >= row_brightness[static_cast<size_t>(v)];
       for (int d = 0; d < 4; ++d) {
         const int u2 = u + du[d], v2 = v + dv[d];
         if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || fringe[index(u2, v2)]) continue;
@@ -328,7 +333,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       if (label[i] >= 0) ++pixels[static_cast<size_t>(label[i])];
     for (int i : queue) {
       const int k = label[static_cast<size_t>(i)];
-      if (trimmed[static_cast<size_t>(k)] > kMaxFringe * pixels[static_cast<size_t>(k)]) continue;
+      const bool shadow = lit[static_cast<size_t>(k)] <= kMaxLit * trimmed[static_cast<size_t>(k)];
+      if (!shadow && trimmed[static_cast<size_t>(k)] > kMaxFringe * pixels[static_cast<size_t>(k)]) continue;
       label[static_cast<size_t>(i)] = -1;
       object[static_cast<size_t>(i)] = 0;
       depth.at(i % w, i / w) = static_cast<float>(ground_depth(i % w, i / w));

@@ -9,7 +9,8 @@
 // chromaticity (highlights join the region they border most; a hued
 // region's pixels of the ground's chromaticity that reach the ground
 // through each other, a shadow chained to it through a soft edge, are
-// ground again, unless they are over 15% of it), and each
+// ground again, unless they are over 15% of it and some as bright as the
+// ground), and each
 // region is taken for one object standing on the ground, of one of CLEVR's
 // two sizes (as wide as tall: 0.7 or 1.4): an upright cylinder, a sphere, or
 // a cube turned from the line of sight in steps of 7.5 degrees, whichever

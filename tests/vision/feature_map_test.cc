@@ -394,11 +394,15 @@ Frame Halved(const Frame& big) {
 // ground's chromaticity, not the object's hue, and reach the ground through
 // each other, so they are trimmed back to ground and the object is lifted
 // as it stands. (Untrimmed, 1390, 1023 and 2452 of the ground's pixels were
-// called the object's, and the best proposal's IoU was 0.81, 0.72, 0.81.)
+// called the object's, and the best proposal's IoU was 0.81, 0.72, 0.81;
+// the last three shadows, longer, are 18-35% of the region, trimmed
+// because none of their pixels is as bright as the ground: 2823, 4629 and
+// 4980 pixels, IoU 0.71, 0 and 0.97, while a fringe's share was bounded.)
 TEST(GroundLiftingTest, AShadowChainedToAnObjectThroughASoftEdgeIsGround) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
-  for (const Eigen::Vector3f& key : {Eigen::Vector3f(1, -0.5f, 1), Eigen::Vector3f(0, -1, 1), Eigen::Vector3f(1, -0.3f, 0.8f)}) {
+  for (const Eigen::Vector3f& key : {Eigen::Vector3f(1, -0.5f, 1), Eigen::Vector3f(0, -1, 1), Eigen::Vector3f(1, -0.3f, 0.8f),
+                                     Eigen::Vector3f(1, 0, 1), Eigen::Vector3f(1, 0, 0.6f), Eigen::Vector3f(-1, -1, 1)}) {
     RenderStyle style;
     style.key = key;
     style.shadow = 0.9f;
