@@ -60,7 +60,7 @@ StatusOr<WhatGenerator> WhatGenerator::Train(std::span<const WhatExample> exampl
       if (PartOf(w) >= 0 && std::find(names.begin(), names.end(), w) == names.end()) names.push_back(w);
   std::sort(names.begin(), names.end());
   for (const std::string& name : names) {
-    Word word{name, PartOf(name), 0, {}, {}};
+    Word word{name, PartOf(name), 0, {}, {}, {}};
     const Part part = kParts[static_cast<size_t>(word.part)];
     const bool full = part.size <= kMaxFullCovariance;
     Eigen::VectorXd s = Eigen::VectorXd::Zero(part.size), q = s;

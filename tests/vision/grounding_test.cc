@@ -72,7 +72,7 @@ TEST(WhatModelTest, NamesColoursAndShapesOfHeldOutScenes) {
   int right = 0, total = 0;
   // At an elevation not trained on.
   ForEachHeldOutCrop(6, [](uint64_t seed) { return View{45.0 * seed, 30}; }, [&](const Object& o, const Eigen::VectorXf& f) {
-    for (const std::string word : {std::string(Name(o.color)), std::string(Name(o.shape))}) {
+    for (const std::string& word : {std::string(Name(o.color)), std::string(Name(o.shape))}) {
       ++total;
       right += TestWhatModel().WordProbability(word, f).value() > 0.5;
     }
