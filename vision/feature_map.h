@@ -17,7 +17,8 @@
 // anything else (behind a surface, outside the image, no depth) is unknown
 // for that view. A voxel is occupied when more views saw a surface in it
 // than saw through it (the inside channel is only read by the what
-// detector's crops of maps of lifted views alone). Fusing several views of one scene adds evidence.
+// detector's crops of maps of lifted views alone). Fusing several views of
+// one scene adds evidence.
 // Not thread-safe.
 #pragma once
 

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace els {
@@ -314,16 +315,18 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         if (ground) queue.push_back(static_cast<int>(index(u, v)));
       }
     std::vector<uint8_t> fringe(n, 0);
-    std::vector<int> trimmed(static_cast<size_t>(region_count), 0), lit(static_cast<size_t>(region_count), 0);  // of them, as bright as the ground
+    std::vector<int> trimmed(static_cast<size_t>(region_count), 0);  // pixels of each region's fringe
+    std::vector<int> lit(trimmed.size(), 0);                         // of them, as bright as the ground
     for (int i : queue) fringe[static_cast<size_t>(i)] = 1;
     for (size_t next = 0; next < queue.size(); ++next) {
       const int u = queue[next] % w, v = queue[next] / w;
-      ++trimmed[static_cast<size_t>(label[index(u, v)])];
-      lit[static_cast<size_t>(label[index(u, v)])] += rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) >= row_brightness[static_cast<size_t>(v)];
+      const int k = label[index(u, v)];
+      ++trimmed[static_cast<size_t>(k)];
+      lit[static_cast<size_t>(k)] += rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) >= row_brightness[static_cast<size_t>(v)];
       for (int d = 0; d < 4; ++d) {
         const int u2 = u + du[d], v2 = v + dv[d];
         if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || fringe[index(u2, v2)]) continue;
-        if (label[index(u2, v2)] != label[index(u, v)] || !unhued(u2, v2)) continue;
+        if (label[index(u2, v2)] != k || !unhued(u2, v2)) continue;
         fringe[index(u2, v2)] = 1;
         queue.push_back(static_cast<int>(index(u2, v2)));
       }
@@ -705,7 +708,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             }
           }
           if (piece.size() > largest_piece.size()) std::swap(piece, largest_piece);
-          if (piece.size() >= static_cast<size_t>(kMinRegion)) other_pieces.push_back(piece);
+          if (piece.size() >= static_cast<size_t>(kMinRegion)) other_pieces.push_back(std::move(piece));
         }
       for (int i : largest_piece) label[static_cast<size_t>(i)] = to;
       for (size_t j = 0; j < other_pieces.size(); ++j)

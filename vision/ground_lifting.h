@@ -32,7 +32,7 @@
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact); in
 // `thickness`, how far behind its depth each object pixel's ray stays inside
-// its shape (0 elsewhere), so that the fusion fills the hidden back.
+// its shape (0 elsewhere), which the fusion marks as the shape's hidden inside.
 // Deterministic; thread-safe.
 #pragma once
 
