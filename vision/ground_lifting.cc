@@ -117,7 +117,6 @@ bool LikeChroma(const Chroma& a, const Chroma& b) {
 struct Region {
   int pixels = 0;
   int u0 = std::numeric_limits<int>::max(), u1 = -1, v0 = std::numeric_limits<int>::max(), v1 = -1;
-  int contact_v = -1;  // the row of its lowest pixel with ground right below it
 };
 
 }  // namespace
@@ -353,7 +352,6 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     r.u1 = std::max(r.u1, u);
     r.v0 = std::min(r.v0, v);
     r.v1 = std::max(r.v1, v);
-    if (v + 1 < h && !object[index(u, v + 1)] && depth.at(u, v + 1) > 0 && v > r.contact_v) r.contact_v = v;  // ground below
   };
   std::vector<Region> regions(static_cast<size_t>(region_count));
   for (int v = 0; v < h; ++v)
@@ -489,9 +487,25 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       last_hidden[static_cast<size_t>(v)] = other(b + 1);
       side_blocked += other(a - 1) || other(b + 1);
     }
+    // Its foot is seen when ground lies right below its lowest rows and
+    // below more of its columns' lowest pixels than other regions do (a
+    // pixel of ground may show between a nearer object and one it hides).
+    int ground_below = 0, other_below = 0;
+    bool contact = false;
+    for (int u = r.u0; u <= r.u1; ++u) {
+      int low = r.v1;
+      while (low >= r.v0 && label[index(u, low)] != k) --low;
+      if (low < r.v0 || low + 1 >= h) continue;
+      if (label[index(u, low + 1)] >= 0) {
+        ++other_below;
+      } else if (depth.at(u, low + 1) > 0) {
+        ++ground_below;
+        contact = contact || low >= r.v1 - 2;
+      }
+    }
+    const bool foot_seen = contact && ground_below > other_below;
     const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
     const double mid_u = 0.5 * (r.u0 + r.u1);
-    const bool foot_seen = r.contact_v >= r.v1 - 2;
     for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
       // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
       if (foot_seen && v - r.v1 > best.miss + kTieMargin) break;

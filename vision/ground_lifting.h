@@ -2,33 +2,32 @@
 // the ground plane, on which every object rests (z = 0).
 //
 // The ground is seeded by the pixels near their row's median colour (objects
-// cover less than half of a row) and grows into neighbours of a like colour
-// and of the ground's chromaticity, so soft shadows and light falling off
-// stay ground; the rest are objects'. A ground pixel's depth is where its
-// ray meets z = 0. Object pixels are split into regions of like colour or
-// chromaticity (highlights join the region they border most; a hued
-// region's pixels of the ground's chromaticity that reach the ground
-// through each other, a shadow chained to it through a soft edge, are
-// ground again, unless they are over 15% of it and some as bright as the
-// ground), and each
-// region is taken for one object standing on the ground, of one of CLEVR's
-// two sizes (as wide as tall: 0.7 or 1.4): an upright cylinder, a sphere, or
-// a cube turned from the line of sight in steps of 7.5 degrees, whichever
-// silhouette, standing where, best matches the region's top and bottom rows
-// and its widths and middles at four heights (when a nearer object hides its
-// foot, a bottom at least as low; when another region borders a fifth of its
-// rows' ends, so may hide a side, wider costs a quarter of narrower, and a
-// middle off towards such an end costs nothing). A region
-// that fits badly (touching objects of one colour, or a metal one mirroring
-// its neighbour) is cut where its outline jumps, if its parts fit better, or
-// along the silhouette that covers most of it and little ground (a nearer
-// object), if that part alone fits better (each piece of 40 pixels or more
-// left outside it is a part of its own). Two bordering regions of one
-// hue (a metal object's lit top and shaded side), not parts of one cut, are
-// joined if one shape fits them together better than each alone. Each pixel gets
-// the depth of its shape's surface along its ray; one whose ray misses the
-// shape (a shadow or a neighbour taken into the region) gets none, nor do
-// rays that meet no ground.
+// cover less than half of a row) and grows into neighbours of a like colour and
+// of the ground's chromaticity, so soft shadows and light falling off stay
+// ground; the rest are objects'. A ground pixel's depth is where its ray meets
+// z = 0. Object pixels are split into regions of like colour or chromaticity
+// (highlights join the region they border most; a hued region's pixels of the
+// ground's chromaticity that reach the ground through each other, a shadow
+// chained to it through a soft edge, are ground again, unless they are over 15%
+// of it and some as bright as the ground), and each region is taken for one
+// object standing on the ground, of one of CLEVR's two sizes (as wide as tall:
+// 0.7 or 1.4): an upright cylinder, a sphere, or a cube turned from the line of
+// sight in steps of 7.5 degrees, whichever silhouette, standing where, best
+// matches the region's top and bottom rows and its widths and middles at four
+// heights (when a nearer object hides its foot, bordering more of its columns'
+// lowest pixels than the ground does, a bottom at least as low; when another
+// region borders a fifth of its rows' ends, so may hide a side, wider costs a
+// quarter of narrower, and a middle off towards such an end costs nothing). A
+// region that fits badly (touching objects of one colour, or a metal one
+// mirroring its neighbour) is cut where its outline jumps, if its parts fit
+// better, or along the silhouette that covers most of it and little ground (a
+// nearer object), if that part alone fits better (each piece of 40 pixels or
+// more left outside it is a part of its own). Two bordering regions of one hue
+// (a metal object's lit top and shaded side), not parts of one cut, are joined
+// if one shape fits them together better than each alone. Each pixel gets the
+// depth of its shape's surface along its ray; one whose ray misses the shape (a
+// shadow or a neighbour taken into the region) gets none, nor do rays that meet
+// no ground.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact); in
 // `thickness`, how far behind its depth each object pixel's ray stays inside

@@ -240,6 +240,36 @@ TEST(GroundLiftingTest, AnObjectHalfHiddenByANearerOneIsPlaced) {
         << "the red cube at x " << x;
 }
 
+// A farther object whose foot a nearer one hides is placed by its top, even
+// where a pixel of ground shows between the two outlines (as anti-aliased
+// edges leave): its foot is seen only when ground, not another object, lies
+// below most of its columns' lowest pixels. (With one pixel of ground enough,
+// the best IoU was 0.00 for the sphere and 0.37 for the cylinder.)
+TEST(GroundLiftingTest, APixelOfGroundBelowAHiddenFootDoesNotPlaceIt) {
+  for (Shape shape : {Shape::kSphere, Shape::kCylinder}) {
+    Scene scene;
+    scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
+    scene.Add(MakeObject(shape, Color::kRed, SizeClass::kLarge, Material::kRubber, 0, 1.4, 0.3));
+    Frame frame = View(scene, 0, 30);
+    // The farther object's lowest pixel above the nearer one gets the colour
+    // of the ground beside the nearer one, in the row below it.
+    int lowest = -1, at = -1;
+    for (int v = 0; v + 1 < frame.rgb.height; ++v)
+      for (int u = 0; u < frame.rgb.width; ++u)
+        if (frame.mask.at(u, v) == 2 && frame.mask.at(u, v + 1) == 1) lowest = v, at = u;
+    ASSERT_GE(lowest, 0) << scene.object(1).Description();
+    int ground = at;
+    while (ground < frame.rgb.width && frame.mask.at(ground, lowest + 1) != 0) ++ground;
+    ASSERT_LT(ground, frame.rgb.width);
+    for (int c = 0; c < 3; ++c) frame.rgb.at(at, lowest + 1, c) = frame.rgb.at(ground, lowest + 1, c);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    double best = 0;
+    for (const Proposal& p : ProposeBoxes(map)) best = std::max(best, Iou3d(p.box, scene.object(1).box));
+    EXPECT_GT(best, 0.5) << scene.object(1).Description();
+  }
+}
+
 // Two objects of one colour, one partly behind the other, make one region
 // of the image; the nearer one's silhouette peels the farther one off it.
 TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
