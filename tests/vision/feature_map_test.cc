@@ -242,9 +242,9 @@ TEST(GroundLiftingTest, AnObjectHalfHiddenByANearerOneIsPlaced) {
 
 // A farther object whose foot a nearer one hides is placed by its top, even
 // where a pixel of ground shows between the two outlines (as anti-aliased
-// edges leave): its foot is seen only when ground, not another object, lies
-// below most of its columns' lowest pixels. (With one pixel of ground enough,
-// the best IoU was 0.00 for the sphere and 0.37 for the cylinder.)
+// edges leave): its foot is seen only when ground lies below more of its
+// columns' lowest pixels than other objects do. (With one pixel of ground
+// enough, the best IoU was 0.00 for the sphere and 0.37 for the cylinder.)
 TEST(GroundLiftingTest, APixelOfGroundBelowAHiddenFootDoesNotPlaceIt) {
   for (Shape shape : {Shape::kSphere, Shape::kCylinder}) {
     Scene scene;
