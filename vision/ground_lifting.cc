@@ -121,11 +121,11 @@ struct Region {
 
 }  // namespace
 
-ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed, ImageDepth* thickness) {
+ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed, ImageDepth* through) {
   const int w = rgb.width, h = rgb.height;
   const size_t n = static_cast<size_t>(w) * h;
   ImageDepth depth(w, h, 1, 0.0f);
-  if (thickness != nullptr) *thickness = ImageDepth(w, h, 1, 0.0f);
+  if (through != nullptr) *through = ImageDepth(w, h, 1, 0.0f);
   const Eigen::Matrix3d R = camera.X_WC.linear();
   const Eigen::Vector3d origin = camera.X_WC.translation();
   // The ray of pixel (u, v) in world axes, scaled to unit depth along the optical axis.
@@ -858,7 +858,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         }
         if (t > 0) {
           depth.at(u, v) = static_cast<float>(t);
-          if (thickness != nullptr) thickness->at(u, v) = static_cast<float>(std::max(0.0, exit - t));
+          if (through != nullptr) through->at(u, v) = static_cast<float>(std::max(0.0, exit - t));
         }
       }
   }
@@ -867,9 +867,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
 
 StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera) {
   ImageMask guessed;
-  ImageDepth thickness;
-  ImageDepth depth = DepthFromGround(rgb, camera, &guessed, &thickness);
-  ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera, &guessed, &thickness));
+  ImageDepth through;
+  ImageDepth depth = DepthFromGround(rgb, camera, &guessed, &through);
+  ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera, &guessed, &through));
   return depth;
 }
 

@@ -30,7 +30,7 @@
 // no ground.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact); in
-// `thickness`, how far behind its depth each object pixel's ray stays inside
+// `through`, how far behind its depth each object pixel's ray stays inside
 // its shape (0 elsewhere), which the fusion marks as the shape's hidden inside.
 // Deterministic; thread-safe.
 #pragma once
@@ -43,7 +43,7 @@
 namespace els {
 
 ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed = nullptr,
-                           ImageDepth* thickness = nullptr);
+                           ImageDepth* through = nullptr);
 
 /// DepthFromGround fused into `map`, the object pixels as guesses reaching
 /// through their shapes ("load rgb"); returns the lifted depth.
