@@ -462,6 +462,25 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     return best >= kCurvedShare * variance ? 1 : 0;
   };
+  // Whether region k's foot is seen: ground lies right below its lowest rows
+  // and below more of its columns' lowest pixels than other regions do (a
+  // pixel of ground may show between a nearer object and one it hides).
+  auto seen_foot = [&](int k, const Region& r) {
+    int ground_below = 0, other_below = 0;
+    bool contact = false;
+    for (int u = r.u0; u <= r.u1; ++u) {
+      int low = r.v1;
+      while (low >= r.v0 && label[index(u, low)] != k) --low;
+      if (low < r.v0 || low + 1 >= h) continue;
+      if (label[index(u, low + 1)] >= 0) {
+        ++other_below;
+      } else if (depth.at(u, low + 1) > 0) {
+        ++ground_below;
+        contact = contact || low >= r.v1 - 2;
+      }
+    }
+    return contact && ground_below > other_below;
+  };
   // The best fit of region k missing by less than `limit` (else a miss of infinity).
   auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
     Fit best, cylinder, cube;  // the best of all, of cylinders, of cubes
@@ -487,23 +506,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       last_hidden[static_cast<size_t>(v)] = other(b + 1);
       side_blocked += other(a - 1) || other(b + 1);
     }
-    // Its foot is seen when ground lies right below its lowest rows and
-    // below more of its columns' lowest pixels than other regions do (a
-    // pixel of ground may show between a nearer object and one it hides).
-    int ground_below = 0, other_below = 0;
-    bool contact = false;
-    for (int u = r.u0; u <= r.u1; ++u) {
-      int low = r.v1;
-      while (low >= r.v0 && label[index(u, low)] != k) --low;
-      if (low < r.v0 || low + 1 >= h) continue;
-      if (label[index(u, low + 1)] >= 0) {
-        ++other_below;
-      } else if (depth.at(u, low + 1) > 0) {
-        ++ground_below;
-        contact = contact || low >= r.v1 - 2;
-      }
-    }
-    const bool foot_seen = contact && ground_below > other_below;
+    const bool foot_seen = seen_foot(k, r);
     const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
     const double mid_u = 0.5 * (r.u0 + r.u1);
     for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
@@ -619,9 +622,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           if (gain > best) best = gain, best_u = u, best_v = v, cover_hull = hull;
         }
     };
-    // Feet on a coarse grid of the region's pixels, then every pixel around the best.
+    // Feet on a coarse grid of the region's pixels (and of the rows below it
+    // down to half its height where its foot is hidden), then every pixel
+    // around the best.
     const int step = std::max(1, (r.v1 - r.v0) / 16);
-    for (int v = r.v0; v <= std::min(h - 1, r.v1 + step); v += step)
+    const int lowest = r.v1 + (seen_foot(k, r) ? step : (r.v1 - r.v0) / 2);
+    for (int v = r.v0; v <= std::min(h - 1, lowest); v += step)
       for (int u = r.u0; u <= r.u1; u += step) try_foot(u, v);
     if (best_u < 0) return false;
     const int cu = best_u, cv = best_v;

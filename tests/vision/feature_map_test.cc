@@ -298,6 +298,29 @@ TEST(GroundLiftingTest, TwoObjectsBehindOneOfTheirColourAreEachOne) {
   }
 }
 
+// A large sphere whose foot a nearer cube hides, with a small cube of the
+// sphere's colour behind it on either side: the two make one region, and the
+// silhouette that peels the sphere off stands below the region's lowest row.
+// (With feet searched only a few rows below it, the best IoU for the sphere
+// was 0.41 with the small cube on the left; on the right all three were lost.)
+TEST(GroundLiftingTest, ASilhouettePeelsOffAnObjectWhoseFootIsHidden) {
+  for (double x : {-0.9, 0.9}) {
+    Scene scene;
+    scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0, -1.6, 0.3));
+    scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, 0.5, 0));
+    scene.Add(MakeObject(Shape::kCube, Color::kBlue, SizeClass::kSmall, Material::kRubber, x, 1.6, 0.2));
+    const Frame frame = View(scene, 0, 30);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    const std::vector<Proposal> proposals = ProposeBoxes(map);
+    for (int i = 0; i < 3; ++i) {
+      double best = 0;
+      for (const Proposal& p : proposals) best = std::max(best, Iou3d(p.box, scene.object(i).box));
+      EXPECT_GT(best, 0.5) << scene.object(i).Description() << ", the small cube at x " << x;
+    }
+  }
+}
+
 // Of the pixels the render shows as an object's (`object`) or as ground its
 // rays meet (otherwise): how many the lifting called an object's, and of how many.
 std::pair<int, int> CalledObject(const Frame& frame, const ImageMask& guessed, bool object) {
