@@ -119,9 +119,11 @@ StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args) {
 }
 
 StatusOr<bool> FlatFlag(const Args& args) {
-  ELS_ASSIGN_OR_RETURN(space, args.Text("--space", "3d"));
-  if (space != "3d" && space != "2d") return args.Error("--space takes 3d or 2d, got \"" + space + "\"");
-  return space == "2d";
+  const StatusOr<std::string> space = args.Text("--space", "3d");  // not moved out: GCC 12 warns on a moved short string
+  if (!space.ok()) return space.status();
+  if (*space == "2d") return true;
+  if (*space == "3d") return false;
+  return args.Error("--space takes 3d or 2d, got \"" + *space + "\"");
 }
 
 StatusOr<const FeatureMap*> LoadedMap(Session& session) {
