@@ -43,6 +43,7 @@ constexpr int kCoverSlack = 3;              // pixels a cover may reach past its
 constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and joins tried, at most
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
+constexpr int kOutlineColumns = 8;          // of the middle half, about, whose outline places the top and foot
 constexpr double kMinShading = 5;           // brightness spread (0..765) across a side below which shading tells nothing
 
 int Find(std::vector<int>& parent, int i) {
@@ -82,14 +83,16 @@ void ConvexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& h
   hull.resize(k > 1 ? k - 1 : k);
 }
 
-// Where a convex polygon crosses the image row y: [lo, hi], empty if lo > hi.
-std::pair<double, double> SpanAtRow(const std::vector<Eigen::Vector2d>& hull, double y) {
+// Where a convex polygon crosses the line on which coordinate `axis` (0: the
+// image column, 1: the row) is `at`: the other coordinate's [lo, hi], empty if lo > hi.
+std::pair<double, double> SpanAt(const std::vector<Eigen::Vector2d>& hull, int axis, double at) {
+  const int other = 1 - axis;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (size_t i = 0; i < hull.size(); ++i) {
     const Eigen::Vector2d& a = hull[i];
     const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
-    if ((a.y() - y) * (b.y() - y) > 0 || a.y() == b.y()) continue;
-    const double x = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+    if ((a[axis] - at) * (b[axis] - at) > 0 || a[axis] == b[axis]) continue;
+    const double x = a[other] + (b[other] - a[other]) * (at - a[axis]) / (b[axis] - a[axis]);
     lo = std::min(lo, x);
     hi = std::max(hi, x);
   }
@@ -435,6 +438,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   std::vector<int> row_width(static_cast<size_t>(h)), row_first(static_cast<size_t>(h)), row_last(static_cast<size_t>(h));
   std::vector<uint8_t> first_hidden(static_cast<size_t>(h)), last_hidden(static_cast<size_t>(h));
   std::vector<double> profile;
+  std::vector<std::array<int, 3>> columns_seen;  // (u, top or -1, bottom or -1)
   // Whether region k's side is shaded like a cylinder's (brightness varying
   // smoothly across it) rather than a cube's (one or two flat faces): of the
   // columns' mean brightness between 40% and 90% of its height, the share of
@@ -507,6 +511,19 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       side_blocked += other(a - 1) || other(b + 1);
     }
     const bool foot_seen = seen_foot(k, r);
+    // The middle half's columns: their top pixel where ground lies above it,
+    // their bottom pixel where ground lies below it (-1: not seen).
+    columns_seen.clear();
+    const int stride = std::max(1, (r.u1 - r.u0) / 2 / kOutlineColumns);
+    for (int u = r.u0 + (r.u1 - r.u0) / 4; u <= r.u1 - (r.u1 - r.u0) / 4; u += stride) {
+      int top = r.v0, low = r.v1;
+      while (top <= r.v1 && label[index(u, top)] != k) ++top;
+      if (top > r.v1) continue;
+      while (label[index(u, low)] != k) --low;
+      const bool top_seen = top == 0 || label[index(u, top - 1)] < 0;
+      const bool low_seen = low + 1 < h && label[index(u, low + 1)] < 0 && depth.at(u, low + 1) > 0;
+      columns_seen.push_back({u, top_seen ? top : -1, low_seen ? low : -1});
+    }
     const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
     const double mid_u = 0.5 * (r.u0 + r.u1);
     for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
@@ -529,9 +546,21 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           // narrows; a turned cube leans to one side). A middle off towards
           // an end that borders another region costs nothing.
           ConvexHull(projected, hull);
+          // The top and a seen bottom to a fraction of a pixel: the mean
+          // over the middle columns' outline.
+          double top_sum = 0, low_sum = 0;
+          int top_n = 0, low_n = 0;
+          for (const auto& [u, top, low] : columns_seen) {
+            const auto [a, b] = SpanAt(hull, 0, u + 0.5);
+            if (!(a <= b)) continue;
+            if (top >= 0) top_sum += std::abs(a - top), ++top_n;
+            if (low >= 0) low_sum += std::abs(b - low), ++low_n;
+          }
+          if (top_n > 0) miss += top_sum / top_n - std::abs(e.top - r.v0);
+          if (foot_seen && low_n > 0) miss += low_sum / low_n - std::abs(e.bottom - r.v1);
           for (double f : {0.1, 0.25, 0.5, 0.75}) {
             const size_t row = static_cast<size_t>(r.v0 + static_cast<int>(f * (r.v1 - r.v0)));
-            const auto [lo, hi] = SpanAtRow(hull, row + 0.5);
+            const auto [lo, hi] = SpanAt(hull, 1, row + 0.5);
             const double excess = (hi > lo ? hi - lo : 0) - row_width[row];
             miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
             if (row_width[row] == 0 || !(hi > lo)) continue;
@@ -576,7 +605,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   std::vector<int> region_before;  // likewise of region k, within r
   std::vector<Eigen::Vector2d> cover_hull;
   auto columns = [w](const std::vector<Eigen::Vector2d>& polygon, int v) {  // pixels whose centres it holds
-    const auto [lo, hi] = SpanAtRow(polygon, v + 0.5);
+    const auto [lo, hi] = SpanAt(polygon, 1, v + 0.5);
     if (!(lo <= hi)) return std::pair<int, int>(1, 0);
     return std::pair<int, int>(static_cast<int>(std::ceil(std::clamp(lo - 0.5, 0.0, w + 0.0))),
                                static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, w - 1.0))));
