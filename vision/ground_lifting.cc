@@ -511,8 +511,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       side_blocked += other(a - 1) || other(b + 1);
     }
     const bool foot_seen = seen_foot(k, r);
-    // The middle half's columns: their top pixel where ground lies above it,
-    // their bottom pixel where ground lies below it (-1: not seen).
+    // About kOutlineColumns of the middle half's columns: their top pixel
+    // where no region lies above it, their bottom pixel where ground lies
+    // below it (-1: not seen).
     columns_seen.clear();
     const int stride = std::max(1, (r.u1 - r.u0) / 2 / kOutlineColumns);
     for (int u = r.u0 + (r.u1 - r.u0) / 4; u <= r.u1 - (r.u1 - r.u0) / 4; u += stride) {
@@ -546,8 +547,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           // narrows; a turned cube leans to one side). A middle off towards
           // an end that borders another region costs nothing.
           ConvexHull(projected, hull);
-          // The top and a seen bottom to a fraction of a pixel: the mean
-          // over the middle columns' outline.
+          // The top and a seen bottom to a fraction of a pixel: the outlines'
+          // mean distance over the middle columns replaces the top and
+          // bottom rows' (which only prune).
           double top_sum = 0, low_sum = 0;
           int top_n = 0, low_n = 0;
           for (const auto& [u, top, low] : columns_seen) {

@@ -13,7 +13,8 @@
 // object standing on the ground, of one of CLEVR's two sizes (as wide as tall:
 // 0.7 or 1.4): an upright cylinder, a sphere, or a cube turned from the line of
 // sight in steps of 7.5 degrees, whichever silhouette, standing where, best
-// matches the region's top and bottom rows and its widths and middles at four
+// matches the region's top and bottom (the outlines' mean distance over the
+// middle columns, to a fraction of a pixel) and its widths and middles at four
 // heights (when a nearer object hides its foot, bordering more of its columns'
 // lowest pixels than the ground does, a bottom at least as low; when another
 // region borders a fifth of its rows' ends, so may hide a side, wider costs a
