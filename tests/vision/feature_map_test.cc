@@ -36,6 +36,20 @@ size_t VoxelAt(const FeatureMap& map, const Eigen::Vector3d& p) {
   return map.Index(static_cast<int>(q.x()), static_cast<int>(q.y()), static_cast<int>(q.z()));
 }
 
+// The best 3D IoU of a proposal with `object`.
+double BestIou(const std::vector<Proposal>& proposals, const Object& object) {
+  double best = 0;
+  for (const Proposal& p : proposals) best = std::max(best, Iou3d(p.box, object.box));
+  return best;
+}
+
+// A generated scene of `objects` objects.
+Scene Generated(int objects, uint64_t seed) {
+  GeneratorOptions options;
+  options.num_objects = objects;
+  return GenerateScene(options, seed).value();
+}
+
 TEST(FeatureMapTest, ARenderedCubeIsSurfaceInFrontFreeAboveUnknownInside) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
@@ -148,9 +162,7 @@ TEST(FeatureMapTest, PlyListsEveryOccupiedVoxel) {
 TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
   int objects = 0, found = 0, proposals = 0, true_positives = 0;
   for (uint64_t seed = 0; seed < 6; ++seed) {
-    GeneratorOptions options;
-    options.num_objects = 4;
-    const Scene scene = GenerateScene(options, 100 + seed).value();
+    const Scene scene = Generated(4, 100 + seed);
     const Frame frame = View(scene, 30.0 * seed, 40);
     FeatureMap map;
     ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
@@ -158,9 +170,7 @@ TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
     proposals += static_cast<int>(boxes.size());
     for (const Object& o : scene.objects()) {
       ++objects;
-      bool hit = false;
-      for (const Proposal& p : boxes) hit |= Iou3d(p.box, o.box) >= 0.5;
-      found += hit;
+      found += BestIou(boxes, o) >= 0.5;
     }
     for (const Proposal& p : boxes) {
       bool hit = false;
@@ -215,13 +225,6 @@ TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
   }
 }
 
-// The best 3D IoU of a proposal with `object`.
-double BestIou(const std::vector<Proposal>& proposals, const Object& object) {
-  double best = 0;
-  for (const Proposal& p : proposals) best = std::max(best, Iou3d(p.box, object.box));
-  return best;
-}
-
 // Seen at a grazing 12 degrees, a pixel of an object's top or foot is some
 // 0.2 m of depth: the fit reads both from the mean of the outline over the
 // middle columns, to a fraction of a pixel. (From the top and bottom rows
@@ -229,9 +232,7 @@ double BestIou(const std::vector<Proposal>& proposals, const Object& object) {
 TEST(GroundLiftingTest, MostObjectsOfGeneratedScenesAreFoundAtAGrazingView) {
   int objects = 0, found = 0;
   for (uint64_t seed = 0; seed < 12; ++seed) {
-    GeneratorOptions options;
-    options.num_objects = 6;
-    const Scene scene = GenerateScene(options, 300 + seed).value();
+    const Scene scene = Generated(6, 300 + seed);
     const Frame frame = View(scene, 30.0 * seed, 12);
     FeatureMap map;
     ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
