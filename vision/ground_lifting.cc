@@ -466,24 +466,29 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     return best >= kCurvedShare * variance ? 1 : 0;
   };
+  auto lowest = [&](int k, const Region& r, int u) {  // region k's lowest row in column u, or r.v0 - 1
+    int low = r.v1;
+    while (low >= r.v0 && label[index(u, low)] != k) --low;
+    return low;
+  };
+  auto ground_below = [&](int u, int v) { return v + 1 < h && label[index(u, v + 1)] < 0 && depth.at(u, v + 1) > 0; };
   // Whether region k's foot is seen: ground lies right below its lowest rows
   // and below more of its columns' lowest pixels than other regions do (a
   // pixel of ground may show between a nearer object and one it hides).
   auto seen_foot = [&](int k, const Region& r) {
-    int ground_below = 0, other_below = 0;
+    int ground = 0, other = 0;
     bool contact = false;
     for (int u = r.u0; u <= r.u1; ++u) {
-      int low = r.v1;
-      while (low >= r.v0 && label[index(u, low)] != k) --low;
+      const int low = lowest(k, r, u);
       if (low < r.v0 || low + 1 >= h) continue;
       if (label[index(u, low + 1)] >= 0) {
-        ++other_below;
-      } else if (depth.at(u, low + 1) > 0) {
-        ++ground_below;
+        ++other;
+      } else if (ground_below(u, low)) {
+        ++ground;
         contact = contact || low >= r.v1 - 2;
       }
     }
-    return contact && ground_below > other_below;
+    return contact && ground > other;
   };
   // The best fit of region k missing by less than `limit` (else a miss of infinity).
   auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
@@ -517,13 +522,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     columns_seen.clear();
     const int stride = std::max(1, (r.u1 - r.u0) / 2 / kOutlineColumns);
     for (int u = r.u0 + (r.u1 - r.u0) / 4; u <= r.u1 - (r.u1 - r.u0) / 4; u += stride) {
-      int top = r.v0, low = r.v1;
+      int top = r.v0;
       while (top <= r.v1 && label[index(u, top)] != k) ++top;
       if (top > r.v1) continue;
-      while (label[index(u, low)] != k) --low;
+      const int low = lowest(k, r, u);
       const bool top_seen = top == 0 || label[index(u, top - 1)] < 0;
-      const bool low_seen = low + 1 < h && label[index(u, low + 1)] < 0 && depth.at(u, low + 1) > 0;
-      columns_seen.push_back({u, top_seen ? top : -1, low_seen ? low : -1});
+      columns_seen.push_back({u, top_seen ? top : -1, ground_below(u, low) ? low : -1});
     }
     const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
     const double mid_u = 0.5 * (r.u0 + r.u1);
@@ -538,9 +542,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         for (double size : kSizes) {
           const Extent e = silhouette(kind, foot, size);
           highest = std::min(highest, e.top);
-          double miss = std::abs(e.top - r.v0) + (foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom));
+          // The top and bottom rows first (they only prune).
+          const double top_row = std::abs(e.top - r.v0);
+          const double bottom_row = foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom);
           Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube ? &cube : nullptr;
-          if (miss >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
+          if (top_row + bottom_row >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
           // And its width and middle at a tenth, a quarter, half and three
           // quarters of its height (near the top a cube square to the line
           // of sight is as wide as it is lower down; a cylinder's top
@@ -548,8 +554,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           // an end that borders another region costs nothing.
           ConvexHull(projected, hull);
           // The top and a seen bottom to a fraction of a pixel: the outlines'
-          // mean distance over the middle columns replaces the top and
-          // bottom rows' (which only prune).
+          // mean distance over the middle columns, where seen.
           double top_sum = 0, low_sum = 0;
           int top_n = 0, low_n = 0;
           for (const auto& [u, top, low] : columns_seen) {
@@ -558,8 +563,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             if (top >= 0) top_sum += std::abs(a - top), ++top_n;
             if (low >= 0) low_sum += std::abs(b - low), ++low_n;
           }
-          if (top_n > 0) miss += top_sum / top_n - std::abs(e.top - r.v0);
-          if (foot_seen && low_n > 0) miss += low_sum / low_n - std::abs(e.bottom - r.v1);
+          double miss = (top_n > 0 ? top_sum / top_n : top_row) + (foot_seen && low_n > 0 ? low_sum / low_n : bottom_row);
           for (double f : {0.1, 0.25, 0.5, 0.75}) {
             const size_t row = static_cast<size_t>(r.v0 + static_cast<int>(f * (r.v1 - r.v0)));
             const auto [lo, hi] = SpanAt(hull, 1, row + 0.5);
