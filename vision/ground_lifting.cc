@@ -384,14 +384,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   std::vector<Eigen::Vector2d> projected, hull;
   constexpr int kSamples = 16;  // around a circle
   std::array<Eigen::Vector2d, kSamples> circle;
-  std::array<Eigen::Vector2d, kSamples / 2> latitude;  // a sphere's: (cos, sin) from its bottom to its top
   for (int i = 0; i < kSamples; ++i) {
     const double a = 2 * std::numbers::pi * i / kSamples;
     circle[static_cast<size_t>(i)] = {std::cos(a), std::sin(a)};
-    if (i < kSamples / 2) {
-      const double b = std::numbers::pi * (i + 0.5) / (kSamples / 2) - std::numbers::pi / 2;
-      latitude[static_cast<size_t>(i)] = {std::cos(b), std::sin(b)};
-    }
   }
   auto silhouette = [&](int kind, const Eigen::Vector3d& foot, double size) {
     projected.clear();
@@ -408,6 +403,17 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       e.right = std::max(e.right, u);
     };
     const double radius = size / 2;
+    if (kind == kSphere) {  // the circle where the lines of sight touch it, and its top
+      const Eigen::Vector3d centre = foot + Eigen::Vector3d(0, 0, radius), to_eye = origin - centre;
+      const double share = radius * radius / to_eye.squaredNorm();
+      if (share >= 1) return e;
+      const double rim = radius * std::sqrt(1 - share);
+      const Eigen::Vector3d middle = centre + share * to_eye, a = rim * to_eye.unitOrthogonal(),
+                            b = to_eye.normalized().cross(a);
+      for (const Eigen::Vector2d& c : circle) add(middle + c.x() * a + c.y() * b);
+      add(foot + Eigen::Vector3d(0, 0, size));
+      return e;
+    }
     if (kind >= kCube) {
       const double yaw = cube_yaw(kind, foot), c = std::cos(yaw), s = std::sin(yaw);
       for (int i = 0; i < 8; ++i) {
@@ -416,17 +422,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
       return e;
     }
-    for (const Eigen::Vector2d& c : circle) {
+    for (const Eigen::Vector2d& c : circle) {  // a cylinder: its two rims
       const Eigen::Vector3d ring(radius * c.x(), radius * c.y(), 0);
-      if (kind == kCylinder) {
-        add(foot + ring);
-        add(foot + ring + Eigen::Vector3d(0, 0, size));
-        continue;
-      }
-      for (const Eigen::Vector2d& l : latitude) add(foot + Eigen::Vector3d(0, 0, radius * (1 + l.y())) + l.x() * ring);
+      add(foot + ring);
+      add(foot + ring + Eigen::Vector3d(0, 0, size));
     }
-    add(foot);
-    add(foot + Eigen::Vector3d(0, 0, size));
     return e;
   };
   struct Fit {
