@@ -429,6 +429,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     return e;
   };
+  // The image row of the centre of the top of a shape of height `size` standing at
+  // `foot` (-infinity behind the camera): its silhouette's top is no lower.
+  auto top_centre_row = [&](const Eigen::Vector3d& foot, double size) {
+    const Eigen::Vector3d top = R.transpose() * (foot + Eigen::Vector3d(0, 0, size) - origin);
+    return top.z() <= 1e-9 ? -std::numeric_limits<double>::infinity() : camera.fy * top.y() / top.z() + camera.cy;
+  };
   struct Fit {
     double miss = std::numeric_limits<double>::infinity();  // image rows and columns
     int kind = kCylinder;
@@ -538,8 +544,16 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       if (g.z() >= -1e-9) continue;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
       double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
+      // A size whose tops all lie higher than the region's by more than any miss kept is skipped.
+      std::array<bool, std::size(kSizes)> too_high;
+      for (size_t i = 0; i < too_high.size(); ++i) {
+        too_high[i] = r.v0 - top_centre_row(foot, kSizes[i]) >= best.miss + kTieMargin;
+        if (too_high[i]) highest = -std::numeric_limits<double>::infinity();
+      }
       for (int kind = kCylinder; kind < kKinds; ++kind)
-        for (double size : kSizes) {
+        for (size_t i = 0; i < too_high.size(); ++i) {
+          if (too_high[i]) continue;
+          const double size = kSizes[i];
           const Extent e = silhouette(kind, foot, size);
           highest = std::min(highest, e.top);
           // The top and bottom rows first (they only prune).
@@ -635,9 +649,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
       for (int kind = kCylinder; kind < kKinds; kind += kind < kCube ? 1 : 2)  // cubes 15 degrees apart
         for (double size : kSizes) {
-          // Its top's centre is no higher in the image than its top: a cheap test first.
-          const Eigen::Vector3d top = R.transpose() * (foot + Eigen::Vector3d(0, 0, size) - origin);
-          if (top.z() <= 1e-9 || camera.fy * top.y() / top.z() + camera.cy < r.v0 - kCoverSlack) continue;
+          if (top_centre_row(foot, size) < r.v0 - kCoverSlack) continue;  // a cheap test first
           const Extent e = silhouette(kind, foot, size);
           if (e.top < r.v0 - kCoverSlack || e.left < r.u0 - kCoverSlack || e.right > r.u1 + kCoverSlack) continue;
           ConvexHull(projected, hull);
