@@ -861,6 +861,63 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
   }
 
+  // Ground that no step of at most kGroundStep joins to the most of it may
+  // be an object's face of the ground's colour, taken for ground because
+  // the ground elsewhere in its row is of that colour: such a patch joins
+  // the region it borders most if that one then fits by kSplitGain better.
+  {
+    std::vector<int> patch(n, -1), sizes;
+    auto ground_pixel = [&](size_t i) { return label[i] < 0 && depth.pixels[i] > 0; };
+    const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+    for (size_t start = 0; start < n; ++start) {
+      if (patch[start] >= 0 || !ground_pixel(start)) continue;
+      queue.assign(1, static_cast<int>(start));
+      patch[start] = static_cast<int>(sizes.size());
+      for (size_t next = 0; next < queue.size(); ++next) {
+        const int u = queue[next] % w, v = queue[next] / w;
+        for (int d = 0; d < 4; ++d) {
+          const int u2 = u + du[d], v2 = v + dv[d];
+          if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || patch[index(u2, v2)] >= 0 || !ground_pixel(index(u2, v2))) continue;
+          int step = 0;
+          for (int c = 0; c < 3; ++c) step += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
+          if (step > kGroundStep) continue;
+          patch[index(u2, v2)] = patch[start];
+          queue.push_back(static_cast<int>(index(u2, v2)));
+        }
+      }
+      sizes.push_back(static_cast<int>(queue.size()));
+    }
+    const int most = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+    std::vector<std::vector<int>> members(sizes.size());
+    for (size_t i = 0; i < n; ++i)
+      if (patch[i] >= 0 && patch[i] != most && sizes[static_cast<size_t>(patch[i])] >= kMinRegion / 2)
+        members[static_cast<size_t>(patch[i])].push_back(static_cast<int>(i));
+    std::vector<int> border(regions.size());
+    for (const std::vector<int>& pixels : members) {
+      if (pixels.empty()) continue;
+      std::fill(border.begin(), border.end(), 0);
+      for (int i : pixels)
+        for (int d = 0; d < 4; ++d) {
+          const int u2 = i % w + du[d], v2 = i / w + dv[d];
+          if (u2 >= 0 && v2 >= 0 && u2 < w && v2 < h && label[index(u2, v2)] >= 0) ++border[static_cast<size_t>(label[index(u2, v2)])];
+        }
+      const size_t k = static_cast<size_t>(std::max_element(border.begin(), border.end()) - border.begin());
+      if (border[k] < kMinBorder || !std::isfinite(fits[k].miss) || fits[k].miss < kSplitGain) continue;
+      Region whole = regions[k];
+      for (int i : pixels) label[static_cast<size_t>(i)] = static_cast<int>(k), extend(whole, i % w, i / w);
+      const Region joined = measure(static_cast<int>(k), whole);
+      const Fit both = fit(static_cast<int>(k), joined, fits[k].miss - kSplitGain);
+      if (!std::isfinite(both.miss)) {
+        for (int i : pixels) label[static_cast<size_t>(i)] = -1;
+        continue;
+      }
+      regions[k] = joined, fits[k] = both;
+      for (int i : pixels) {
+        object[static_cast<size_t>(i)] = 1;
+        if (guessed != nullptr) guessed->pixels[static_cast<size_t>(i)] = 1;
+      }
+    }
+  }
   for (size_t k = 0; k < regions.size(); ++k) {
     const Region& r = regions[k];
     if (!std::isfinite(fits[k].miss)) continue;

@@ -413,6 +413,25 @@ TEST(GroundLiftingTest, ShadingTellsACylinderFromASquareCube) {
   }
 }
 
+// With light falling off across the ground, a gray cylinder's lit top has
+// the gray that the ground has elsewhere in its row, so the top is taken for
+// ground at first; no gentle step joins it to the rest of the ground, and
+// with it the cylinder fits far better (it was placed at a 3D IoU of 0.38
+// and 0.31 without it).
+TEST(GroundLiftingTest, AnObjectsFaceOfTheGroundsColourIsTheObjects) {
+  for (double azimuth : {90.0, 180.0}) {
+    const Scene scene = AsSmallAsInClevr(MakeObject(Shape::kCylinder, Color::kGray, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, 0));
+    RenderStyle style;
+    style.light_gradient = Eigen::Vector2f(-0.08f, -0.08f);
+    TheRenderer().SetStyle(style);
+    const Frame frame = View(scene, azimuth, 20);
+    TheRenderer().SetStyle(RenderStyle{});
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(0)), 0.7) << "from azimuth " << azimuth;
+  }
+}
+
 TEST(GroundLiftingTest, ASoftShadowAndLightFallingOffAreGround) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));
