@@ -25,10 +25,12 @@
 // nearer object), if that part alone fits better (each piece of 40 pixels or
 // more left outside it is a part of its own). Two bordering regions of one hue
 // (a metal object's lit top and shaded side), not parts of one cut, are joined
-// if one shape fits them together better than each alone. Each pixel gets the
-// depth of its shape's surface along its ray; one whose ray misses the shape (a
-// shadow or a neighbour taken into the region) gets none, nor do rays that meet
-// no ground.
+// if one shape fits them together better than each alone. Ground that no step
+// of a like colour joins to the rest of the ground (an object's face of the
+// gray the ground has elsewhere in its row, seeded there) joins the region it
+// borders most if that one then fits better. Each pixel gets the depth of its
+// shape's surface along its ray; one whose ray misses the shape (a shadow or a
+// neighbour taken into the region) gets none, nor do rays that meet no ground.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact); in
 // `through`, how far behind its depth each object pixel's ray stays inside
