@@ -375,9 +375,13 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     double top, bottom, left, right;  // image rows and columns
   };
   enum Kind { kCylinder, kSphere, kCube, kKinds = kCube + kCubeYaws };  // kCube + i: a cube turned i steps
-  // A cube's yaw: the line of sight to its foot, turned.
+  // A cube's yaw: the line of sight to its foot, turned (the line's angle
+  // kept for the last foot: the fits try every turn at each).
+  Eigen::Vector2d sight_foot(std::numeric_limits<double>::quiet_NaN(), 0);
+  double sight = 0;
   auto cube_yaw = [&](int kind, const Eigen::Vector3d& foot) {
-    return std::atan2(foot.y() - origin.y(), foot.x() - origin.x()) + (kind - kCube) * std::numbers::pi / (2 * kCubeYaws);
+    if (foot.head<2>() != sight_foot) sight_foot = foot.head<2>(), sight = std::atan2(foot.y() - origin.y(), foot.x() - origin.x());
+    return sight + (kind - kCube) * std::numbers::pi / (2 * kCubeYaws);
   };
   // The image extent of the silhouette of a shape of width `size` (a cube's
   // side) standing at `foot`; its projected points are left in `projected`.
