@@ -916,8 +916,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         continue;
       }
       regions[k] = joined, fits[k] = both;
-      for (int i : pixels) {
+      for (int i : pixels) {  // object pixels now: a depth only where the shape's surface is
         object[static_cast<size_t>(i)] = 1;
+        depth.pixels[static_cast<size_t>(i)] = 0;
         if (guessed != nullptr) guessed->pixels[static_cast<size_t>(i)] = 1;
       }
     }
