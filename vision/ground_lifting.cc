@@ -548,7 +548,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       if (g.z() >= -1e-9) continue;
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
       double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
-      // A size whose tops all lie higher than the region's by more than any miss kept is skipped.
+      // A size whose tops all lie higher than the region's by more than any
+      // miss kept is skipped (and, as its tops are high, nearer feet are still tried).
       std::array<bool, std::size(kSizes)> too_high;
       for (size_t i = 0; i < too_high.size(); ++i) {
         too_high[i] = r.v0 - top_centre_row(foot, kSizes[i]) >= best.miss + kTieMargin;
