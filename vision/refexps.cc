@@ -18,10 +18,12 @@ bool Fits(const Object& o, const Object& like, int subset) {
 
 std::string Phrase(const Object& o, int subset) {
   std::string p = "the";
-  if (subset & kSize) p += " " + std::string(Name(o.size));
-  if (subset & kColor) p += " " + std::string(Name(o.color));
-  if (subset & kMaterial) p += " " + std::string(Name(o.material));
-  return p + " " + std::string(Name(o.shape));
+  auto add = [&p](std::string_view word) { p.append(" ").append(word); };
+  if (subset & kSize) add(Name(o.size));
+  if (subset & kColor) add(Name(o.color));
+  if (subset & kMaterial) add(Name(o.material));
+  add(Name(o.shape));
+  return p;
 }
 
 // The shortest subset that only object i of the scene fits, or 0.

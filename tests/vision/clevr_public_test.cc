@@ -35,7 +35,7 @@ TEST(ClevrPublicTest, OurDepthMatchesClevrsForEveryObject) {
     const Scene scene = ClevrSceneFromJson(text, "scenes.json", static_cast<int>(index)).value();
     const auto& behind = doc["scenes"][index]["directions"]["behind"];
     const double turn = std::numbers::pi / 2 - std::atan2(behind[1].get<double>(), behind[0].get<double>());
-    char stem[16];
+    char stem[24];
     std::snprintf(stem, sizeof stem, "%06zu", index);
     const nlohmann::json cam = nlohmann::json::parse(ReadFile(dir + stem + "_camera.json").value());
     Camera camera;

@@ -34,10 +34,11 @@ TEST(ImaginationTest, PlacesEachObjectByItsRelationWithoutOverlap) {
       held += Holds(r.name, im.scene.object(tree.mentions[r.subject].object),
                     im.scene.object(tree.mentions[r.object].object));
     }
-    if (im.crowded == 0)
+    if (im.crowded == 0) {
       for (size_t i = 0; i < im.scene.size(); ++i)
         for (size_t j = i + 1; j < im.scene.size(); ++j)
           EXPECT_LE(Iou3d(im.scene.object(i).box, im.scene.object(j).box), 0.1);
+    }
   }
   // Every relation here anchors a placement, so G_S's samples decide them.
   EXPECT_GT(held, total * 0.85) << held << " of " << total;
