@@ -115,10 +115,10 @@ Status Relations(Session& session, const Args& args, Reply& reply) {
       std::string objects;
       for (size_t j = 0; j < scene.size(); ++j) {
         if (j == i || !Holds(name, scene.object(i), scene.object(j), margin)) continue;
-        objects += " " + std::to_string(j + 1);
+        objects.append(" ").append(std::to_string(j + 1));
         all.push_back({{"subject", i + 1}, {"object", j + 1}, {"name", name}});
       }
-      if (!objects.empty()) line += "  " + name + objects;
+      if (!objects.empty()) line.append("  ").append(name).append(objects);
     }
     reply.Line(line);
   }
