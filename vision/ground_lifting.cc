@@ -99,10 +99,20 @@ std::pair<double, double> SpanAt(const std::vector<Eigen::Vector2d>& hull, int a
   return {lo, hi};
 }
 
+// The brightness at (u, v): r + g + b (0..765).
+int Brightness(const ImageRgb8& rgb, int u, int v) { return rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2); }
+
+// How far apart the colours at (u, v) and (u2, v2) are, summed over the channels (0..765).
+int Difference(const ImageRgb8& rgb, int u, int v, int u2, int v2) {
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
+  return d;
+}
+
 // The chromaticity at (u, v): the r and g shares of r + g + b.
 using Chroma = std::array<double, 2>;
 Chroma ChromaAt(const ImageRgb8& rgb, int u, int v) {
-  const int sum = rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2);
+  const int sum = Brightness(rgb, u, v);
   if (sum == 0) return {1.0 / 3, 1.0 / 3};
   return {rgb.at(u, v, 0) / static_cast<double>(sum), rgb.at(u, v, 1) / static_cast<double>(sum)};
 }
@@ -171,13 +181,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
   }
   auto ground_like = [&](int u, int v, int u2, int v2) {  // (u2, v2) may join the ground pixel (u, v)
-    int d = 0, s = 0;
-    for (int c = 0; c < 3; ++c) {
-      d += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
-      s += rgb.at(u2, v2, c);
-    }
-    if (d > kGroundStep) return false;
-    if (s < 30) return true;  // too dark to tell a colour
+    if (Difference(rgb, u, v, u2, v2) > kGroundStep) return false;
+    if (Brightness(rgb, u2, v2) < 30) return true;  // too dark to tell a colour
     return LikeChroma(ChromaAt(rgb, u2, v2), row_chroma[static_cast<size_t>(v2)]);
   };
   for (size_t next = 0; next < queue.size(); ++next) {
@@ -202,14 +207,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // Regions: object pixels joined to neighbours of a like colour, or of a
   // like chromaticity (the faces of one object differ in brightness).
   auto alike = [&](int u, int v, int u2, int v2) {
-    int d = 0, s = 0, s2 = 0;
-    for (int c = 0; c < 3; ++c) {
-      d += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
-      s += rgb.at(u, v, c);
-      s2 += rgb.at(u2, v2, c);
-    }
-    if (d <= kJoinTolerance) return true;
-    if (s < 30 || s2 < 30) return false;  // too dark to tell a colour
+    if (Difference(rgb, u, v, u2, v2) <= kJoinTolerance) return true;
+    if (Brightness(rgb, u, v) < 30 || Brightness(rgb, u2, v2) < 30) return false;  // too dark to tell a colour
     return LikeChroma(ChromaAt(rgb, u, v), ChromaAt(rgb, u2, v2));
   };
   std::vector<int> parent(n);
@@ -282,7 +281,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     for (int v = 0; v < h; ++v)
       for (int u = 0; u < w; ++u) {
         const int k = label[index(u, v)];
-        if (k < 0 || rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) < 60) continue;
+        if (k < 0 || Brightness(rgb, u, v) < 60) continue;
         tint[static_cast<size_t>(k)] += TintAt(rgb, u, v);
         ++tinted[static_cast<size_t>(k)];
       }
@@ -324,7 +323,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const int u = queue[next] % w, v = queue[next] / w;
       const int k = label[index(u, v)];
       ++trimmed[static_cast<size_t>(k)];
-      lit[static_cast<size_t>(k)] += rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2) >= row_brightness[static_cast<size_t>(v)];
+      lit[static_cast<size_t>(k)] += Brightness(rgb, u, v) >= row_brightness[static_cast<size_t>(v)];
       for (int d = 0; d < 4; ++d) {
         const int u2 = u + du[d], v2 = v + dv[d];
         if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || fringe[index(u2, v2)]) continue;
@@ -459,7 +458,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     for (int u = r.u0; u <= r.u1; ++u) {
       int sum = 0, count = 0;
       for (int v = top; v <= bottom; ++v)
-        if (label[index(u, v)] == k) sum += rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2), ++count;
+        if (label[index(u, v)] == k) sum += Brightness(rgb, u, v), ++count;
       if (count >= 3) profile.push_back(static_cast<double>(sum) / count);
     }
     if (profile.size() < 6) return -1;
@@ -882,10 +881,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         const int u = queue[next] % w, v = queue[next] / w;
         for (int d = 0; d < 4; ++d) {
           const int u2 = u + du[d], v2 = v + dv[d];
-          if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || patch[index(u2, v2)] >= 0 || !ground_pixel(index(u2, v2))) continue;
-          int step = 0;
-          for (int c = 0; c < 3; ++c) step += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
-          if (step > kGroundStep) continue;
+          if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || patch[index(u2, v2)] >= 0 || !ground_pixel(index(u2, v2)) ||
+              Difference(rgb, u, v, u2, v2) > kGroundStep)
+            continue;
           patch[index(u2, v2)] = patch[start];
           queue.push_back(static_cast<int>(index(u2, v2)));
         }
