@@ -44,6 +44,10 @@ constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and jo
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
 constexpr int kOutlineColumns = 8;          // of the middle half, about, whose outline places the top and foot
+constexpr double kMinCamouflage = 0.1;      // of a camouflaged shape's silhouette its region is, at least
+constexpr double kMaxCamouflage = 0.6;      // and at most (else little of it is hidden)
+constexpr double kCamouflageEdge = 12;      // mean colour step (0..765) across the outline of the ground it takes, at least
+constexpr int kEdgeReach = 3;               // pixels either way of that outline where its step is looked for
 constexpr double kMinShading = 5;           // brightness spread (0..765) across a side below which shading tells nothing
 
 int Find(std::vector<int>& parent, int i) {
@@ -500,6 +504,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     return contact && ground > other;
   };
   // The best fit of region k missing by less than `limit` (else a miss of infinity).
+  // Camouflaged: its foot and its row ends may be hidden by ground of its colour.
+  bool camouflaged = false;
   auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
     Fit best, cylinder, cube;  // the best of all, of cylinders, of cubes
     best.miss = cylinder.miss = cube.miss = limit;
@@ -519,12 +525,15 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       row_first[static_cast<size_t>(v)] = a;
       row_last[static_cast<size_t>(v)] = b;
       if (count == 0) continue;
-      auto other = [&](int u) { return u >= 0 && u < w && label[index(u, v)] >= 0 && label[index(u, v)] != k; };
+      auto other = [&](int u) {
+        if (u < 0 || u >= w) return false;
+        return label[index(u, v)] >= 0 ? label[index(u, v)] != k : camouflaged && depth.at(u, v) > 0;
+      };
       first_hidden[static_cast<size_t>(v)] = other(a - 1);
       last_hidden[static_cast<size_t>(v)] = other(b + 1);
       side_blocked += other(a - 1) || other(b + 1);
     }
-    const bool foot_seen = seen_foot(k, r);
+    const bool foot_seen = !camouflaged && seen_foot(k, r);
     // About kOutlineColumns of the middle half's columns: their top pixel
     // where no region lies above it, their bottom pixel where ground lies
     // below it (-1: not seen).
@@ -620,6 +629,70 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     if (regions[k].pixels >= kMinRegion) fits[k] = fit(static_cast<int>(k), regions[k]);
   }
 
+  auto columns = [w](const std::vector<Eigen::Vector2d>& polygon, int v) {  // pixels whose centres it holds
+    const auto [lo, hi] = SpanAt(polygon, 1, v + 0.5);
+    if (!(lo <= hi)) return std::pair<int, int>(1, 0);
+    return std::pair<int, int>(static_cast<int>(std::ceil(std::clamp(lo - 0.5, 0.0, w + 0.0))),
+                               static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, w - 1.0))));
+  };
+  // A gray object on gray ground: its lit side may have grown into the
+  // ground, leaving its top (and a dark edge) as its region, which then fits
+  // badly. The ground that a shape's silhouette covers is that object's if
+  // the region is brighter than the ground (a shadow is not), the shape fits
+  // it by kSplitGain better camouflaged, the region is between kMinCamouflage
+  // and kMaxCamouflage of the silhouette, and the colour steps at the outline
+  // of that ground show a side's edge (kCamouflageEdge).
+  {
+    const std::vector<Eigen::Vector2d> tints = mean_tints(regions.size());
+    for (size_t k = 0; k < regions.size(); ++k) {
+      const Region& r = regions[k];
+      if (r.pixels < kMinRegion || !std::isfinite(fits[k].miss) || fits[k].miss < kSplitGain ||
+          tints[k].norm() >= kMinTint || !seen_foot(static_cast<int>(k), r))
+        continue;
+      int above = 0;  // its brightness above the ground's, summed over its pixels
+      for (int v = r.v0; v <= r.v1; ++v)
+        for (int u = r.u0; u <= r.u1; ++u)
+          if (label[index(u, v)] == static_cast<int>(k)) above += Brightness(rgb, u, v) - row_brightness[static_cast<size_t>(v)];
+      if (above < 0) continue;
+      camouflaged = true;
+      const Fit hidden = fit(static_cast<int>(k), r, fits[k].miss - kSplitGain);
+      camouflaged = false;
+      if (!std::isfinite(hidden.miss)) continue;
+      const Extent e = silhouette(hidden.kind, hidden.centre, hidden.size);
+      ConvexHull(projected, hull);
+      const int top = static_cast<int>(std::max(0.0, e.top)), bottom = static_cast<int>(std::min(h - 1.0, e.bottom));
+      auto ours = [&](int u, int v) {  // ground, or region k's
+        return label[index(u, v)] < 0 ? depth.at(u, v) > 0 : label[index(u, v)] == static_cast<int>(k);
+      };
+      int area = 0, steps = 0, step_sum = 0;
+      for (int v = top; v <= bottom; ++v) {
+        const auto [a, b] = columns(hull, v);
+        area += std::max(0, b - a + 1);
+        for (const auto& [at, out] : {std::pair(a, -1), std::pair(b, 1)}) {  // the largest step near each end
+          if (a > b || at <= kEdgeReach || at + kEdgeReach + 1 >= w || label[index(at, v)] >= 0 || depth.at(at, v) <= 0) continue;
+          int largest = 0;
+          for (int d = -kEdgeReach; d <= kEdgeReach; ++d)
+            if (ours(at + d, v) && ours(at + d + out, v)) largest = std::max(largest, Difference(rgb, at + d, v, at + d + out, v));
+          step_sum += largest, ++steps;
+        }
+      }
+      if (r.pixels < kMinCamouflage * area || r.pixels > kMaxCamouflage * area || step_sum < kCamouflageEdge * steps ||
+          steps == 0)
+        continue;
+      Region whole = r;
+      for (int v = top; v <= bottom; ++v) {
+        const auto [a, b] = columns(hull, v);
+        for (int u = a; u <= b; ++u) {
+          const size_t i = index(u, v);
+          if (label[i] >= 0 || depth.pixels[i] <= 0) continue;
+          label[i] = static_cast<int>(k), object[i] = 1, depth.pixels[i] = 0;
+          if (guessed != nullptr) guessed->pixels[i] = 1;
+          extend(whole, u, v);
+        }
+      }
+      regions[k] = whole, fits[k] = hidden;
+    }
+  }
   std::vector<int> ground_before(static_cast<size_t>(h) * (w + 1), 0);  // row v's ground pixels left of u
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
@@ -628,12 +701,6 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
   std::vector<int> region_before;  // likewise of region k, within r
   std::vector<Eigen::Vector2d> cover_hull;
-  auto columns = [w](const std::vector<Eigen::Vector2d>& polygon, int v) {  // pixels whose centres it holds
-    const auto [lo, hi] = SpanAt(polygon, 1, v + 0.5);
-    if (!(lo <= hi)) return std::pair<int, int>(1, 0);
-    return std::pair<int, int>(static_cast<int>(std::ceil(std::clamp(lo - 0.5, 0.0, w + 0.0))),
-                               static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, w - 1.0))));
-  };
   // Of region k within `r`, the part one silhouette covers best: the most
   // region pixels less kGroundCost per ground pixel (pixels of other regions
   // may hide it and cost nothing). Left in `cover_hull`; false if none gains.

@@ -579,5 +579,21 @@ TEST(GroundLiftingTest, ALiftedShapesHiddenInsideIsMarked) {
   EXPECT_EQ(map.inside(VoxelAt(map, centre + Eigen::Vector3d(0, 1.2, 0))), 0) << "behind the cube";
 }
 
+// Seen from azimuth 0, a small gray cylinder's or cube's lit side has the
+// ground's gray, and the ground grows over it: what is left of the object is
+// its top and a dark edge. Fitted where ground of its colour may hide it,
+// the shape's silhouette takes back its side (3D IoU 0.00, 0.24 and 0.00
+// before).
+TEST(GroundLiftingTest, AGrayObjectsSideOfTheGroundsGrayIsTheObjects) {
+  for (const auto& [shape, elevation] : {std::pair(Shape::kCylinder, 20.0), std::pair(Shape::kCylinder, 40.0),
+                                         std::pair(Shape::kCube, 20.0)}) {
+    const Scene scene = AsSmallAsInClevr(MakeObject(shape, Color::kGray, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, 0));
+    const Frame frame = View(scene, 0, elevation);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(0)), 0.6) << Name(shape) << " from elevation " << elevation;
+  }
+}
+
 }  // namespace
 }  // namespace els
