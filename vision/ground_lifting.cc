@@ -504,7 +504,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     return contact && ground > other;
   };
   // The best fit of region k missing by less than `limit` (else a miss of infinity).
-  // Camouflaged: its foot and its row ends may be hidden by ground of its colour.
+  // Camouflaged: the ground may hide its foot and its rows' ends (it took a side of its colour).
   bool camouflaged = false;
   auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
     Fit best, cylinder, cube;  // the best of all, of cylinders, of cubes
