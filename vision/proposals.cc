@@ -13,8 +13,9 @@ namespace {
 
 using Voxel = std::array<int, 3>;
 
-constexpr double kWideRatio = 1.6;
-constexpr int kArcGap = 6;  // cells between two arcs of one bowl's rim  // footprint over height beyond which an object is a bowl
+constexpr double kWideRatio = 1.6;  // footprint over height beyond which an object is a bowl
+constexpr int kArcGap = 6;          // cells between two arcs of one bowl's rim
+constexpr int kMaxErosion = 3;      // cells a footprint is eroded by, at most, to part touching objects
 
 // 26-connected components of the occupied voxels above the floor layer.
 std::vector<std::vector<Voxel>> Components(const FeatureMap& map, int min_voxels) {
@@ -92,6 +93,89 @@ void JoinArcs(std::vector<std::vector<Voxel>>& components) {
           joined = true;
         }
   }
+}
+
+// Whether a component's footprint is wider than any CLEVR shape of its height.
+bool Wide(const MapGrid& g, const std::vector<Voxel>& c) {
+  Eigen::Array2i lo, hi;
+  int top;
+  Footprint(c, lo, hi, top);
+  return (hi - lo + 1).maxCoeff() * g.voxel_m > kWideRatio * (g.min_corner.z() + (top + 1) * g.voxel_m);
+}
+
+// Objects that touch make one component, as wide as a bowl's. Its footprint
+// eroded a cell at a time (up to kMaxErosion) may part: then each footprint
+// cell goes to the part it is nearest through the footprint, and if every
+// part keeps min_voxels and is narrow enough for one object, the parts are
+// components of their own. (A bowl's rim erodes away, or into arcs as wide as
+// it.)
+void SplitTouching(const MapGrid& g, int min_voxels, std::vector<std::vector<Voxel>>& components) {
+  std::vector<std::vector<Voxel>> split, pieces;
+  std::vector<uint8_t> footprint, kept, eroded;
+  std::vector<int> part, queue;
+  for (std::vector<Voxel>& c : components) {
+    if (!Wide(g, c)) {
+      split.push_back(std::move(c));
+      continue;
+    }
+    Eigen::Array2i lo, hi;
+    int top;
+    Footprint(c, lo, hi, top);
+    const int nx = hi.x() - lo.x() + 3, ny = hi.y() - lo.y() + 3;  // a cell of margin around it
+    auto at = [&](int x, int y) { return static_cast<size_t>(y - lo.y() + 1) * nx + (x - lo.x() + 1); };
+    footprint.assign(static_cast<size_t>(nx) * ny, 0);
+    for (const Voxel& v : c) footprint[at(v[0], v[1])] = 1;
+    // Spreads the labels of the cells queued from `from` on through `mask` (8-connected).
+    auto spread = [&](const std::vector<uint8_t>& mask, size_t from) {
+      for (size_t next = from; next < queue.size(); ++next)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const size_t j = static_cast<size_t>(queue[next] + dy * nx + dx);
+            if (!mask[j] || part[j] >= 0) continue;
+            part[j] = part[static_cast<size_t>(queue[next])];
+            queue.push_back(static_cast<int>(j));
+          }
+    };
+    int parts = 0;
+    kept = footprint;
+    for (int erosion = 1; erosion <= kMaxErosion && parts < 2; ++erosion) {
+      eroded.assign(kept.size(), 0);
+      for (int y = 1; y + 1 < ny; ++y)
+        for (int x = 1; x + 1 < nx; ++x) {
+          const size_t i = static_cast<size_t>(y) * nx + x;
+          eroded[i] = kept[i] && kept[i - 1] && kept[i + 1] && kept[i - nx] && kept[i + nx];
+        }
+      kept.swap(eroded);
+      part.assign(kept.size(), -1);
+      queue.clear();
+      parts = 0;
+      for (size_t start = 0; start < kept.size(); ++start) {  // the pieces left
+        if (!kept[start] || part[start] >= 0) continue;
+        part[start] = parts++;
+        queue.push_back(static_cast<int>(start));
+        spread(kept, queue.size() - 1);
+      }
+    }
+    bool parted = false;
+    if (parts >= 2) {
+      spread(footprint, 0);  // grown back, nearest first
+      for (size_t i = 0; i < footprint.size() && parts >= 2; ++i)
+        if (footprint[i] && part[i] < 0) parts = 0;  // arcs joined (a bowl's rim) that no piece reaches
+    }
+    if (parts >= 2) {
+      pieces.assign(static_cast<size_t>(parts), {});
+      for (const Voxel& v : c) pieces[static_cast<size_t>(part[at(v[0], v[1])])].push_back(v);
+      parted = std::all_of(pieces.begin(), pieces.end(), [&](const std::vector<Voxel>& p) {
+        return static_cast<int>(p.size()) >= min_voxels && !Wide(g, p);
+      });
+    }
+    if (!parted) {
+      split.push_back(std::move(c));
+      continue;
+    }
+    for (std::vector<Voxel>& p : pieces) split.push_back(std::move(p));
+  }
+  components.swap(split);
 }
 
 // The centre of a circle of known radius through the cells (Gauss-Newton
@@ -264,6 +348,7 @@ std::vector<Proposal> ProposeBoxes(const FeatureMap& map, const ProposalOptions&
   std::vector<Proposal> proposals;
   std::vector<std::vector<Voxel>> components = Components(map, options.min_voxels);
   JoinArcs(components);
+  SplitTouching(map.grid(), options.min_voxels, components);
   for (const std::vector<Voxel>& component : components) proposals.push_back(Fit(map, component));
   std::stable_sort(proposals.begin(), proposals.end(),
                    [](const Proposal& a, const Proposal& b) { return a.score > b.score; });

@@ -183,6 +183,29 @@ TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
   EXPECT_GE(true_positives, proposals * 8 / 10) << true_positives << " of " << proposals;
 }
 
+// A turned cube and a cylinder that nearly touch (a test scene's) make one
+// component of occupied voxels, as wide as a bowl's: one box took both, or a
+// box took the cube and a sliver of the cylinder (best IoU 0.09 to 0.52
+// before, for one of the two in each of these views). Eroded, its footprint
+// parts, and each part is proposed as an object. Not asked for, as they stay
+// one box: from azimuth 45 (both ways), and 0 from depth.
+TEST(ProposalsTest, TouchingObjectsAreTwo) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kGreen, SizeClass::kLarge, Material::kMetal, -2.37, -1.42, 0.9));
+  scene.Add(MakeObject(Shape::kCylinder, Color::kBrown, SizeClass::kLarge, Material::kRubber, -2.95, 0.15, 0));
+  for (const auto& [azimuth, lifted] : {std::pair(90.0, false), std::pair(135.0, false), std::pair(180.0, false),
+                                        std::pair(270.0, false), std::pair(0.0, true), std::pair(225.0, true)}) {
+    const Frame frame = View(scene, azimuth, 40);
+    FeatureMap map;
+    ASSERT_TRUE((lifted ? FuseFromGround(map, frame.rgb, frame.camera).status()
+                        : map.Fuse(frame.rgb, frame.depth, frame.camera)).ok());
+    const std::vector<Proposal> boxes = ProposeBoxes(map);
+    for (size_t i = 0; i < 2; ++i)
+      EXPECT_GT(BestIou(boxes, scene.object(i)), 0.5) << scene.object(i).Description() << " from azimuth " << azimuth
+                                                      << (lifted ? ", lifted from colour" : ", from depth");
+  }
+}
+
 }  // namespace
 }  // namespace els
 
