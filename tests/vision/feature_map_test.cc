@@ -185,8 +185,9 @@ TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
 
 // A turned cube and a cylinder that nearly touch (a test scene's) make one
 // component of occupied voxels, as wide as a bowl's: one box took both, or a
-// box took the cube and a sliver of the cylinder (best IoU 0.09 to 0.52
-// before, for one of the two in each of these views). Eroded, its footprint
+// box took the cube and a sliver of the cylinder (before, in each of these
+// views one of the two or both had a best IoU under 0.5, 0.09 to 0.49; the
+// other at most 0.52). Eroded, its footprint
 // parts, and each part is proposed as an object. Not asked for, as they stay
 // one box: from azimuth 45 (both ways), and 0 from depth.
 TEST(ProposalsTest, TouchingObjectsAreTwo) {
