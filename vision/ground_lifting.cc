@@ -352,6 +352,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     *guessed = ImageMask(w, h, 1);
     guessed->pixels = object;
   }
+  // Ground pixel i is an object's now (the caller sets its label): a depth only where the shape's surface is.
+  auto make_object = [&](size_t i) {
+    object[i] = 1;
+    depth.pixels[i] = 0;
+    if (guessed != nullptr) guessed->pixels[i] = 1;
+  };
   auto extend = [&](Region& r, int u, int v) {
     ++r.pixels;
     r.u0 = std::min(r.u0, u);
@@ -484,7 +490,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     while (low >= r.v0 && label[index(u, low)] != k) --low;
     return low;
   };
-  auto ground_below = [&](int u, int v) { return v + 1 < h && label[index(u, v + 1)] < 0 && depth.at(u, v + 1) > 0; };
+  auto ground = [&](int u, int v) { return label[index(u, v)] < 0 && depth.at(u, v) > 0; };  // no depth: no ground seen
+  auto ground_below = [&](int u, int v) { return v + 1 < h && ground(u, v + 1); };
   // Whether region k's foot is seen: ground lies right below its lowest rows
   // and below more of its columns' lowest pixels than other regions do (a
   // pixel of ground may show between a nearer object and one it hides).
@@ -505,8 +512,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   };
   // The best fit of region k missing by less than `limit` (else a miss of infinity).
   // Camouflaged: the ground may hide its foot and its rows' ends (it took a side of its colour).
-  bool camouflaged = false;
-  auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity()) {
+  auto fit = [&](int k, const Region& r, double limit = std::numeric_limits<double>::infinity(), bool camouflaged = false) {
     Fit best, cylinder, cube;  // the best of all, of cylinders, of cubes
     best.miss = cylinder.miss = cube.miss = limit;
     // Each row's width; and, as a nearer object may hide a side (then the
@@ -527,7 +533,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       if (count == 0) continue;
       auto other = [&](int u) {
         if (u < 0 || u >= w) return false;
-        return label[index(u, v)] >= 0 ? label[index(u, v)] != k : camouflaged && depth.at(u, v) > 0;
+        return label[index(u, v)] >= 0 ? label[index(u, v)] != k : camouflaged && ground(u, v);
       };
       first_hidden[static_cast<size_t>(v)] = other(a - 1);
       last_hidden[static_cast<size_t>(v)] = other(b + 1);
@@ -654,22 +660,18 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         for (int u = r.u0; u <= r.u1; ++u)
           if (label[index(u, v)] == static_cast<int>(k)) above += Brightness(rgb, u, v) - row_brightness[static_cast<size_t>(v)];
       if (above < 0) continue;
-      camouflaged = true;
-      const Fit hidden = fit(static_cast<int>(k), r, fits[k].miss - kSplitGain);
-      camouflaged = false;
+      const Fit hidden = fit(static_cast<int>(k), r, fits[k].miss - kSplitGain, true);
       if (!std::isfinite(hidden.miss)) continue;
       const Extent e = silhouette(hidden.kind, hidden.centre, hidden.size);
       ConvexHull(projected, hull);
       const int top = static_cast<int>(std::max(0.0, e.top)), bottom = static_cast<int>(std::min(h - 1.0, e.bottom));
-      auto ours = [&](int u, int v) {  // ground, or region k's
-        return label[index(u, v)] < 0 ? depth.at(u, v) > 0 : label[index(u, v)] == static_cast<int>(k);
-      };
+      auto ours = [&](int u, int v) { return ground(u, v) || label[index(u, v)] == static_cast<int>(k); };
       int area = 0, steps = 0, step_sum = 0;
       for (int v = top; v <= bottom; ++v) {
         const auto [a, b] = columns(hull, v);
         area += std::max(0, b - a + 1);
         for (const auto& [at, out] : {std::pair(a, -1), std::pair(b, 1)}) {  // the largest step near each end
-          if (a > b || at <= kEdgeReach || at + kEdgeReach + 1 >= w || label[index(at, v)] >= 0 || depth.at(at, v) <= 0) continue;
+          if (a > b || at <= kEdgeReach || at + kEdgeReach + 1 >= w || !ground(at, v)) continue;
           int largest = 0;
           for (int d = -kEdgeReach; d <= kEdgeReach; ++d)
             if (ours(at + d, v) && ours(at + d + out, v)) largest = std::max(largest, Difference(rgb, at + d, v, at + d + out, v));
@@ -683,10 +685,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       for (int v = top; v <= bottom; ++v) {
         const auto [a, b] = columns(hull, v);
         for (int u = a; u <= b; ++u) {
-          const size_t i = index(u, v);
-          if (label[i] >= 0 || depth.pixels[i] <= 0) continue;
-          label[i] = static_cast<int>(k), object[i] = 1, depth.pixels[i] = 0;
-          if (guessed != nullptr) guessed->pixels[i] = 1;
+          if (!ground(u, v)) continue;
+          label[index(u, v)] = static_cast<int>(k);
+          make_object(index(u, v));
           extend(whole, u, v);
         }
       }
@@ -938,17 +939,16 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // the region it borders most if that one then fits by kSplitGain better.
   {
     std::vector<int> patch(n, -1), sizes;
-    auto ground_pixel = [&](size_t i) { return label[i] < 0 && depth.pixels[i] > 0; };
     const int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
     for (size_t start = 0; start < n; ++start) {
-      if (patch[start] >= 0 || !ground_pixel(start)) continue;
+      if (patch[start] >= 0 || !ground(static_cast<int>(start % w), static_cast<int>(start / w))) continue;
       queue.assign(1, static_cast<int>(start));
       patch[start] = static_cast<int>(sizes.size());
       for (size_t next = 0; next < queue.size(); ++next) {
         const int u = queue[next] % w, v = queue[next] / w;
         for (int d = 0; d < 4; ++d) {
           const int u2 = u + du[d], v2 = v + dv[d];
-          if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || patch[index(u2, v2)] >= 0 || !ground_pixel(index(u2, v2)) ||
+          if (u2 < 0 || v2 < 0 || u2 >= w || v2 >= h || patch[index(u2, v2)] >= 0 || !ground(u2, v2) ||
               Difference(rgb, u, v, u2, v2) > kGroundStep)
             continue;
           patch[index(u2, v2)] = patch[start];
@@ -982,11 +982,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         continue;
       }
       regions[k] = joined, fits[k] = both;
-      for (int i : pixels) {  // object pixels now: a depth only where the shape's surface is
-        object[static_cast<size_t>(i)] = 1;
-        depth.pixels[static_cast<size_t>(i)] = 0;
-        if (guessed != nullptr) guessed->pixels[static_cast<size_t>(i)] = 1;
-      }
+      for (int i : pixels) make_object(static_cast<size_t>(i));
     }
   }
   for (size_t k = 0; k < regions.size(); ++k) {
