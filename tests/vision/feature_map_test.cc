@@ -605,7 +605,7 @@ TEST(GroundLiftingTest, ALiftedShapesHiddenInsideIsMarked) {
 
 // Seen from azimuth 0, a small gray cylinder's or cube's lit side has the
 // ground's gray, and the ground grows over it: what is left of the object is
-// its top and a dark edge. Fitted where ground of its colour may hide it,
+// its top and a dark edge. Fitted where the ground may hide its foot and sides,
 // the shape's silhouette takes back its side (3D IoU 0.00, 0.24 and 0.00
 // before).
 TEST(GroundLiftingTest, AGrayObjectsSideOfTheGroundsGrayIsTheObjects) {
