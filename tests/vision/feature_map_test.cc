@@ -207,6 +207,37 @@ TEST(ProposalsTest, TouchingObjectsAreTwo) {
   }
 }
 
+// A bowl's rim in two arcs (the near one pinched where something in front
+// hid it, the far one thin) is joined into one component as wide as a bowl.
+// Eroded, the near arc parts in two and the far one vanishes: the parting
+// would leave the far arc to no piece (it wrote out of bounds before it
+// checked), so the rim stays whole, one bowl.
+TEST(ProposalsTest, ARimWhoseArcsErodeUnevenlyIsOneBowl) {
+  FeatureMap map;
+  const MapGrid& g = map.grid();
+  const double radius = 0.6, top = 0.3;  // metres: the rim's outside and height
+  int painted = 0;
+  for (int y = 0; y < g.ny; ++y)
+    for (int x = 0; x < g.nx; ++x) {
+      const Eigen::Vector3d c = map.Center(x, y, 0);
+      const double r = c.head<2>().norm(), degrees = std::atan2(c.y(), c.x()) * 180 / std::numbers::pi;
+      const bool near = degrees > -170 && degrees < -10, far = degrees > 10 && degrees < 170;
+      const bool pinched = std::abs(degrees + 90) < 10;
+      const double wall = far || pinched ? 0.05 : 0.15;  // one cell, or three
+      if (!(near || far) || r > radius || r < radius - wall) continue;
+      for (int z = 1; (z + 0.5) * g.voxel_m < top; ++z, ++painted)
+        map.Paint(map.Index(x, y, z), 4, 0, {0.5f, 0.5f, 0.5f});
+    }
+  ASSERT_GT(painted, 0);
+  const std::vector<Proposal> boxes = ProposeBoxes(map);
+  ASSERT_EQ(boxes.size(), 1u);
+  Box bowl;
+  bowl.center = {0, 0, top / 2};
+  bowl.half_extents = {radius, radius, top / 2};
+  EXPECT_GT(Iou3d(boxes[0].box, bowl), 0.7) << boxes[0].box.center.transpose() << " / "
+                                           << boxes[0].box.half_extents.transpose();
+}
+
 }  // namespace
 }  // namespace els
 
