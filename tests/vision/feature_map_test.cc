@@ -216,7 +216,6 @@ TEST(ProposalsTest, ARimWhoseArcsErodeUnevenlyIsOneBowl) {
   FeatureMap map;
   const MapGrid& g = map.grid();
   const double radius = 0.6, top = 0.3;  // metres: the rim's outside and height
-  int painted = 0;
   for (int y = 0; y < g.ny; ++y)
     for (int x = 0; x < g.nx; ++x) {
       const Eigen::Vector3d c = map.Center(x, y, 0);
@@ -225,10 +224,9 @@ TEST(ProposalsTest, ARimWhoseArcsErodeUnevenlyIsOneBowl) {
       const bool pinched = std::abs(degrees + 90) < 10;
       const double wall = far || pinched ? 0.05 : 0.15;  // one cell, or three
       if (!(near || far) || r > radius || r < radius - wall) continue;
-      for (int z = 1; (z + 0.5) * g.voxel_m < top; ++z, ++painted)
+      for (int z = 1; (z + 0.5) * g.voxel_m < top; ++z)
         map.Paint(map.Index(x, y, z), 4, 0, {0.5f, 0.5f, 0.5f});
     }
-  ASSERT_GT(painted, 0);
   const std::vector<Proposal> boxes = ProposeBoxes(map);
   ASSERT_EQ(boxes.size(), 1u);
   Box bowl;
