@@ -1,6 +1,7 @@
 #include "vision/feature_map.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -60,8 +61,21 @@ Eigen::Vector3f FeatureMap::color(size_t i) const {
   return Eigen::Vector3f(rgb_sum_[3 * i], rgb_sum_[3 * i + 1], rgb_sum_[3 * i + 2]) / surface_[i];
 }
 
+bool Solid::Holds(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d q = p - box.center;
+  const double c = std::cos(box.yaw_rad), s = std::sin(box.yaw_rad);
+  const Eigen::Vector3d l = Eigen::Vector3d(c * q.x() + s * q.y(), -s * q.x() + c * q.y(), q.z()).cwiseQuotient(box.half_extents);
+  switch (shape) {
+    case Shape::kCube: return l.cwiseAbs().maxCoeff() <= 1;
+    case Shape::kSphere: return l.squaredNorm() <= 1;
+    case Shape::kCylinder: return l.head<2>().squaredNorm() <= 1 && std::abs(l.z()) <= 1;
+    case Shape::kBowl: return false;
+  }
+  return false;
+}
+
 Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed,
-                        const ImageDepth* through) {
+                        const std::vector<Solid>* solids) {
   if (rgb.channels != 3) return InvalidArgument("the colour image must have 3 channels");
   if (depth.channels != 1) return InvalidArgument("the depth image must have 1 channel");
   if (rgb.width != depth.width || rgb.height != depth.height)
@@ -75,8 +89,6 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
     if (!(d >= 0 && std::isfinite(d))) return InvalidArgument("the depth image has a negative or non-finite value");
   if (guessed != nullptr && (guessed->width != depth.width || guessed->height != depth.height))
     return InvalidArgument("the mask of guessed depths is not the depth image's size");
-  if (through != nullptr && (through->width != depth.width || through->height != depth.height))
-    return InvalidArgument("the image of guessed shapes' depths is not the depth image's size");
   if (views_ >= std::numeric_limits<uint16_t>::max() / kMeasured)  // each could count kMeasured in one voxel
     return FailedPrecondition("the map holds as many views as it can");
   // Camera coordinates of voxel (x, y, z): base + x*dx + y*dy + z*dz.
@@ -86,6 +98,35 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
   const Eigen::Vector3d dx = R.col(0) * grid_.voxel_m, dy = R.col(1) * grid_.voxel_m, dz = R.col(2) * grid_.voxel_m;
   const double margin = grid_.margin_m;
   const int w = camera.width, h = camera.height;
+  // The pixel of a point in camera coordinates, or -1 if it falls outside the image.
+  auto pixel_of = [&](const Eigen::Vector3d& p) -> long {
+    if (p.z() <= 0) return -1;
+    const double inv = 1.0 / p.z();
+    const int u = static_cast<int>(std::floor(camera.fx * p.x() * inv + camera.cx));
+    const int v = static_cast<int>(std::floor(camera.fy * p.y() * inv + camera.cy));
+    return u < 0 || v < 0 || u >= w || v >= h ? -1 : static_cast<long>(v) * w + u;
+  };
+  // Each solid's voxels, x0 y0 z0 x1 y1 z1 (inclusive), to cull by.
+  std::vector<std::array<int, 6>> bounds;
+  for (size_t k = 0; solids != nullptr && k < solids->size(); ++k) {
+    const Solid& solid = (*solids)[k];
+    Eigen::Vector3d lo = solid.box.center, hi = lo;
+    for (const Eigen::Vector3d& c : solid.box.Corners()) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+    const Eigen::Array3i a = ((lo - grid_.min_corner) / grid_.voxel_m).array().floor().cast<int>().max(0);
+    const Eigen::Array3i b = ((hi - grid_.min_corner) / grid_.voxel_m).array().floor().cast<int>().min(
+        Eigen::Array3i(grid_.nx - 1, grid_.ny - 1, grid_.nz - 1));
+    bounds.push_back({a.x(), a.y(), a.z(), b.x(), b.y(), b.z()});
+  }
+  // The first solid that holds voxel (x, y, z), or -1.
+  auto holder = [&](int x, int y, int z) {
+    for (size_t k = 0; k < bounds.size(); ++k) {
+      const std::array<int, 6>& b = bounds[k];
+      if (x >= b[0] && y >= b[1] && z >= b[2] && x <= b[3] && y <= b[4] && z <= b[5] &&
+          (*solids)[k].Holds(Center(x, y, z)))
+        return static_cast<int>(k);
+    }
+    return -1;
+  };
   for (int z = 0; z < grid_.nz; ++z) {
     for (int y = 0; y < grid_.ny; ++y) {
       Eigen::Vector3d p = base + y * dy + z * dz;
@@ -107,11 +148,27 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
         } else if (sdf >= (guess ? -grid_.guessed_reach_m : -margin)) {
           surface_[i] = static_cast<uint16_t>(surface_[i] + weight);
           for (int c = 0; c < 3; ++c) rgb_sum_[3 * i + c] += weight * (rgb.pixels[3 * pixel + c] / 255.0f);
-        } else if (guess && through != nullptr && sdf >= -through->pixels[pixel]) {
-          inside_[i] = static_cast<uint16_t>(inside_[i] + weight);
         }
       }
     }
+  }
+  for (size_t k = 0; k < bounds.size(); ++k) {
+    const std::array<int, 6>& b = bounds[k];
+    for (int z = b[2]; z <= b[5]; ++z)
+      for (int y = b[1]; y <= b[4]; ++y)
+        for (int x = b[0]; x <= b[3]; ++x) {
+          if (holder(x, y, z) != static_cast<int>(k)) continue;
+          // What the view did not see of a solid (behind its surface band,
+          // outside the image, where it has no depth) is the solid's inside.
+          const Eigen::Vector3d p = base + x * dx + y * dy + z * dz;
+          const long at = pixel_of(p);
+          const size_t pixel = static_cast<size_t>(std::max(at, 0L));
+          const bool guess = guessed != nullptr && guessed->pixels[pixel] != 0;
+          if (at < 0 || depth.pixels[pixel] <= 0 || depth.pixels[pixel] - p.z() < (guess ? -grid_.guessed_reach_m : -margin)) {
+            const size_t i = Index(x, y, z);
+            inside_[i] = static_cast<uint16_t>(inside_[i] + 1);
+          }
+        }
   }
   ++views_;
   measured_views_ += guessed == nullptr;

@@ -12,8 +12,9 @@
 //   - free: it lies more than `margin` in front of it (counts views that
 //     saw through it);
 //   - colour: the mean sRGB colour of its surface observations;
-//   - inside: behind a guessed depth's band, still within the shape the
-//     guess came from ("load rgb" fits whole shapes; counts views);
+//   - inside: within a shape the view was lifted into, where the view did
+//     not see it ("load rgb" fits whole shapes: this completes each, its
+//     back and what a nearer object hides; counts views);
 // anything else (behind a surface, outside the image, no depth) is unknown
 // for that view. A voxel is occupied when more views saw a surface in it
 // than saw through it (the inside channel is only read by the what
@@ -30,9 +31,19 @@
 #include "lang/status.h"
 #include "vision/camera.h"
 #include "vision/image.h"
+#include "world/attributes.h"
 #include "world/box.h"
 
 namespace els {
+
+/// A shape a colour image was lifted into: a cube filling `box`, or the
+/// sphere or upright cylinder inscribed in it.
+struct Solid {
+  Shape shape = Shape::kCube;
+  Box box;
+
+  bool Holds(const Eigen::Vector3d& p) const;
+};
 
 struct MapGrid {
   Eigen::Vector3d min_corner{-4, -4, 0};  // metres, world frame
@@ -50,12 +61,12 @@ class FeatureMap {
   /// depths must be finite and non-negative (0 = none). Pixels non-zero in
   /// `guessed` (if given, of the same size) have a depth that was guessed,
   /// not measured: what they say of a voxel weighs a quarter of a
-  /// measurement, so a guess does not overrule a view that measured. For a
-  /// guessed pixel, `through` (if given) says how far behind its depth the
-  /// ray stays inside the guessed shape: voxels there, behind the surface
-  /// band, count as that shape's hidden inside (`inside`).
+  /// measurement, so a guess does not overrule a view that measured.
+  /// Voxels of one of `solids` (if given: the shapes its guesses came from)
+  /// that the view did not see (behind its surfaces, outside the image, or
+  /// where it has no depth) count as that shape's hidden inside (`inside`).
   Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed = nullptr,
-              const ImageDepth* through = nullptr);
+              const std::vector<Solid>* solids = nullptr);
 
   /// Forgets every view.
   void Clear();

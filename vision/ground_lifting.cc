@@ -138,11 +138,11 @@ struct Region {
 
 }  // namespace
 
-ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed, ImageDepth* through) {
+ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed, std::vector<Solid>* solids) {
   const int w = rgb.width, h = rgb.height;
   const size_t n = static_cast<size_t>(w) * h;
   ImageDepth depth(w, h, 1, 0.0f);
-  if (through != nullptr) *through = ImageDepth(w, h, 1, 0.0f);
+  if (solids != nullptr) solids->clear();
   const Eigen::Matrix3d R = camera.X_WC.linear();
   const Eigen::Vector3d origin = camera.X_WC.translation();
   // The ray of pixel (u, v) in world axes, scaled to unit depth along the optical axis.
@@ -994,11 +994,14 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const double radius = size / 2;
     const Eigen::Vector3d o = origin - centre;
     const double yaw = kind >= kCube ? cube_yaw(kind, centre) : 0, cos_yaw = std::cos(yaw), sin_yaw = std::sin(yaw);
+    if (solids != nullptr)
+      solids->push_back({kind == kCylinder ? Shape::kCylinder : kind == kSphere ? Shape::kSphere : Shape::kCube,
+                         Box{centre + Eigen::Vector3d(0, 0, radius), Eigen::Vector3d::Constant(radius), yaw}});
     for (int v = r.v0; v <= r.v1; ++v)
       for (int u = r.u0; u <= r.u1; ++u) {
         if (label[index(u, v)] != static_cast<int>(k)) continue;
         const Eigen::Vector3d d = ray(u, v);
-        double t = -1, exit = 0;  // where the ray enters and leaves the shape, in depth along the optical axis
+        double t = -1;  // where the ray meets the shape, in depth along the optical axis
         if (kind >= kCube) {  // the slabs of the cube, in its own axes
           const Eigen::Vector3d ol(cos_yaw * o.x() + sin_yaw * o.y(), -sin_yaw * o.x() + cos_yaw * o.y(), o.z() - radius);
           const Eigen::Vector3d dl(cos_yaw * d.x() + sin_yaw * d.y(), -sin_yaw * d.x() + cos_yaw * d.y(), d.z());
@@ -1012,11 +1015,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             t0 = std::max(t0, std::min(e0, e1));
             t1 = std::min(t1, std::max(e0, e1));
           }
-          if (t0 <= t1 && t0 > 0) t = t0, exit = t1;
+          if (t0 <= t1 && t0 > 0) t = t0;
         } else if (kind == kSphere) {  // |o - (0, 0, radius) + t d| = radius
           const Eigen::Vector3d q = o - Eigen::Vector3d(0, 0, radius);
           const double a = d.squaredNorm(), b = q.dot(d), c = q.squaredNorm() - radius * radius;
-          if (b * b - a * c >= 0) t = (-b - std::sqrt(b * b - a * c)) / a, exit = (-b + std::sqrt(b * b - a * c)) / a;
+          if (b * b - a * c >= 0) t = (-b - std::sqrt(b * b - a * c)) / a;
         } else {
           // The side: |(o + t d)_xy| = radius, 0 <= z <= size; or the top.
           const double a = d.head<2>().squaredNorm(), b = o.head<2>().dot(d.head<2>()),
@@ -1025,18 +1028,13 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             const double side = (-b - std::sqrt(b * b - a * c)) / a;
             const double z = o.z() + side * d.z();
             if (z >= 0 && z <= size) t = side;
-            exit = (-b + std::sqrt(b * b - a * c)) / a;  // out through the far side, or the bottom
           }
           if (t < 0 && d.z() < -1e-9) {
             const double top = (size - o.z()) / d.z();
             if ((o + top * d).head<2>().norm() <= radius) t = top;
           }
-          if (d.z() < -1e-9) exit = std::min(exit, -o.z() / d.z());
         }
-        if (t > 0) {
-          depth.at(u, v) = static_cast<float>(t);
-          if (through != nullptr) through->at(u, v) = static_cast<float>(std::max(0.0, exit - t));
-        }
+        if (t > 0) depth.at(u, v) = static_cast<float>(t);
       }
   }
   return depth;
@@ -1044,9 +1042,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
 
 StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera) {
   ImageMask guessed;
-  ImageDepth through;
-  ImageDepth depth = DepthFromGround(rgb, camera, &guessed, &through);
-  ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera, &guessed, &through));
+  std::vector<Solid> solids;
+  ImageDepth depth = DepthFromGround(rgb, camera, &guessed, &solids);
+  ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, camera, &guessed, &solids));
   return depth;
 }
 

@@ -37,8 +37,8 @@
 // neighbour taken into the region) gets none, nor do rays that meet no ground.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact); in
-// `through`, how far behind its depth each object pixel's ray stays inside
-// its shape (0 elsewhere), which the fusion marks as the shape's hidden inside.
+// `solids`, each object's whole shape, which the fusion marks as its hidden
+// inside where the view saw none of it (also where a nearer object hides it).
 // Deterministic; thread-safe.
 #pragma once
 
@@ -50,10 +50,10 @@
 namespace els {
 
 ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask* guessed = nullptr,
-                           ImageDepth* through = nullptr);
+                           std::vector<Solid>* solids = nullptr);
 
-/// DepthFromGround fused into `map`, the object pixels as guesses reaching
-/// through their shapes ("load rgb"); returns the lifted depth.
+/// DepthFromGround fused into `map`, the object pixels as guesses, the
+/// shapes whole ("load rgb"); returns the lifted depth.
 StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera);
 
 }  // namespace els

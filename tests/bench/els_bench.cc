@@ -113,8 +113,7 @@ void BM_LiftRgb320(benchmark::State& state) {
   FeatureMap map;
   for (auto _ : state) {
     map.Clear();
-    const ImageDepth depth = DepthFromGround(frame.rgb, frame.camera);
-    benchmark::DoNotOptimize(map.Fuse(frame.rgb, depth, frame.camera));
+    benchmark::DoNotOptimize(FuseFromGround(map, frame.rgb, frame.camera));
   }
 }
 BENCHMARK(BM_LiftRgb320)->Unit(benchmark::kMillisecond);

@@ -632,6 +632,29 @@ TEST(GroundLiftingTest, ALiftedShapesHiddenInsideIsMarked) {
   EXPECT_EQ(map.inside(VoxelAt(map, centre + Eigen::Vector3d(0, 1.2, 0))), 0) << "behind the cube";
 }
 
+// A lifted shape is completed where a nearer object hides it: every point of
+// a large cube whose lower front a small cylinder hides is the cube's
+// (occupied, or inside it). Before, inside was marked only behind the pixels
+// the cube showed, and 201 of these 2197 points, behind the cylinder, were
+// unknown.
+TEST(GroundLiftingTest, AShapesPartANearerObjectHidesIsItsInside) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0, 1.0, 0));
+  scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kSmall, Material::kRubber, 0, -0.3, 0));
+  const Frame frame = View(scene, 0, 30);
+  FeatureMap map;
+  ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+  const Box& cube = scene.object(0).box;
+  int held = 0, all = 0;
+  for (double x = -0.6; x <= 0.6; x += 0.1)
+    for (double y = -0.6; y <= 0.6; y += 0.1)
+      for (double z = -0.6; z <= 0.6; z += 0.1, ++all) {
+        const size_t i = VoxelAt(map, cube.center + Eigen::Vector3d(x, y, z));
+        held += map.occupied(i) || map.inside(i) > map.free(i);
+      }
+  EXPECT_EQ(held, all);
+}
+
 // Seen from azimuth 0, a small gray cylinder's or cube's lit side has the
 // ground's gray, and the ground grows over it: what is left of the object is
 // its top and a dark edge. Fitted where the ground may hide its foot and sides,
