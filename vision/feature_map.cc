@@ -98,6 +98,8 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
   const Eigen::Vector3d dx = R.col(0) * grid_.voxel_m, dy = R.col(1) * grid_.voxel_m, dz = R.col(2) * grid_.voxel_m;
   const double margin = grid_.margin_m;
   const int w = camera.width, h = camera.height;
+  // How far behind a depth its surface reaches.
+  auto band = [&](bool guess) { return guess ? grid_.guessed_reach_m : margin; };
   // The pixel of a point in camera coordinates, or -1 if it falls outside the image.
   auto pixel_of = [&](const Eigen::Vector3d& p) -> long {
     if (p.z() <= 0) return -1;
@@ -145,7 +147,7 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
         const int weight = guess ? 1 : kMeasured;
         if (sdf > margin) {
           free_[i] = static_cast<uint16_t>(free_[i] + weight);
-        } else if (sdf >= (guess ? -grid_.guessed_reach_m : -margin)) {
+        } else if (sdf >= -band(guess)) {
           surface_[i] = static_cast<uint16_t>(surface_[i] + weight);
           for (int c = 0; c < 3; ++c) rgb_sum_[3 * i + c] += weight * (rgb.pixels[3 * pixel + c] / 255.0f);
         }
@@ -158,16 +160,14 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
       for (int y = b[1]; y <= b[4]; ++y)
         for (int x = b[0]; x <= b[3]; ++x) {
           if (holder(x, y, z) != static_cast<int>(k)) continue;
-          // What the view did not see of a solid (behind its surface band,
-          // outside the image, where it has no depth) is the solid's inside.
+          // What the view did not see of a solid (outside the image, where
+          // it has no depth, behind its surface band) is the solid's inside.
           const Eigen::Vector3d p = base + x * dx + y * dy + z * dz;
           const long at = pixel_of(p);
-          const size_t pixel = static_cast<size_t>(std::max(at, 0L));
-          const bool guess = guessed != nullptr && guessed->pixels[pixel] != 0;
-          if (at < 0 || depth.pixels[pixel] <= 0 || depth.pixels[pixel] - p.z() < (guess ? -grid_.guessed_reach_m : -margin)) {
-            const size_t i = Index(x, y, z);
-            inside_[i] = static_cast<uint16_t>(inside_[i] + 1);
-          }
+          const size_t pixel = static_cast<size_t>(at);
+          const bool seen = at >= 0 && depth.pixels[pixel] > 0 &&
+                            depth.pixels[pixel] - p.z() >= -band(guessed != nullptr && guessed->pixels[pixel] != 0);
+          if (!seen) inside_[Index(x, y, z)] = static_cast<uint16_t>(inside_[Index(x, y, z)] + 1);
         }
   }
   ++views_;
