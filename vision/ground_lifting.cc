@@ -43,6 +43,7 @@ constexpr int kCoverSlack = 3;              // pixels a cover may reach past its
 constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and joins tried, at most
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
+constexpr int kFootColumns = 3;             // columns a foot is tried below when one side may be hidden
 constexpr int kOutlineColumns = 8;          // of the middle half, about, whose outline places the top and foot
 constexpr double kMinCamouflage = 0.05;     // of a camouflaged shape's silhouette its region is, at least
 constexpr double kMaxCamouflage = 0.6;      // and at most (else little of it is hidden)
@@ -554,63 +555,78 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       columns_seen.push_back({u, top_seen ? top : -1, ground_below(u, low) ? low : -1});
     }
     const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
-    const double mid_u = 0.5 * (r.u0 + r.u1);
-    for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
-      // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
-      if (foot_seen && v - r.v1 > best.miss + kTieMargin) break;
-      const Eigen::Vector3d g = ray(mid_u, v);
-      if (g.z() >= -1e-9) continue;
-      const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
-      double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
-      // A size whose tops all lie higher than the region's by more than any
-      // miss kept is skipped (and, as its tops are high, nearer feet are still tried).
-      std::array<bool, std::size(kSizes)> too_high;
-      for (size_t i = 0; i < too_high.size(); ++i) {
-        too_high[i] = r.v0 - top_centre_row(foot, kSizes[i]) >= best.miss + kTieMargin;
-        if (too_high[i]) highest = -std::numeric_limits<double>::infinity();
-      }
-      for (int kind = kCylinder; kind < kKinds; ++kind)
+    // When one side only may be hidden, the middle may lie behind it: feet
+    // are also tried below columns towards it, as far as half the region's
+    // height (about a shape's width) from its other end.
+    int firsts = 0, lasts = 0;
+    for (int v = r.v0; v <= r.v1; ++v) {
+      if (row_width[static_cast<size_t>(v)] == 0) continue;
+      firsts += first_hidden[static_cast<size_t>(v)];
+      lasts += last_hidden[static_cast<size_t>(v)];
+    }
+    const double hidden_rows = kHiddenSide * (r.v1 - r.v0 + 1);
+    const int toward = lasts > hidden_rows && firsts <= hidden_rows ? 1 : firsts > hidden_rows && lasts <= hidden_rows ? -1 : 0;
+    const double reach = toward != 0 ? std::max(0.0, 0.5 * (r.v1 - r.v0 + 1) - 0.5 * (r.u1 - r.u0 + 1)) : 0;
+    const int columns = reach >= 1 ? kFootColumns : 1;
+    for (int c = 0; c < columns; ++c) {
+      const double mid_u = 0.5 * (r.u0 + r.u1) + (columns > 1 ? toward * reach * c / (columns - 1) : 0);
+      for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
+        // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
+        if (foot_seen && v - r.v1 > best.miss + kTieMargin) break;
+        const Eigen::Vector3d g = ray(mid_u, v);
+        if (g.z() >= -1e-9) continue;
+        const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
+        double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
+        // A size whose tops all lie higher than the region's by more than any
+        // miss kept is skipped (and, as its tops are high, nearer feet are still tried).
+        std::array<bool, std::size(kSizes)> too_high;
         for (size_t i = 0; i < too_high.size(); ++i) {
-          if (too_high[i]) continue;
-          const double size = kSizes[i];
-          const Extent e = silhouette(kind, foot, size);
-          highest = std::min(highest, e.top);
-          // The top and bottom rows first (they only prune).
-          const double top_row = std::abs(e.top - r.v0);
-          const double bottom_row = foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom);
-          Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube ? &cube : nullptr;
-          if (top_row + bottom_row >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
-          // And its width and middle at a tenth, a quarter, half and three
-          // quarters of its height (near the top a cube square to the line
-          // of sight is as wide as it is lower down; a cylinder's top
-          // narrows; a turned cube leans to one side). A middle off towards
-          // an end that borders another region costs nothing.
-          ConvexHull(projected, hull);
-          // The top and a seen bottom to a fraction of a pixel: the outlines'
-          // mean distance over the middle columns, where seen.
-          double top_sum = 0, low_sum = 0;
-          int top_n = 0, low_n = 0;
-          for (const auto& [u, top, low] : columns_seen) {
-            const auto [a, b] = SpanAt(hull, 0, u + 0.5);
-            if (!(a <= b)) continue;
-            if (top >= 0) top_sum += std::abs(a - top), ++top_n;
-            if (low >= 0) low_sum += std::abs(b - low), ++low_n;
-          }
-          double miss = (top_n > 0 ? top_sum / top_n : top_row) + (foot_seen && low_n > 0 ? low_sum / low_n : bottom_row);
-          for (double f : {0.1, 0.25, 0.5, 0.75}) {
-            const size_t row = static_cast<size_t>(r.v0 + static_cast<int>(f * (r.v1 - r.v0)));
-            const auto [lo, hi] = SpanAt(hull, 1, row + 0.5);
-            const double excess = (hi > lo ? hi - lo : 0) - row_width[row];
-            miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
-            if (row_width[row] == 0 || !(hi > lo)) continue;
-            const double shift = 0.5 * (lo + hi) - 0.5 * (row_first[row] + row_last[row] + 1);
-            if (!(shift < 0 ? first_hidden[row] : last_hidden[row])) miss += kShiftWeight * std::abs(shift);
-          }
-          if (rival && miss < rival->miss) *rival = {miss, kind, size, foot};
-          if (miss < best.miss) best = {miss, kind, size, foot};
+          too_high[i] = r.v0 - top_centre_row(foot, kSizes[i]) >= best.miss + kTieMargin;
+          if (too_high[i]) highest = -std::numeric_limits<double>::infinity();
         }
-      // Nearer feet put every top lower still (the camera is above the objects' tops).
-      if (highest - r.v0 > best.miss + kTieMargin) break;
+        for (int kind = kCylinder; kind < kKinds; ++kind)
+          for (size_t i = 0; i < too_high.size(); ++i) {
+            if (too_high[i]) continue;
+            const double size = kSizes[i];
+            const Extent e = silhouette(kind, foot, size);
+            highest = std::min(highest, e.top);
+            // The top and bottom rows first (they only prune).
+            const double top_row = std::abs(e.top - r.v0);
+            const double bottom_row = foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom);
+            Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube ? &cube : nullptr;
+            if (top_row + bottom_row >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
+            // And its width and middle at a tenth, a quarter, half and three
+            // quarters of its height (near the top a cube square to the line
+            // of sight is as wide as it is lower down; a cylinder's top
+            // narrows; a turned cube leans to one side). A middle off towards
+            // an end that borders another region costs nothing.
+            ConvexHull(projected, hull);
+            // The top and a seen bottom to a fraction of a pixel: the outlines'
+            // mean distance over the middle columns, where seen.
+            double top_sum = 0, low_sum = 0;
+            int top_n = 0, low_n = 0;
+            for (const auto& [u, top, low] : columns_seen) {
+              const auto [a, b] = SpanAt(hull, 0, u + 0.5);
+              if (!(a <= b)) continue;
+              if (top >= 0) top_sum += std::abs(a - top), ++top_n;
+              if (low >= 0) low_sum += std::abs(b - low), ++low_n;
+            }
+            double miss = (top_n > 0 ? top_sum / top_n : top_row) + (foot_seen && low_n > 0 ? low_sum / low_n : bottom_row);
+            for (double f : {0.1, 0.25, 0.5, 0.75}) {
+              const size_t row = static_cast<size_t>(r.v0 + static_cast<int>(f * (r.v1 - r.v0)));
+              const auto [lo, hi] = SpanAt(hull, 1, row + 0.5);
+              const double excess = (hi > lo ? hi - lo : 0) - row_width[row];
+              miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
+              if (row_width[row] == 0 || !(hi > lo)) continue;
+              const double shift = 0.5 * (lo + hi) - 0.5 * (row_first[row] + row_last[row] + 1);
+              if (!(shift < 0 ? first_hidden[row] : last_hidden[row])) miss += kShiftWeight * std::abs(shift);
+            }
+            if (rival && miss < rival->miss) *rival = {miss, kind, size, foot};
+            if (miss < best.miss) best = {miss, kind, size, foot};
+          }
+        // Nearer feet put every top lower still (the camera is above the objects' tops).
+        if (highest - r.v0 > best.miss + kTieMargin) break;
+      }
     }
     // A cube and a cylinder whose silhouettes fit about as well: shading decides.
     if (best.kind != kSphere && cylinder.miss < limit && cube.miss < limit && std::abs(cylinder.miss - cube.miss) < kTieMargin) {

@@ -18,7 +18,10 @@
 // heights (when a nearer object hides its foot, bordering more of its columns'
 // lowest pixels than the ground does, a bottom at least as low; when another
 // region borders a fifth of its rows' ends, so may hide a side, wider costs a
-// quarter of narrower, and a middle off towards such an end costs nothing). A
+// quarter of narrower, and a middle off towards such an end costs nothing; when
+// it borders them on one side only, feet are also tried below columns shifted
+// towards that side, the middle half the region's height from its other end at
+// most). A
 // gray region brighter than the ground that fits badly may be the top of a gray
 // object whose side the ground grew over: if a shape fits it better where the
 // ground may hide its foot and sides, and the colour steps along its

@@ -15,7 +15,7 @@ using Voxel = std::array<int, 3>;
 
 constexpr double kWideRatio = 1.6;  // footprint over height beyond which an object is a bowl
 constexpr int kArcGap = 6;          // cells between two arcs of one bowl's rim
-constexpr int kMaxErosion = 3;      // cells a footprint is eroded by, at most, to part touching objects
+constexpr int kMaxErosion = 6;      // cells a footprint is eroded by, at most, to part touching objects
 
 // 26-connected components of the occupied voxels above the floor layer.
 std::vector<std::vector<Voxel>> Components(const FeatureMap& map, int min_voxels) {

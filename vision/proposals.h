@@ -23,7 +23,7 @@
 // grazing angle breaks into arcs, so two such wide components within 6
 // cells of each other whose joint footprint is near square are joined
 // first. Objects that touch make one component as wide as a bowl's: its
-// footprint is eroded a cell at a time (up to 3), and if it parts into pieces
+// footprint is eroded a cell at a time (up to 6), and if it parts into pieces
 // each narrow enough for one object (grown back through the footprint, each
 // of min_voxels or more), each is a component. Objects do not interpenetrate, so
 // a box that overlaps a better-scoring one by a 3D IoU above 0.1 is dropped
