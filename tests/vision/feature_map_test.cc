@@ -350,6 +350,16 @@ TEST(GroundLiftingTest, APixelOfGroundBelowAHiddenFootDoesNotPlaceIt) {
   }
 }
 
+// A small cube half behind a large cylinder shows only its outer part: its
+// middle lies behind the cylinder, so its foot is also tried below columns
+// shifted that way (best IoU 0.55 and 0.60 when it was tried only below the
+// part that shows; 0.73 and 0.81 now).
+TEST(GroundLiftingTest, AnObjectHiddenOnOneSideHasItsMiddleBehindIt) {
+  for (double x : {1.0, 1.1})
+    EXPECT_GT(LiftBehindACylinder(MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 1.0, 0.3))[1], 0.7)
+        << "the red cube at x " << x;
+}
+
 // Two objects of one colour, one partly behind the other, make one region
 // of the image; the nearer one's silhouette peels the farther one off it.
 TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
