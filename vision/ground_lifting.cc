@@ -554,7 +554,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const bool top_seen = top == 0 || label[index(u, top - 1)] < 0;
       columns_seen.push_back({u, top_seen ? top : -1, ground_below(u, low) ? low : -1});
     }
-    const bool side_hidden = side_blocked > kHiddenSide * (r.v1 - r.v0 + 1);
+    const double hidden_rows = kHiddenSide * (r.v1 - r.v0 + 1);
+    const bool side_hidden = side_blocked > hidden_rows;
     // When one side only may be hidden, the middle may lie behind it: feet
     // are also tried below columns towards it, as far as half the region's
     // height (about a shape's width) from its other end.
@@ -564,7 +565,6 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       firsts += first_hidden[static_cast<size_t>(v)];
       lasts += last_hidden[static_cast<size_t>(v)];
     }
-    const double hidden_rows = kHiddenSide * (r.v1 - r.v0 + 1);
     const int toward = lasts > hidden_rows && firsts <= hidden_rows ? 1 : firsts > hidden_rows && lasts <= hidden_rows ? -1 : 0;
     const double reach = toward != 0 ? std::max(0.0, 0.5 * (r.v1 - r.v0 + 1) - 0.5 * (r.u1 - r.u0 + 1)) : 0;
     const int columns = reach >= 1 ? kFootColumns : 1;
