@@ -134,12 +134,9 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
       Eigen::Vector3d p = base + y * dy + z * dz;
       size_t i = Index(0, y, z);
       for (int x = 0; x < grid_.nx; ++x, p += dx, ++i) {
-        if (p.z() <= 0) continue;
-        const double inv = 1.0 / p.z();
-        const int u = static_cast<int>(std::floor(camera.fx * p.x() * inv + camera.cx));
-        const int v = static_cast<int>(std::floor(camera.fy * p.y() * inv + camera.cy));
-        if (u < 0 || v < 0 || u >= w || v >= h) continue;
-        const size_t pixel = static_cast<size_t>(v) * w + u;
+        const long at = pixel_of(p);
+        if (at < 0) continue;
+        const size_t pixel = static_cast<size_t>(at);
         const double measured = depth.pixels[pixel];
         if (measured <= 0) continue;
         const double sdf = measured - p.z();

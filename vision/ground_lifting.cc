@@ -519,7 +519,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     // Each row's width; and, as a nearer object may hide a side (then the
     // silhouette may be wider than the region), the rows whose left or right
     // end borders another region.
-    int side_blocked = 0;
+    int side_blocked = 0, firsts = 0, lasts = 0;  // rows hidden at either end, at the first, at the last
     for (int v = r.v0; v <= r.v1; ++v) {
       int count = 0, a = -1, b = -1;
       for (int u = r.u0; u <= r.u1; ++u)
@@ -538,7 +538,9 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       };
       first_hidden[static_cast<size_t>(v)] = other(a - 1);
       last_hidden[static_cast<size_t>(v)] = other(b + 1);
-      side_blocked += other(a - 1) || other(b + 1);
+      side_blocked += first_hidden[static_cast<size_t>(v)] || last_hidden[static_cast<size_t>(v)];
+      firsts += first_hidden[static_cast<size_t>(v)];
+      lasts += last_hidden[static_cast<size_t>(v)];
     }
     const bool foot_seen = !camouflaged && seen_foot(k, r);
     // About kOutlineColumns of the middle half's columns: their top pixel
@@ -559,18 +561,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     // When one side only may be hidden, the middle may lie behind it: feet
     // are also tried below columns towards it, as far as half the region's
     // height (about a shape's width) from its other end.
-    int firsts = 0, lasts = 0;
-    for (int v = r.v0; v <= r.v1; ++v) {
-      if (row_width[static_cast<size_t>(v)] == 0) continue;
-      firsts += first_hidden[static_cast<size_t>(v)];
-      lasts += last_hidden[static_cast<size_t>(v)];
-    }
     const int toward = lasts > hidden_rows && firsts <= hidden_rows ? 1 : firsts > hidden_rows && lasts <= hidden_rows ? -1 : 0;
     const double reach = toward != 0 ? std::max(0.0, 0.5 * (r.v1 - r.v0 + 1) - 0.5 * (r.u1 - r.u0 + 1)) : 0;
     const int columns = reach >= 1 ? kFootColumns : 1;
     for (int c = 0; c < columns; ++c) {
       const double mid_u = 0.5 * (r.u0 + r.u1) + (columns > 1 ? toward * reach * c / (columns - 1) : 0);
-      for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below the middle column
+      for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below column mid_u
         // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
         if (foot_seen && v - r.v1 > best.miss + kTieMargin) break;
         const Eigen::Vector3d g = ray(mid_u, v);
