@@ -189,7 +189,7 @@ TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
 // views one of the two or both had a best IoU under 0.5, 0.09 to 0.49; the
 // other at most 0.52). Eroded, its footprint
 // parts, and each part is proposed as an object. Not asked for, as they stay
-// one box: from azimuth 45 (both ways), and 0 from depth.
+// one box: from depth at azimuths 0 and 45.
 TEST(ProposalsTest, TouchingObjectsAreTwo) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCube, Color::kGreen, SizeClass::kLarge, Material::kMetal, -2.37, -1.42, 0.9));
