@@ -1,6 +1,7 @@
 #include "vision/what_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -46,6 +47,16 @@ Eigen::VectorXf FeatureMask(const std::string& word) {
     mask.tail(2).setOnes();
   }
   return mask;
+}
+
+// The materials share a layer of ReLU units over their features (the colour
+// statistics). Shapes have none: 64 units over the cells and the size named
+// the shapes at true boxes better, but at proposals worse (a proposal sits a
+// little off its object).
+constexpr int kMaterialUnits = 32;
+
+bool IsMaterial(const std::string& word) {
+  return std::find(MaterialNames().begin(), MaterialNames().end(), word) != MaterialNames().end();
 }
 
 std::vector<std::string> Attribute(const Attributes& a) {
@@ -172,33 +183,41 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
   Eigen::VectorXf f = Eigen::VectorXf::Zero(kFeatures);
   const MapGrid& g = map.grid();
   const Eigen::Vector3d ax = box.AxisX(), ay = box.AxisY();
-  auto voxel = [&](const Eigen::Vector3d& p, size_t& index) {
-    const Eigen::Vector3d q = (p - g.min_corner) / g.voxel_m;
-    const int x = static_cast<int>(std::floor(q.x())), y = static_cast<int>(std::floor(q.y())),
-              z = static_cast<int>(std::floor(q.z()));
-    if (x < 0 || y < 0 || z < 0 || x >= g.nx || y >= g.ny || z >= g.nz) return false;
-    index = map.Index(x, y, z);
-    return true;
-  };
-  // 8x8x8 cells over the box, 10% larger than it. A map of lifted views
+  // 8x8x8 cells over the box, 10% larger than it. Each holds the shares of
+  // its 3x3x3 samples' voxels that are occupied and seen free, so that a box
+  // moved by less than a cell moves them a little. A map of lifted views
   // alone (its D_A is trained on such maps) also counts its shapes' insides.
   const bool lifted = map.lifted_only();
   const Eigen::Vector3d half = box.half_extents * 1.1;
-  for (int k = 0; k < kCropCells; ++k)
-    for (int j = 0; j < kCropCells; ++j)
-      for (int i = 0; i < kCropCells; ++i) {
-        const auto at = [](int c, double h) { return ((c + 0.5) / kCropCells * 2 - 1) * h; };
-        const Eigen::Vector3d p = box.center + ax * at(i, half.x()) + ay * at(j, half.y()) +
-                                  Eigen::Vector3d::UnitZ() * at(k, half.z());
-        const int cell = (k * kCropCells + j) * kCropCells + i;
-        size_t index;
-        if (!voxel(p, index)) continue;
+  constexpr int kSamples = kCropCells * kCropSamples;  // along each axis
+  constexpr float share = 1.0f / (kCropSamples * kCropSamples * kCropSamples);
+  // The samples' offsets from the box's centre, in voxels, along each axis.
+  std::array<Eigen::Vector3d, kSamples> along_x, along_y, along_z;
+  for (int s = 0; s < kSamples; ++s) {
+    const double t = ((s + 0.5) / kSamples * 2 - 1) / g.voxel_m;
+    along_x[s] = ax * (t * half.x());
+    along_y[s] = ay * (t * half.y());
+    along_z[s] = Eigen::Vector3d::UnitZ() * (t * half.z());
+  }
+  const Eigen::Vector3d centre = (box.center - g.min_corner) / g.voxel_m;
+  for (int w = 0; w < kSamples; ++w)
+    for (int v = 0; v < kSamples; ++v) {
+      const Eigen::Vector3d row = centre + along_z[w] + along_y[v];
+      const int cells = (w / kCropSamples * kCropCells + v / kCropSamples) * kCropCells;
+      for (int u = 0; u < kSamples; ++u) {
+        const Eigen::Vector3d q = row + along_x[u];
+        const int x = static_cast<int>(std::floor(q.x())), y = static_cast<int>(std::floor(q.y())),
+                  z = static_cast<int>(std::floor(q.z()));
+        if (x < 0 || y < 0 || z < 0 || x >= g.nx || y >= g.ny || z >= g.nz) continue;
+        const size_t index = map.Index(x, y, z);
+        const int cell = cells + u / kCropSamples;
         if (map.occupied(index) || (lifted && map.inside(index) > map.free(index))) {
-          f[cell] = 1;
+          f[cell] += share;
         } else if (map.free(index) > 0) {
-          f[kCells + cell] = 1;
+          f[kCells + cell] += share;
         }
       }
+    }
   // Colour of the occupied voxels inside the box.
   const double reach = box.half_extents.head<2>().norm();
   std::vector<Eigen::Vector3d> colours;
@@ -334,11 +353,7 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
                      .cwiseMax(1e-3f)
                      .cwiseInverse();
   X = ((X.rowwise() - model.mean_.transpose()).array().rowwise() * model.scale_.transpose().array()).matrix();
-  // All words at once: W (features x words), full-batch Adam on cross-entropy.
-  // Each word keeps the epoch of its lowest objective (cross-entropy and the
-  // L2 term): at a constant step it spikes now and then, and the last epoch
-  // may fall on a spike.
-  Eigen::MatrixXf W = Eigen::MatrixXf::Zero(kFeatures, m), mw = W, vw = W, mask(kFeatures, m);
+  Eigen::MatrixXf mask(kFeatures, m);
   for (int w = 0; w < m; ++w) mask.col(w) = FeatureMask(model.words_[w]);
   // "object" learns from every crop; the attribute words only from crops of
   // objects (they are p(word | object)).
@@ -346,75 +361,191 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
   for (int i = 0; i < n; ++i)
     if (examples[i].words.empty()) weight.row(i).tail(m - 1).setZero();
   const Eigen::RowVectorXf counts = weight.colwise().sum().cwiseMax(1.0f);
-  Eigen::RowVectorXf b = Eigen::RowVectorXf::Zero(m), mb = b, vb = b;
+  // The parameters: templates W (features x words) and biases b; for each
+  // unit layer, its weights U (inputs x units), biases c, and its words' unit
+  // templates V (units x words, zero off its words).
+  struct Layer {
+    std::vector<int> inputs;
+    Eigen::MatrixXf X, U, V, columns, A;  // X: the inputs' features; columns: V's words; A: the units' outputs
+    Eigen::RowVectorXf c;
+  };
+  std::vector<Layer> layers;
+  model.unit_layer_.assign(static_cast<size_t>(m), -1);
+  Layer materials;
+  for (int w = 0; w < m; ++w) {
+    if (!IsMaterial(model.words_[w])) continue;
+    model.unit_layer_[static_cast<size_t>(w)] = 0;
+    if (materials.inputs.empty())
+      for (int f = 0; f < kFeatures; ++f)
+        if (mask(f, w) != 0) materials.inputs.push_back(f);
+  }
+  if (!materials.inputs.empty()) {
+    Layer& layer = layers.emplace_back(std::move(materials));
+    const int d = static_cast<int>(layer.inputs.size());
+    layer.columns = Eigen::MatrixXf::Zero(kMaterialUnits, m);
+    for (int w = 0; w < m; ++w)
+      if (model.unit_layer_[static_cast<size_t>(w)] == 0) layer.columns.col(w).setOnes();
+    layer.X.resize(n, d);
+    for (int k = 0; k < d; ++k) layer.X.col(k) = X.col(layer.inputs[static_cast<size_t>(k)]);
+    layer.U.resize(d, kMaterialUnits);
+    Rng rng(o.seed);
+    const float spread = 1 / std::sqrt(static_cast<float>(d));
+    for (int u = 0; u < kMaterialUnits; ++u)
+      for (int k = 0; k < d; ++k) layer.U(k, u) = static_cast<float>(rng.Normal()) * spread;
+    layer.V = Eigen::MatrixXf::Zero(kMaterialUnits, m);
+    layer.c = Eigen::RowVectorXf::Zero(kMaterialUnits);
+  }
+  // Full-batch Adam on cross-entropy and an L2 term.
   const float beta1 = 0.9f, beta2 = 0.999f, eps = 1e-8f, rate = static_cast<float>(o.learning_rate);
-  Eigen::MatrixXf P(n, m), best_W = W;
-  Eigen::RowVectorXf best_b = b, best_objective = Eigen::RowVectorXf::Constant(m, std::numeric_limits<float>::infinity());
+  const float l2 = static_cast<float>(o.l2);
+  struct Moments {
+    Eigen::MatrixXf first, second;
+  };
+  auto step = [&](Eigen::Ref<Eigen::MatrixXf> p, Moments& s, const Eigen::MatrixXf& g, int epoch) {
+    if (s.first.size() == 0) s.first = s.second = Eigen::MatrixXf::Zero(g.rows(), g.cols());
+    const float c1 = 1 - std::pow(beta1, epoch), c2 = 1 - std::pow(beta2, epoch);
+    s.first = beta1 * s.first + (1 - beta1) * g;
+    s.second = beta2 * s.second + (1 - beta2) * g.cwiseProduct(g);
+    p -= (rate * (s.first / c1).array() / ((s.second / c2).array().sqrt() + eps)).matrix();
+  };
+  Eigen::MatrixXf W = Eigen::MatrixXf::Zero(kFeatures, m), b = Eigen::MatrixXf::Zero(1, m);
+  Moments sW, sb;
+  std::vector<Moments> sU(layers.size()), sV(layers.size()), sc(layers.size());
+  // The parameters at the epoch of the lowest objective (cross-entropy and
+  // the L2 term): each word's own, or a unit layer's with its words' (at a
+  // constant step the objective spikes now and then, and the last epoch may
+  // fall on a spike).
+  Eigen::MatrixXf best_W = W, best_b = b;
+  std::vector<Layer> best_layers = layers;
+  Eigen::RowVectorXf best_word = Eigen::RowVectorXf::Constant(m, std::numeric_limits<float>::infinity());
+  std::vector<float> best_layer(layers.size(), std::numeric_limits<float>::infinity());
+  Eigen::MatrixXf P(n, m), back;
   for (int epoch = 1; epoch <= o.epochs; ++epoch) {
     P.noalias() = X * W;
-    P.rowwise() += b;
+    P.rowwise() += b.row(0);
+    for (Layer& layer : layers) {
+      layer.A.noalias() = layer.X * layer.U;
+      layer.A = (layer.A.rowwise() + layer.c).cwiseMax(0);
+      P.noalias() += layer.A * layer.V;
+    }
     // Cross-entropy is softplus(-z) where the word holds, softplus(z) where not.
     const Eigen::ArrayXXf z = P.array() * (1 - 2 * Y.array());
-    const Eigen::RowVectorXf loss =
-        ((z.max(0) + (-z.abs()).exp().log1p()) * weight.array()).colwise().sum() / counts.array();
+    Eigen::RowVectorXf objective = ((z.max(0) + (-z.abs()).exp().log1p()) * weight.array()).colwise().sum() / counts.array();
+    objective += 0.5f * l2 * W.colwise().squaredNorm();
+    for (const Layer& layer : layers) objective += 0.5f * l2 * layer.V.colwise().squaredNorm();
     for (int w = 0; w < m; ++w) {
-      const float objective = loss[w] + 0.5f * static_cast<float>(o.l2) * W.col(w).squaredNorm();
-      if (objective >= best_objective[w]) continue;
-      best_objective[w] = objective;
+      if (model.unit_layer_[static_cast<size_t>(w)] >= 0 || objective[w] >= best_word[w]) continue;
+      best_word[w] = objective[w];
       best_W.col(w) = W.col(w);
-      best_b[w] = b[w];
+      best_b(0, w) = b(0, w);
     }
-    P = (P.array().exp() + 1).inverse();  // 1 - sigmoid
-    P = ((1 - P.array()).matrix() - Y).cwiseProduct(weight);  // (sigmoid - y) where it counts
+    for (size_t l = 0; l < layers.size(); ++l) {
+      const Layer& layer = layers[l];
+      const float sum = (objective.array() * layer.columns.row(0).array()).sum() + 0.5f * l2 * layer.U.squaredNorm();
+      if (sum >= best_layer[l]) continue;
+      best_layer[l] = sum;
+      for (int w = 0; w < m; ++w) {
+        if (layer.columns(0, w) == 0) continue;
+        best_W.col(w) = W.col(w);
+        best_b(0, w) = b(0, w);
+      }
+      best_layers[l].U = layer.U;
+      best_layers[l].V = layer.V;
+      best_layers[l].c = layer.c;
+    }
+    // The gradient of the mean cross-entropy by the scores: (sigmoid - y)
+    // where it counts.
+    P = (((-P.array()).exp() + 1).inverse() - Y.array()) * weight.array();
     P = P.array().rowwise() / counts.array();
-    const Eigen::MatrixXf gw = (X.transpose() * P + static_cast<float>(o.l2) * W).cwiseProduct(mask);
-    const Eigen::RowVectorXf gb = P.colwise().sum();
-    const float c1 = 1 - std::pow(beta1, epoch), c2 = 1 - std::pow(beta2, epoch);
-    mw = beta1 * mw + (1 - beta1) * gw;
-    vw = beta2 * vw + (1 - beta2) * gw.cwiseProduct(gw);
-    W -= (rate * (mw / c1).array() / ((vw / c2).array().sqrt() + eps)).matrix();
-    mb = beta1 * mb + (1 - beta1) * gb;
-    vb = beta2 * vb + (1 - beta2) * gb.cwiseProduct(gb);
-    b -= (rate * (mb / c1).array() / ((vb / c2).array().sqrt() + eps)).matrix();
+    step(W, sW, (X.transpose() * P + l2 * W).cwiseProduct(mask), epoch);
+    step(b, sb, P.colwise().sum(), epoch);
+    for (size_t l = 0; l < layers.size(); ++l) {
+      Layer& layer = layers[l];
+      back.noalias() = P * layer.V.transpose();
+      back = back.cwiseProduct((layer.A.array() > 0).cast<float>().matrix());
+      step(layer.V, sV[l], (layer.A.transpose() * P + l2 * layer.V).cwiseProduct(layer.columns), epoch);
+      step(layer.U, sU[l], layer.X.transpose() * back + l2 * layer.U, epoch);
+      Eigen::Map<Eigen::MatrixXf> c(layer.c.data(), 1, layer.c.size());
+      step(c, sc[l], back.colwise().sum(), epoch);
+    }
   }
   for (int w = 0; w < m; ++w) {
     model.templates_.push_back(best_W.col(w));
-    model.biases_.push_back(best_b[w]);
+    model.biases_.push_back(best_b(0, w));
+    const int l = model.unit_layer_[static_cast<size_t>(w)];
+    model.unit_templates_.push_back(l < 0 ? Eigen::VectorXf() : Eigen::VectorXf(best_layers[static_cast<size_t>(l)].V.col(w)));
   }
+  for (const Layer& layer : best_layers) model.units_.push_back({layer.inputs, layer.U.transpose(), layer.c.transpose()});
   return model;
 }
 
 std::vector<std::string> WhatModel::Words() const { return words_; }
 
-StatusOr<double> WhatModel::WordProbability(std::string_view word, const Eigen::VectorXf& features) const {
+double WhatModel::Probability(size_t w, const Eigen::VectorXf& x, std::vector<Eigen::VectorXf>& outputs) const {
+  float s = templates_[w].dot(x) + biases_[w];
+  if (const int l = unit_layer_[w]; l >= 0) {
+    const Units& layer = units_[static_cast<size_t>(l)];
+    Eigen::VectorXf& a = outputs[static_cast<size_t>(l)];
+    if (a.size() == 0) {
+      Eigen::VectorXf in(static_cast<Eigen::Index>(layer.inputs.size()));
+      for (size_t k = 0; k < layer.inputs.size(); ++k) in[static_cast<Eigen::Index>(k)] = x[layer.inputs[k]];
+      a = (layer.weights * in + layer.bias).cwiseMax(0);
+    }
+    s += unit_templates_[w].dot(a);
+  }
+  return 1.0 / (1.0 + std::exp(-static_cast<double>(s)));
+}
+
+StatusOr<size_t> WhatModel::WordIndex(std::string_view word) const {
   const auto it = std::find(words_.begin(), words_.end(), word);
   if (it == words_.end())
     return FailedPrecondition("the what detector has no template for \"" + std::string(word) +
                               "\" (its training data had none)");
+  return static_cast<size_t>(it - words_.begin());
+}
+
+StatusOr<double> WhatModel::WordProbability(std::string_view word, const Eigen::VectorXf& features) const {
+  ELS_ASSIGN_OR_RETURN(w, WordIndex(word));
   if (features.size() != mean_.size()) return InvalidArgument("features of the wrong size");
-  const size_t w = static_cast<size_t>(it - words_.begin());
-  const float s = templates_[w].dot(((features - mean_).array() * scale_.array()).matrix()) + biases_[w];
-  return 1.0 / (1.0 + std::exp(-static_cast<double>(s)));
+  std::vector<Eigen::VectorXf> outputs(units_.size());
+  return Probability(w, ((features - mean_).array() * scale_.array()).matrix(), outputs);
 }
 
 StatusOr<double> WhatModel::Score(const Attributes& phrase, const Eigen::VectorXf& features) const {
   std::vector<std::string> words = Attribute(phrase);
   words.insert(words.begin(), "object");
+  if (features.size() != mean_.size()) return InvalidArgument("features of the wrong size");
+  const Eigen::VectorXf x = ((features - mean_).array() * scale_.array()).matrix();
+  std::vector<Eigen::VectorXf> outputs(units_.size());
   double score = 1;
-  for (const std::string& w : words) {
-    ELS_ASSIGN_OR_RETURN(p, WordProbability(w, features));
-    score *= p;
+  for (const std::string& word : words) {
+    ELS_ASSIGN_OR_RETURN(w, WordIndex(word));
+    score *= Probability(w, x, outputs);
   }
   return score;
 }
 
 std::string WhatModel::ToJson() const {
   auto vector = [](const Eigen::VectorXf& v) { return std::vector<float>(v.data(), v.data() + v.size()); };
+  nlohmann::json units = nlohmann::json::array();
+  for (const Units& layer : units_) {
+    const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = layer.weights;
+    units.push_back({{"inputs", layer.inputs},
+                     {"weights", std::vector<float>(rows.data(), rows.data() + rows.size())},
+                     {"bias", vector(layer.bias)}});
+  }
   nlohmann::json templates = nlohmann::json::object();
-  for (size_t w = 0; w < words_.size(); ++w)
-    templates[words_[w]] = {{"weights", vector(templates_[w])}, {"bias", biases_[w]}};
-  const nlohmann::json doc = {{"format", "els-what"}, {"version", 1}, {"features", mean_.size()},
-                              {"mean", vector(mean_)},   {"scale", vector(scale_)}, {"templates", templates}};
+  for (size_t w = 0; w < words_.size(); ++w) {
+    nlohmann::json entry = {{"weights", vector(templates_[w])}, {"bias", biases_[w]}};
+    if (unit_layer_[w] >= 0) {
+      entry["layer"] = unit_layer_[w];
+      entry["unit_weights"] = vector(unit_templates_[w]);
+    }
+    templates[words_[w]] = std::move(entry);
+  }
+  const nlohmann::json doc = {{"format", "els-what"}, {"version", 2},        {"features", mean_.size()},
+                              {"mean", vector(mean_)}, {"scale", vector(scale_)}, {"units", units},
+                              {"templates", templates}};
   return doc.dump() + "\n";
 }
 
@@ -430,6 +561,30 @@ StatusOr<WhatModel> WhatModel::FromJson(std::string_view text, const std::string
   ELS_ASSIGN_OR_RETURN(scale, root.Field("scale"));
   ELS_ASSIGN_OR_RETURN(scale_v, scale.Floats(kFeatures));
   model.scale_ = scale_v;
+  // Version 1 files have no units.
+  static const nlohmann::json kNoUnits = nlohmann::json::array();
+  const Node units = root.Has("units") ? root.Field("units").value() : Node(kNoUnits, source, "units");
+  ELS_ASSIGN_OR_RETURN(layers, units.ArraySize());
+  for (size_t l = 0; l < layers; ++l) {
+    const Node layer = units.At(l);
+    Units u;
+    ELS_ASSIGN_OR_RETURN(inputs, layer.Field("inputs"));
+    ELS_ASSIGN_OR_RETURN(count, inputs.ArraySize());
+    for (size_t k = 0; k < count; ++k) {
+      ELS_ASSIGN_OR_RETURN(f, inputs.At(k).Number());
+      if (f != std::floor(f) || f < 0 || f >= kFeatures) return inputs.At(k).Error("expected a feature index");
+      u.inputs.push_back(static_cast<int>(f));
+    }
+    ELS_ASSIGN_OR_RETURN(bias, layer.Field("bias"));
+    ELS_ASSIGN_OR_RETURN(size, bias.ArraySize());
+    ELS_ASSIGN_OR_RETURN(bias_v, bias.Floats(size));
+    u.bias = bias_v;
+    ELS_ASSIGN_OR_RETURN(weights, layer.Field("weights"));
+    ELS_ASSIGN_OR_RETURN(weights_v, weights.Floats(size * count));
+    u.weights = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        weights_v.data(), static_cast<Eigen::Index>(size), static_cast<Eigen::Index>(count));
+    model.units_.push_back(std::move(u));
+  }
   ELS_ASSIGN_OR_RETURN(templates, root.Field("templates"));
   if (!templates.json().is_object()) return templates.Error("expected an object");
   for (const auto& [word, value] : templates.json().items()) {
@@ -438,9 +593,23 @@ StatusOr<WhatModel> WhatModel::FromJson(std::string_view text, const std::string
     ELS_ASSIGN_OR_RETURN(w, weights.Floats(kFeatures));
     ELS_ASSIGN_OR_RETURN(bias, entry.Field("bias"));
     ELS_ASSIGN_OR_RETURN(b, bias.Number());
+    int layer = -1;
+    Eigen::VectorXf unit_weights;
+    if (entry.Has("layer")) {
+      ELS_ASSIGN_OR_RETURN(l, entry.Field("layer"));
+      ELS_ASSIGN_OR_RETURN(index, l.Number());
+      if (index != std::floor(index) || index < 0 || index >= static_cast<double>(model.units_.size()))
+        return l.Error("expected the index of a unit layer");
+      layer = static_cast<int>(index);
+      ELS_ASSIGN_OR_RETURN(v, entry.Field("unit_weights"));
+      ELS_ASSIGN_OR_RETURN(v_f, v.Floats(static_cast<size_t>(model.units_[static_cast<size_t>(layer)].bias.size())));
+      unit_weights = v_f;
+    }
     model.words_.push_back(word);
     model.templates_.push_back(w);
     model.biases_.push_back(static_cast<float>(b));
+    model.unit_layer_.push_back(layer);
+    model.unit_templates_.push_back(unit_weights);
   }
   if (std::find(model.words_.begin(), model.words_.end(), "object") == model.words_.end())
     return templates.Error("needs an \"object\" template");

@@ -2,22 +2,26 @@
 // feature map -> the probability that the box holds such an object.
 //
 // The box's crop of the map is resampled to 8x8x8 cells in the box's own
-// frame (occupied and seen-free at each cell's centre), plus colour
-// statistics of its occupied voxels (hue, saturation and value of their mean
-// colour, the hue's second and third harmonics weighed by the saturation,
-// brightness spread, highlights, glints) and its size. Each word has a
-// linear template over these standardised features, sigmoid(<template,
-// features> + bias), trained by logistic regression on crops at
-// ground-truth boxes: "object" tells objects from empty random boxes; each
-// attribute word (colours, shapes, sizes, materials) tells, among objects,
-// those with it from the others, p(word | object), over its own features
-// (hue, its harmonics, saturation and value for colours, all colour statistics for
-// materials, cells and size for shapes and "object", size for sizes). A noun phrase scores p(object) times the product of its
-// words' probabilities, so combinations never seen in training work.
+// frame (the shares of 3x3x3 samples in each cell that are occupied and seen
+// free), plus colour statistics of its occupied voxels (hue, saturation and
+// value of their mean colour, the hue's second and third harmonics weighed by
+// the saturation, brightness spread, highlights, glints) and its size. Each
+// word has a linear template over its own standardised features (hue, its
+// harmonics, saturation and value for colours, all colour statistics for
+// materials, cells and size for shapes and "object", size for sizes); the
+// materials also share a learned layer of 32 ReLU units over the colour
+// statistics, which their templates weigh too: sigmoid(<template, features>
+// + <unit template, units> + bias). All are trained together by logistic
+// regression on crops at ground-truth boxes: "object" tells objects from
+// empty random boxes; each attribute word (colours, shapes, sizes, materials)
+// tells, among objects, those with it from the others, p(word | object). A
+// noun phrase scores p(object) times the product of its words'
+// probabilities, so combinations never seen in training work.
 // Thread-safe for reads.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,6 +39,7 @@
 namespace els {
 
 inline constexpr int kCropCells = 8;
+inline constexpr int kCropSamples = 3;  // per cell and axis
 // The layout of crop features: occupied then seen-free per cell, colour
 // statistics (hue, saturation, value and the hue's harmonics first), size
 // (half-height, squared).
@@ -81,9 +86,10 @@ void AddImageExamples(const Scene& scene, const std::vector<int>& visible, const
                       const Camera& camera, Rng& rng, std::vector<WhatExample>& out);
 
 struct WhatTrainingOptions {
-  int epochs = 300;
-  double learning_rate = 0.05;
+  int epochs = 600;
+  double learning_rate = 0.01;
   double l2 = 1e-3;
+  uint64_t seed = 0;  // the units' first weights
 };
 
 class WhatModel {
@@ -101,9 +107,22 @@ class WhatModel {
   static StatusOr<WhatModel> FromJson(std::string_view text, const std::string& source);
 
  private:
+  StatusOr<size_t> WordIndex(std::string_view word) const;
+  // p(word w | standardised features x); `outputs` caches each unit layer's.
+  double Probability(size_t w, const Eigen::VectorXf& x, std::vector<Eigen::VectorXf>& outputs) const;
+
+  // A layer of ReLU units over some standardised features, shared by a kind of word.
+  struct Units {
+    std::vector<int> inputs;   // feature indices
+    Eigen::MatrixXf weights;   // units x inputs
+    Eigen::VectorXf bias;      // units
+  };
   Eigen::VectorXf mean_, scale_;
+  std::vector<Units> units_;
   std::vector<std::string> words_;
   std::vector<Eigen::VectorXf> templates_;
+  std::vector<int> unit_layer_;  // per word: its index in units_, or -1
+  std::vector<Eigen::VectorXf> unit_templates_;
   std::vector<float> biases_;
 };
 

@@ -48,9 +48,7 @@ const WhatModel& TestWhatModel() {
         AddViewExamples(scene, visible, map, rng, examples);
       }
     }
-    WhatTrainingOptions options;
-    options.epochs = 200;
-    return WhatModel::Train(examples, options).value();
+    return WhatModel::Train(examples, WhatTrainingOptions{}).value();
   }();
   return model;
 }
@@ -117,6 +115,31 @@ TEST(WhatModelTest, AnEmptyBoxIsNoObjectAndAPhraseIsAProduct) {
   const WhatModel back = WhatModel::FromJson(m.ToJson(), "what.json").value();
   EXPECT_NEAR(back.Score(phrase, g).value(), m.Score(phrase, g).value(), 1e-5);
   EXPECT_FALSE(WhatModel::FromJson(R"({"format":"els-what","mean":[1]})", "what.json").ok());
+}
+
+// A material that two colour statistics tell only together (metal where
+// they have the same sign): no linear template can, the units can.
+TEST(WhatModelTest, UnitsLearnWhatNoTemplateCan) {
+  Rng rng(5);
+  const int spread = kCropCellFeatures + 11, highlights = kCropCellFeatures + 12;
+  auto example = [&](bool object) {
+    WhatExample e{Eigen::VectorXf::Zero(kCropFeatures), {}};
+    e.features[0] = object;
+    if (!object) return e;
+    e.features[spread] = static_cast<float>(rng.Uniform(-1, 1));
+    e.features[highlights] = static_cast<float>(rng.Uniform(-1, 1));
+    e.words = {e.features[spread] * e.features[highlights] > 0 ? "metal" : "rubber"};
+    return e;
+  };
+  std::vector<WhatExample> train;
+  for (int i = 0; i < 1000; ++i) train.push_back(example(i % 5 != 0));
+  const WhatModel model = WhatModel::Train(train, WhatTrainingOptions{}).value();
+  int right = 0;
+  for (int i = 0; i < 400; ++i) {
+    const WhatExample e = example(true);
+    right += (model.WordProbability("metal", e.features).value() > 0.5) == (e.words[0] == "metal");
+  }
+  EXPECT_GE(right, 360) << "of 400";
 }
 
 Scene TwoCubesAndASphere() {

@@ -57,9 +57,9 @@ TEST(WhatGeneratorTest, DrawsOfAPhraseReadAsThatPhraseToD_A) {
 
 // Painted into a map at a box as tall as it drew, a draw crops back to what
 // D_A reads as the phrase (43 of 50, and within 2 of as often as the draw
-// itself), to each cell's likeliest state (but where the cell's centre
-// falls in a voxel centred in the next cell) and to the hue, saturation
-// and value it drew.
+// itself), to cells mostly occupied where the likeliest state it drew is
+// occupied (but at cells' edges, where a voxel straddles two cells) and to
+// the hue, saturation and value it drew.
 TEST(WhatGeneratorTest, PaintedDrawsCropBackToThePhrase) {
   const Shipped m;
   Rng rng(3);
@@ -92,7 +92,7 @@ TEST(WhatGeneratorTest, PaintedDrawsCropBackToThePhrase) {
       for (int c = 0; c < kCells; ++c) {
         const float occupied = f[c], free = f[kCells + c], unknown = 1 - occupied - free;
         const bool is_occupied = occupied >= free && occupied >= unknown;
-        cells_differ += (back[c] == 1) != is_occupied;
+        cells_differ += (back[c] > 0.5f) != is_occupied;
       }
       const double hue = std::remainder(std::atan2(back[kColour + 3], back[kColour + 2]) -
                                             std::atan2(f[kColour + 3], f[kColour + 2]), 2 * M_PI);
