@@ -320,10 +320,11 @@ Status What(Session& session, const Args& args, Reply& reply) {
 }
 
 // View invariance: the same object's crop from two views 180 degrees
-// apart (same elevation, each view fused alone), compared by cosine
+// apart (same elevation, each view fused alone, or lifted from its colour
+// image alone when `lifted`, as D_A's maps are), compared by cosine
 // similarity -- of the raw crop features and of D_A's word probabilities --
 // against the same for two different objects.
-Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& views, Reply& reply) {
+Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& views, bool lifted, Reply& reply) {
   double same[2] = {0, 0}, other[2] = {0, 0};
   int n_same = 0, n_other = 0;
   auto cosine = [](const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
@@ -354,8 +355,13 @@ Status MeasureInvariance(const WhatModel& what, const std::vector<ViewFiles>& vi
     ELS_ASSIGN_OR_RETURN(vb, LoadView(b));
     a_map.Clear();
     b_map.Clear();
-    ELS_RETURN_IF_ERROR(a_map.Fuse(va.rgb, va.depth, va.camera.camera));
-    ELS_RETURN_IF_ERROR(b_map.Fuse(vb.rgb, vb.depth, vb.camera.camera));
+    for (auto [view, map] : {std::pair{&va, &a_map}, std::pair{&vb, &b_map}}) {
+      if (lifted) {
+        ELS_RETURN_IF_ERROR(FuseFromGround(*map, view->rgb, view->camera.camera).status());
+      } else {
+        ELS_RETURN_IF_ERROR(map->Fuse(view->rgb, view->depth, view->camera.camera));
+      }
+    }
     const std::vector<int> in_a = va.Visible(), in_b = vb.Visible();
     std::vector<int> both;
     for (int i : in_a)
@@ -442,7 +448,7 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
   reply.Line(Format("referential detection in %s from %s, one %s each: %zu views of %s", space, from,
                     args.Has("--rgb") ? "RGB view lifted by the ground plane" : "RGB-D view", views.size(),
                     split.c_str()));
-  return flat ? Status::Ok() : MeasureInvariance(*what, views, reply);
+  return flat ? Status::Ok() : MeasureInvariance(*what, views, args.Has("--rgb"), reply);
 }
 
 Status GroundCommand(Session& session, const Args& args, Reply& reply) {
