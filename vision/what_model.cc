@@ -361,40 +361,30 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
   for (int i = 0; i < n; ++i)
     if (examples[i].words.empty()) weight.row(i).tail(m - 1).setZero();
   const Eigen::RowVectorXf counts = weight.colwise().sum().cwiseMax(1.0f);
-  // The parameters: templates W (features x words) and biases b; for each
-  // unit layer, its weights U (inputs x units), biases c, and its words' unit
-  // templates V (units x words, zero off its words).
-  struct Layer {
-    std::vector<int> inputs;
-    Eigen::MatrixXf X, U, V, columns, A;  // X: the inputs' features; columns: V's words; A: the units' outputs
-    Eigen::RowVectorXf c;
-  };
-  std::vector<Layer> layers;
+  // The parameters: templates W (features x words) and biases b; the
+  // materials' unit layer over their features `inputs` (XU, standardised):
+  // weights U (inputs x units), biases c, and unit templates V (units x
+  // words, zero off the materials); A is the units' outputs. Without
+  // material words the layer has no units.
+  std::vector<int> inputs;
+  Eigen::RowVectorXf material = Eigen::RowVectorXf::Zero(m);
   model.unit_layer_.assign(static_cast<size_t>(m), -1);
-  Layer materials;
   for (int w = 0; w < m; ++w) {
     if (!IsMaterial(model.words_[w])) continue;
+    material[w] = 1;
     model.unit_layer_[static_cast<size_t>(w)] = 0;
-    if (materials.inputs.empty())
+    if (inputs.empty())
       for (int f = 0; f < kFeatures; ++f)
-        if (mask(f, w) != 0) materials.inputs.push_back(f);
+        if (mask(f, w) != 0) inputs.push_back(f);
   }
-  if (!materials.inputs.empty()) {
-    Layer& layer = layers.emplace_back(std::move(materials));
-    const int d = static_cast<int>(layer.inputs.size());
-    layer.columns = Eigen::MatrixXf::Zero(kMaterialUnits, m);
-    for (int w = 0; w < m; ++w)
-      if (model.unit_layer_[static_cast<size_t>(w)] == 0) layer.columns.col(w).setOnes();
-    layer.X.resize(n, d);
-    for (int k = 0; k < d; ++k) layer.X.col(k) = X.col(layer.inputs[static_cast<size_t>(k)]);
-    layer.U.resize(d, kMaterialUnits);
-    Rng rng(o.seed);
-    const float spread = 1 / std::sqrt(static_cast<float>(d));
-    for (int u = 0; u < kMaterialUnits; ++u)
-      for (int k = 0; k < d; ++k) layer.U(k, u) = static_cast<float>(rng.Normal()) * spread;
-    layer.V = Eigen::MatrixXf::Zero(kMaterialUnits, m);
-    layer.c = Eigen::RowVectorXf::Zero(kMaterialUnits);
-  }
+  const int d = static_cast<int>(inputs.size()), units = inputs.empty() ? 0 : kMaterialUnits;
+  Eigen::MatrixXf XU(n, d), U(d, units), V = Eigen::MatrixXf::Zero(units, m), A;
+  Eigen::MatrixXf c = Eigen::MatrixXf::Zero(1, units);
+  for (int k = 0; k < d; ++k) XU.col(k) = X.col(inputs[static_cast<size_t>(k)]);
+  Rng rng(o.seed);
+  const float spread = 1 / std::sqrt(static_cast<float>(std::max(1, d)));
+  for (int u = 0; u < units; ++u)
+    for (int k = 0; k < d; ++k) U(k, u) = static_cast<float>(rng.Normal()) * spread;
   // Full-batch Adam on cross-entropy and an L2 term.
   const float beta1 = 0.9f, beta2 = 0.999f, eps = 1e-8f, rate = static_cast<float>(o.learning_rate);
   const float l2 = static_cast<float>(o.l2);
@@ -409,49 +399,43 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
     p -= (rate * (s.first / c1).array() / ((s.second / c2).array().sqrt() + eps)).matrix();
   };
   Eigen::MatrixXf W = Eigen::MatrixXf::Zero(kFeatures, m), b = Eigen::MatrixXf::Zero(1, m);
-  Moments sW, sb;
-  std::vector<Moments> sU(layers.size()), sV(layers.size()), sc(layers.size());
+  Moments sW, sb, sU, sV, sc;
   // The parameters at the epoch of the lowest objective (cross-entropy and
-  // the L2 term): each word's own, or a unit layer's with its words' (at a
-  // constant step the objective spikes now and then, and the last epoch may
-  // fall on a spike).
-  Eigen::MatrixXf best_W = W, best_b = b;
-  std::vector<Layer> best_layers = layers;
+  // the L2 term): each word's own, or the unit layer's with the materials'
+  // (at a constant step the objective spikes now and then, and the last
+  // epoch may fall on a spike).
+  Eigen::MatrixXf best_W = W, best_b = b, best_U = U, best_V = V, best_c = c;
   Eigen::RowVectorXf best_word = Eigen::RowVectorXf::Constant(m, std::numeric_limits<float>::infinity());
-  std::vector<float> best_layer(layers.size(), std::numeric_limits<float>::infinity());
+  float best_layer = std::numeric_limits<float>::infinity();
   Eigen::MatrixXf P(n, m), back;
   for (int epoch = 1; epoch <= o.epochs; ++epoch) {
     P.noalias() = X * W;
     P.rowwise() += b.row(0);
-    for (Layer& layer : layers) {
-      layer.A.noalias() = layer.X * layer.U;
-      layer.A = (layer.A.rowwise() + layer.c).cwiseMax(0);
-      P.noalias() += layer.A * layer.V;
-    }
+    A.noalias() = XU * U;
+    A = (A.rowwise() + c.row(0)).cwiseMax(0);
+    P.noalias() += A * V;
     // Cross-entropy is softplus(-z) where the word holds, softplus(z) where not.
     const Eigen::ArrayXXf z = P.array() * (1 - 2 * Y.array());
     Eigen::RowVectorXf objective = ((z.max(0) + (-z.abs()).exp().log1p()) * weight.array()).colwise().sum() / counts.array();
     objective += 0.5f * l2 * W.colwise().squaredNorm();
-    for (const Layer& layer : layers) objective += 0.5f * l2 * layer.V.colwise().squaredNorm();
+    objective += 0.5f * l2 * V.colwise().squaredNorm();
     for (int w = 0; w < m; ++w) {
-      if (model.unit_layer_[static_cast<size_t>(w)] >= 0 || objective[w] >= best_word[w]) continue;
+      if (material[w] != 0 || objective[w] >= best_word[w]) continue;
       best_word[w] = objective[w];
       best_W.col(w) = W.col(w);
       best_b(0, w) = b(0, w);
     }
-    for (size_t l = 0; l < layers.size(); ++l) {
-      const Layer& layer = layers[l];
-      const float sum = (objective.array() * layer.columns.row(0).array()).sum() + 0.5f * l2 * layer.U.squaredNorm();
-      if (sum >= best_layer[l]) continue;
-      best_layer[l] = sum;
+    const float layer_objective = (objective.array() * material.array()).sum() + 0.5f * l2 * U.squaredNorm();
+    if (units > 0 && layer_objective < best_layer) {
+      best_layer = layer_objective;
       for (int w = 0; w < m; ++w) {
-        if (layer.columns(0, w) == 0) continue;
+        if (material[w] == 0) continue;
         best_W.col(w) = W.col(w);
         best_b(0, w) = b(0, w);
       }
-      best_layers[l].U = layer.U;
-      best_layers[l].V = layer.V;
-      best_layers[l].c = layer.c;
+      best_U = U;
+      best_V = V;
+      best_c = c;
     }
     // The gradient of the mean cross-entropy by the scores: (sigmoid - y)
     // where it counts.
@@ -459,23 +443,18 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
     P = P.array().rowwise() / counts.array();
     step(W, sW, (X.transpose() * P + l2 * W).cwiseProduct(mask), epoch);
     step(b, sb, P.colwise().sum(), epoch);
-    for (size_t l = 0; l < layers.size(); ++l) {
-      Layer& layer = layers[l];
-      back.noalias() = P * layer.V.transpose();
-      back = back.cwiseProduct((layer.A.array() > 0).cast<float>().matrix());
-      step(layer.V, sV[l], (layer.A.transpose() * P + l2 * layer.V).cwiseProduct(layer.columns), epoch);
-      step(layer.U, sU[l], layer.X.transpose() * back + l2 * layer.U, epoch);
-      Eigen::Map<Eigen::MatrixXf> c(layer.c.data(), 1, layer.c.size());
-      step(c, sc[l], back.colwise().sum(), epoch);
-    }
+    back.noalias() = P * V.transpose();
+    back = back.cwiseProduct((A.array() > 0).cast<float>().matrix());
+    step(V, sV, ((A.transpose() * P + l2 * V).array().rowwise() * material.array()).matrix(), epoch);
+    step(U, sU, XU.transpose() * back + l2 * U, epoch);
+    step(c, sc, back.colwise().sum(), epoch);
   }
   for (int w = 0; w < m; ++w) {
     model.templates_.push_back(best_W.col(w));
     model.biases_.push_back(best_b(0, w));
-    const int l = model.unit_layer_[static_cast<size_t>(w)];
-    model.unit_templates_.push_back(l < 0 ? Eigen::VectorXf() : Eigen::VectorXf(best_layers[static_cast<size_t>(l)].V.col(w)));
+    model.unit_templates_.push_back(material[w] != 0 ? Eigen::VectorXf(best_V.col(w)) : Eigen::VectorXf());
   }
-  for (const Layer& layer : best_layers) model.units_.push_back({layer.inputs, layer.U.transpose(), layer.c.transpose()});
+  if (units > 0) model.units_.push_back({inputs, best_U.transpose(), best_c.transpose()});
   return model;
 }
 
