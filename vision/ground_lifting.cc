@@ -48,6 +48,7 @@ constexpr int kOutlineColumns = 8;          // of the middle half, about, whose 
 constexpr double kMinCamouflage = 0.05;     // of a camouflaged shape's silhouette its region is, at least
 constexpr double kMaxCamouflage = 0.6;      // and at most (else little of it is hidden)
 constexpr double kCamouflageEdge = 12;      // mean colour step (0..765) across the outline of the ground it takes, at least
+constexpr double kTopShare = 0.85;          // of a top face and of the region, at least, both hold: it is the top
 constexpr int kEdgeReach = 3;               // pixels either way of that outline where its step is looked for
 constexpr double kMinShading = 5;           // brightness spread (0..765) across a side below which shading tells nothing
 
@@ -394,7 +395,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     return sight + (kind - kCube) * std::numbers::pi / (2 * kCubeYaws);
   };
   // The image extent of the silhouette of a shape of width `size` (a cube's
-  // side) standing at `foot`; its projected points are left in `projected`.
+  // side) standing at `foot` (`top_only`: of a cube's or cylinder's top face);
+  // its projected points are left in `projected`.
   std::vector<Eigen::Vector2d> projected, hull;
   constexpr int kSamples = 16;  // around a circle
   std::array<Eigen::Vector2d, kSamples> circle;
@@ -402,7 +404,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const double a = 2 * std::numbers::pi * i / kSamples;
     circle[static_cast<size_t>(i)] = {std::cos(a), std::sin(a)};
   }
-  auto silhouette = [&](int kind, const Eigen::Vector3d& foot, double size) {
+  auto silhouette = [&](int kind, const Eigen::Vector3d& foot, double size, bool top_only = false) {
     projected.clear();
     constexpr double kInf = std::numeric_limits<double>::infinity();
     Extent e{kInf, -kInf, kInf, -kInf};
@@ -430,7 +432,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     if (kind >= kCube) {
       const double yaw = cube_yaw(kind, foot), c = std::cos(yaw), s = std::sin(yaw);
-      for (int i = 0; i < 8; ++i) {
+      for (int i = top_only ? 4 : 0; i < 8; ++i) {
         const double x = (i & 1 ? 1 : -1) * radius, y = (i & 2 ? 1 : -1) * radius;
         add(foot + Eigen::Vector3d(c * x - s * y, s * x + c * y, i & 4 ? size : 0));
       }
@@ -438,7 +440,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     for (const Eigen::Vector2d& c : circle) {  // a cylinder: its two rims
       const Eigen::Vector3d ring(radius * c.x(), radius * c.y(), 0);
-      add(foot + ring);
+      if (!top_only) add(foot + ring);
       add(foot + ring + Eigen::Vector3d(0, 0, size));
     }
     return e;
@@ -647,6 +649,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     if (regions[k].pixels >= kMinRegion) fits[k] = fit(static_cast<int>(k), regions[k]);
   }
 
+  std::vector<Eigen::Vector2d> face_hull;
   auto columns = [w](const std::vector<Eigen::Vector2d>& polygon, int v) {  // pixels whose centres it holds
     const auto [lo, hi] = SpanAt(polygon, 1, v + 0.5);
     if (!(lo <= hi)) return std::pair<int, int>(1, 0);
@@ -690,8 +693,23 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           step_sum += largest, ++steps;
         }
       }
-      if (r.pixels < kMinCamouflage * area || r.pixels > kMaxCamouflage * area || step_sum < kCamouflageEdge * steps ||
-          steps == 0)
+      // Or the region is the shape's top face, whole in the image, its sides
+      // the very ground's colour.
+      bool top_alone = false;
+      if (hidden.kind != kSphere && !(step_sum >= kCamouflageEdge * steps) && r.u0 > 0 && r.v0 > 0 && r.u1 + 1 < w &&
+          r.v1 + 1 < h) {
+        const Extent f = silhouette(hidden.kind, hidden.centre, hidden.size, true);
+        ConvexHull(projected, face_hull);
+        int face = 0, in = 0;
+        for (int v = static_cast<int>(std::max(0.0, f.top)); v <= static_cast<int>(std::min(h - 1.0, f.bottom)); ++v) {
+          const auto [a, b] = columns(face_hull, v);
+          face += std::max(0, b - a + 1);
+          for (int u = a; u <= b; ++u) in += label[index(u, v)] == static_cast<int>(k);
+        }
+        top_alone = in >= kTopShare * face && in >= kTopShare * r.pixels;
+      }
+      if (r.pixels < kMinCamouflage * area || r.pixels > kMaxCamouflage * area ||
+          (step_sum < kCamouflageEdge * steps && !top_alone) || steps == 0)
         continue;
       Region whole = r;
       for (int v = top; v <= bottom; ++v) {

@@ -25,7 +25,8 @@
 // gray region brighter than the ground that fits badly may be the top of a gray
 // object whose side the ground grew over: if a shape fits it better where the
 // ground may hide its foot and sides, and the colour steps along its
-// silhouette's outline show an edge, the ground in that silhouette is its. A
+// silhouette's outline show an edge (or the region is that shape's whole top
+// face), the ground in that silhouette is its. A
 // region that fits badly (touching objects of one colour, or a metal one
 // mirroring its neighbour) is cut where its outline jumps, if its parts fit
 // better, or along the silhouette that covers most of it and little ground (a

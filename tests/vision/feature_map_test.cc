@@ -681,5 +681,20 @@ TEST(GroundLiftingTest, AGrayObjectsSideOfTheGroundsGrayIsTheObjects) {
   }
 }
 
+// Seen from azimuth 0, a large gray cube's sides have the ground's gray and
+// no edge shows where they meet it: its region is its top face alone. That
+// face, whole, fixes where the cube stands (3D IoU 0.00 from elevation 20 and
+// 0.16 from 40 before).
+TEST(GroundLiftingTest, AGrayCubeIsLiftedFromItsTopFaceAlone) {
+  for (double elevation : {20.0, 40.0}) {
+    const Scene scene =
+        AsSmallAsInClevr(MakeObject(Shape::kCube, Color::kGray, SizeClass::kLarge, Material::kRubber, 0.25, 0.35, 4.68));
+    const Frame frame = View(scene, 0, elevation);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(0)), 0.6) << "from elevation " << elevation;
+  }
+}
+
 }  // namespace
 }  // namespace els
