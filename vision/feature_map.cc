@@ -18,13 +18,26 @@ FeatureMap::FeatureMap(const MapGrid& grid)
 void FeatureMap::Clear() {
   views_ = 0;
   measured_views_ = 0;
+  shaped_views_ = 0;
+  solids_.clear();
   std::fill(surface_.begin(), surface_.end(), 0);
   std::fill(free_.begin(), free_.end(), 0);
   std::fill(inside_.begin(), inside_.end(), 0);
   std::fill(rgb_sum_.begin(), rgb_sum_.end(), 0.0f);
 }
 
-void FeatureMap::Forget(const Box& box) {
+namespace {
+
+// Whether `box` holds p, given p less the box's centre and the turn to its axes.
+bool Holds(const Box& box, const Eigen::Rotation2Dd& to_box, const Eigen::Vector3d& p) {
+  const Eigen::Vector2d q = to_box * p.head<2>();
+  return std::abs(q.x()) <= box.half_extents.x() && std::abs(q.y()) <= box.half_extents.y() &&
+         std::abs(p.z()) <= box.half_extents.z();
+}
+
+}  // namespace
+
+void FeatureMap::ForEachVoxelIn(const Box& box, const std::function<void(size_t)>& f) const {
   const Eigen::Rotation2Dd to_box(-box.yaw_rad);
   const double reach = box.half_extents.head<2>().norm();
   auto cell = [&](double v, double lo, int n) { return std::clamp(static_cast<int>(std::floor((v - lo) / grid_.voxel_m)), 0, n - 1); };
@@ -34,15 +47,17 @@ void FeatureMap::Forget(const Box& box) {
     for (int y = cell(c.y() - reach, grid_.min_corner.y(), grid_.ny); y <= cell(c.y() + reach, grid_.min_corner.y(), grid_.ny); ++y)
       for (int x = cell(c.x() - reach, grid_.min_corner.x(), grid_.nx); x <= cell(c.x() + reach, grid_.min_corner.x(), grid_.nx);
            ++x) {
-        const Eigen::Vector3d p = Center(x, y, z) - c;
-        const Eigen::Vector2d q = to_box * p.head<2>();
-        if (std::abs(q.x()) > box.half_extents.x() || std::abs(q.y()) > box.half_extents.y() ||
-            std::abs(p.z()) > box.half_extents.z())
-          continue;
-        const size_t i = Index(x, y, z);
-        surface_[i] = free_[i] = inside_[i] = 0;
-        for (int k = 0; k < 3; ++k) rgb_sum_[3 * i + k] = 0;
+        if (Holds(box, to_box, Center(x, y, z) - c)) f(Index(x, y, z));
       }
+}
+
+void FeatureMap::Forget(const Box& box) {
+  const Eigen::Rotation2Dd to_box(-box.yaw_rad);
+  std::erase_if(solids_, [&](const Solid& s) { return Holds(box, to_box, s.box.center - box.center); });
+  ForEachVoxelIn(box, [this](size_t i) {
+    surface_[i] = free_[i] = inside_[i] = 0;
+    for (int k = 0; k < 3; ++k) rgb_sum_[3 * i + k] = 0;
+  });
 }
 
 void FeatureMap::Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour) {
@@ -167,6 +182,7 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
           if (!seen) inside_[Index(x, y, z)] = static_cast<uint16_t>(inside_[Index(x, y, z)] + 1);
         }
   }
+  if (solids != nullptr) solids_.insert(solids_.end(), solids->begin(), solids->end()), ++shaped_views_;
   ++views_;
   measured_views_ += guessed == nullptr;
   return Status::Ok();

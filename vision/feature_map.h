@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,12 @@
 namespace els {
 
 /// A shape a colour image was lifted into: a cube filling `box`, or the
-/// sphere or upright cylinder inscribed in it.
+/// sphere or upright cylinder inscribed in it; `score` in (0, 1] says how
+/// well its silhouette fitted.
 struct Solid {
   Shape shape = Shape::kCube;
   Box box;
+  double score = 1;
 
   bool Holds(const Eigen::Vector3d& p) const;
 };
@@ -64,15 +67,19 @@ class FeatureMap {
   /// measurement, so a guess does not overrule a view that measured.
   /// Voxels of one of `solids` (if given: the shapes its guesses came from)
   /// that the view did not see (behind its surfaces, outside the image, or
-  /// where it has no depth) count as that shape's hidden inside (`inside`).
+  /// where it has no depth) count as that shape's hidden inside (`inside`),
+  /// and the map keeps the solids (`solids`).
   Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed = nullptr,
               const std::vector<Solid>* solids = nullptr);
 
   /// Forgets every view.
   void Clear();
   /// Forgets what the views said of the voxels whose centres lie in `box`
-  /// (a robot cuts its own gripper and what it holds out of its view).
+  /// (a robot cuts its own gripper and what it holds out of its view), and
+  /// the solids whose centres lie in it.
   void Forget(const Box& box);
+  /// Calls f(i) for each voxel i whose centre lies in `box`.
+  void ForEachVoxelIn(const Box& box, const std::function<void(size_t)>& f) const;
   /// Sets voxel i's evidence outright: weighted surface and free counts
   /// and its colour (an imagined canvas is painted, not fused).
   void Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour);
@@ -83,6 +90,10 @@ class FeatureMap {
   int measured_views() const { return measured_views_; }
   /// Whether every view fused was lifted from colour alone ("load rgb").
   bool lifted_only() const { return views_ > 0 && measured_views_ == 0; }
+  /// Whether every view fused came with the shapes it was lifted into.
+  bool shaped_only() const { return views_ > 0 && shaped_views_ == views_; }
+  /// The shapes of every view fused with solids, in the order fused.
+  const std::vector<Solid>& solids() const { return solids_; }
   size_t size() const { return surface_.size(); }
   size_t Index(int x, int y, int z) const { return (static_cast<size_t>(z) * grid_.ny + y) * grid_.nx + x; }
   Eigen::Vector3d Center(int x, int y, int z) const;
@@ -109,9 +120,10 @@ class FeatureMap {
 
  private:
   MapGrid grid_;
-  int views_ = 0, measured_views_ = 0;
+  int views_ = 0, measured_views_ = 0, shaped_views_ = 0;
   std::vector<uint16_t> surface_, free_, inside_;
   std::vector<float> rgb_sum_;  // 3 per voxel
+  std::vector<Solid> solids_;
 };
 
 /// The occupied voxels drawn from `camera` as shaded squares with a depth

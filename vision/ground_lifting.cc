@@ -50,6 +50,8 @@ constexpr double kMaxCamouflage = 0.6;      // and at most (else little of it is
 constexpr double kCamouflageEdge = 12;      // mean colour step (0..765) across the outline of the ground it takes, at least
 constexpr double kTopShare = 0.85;          // of a top face and of the region, at least, both hold: it is the top
 constexpr int kEdgeReach = 3;               // pixels either way of that outline where its step is looked for
+constexpr double kScoreMiss = 10;           // fit miss (rows and columns) that halves a solid's score
+constexpr double kScorePixels = 100;        // region pixels that halve it likewise (small regions are often not objects)
 constexpr double kMinShading = 5;           // brightness spread (0..765) across a side below which shading tells nothing
 
 int Find(std::vector<int>& parent, int i) {
@@ -1026,7 +1028,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const double yaw = kind >= kCube ? cube_yaw(kind, centre) : 0, cos_yaw = std::cos(yaw), sin_yaw = std::sin(yaw);
     if (solids != nullptr)
       solids->push_back({kind == kCylinder ? Shape::kCylinder : kind == kSphere ? Shape::kSphere : Shape::kCube,
-                         Box{centre + Eigen::Vector3d(0, 0, radius), Eigen::Vector3d::Constant(radius), yaw}});
+                         Box{centre + Eigen::Vector3d(0, 0, radius), Eigen::Vector3d::Constant(radius), yaw},
+                         r.pixels / (r.pixels + kScorePixels) / (1 + fits[k].miss / kScoreMiss)});
     for (int v = r.v0; v <= r.v1; ++v)
       for (int u = r.u0; u <= r.u1; ++u) {
         if (label[index(u, v)] != static_cast<int>(k)) continue;

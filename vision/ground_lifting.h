@@ -41,8 +41,11 @@
 // neighbour taken into the region) gets none, nor do rays that meet no ground.
 // The result is a depth image for FeatureMap::Fuse, and, in `guessed`, the
 // pixels whose depth is a guess: the objects' (the ground's is exact); in
-// `solids`, each object's whole shape, which the fusion marks as its hidden
-// inside where the view saw none of it (also where a nearer object hides it).
+// `solids`, each object's whole shape, scored pixels / (pixels + 100) /
+// (1 + miss / 10) by its region's size and its fit's miss (image rows and
+// columns), which the fusion marks as its hidden inside
+// where the view saw none of it (also where a nearer object hides it), and
+// which a map of such views alone proposes as its objects.
 // Deterministic; thread-safe.
 #pragma once
 

@@ -346,10 +346,18 @@ Proposal Fit(const FeatureMap& map, const std::vector<Voxel>& voxels) {
 
 std::vector<Proposal> ProposeBoxes(const FeatureMap& map, const ProposalOptions& options) {
   std::vector<Proposal> proposals;
-  std::vector<std::vector<Voxel>> components = Components(map, options.min_voxels);
-  JoinArcs(components);
-  SplitTouching(map.grid(), options.min_voxels, components);
-  for (const std::vector<Voxel>& component : components) proposals.push_back(Fit(map, component));
+  if (map.shaped_only()) {
+    for (const Solid& solid : map.solids()) {
+      int voxels = 0;
+      map.ForEachVoxelIn(solid.box, [&](size_t i) { voxels += map.occupied(i); });
+      proposals.push_back({solid.box, solid.score, voxels});
+    }
+  } else {
+    std::vector<std::vector<Voxel>> components = Components(map, options.min_voxels);
+    JoinArcs(components);
+    SplitTouching(map.grid(), options.min_voxels, components);
+    for (const std::vector<Voxel>& component : components) proposals.push_back(Fit(map, component));
+  }
   std::stable_sort(proposals.begin(), proposals.end(),
                    [](const Proposal& a, const Proposal& b) { return a.score > b.score; });
   // Suppression: objects do not interpenetrate, so a box that overlaps a

@@ -27,7 +27,11 @@
 // each narrow enough for one object (grown back through the footprint, each
 // of min_voxels or more), each is a component. Objects do not interpenetrate, so
 // a box that overlaps a better-scoring one by a 3D IoU above 0.1 is dropped
-// as a fragment of it. Deterministic; thread-safe.
+// as a fragment of it.
+// In a map whose every view came with the shapes it was lifted into ("load
+// rgb"), those shapes' boxes are the proposals instead, scored by how well
+// each fitted (the lifting placed each amodal box; the voxels only blur it),
+// and suppressed alike. Deterministic; thread-safe.
 #pragma once
 
 #include <vector>

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -205,6 +206,42 @@ TEST(ProposalsTest, TouchingObjectsAreTwo) {
       EXPECT_GT(BestIou(boxes, scene.object(i)), 0.5) << scene.object(i).Description() << " from azimuth " << azimuth
                                                       << (lifted ? ", lifted from colour" : ", from depth");
   }
+}
+
+// In a map of lifted views alone, the proposals are the lifted shapes, best
+// fit first, one of two that overlap by a 3D IoU above 0.1 dropped; a
+// measured view among them brings back the voxels' components. Forget drops
+// the shapes whose centres it holds.
+TEST(ProposalsTest, ALiftedMapsProposalsAreItsShapes) {
+  const Scene scene = Generated(4, 101);
+  const Frame frame = View(scene, 30, 40);
+  std::vector<Solid> solids;
+  (void)DepthFromGround(frame.rgb, frame.camera, nullptr, &solids);
+  ASSERT_GE(solids.size(), 3u);
+  FeatureMap map;
+  ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+  EXPECT_TRUE(map.shaped_only());
+  const std::vector<Proposal> boxes = ProposeBoxes(map);
+  ASSERT_FALSE(boxes.empty());
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    EXPECT_TRUE(std::any_of(solids.begin(), solids.end(), [&](const Solid& s) { return s.box == boxes[i].box; })) << i;
+    EXPECT_GT(boxes[i].voxels, 0) << i;
+    if (i > 0) {
+      EXPECT_LE(boxes[i].score, boxes[i - 1].score);
+    }
+  }
+  for (const Solid& s : solids)
+    EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [&](const Proposal& p) { return IouAbove(s.box, p.box, 0.1); }));
+
+  map.Forget(boxes[0].box);
+  EXPECT_LT(map.solids().size(), solids.size());
+  EXPECT_TRUE(std::none_of(map.solids().begin(), map.solids().end(), [&](const Solid& s) { return s.box == boxes[0].box; }));
+  ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
+  EXPECT_FALSE(map.shaped_only());
+  const std::vector<Proposal> measured = ProposeBoxes(map);
+  EXPECT_FALSE(std::any_of(measured.begin(), measured.end(), [&](const Proposal& p) {
+    return std::any_of(solids.begin(), solids.end(), [&](const Solid& s) { return s.box == p.box; });
+  }));
 }
 
 // A bowl's rim in two arcs (the near one pinched where something in front
