@@ -48,7 +48,7 @@ struct ProposalOptions {
 struct Proposal {
   Box box;
   double score = 0;  // in (0, 1]
-  int voxels = 0;    // occupied voxels of its component
+  int voxels = 0;    // occupied voxels of its component (of a lifted shape: in its box)
 };
 
 /// Proposals in order of decreasing score.
