@@ -698,7 +698,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       // Or the region is the shape's top face, whole in the image, its sides
       // the very ground's colour.
       bool top_alone = false;
-      if (hidden.kind != kSphere && !(step_sum >= kCamouflageEdge * steps) && r.u0 > 0 && r.v0 > 0 && r.u1 + 1 < w &&
+      if (hidden.kind != kSphere && step_sum < kCamouflageEdge * steps && r.u0 > 0 && r.v0 > 0 && r.u1 + 1 < w &&
           r.v1 + 1 < h) {
         const Extent f = silhouette(hidden.kind, hidden.centre, hidden.size, true);
         ConvexHull(projected, face_hull);

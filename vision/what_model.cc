@@ -419,23 +419,19 @@ StatusOr<WhatModel> WhatModel::Train(std::span<const WhatExample> examples, cons
     Eigen::RowVectorXf objective = ((z.max(0) + (-z.abs()).exp().log1p()) * weight.array()).colwise().sum() / counts.array();
     objective += 0.5f * l2 * W.colwise().squaredNorm();
     objective += 0.5f * l2 * V.colwise().squaredNorm();
-    for (int w = 0; w < m; ++w) {
-      if (material[w] != 0 || objective[w] >= best_word[w]) continue;
-      best_word[w] = objective[w];
-      best_W.col(w) = W.col(w);
-      best_b(0, w) = b(0, w);
-    }
     const float layer_objective = (objective.array() * material.array()).sum() + 0.5f * l2 * U.squaredNorm();
-    if (units > 0 && layer_objective < best_layer) {
+    const bool layer_better = units > 0 && layer_objective < best_layer;
+    if (layer_better) {
       best_layer = layer_objective;
-      for (int w = 0; w < m; ++w) {
-        if (material[w] == 0) continue;
-        best_W.col(w) = W.col(w);
-        best_b(0, w) = b(0, w);
-      }
       best_U = U;
       best_V = V;
       best_c = c;
+    }
+    for (int w = 0; w < m; ++w) {
+      if (material[w] != 0 ? !layer_better : objective[w] >= best_word[w]) continue;
+      best_word[w] = objective[w];
+      best_W.col(w) = W.col(w);
+      best_b(0, w) = b(0, w);
     }
     // The gradient of the mean cross-entropy by the scores: (sigmoid - y)
     // where it counts.

@@ -12,8 +12,8 @@
 // materials also share a learned layer of 32 ReLU units over the colour
 // statistics, which their templates weigh too: sigmoid(<template, features>
 // + <unit template, units> + bias). All are trained together by logistic
-// regression on crops at ground-truth boxes: "object" tells objects from
-// empty random boxes; each attribute word (colours, shapes, sizes, materials)
+// regression on crops (AddViewExamples: true boxes, proposals, empty random
+// boxes): "object" tells objects from empty ones; each attribute word (colours, shapes, sizes, materials)
 // tells, among objects, those with it from the others, p(word | object). A
 // noun phrase scores p(object) times the product of its words'
 // probabilities, so combinations never seen in training work.
