@@ -84,7 +84,10 @@ bool Solid::Holds(const Eigen::Vector3d& p) const {
     case Shape::kCube: return l.cwiseAbs().maxCoeff() <= 1;
     case Shape::kSphere: return l.squaredNorm() <= 1;
     case Shape::kCylinder: return l.head<2>().squaredNorm() <= 1 && std::abs(l.z()) <= 1;
-    case Shape::kBowl: return false;
+    case Shape::kBowl: {  // its wall: between the two hemispheres below the rim (l.z = 1)
+      const double d = Eigen::Vector3d(l.x(), l.y(), (l.z() - 1) / 2).norm();
+      return l.z() <= 1 && d <= 1 && d >= 1 - kBowlWall;
+    }
   }
   return false;
 }

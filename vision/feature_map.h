@@ -38,8 +38,9 @@
 namespace els {
 
 /// A shape a colour image was lifted into: a cube filling `box`, or the
-/// sphere or upright cylinder inscribed in it; `score` in (0, 1] says how far
-/// to trust it (a bad fit or a small region scores less).
+/// sphere or upright cylinder inscribed in it, or a bowl (a hemisphere's wall,
+/// rim up, kBowlWall of its radius thick); `score` in (0, 1] says how far to
+/// trust it (a bad fit or a small region scores less).
 struct Solid {
   Shape shape = Shape::kCube;
   Box box;

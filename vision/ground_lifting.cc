@@ -14,7 +14,7 @@
 namespace els {
 namespace {
 
-constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two: a small and a large object's width and height
+constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two: a small and a large object's width (and height; a bowl's is half)
 constexpr int kGroundColourTolerance = 6;   // from the row's median, summed over the channels (0..765)
 constexpr int kGroundStep = 9;              // the ground grows into neighbours at most this different (0..765)
 constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
@@ -41,6 +41,7 @@ constexpr double kPeelShare = 0.5;          // of the whole's miss the part a si
 constexpr int kCoverMargin = 2;             // pixels around a cover that are its (its rim)
 constexpr int kCoverSlack = 3;              // pixels a cover may reach past its region's top, left and right
 constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and joins tried, at most
+constexpr double kBowlCost = 2;             // added to a bowl's fit miss (from above its outline is nearly a sphere's)
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
 constexpr int kFootColumns = 3;             // columns a foot is tried below when one side may be hidden
@@ -387,7 +388,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   struct Extent {
     double top, bottom, left, right;  // image rows and columns
   };
-  enum Kind { kCylinder, kSphere, kCube, kKinds = kCube + kCubeYaws };  // kCube + i: a cube turned i steps
+  enum Kind { kCylinder, kSphere, kBowl, kCube, kKinds = kCube + kCubeYaws };  // kCube + i: a cube turned i steps
+  auto height = [](int kind, double size) { return kind == kBowl ? size / 2 : size; };
   // A cube's yaw: the line of sight to its foot, turned (the line's angle
   // kept for the last foot: the fits try every turn at each).
   Eigen::Vector2d sight_foot(std::numeric_limits<double>::quiet_NaN(), 0);
@@ -421,15 +423,21 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       e.right = std::max(e.right, u);
     };
     const double radius = size / 2;
-    if (kind == kSphere) {  // the circle where the lines of sight touch it, and its top
+    if (kind == kSphere || kind == kBowl) {
+      // The circle where the lines of sight touch the sphere (a bowl's: below
+      // its rim, a sphere's about its centre), and the sphere's top or the rim.
       const Eigen::Vector3d centre = foot + Eigen::Vector3d(0, 0, radius), to_eye = origin - centre;
       const double share = radius * radius / to_eye.squaredNorm();
       if (share >= 1) return e;
       const double rim = radius * std::sqrt(1 - share);
       const Eigen::Vector3d middle = centre + share * to_eye, a = rim * to_eye.unitOrthogonal(),
                             b = to_eye.normalized().cross(a);
-      for (const Eigen::Vector2d& c : circle) add(middle + c.x() * a + c.y() * b);
-      add(foot + Eigen::Vector3d(0, 0, size));
+      for (const Eigen::Vector2d& c : circle) {
+        const Eigen::Vector3d p = middle + c.x() * a + c.y() * b;
+        if (kind == kSphere || p.z() <= centre.z()) add(p);
+        if (kind == kBowl) add(centre + Eigen::Vector3d(radius * c.x(), radius * c.y(), 0));
+      }
+      if (kind == kSphere) add(foot + Eigen::Vector3d(0, 0, size));
       return e;
     }
     if (kind >= kCube) {
@@ -579,14 +587,15 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
         // A size whose tops all lie higher than the region's by more than any
         // miss kept is skipped (and, as its tops are high, nearer feet are still tried).
-        std::array<bool, std::size(kSizes)> too_high;
-        for (size_t i = 0; i < too_high.size(); ++i) {
-          too_high[i] = r.v0 - top_centre_row(foot, kSizes[i]) >= best.miss + kTieMargin;
-          if (too_high[i]) highest = -std::numeric_limits<double>::infinity();
-        }
+        std::array<std::array<bool, std::size(kSizes)>, 2> too_high;  // [a bowl's][size]
+        for (int bowl = 0; bowl < 2; ++bowl)
+          for (size_t i = 0; i < std::size(kSizes); ++i) {
+            too_high[bowl][i] = r.v0 - top_centre_row(foot, height(bowl ? kBowl : kCube, kSizes[i])) >= best.miss + kTieMargin;
+            if (too_high[bowl][i]) highest = -std::numeric_limits<double>::infinity();
+          }
         for (int kind = kCylinder; kind < kKinds; ++kind)
-          for (size_t i = 0; i < too_high.size(); ++i) {
-            if (too_high[i]) continue;
+          for (size_t i = 0; i < std::size(kSizes); ++i) {
+            if (too_high[kind == kBowl][i] || (kind == kBowl && (!foot_seen || side_hidden))) continue;
             const double size = kSizes[i];
             const Extent e = silhouette(kind, foot, size);
             highest = std::min(highest, e.top);
@@ -612,6 +621,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
               if (low >= 0) low_sum += std::abs(b - low), ++low_n;
             }
             double miss = (top_n > 0 ? top_sum / top_n : top_row) + (foot_seen && low_n > 0 ? low_sum / low_n : bottom_row);
+            if (kind == kBowl) miss += kBowlCost;
             for (double f : {0.1, 0.25, 0.5, 0.75}) {
               const size_t row = static_cast<size_t>(r.v0 + static_cast<int>(f * (r.v1 - r.v0)));
               const auto [lo, hi] = SpanAt(hull, 1, row + 0.5);
@@ -629,7 +639,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
     }
     // A cube and a cylinder whose silhouettes fit about as well: shading decides.
-    if (best.kind != kSphere && cylinder.miss < limit && cube.miss < limit && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
+    if ((best.kind == kCylinder || best.kind >= kCube) && cylinder.miss < limit && cube.miss < limit && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
       const int shading = shaded_round(k, r);
       if (shading >= 0) best = shading ? cylinder : cube;
     }
@@ -698,7 +708,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       // Or the region is the shape's top face, whole in the image, its sides
       // the very ground's colour.
       bool top_alone = false;
-      if (hidden.kind != kSphere && step_sum < kCamouflageEdge * steps && r.u0 > 0 && r.v0 > 0 && r.u1 + 1 < w &&
+      if ((hidden.kind == kCylinder || hidden.kind >= kCube) && step_sum < kCamouflageEdge * steps && r.u0 > 0 && r.v0 > 0 && r.u1 + 1 < w &&
           r.v1 + 1 < h) {
         const Extent f = silhouette(hidden.kind, hidden.centre, hidden.size, true);
         ConvexHull(projected, face_hull);
@@ -753,7 +763,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
       for (int kind = kCylinder; kind < kKinds; kind += kind < kCube ? 1 : 2)  // cubes 15 degrees apart
         for (double size : kSizes) {
-          if (top_centre_row(foot, size) < r.v0 - kCoverSlack) continue;  // a cheap test first
+          if (top_centre_row(foot, height(kind, size)) < r.v0 - kCoverSlack) continue;  // a cheap test first
           const Extent e = silhouette(kind, foot, size);
           if (e.top < r.v0 - kCoverSlack || e.left < r.u0 - kCoverSlack || e.right > r.u1 + kCoverSlack) continue;
           ConvexHull(projected, hull);
@@ -1026,9 +1036,10 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const double radius = size / 2;
     const Eigen::Vector3d o = origin - centre;
     const double yaw = kind >= kCube ? cube_yaw(kind, centre) : 0, cos_yaw = std::cos(yaw), sin_yaw = std::sin(yaw);
+    const double half_height = height(kind, size) / 2;
     if (solids != nullptr)
-      solids->push_back({kind == kCylinder ? Shape::kCylinder : kind == kSphere ? Shape::kSphere : Shape::kCube,
-                         Box{centre + Eigen::Vector3d(0, 0, radius), Eigen::Vector3d::Constant(radius), yaw},
+      solids->push_back({kind == kCylinder ? Shape::kCylinder : kind == kSphere ? Shape::kSphere : kind == kBowl ? Shape::kBowl : Shape::kCube,
+                         Box{centre + Eigen::Vector3d(0, 0, half_height), Eigen::Vector3d(radius, radius, half_height), yaw},
                          r.pixels / (r.pixels + kScorePixels) / (1 + fits[k].miss / kScoreMiss)});
     for (int v = r.v0; v <= r.v1; ++v)
       for (int u = r.u0; u <= r.u1; ++u) {
@@ -1049,10 +1060,16 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             t1 = std::min(t1, std::max(e0, e1));
           }
           if (t0 <= t1 && t0 > 0) t = t0;
-        } else if (kind == kSphere) {  // |o - (0, 0, radius) + t d| = radius
+        } else if (kind == kSphere || kind == kBowl) {  // |o - (0, 0, radius) + t d| = radius
           const Eigen::Vector3d q = o - Eigen::Vector3d(0, 0, radius);
           const double a = d.squaredNorm(), b = q.dot(d), c = q.squaredNorm() - radius * radius;
-          if (b * b - a * c >= 0) t = (-b - std::sqrt(b * b - a * c)) / a;
+          if (b * b - a * c >= 0) {
+            const double root = std::sqrt(b * b - a * c);
+            t = (-b - root) / a;
+            // A bowl's outside below the rim; else, over the rim, its inside.
+            if (kind == kBowl && q.z() + t * d.z() > 0) t = (-b + root) / a;
+            if (kind == kBowl && q.z() + t * d.z() > 0) t = -1;
+          }
         } else {
           // The side: |(o + t d)_xy| = radius, 0 <= z <= size; or the top.
           const double a = d.head<2>().squaredNorm(), b = o.head<2>().dot(d.head<2>()),

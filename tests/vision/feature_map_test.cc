@@ -733,5 +733,30 @@ TEST(GroundLiftingTest, AGrayCubeIsLiftedFromItsTopFaceAlone) {
   }
 }
 
+// A bowl in the open, twice as wide as it is tall, is lifted as a bowl: its
+// box is its own and the shape holds its wall, not its hollow (with no bowl
+// among the shapes, the best 3D IoUs were 0.48, 0.45 and 0.43).
+TEST(GroundLiftingTest, ABowlInTheOpenIsLiftedAsABowl) {
+  for (const auto& [size, elevation] : {std::pair(SizeClass::kLarge, 20.0), std::pair(SizeClass::kSmall, 40.0),
+                                        std::pair(SizeClass::kLarge, 60.0)}) {
+    const Scene scene = AsSmallAsInClevr(MakeObject(Shape::kBowl, Color::kYellow, size, Material::kRubber, 0.3, 0.2, 0));
+    const Frame frame = View(scene, 30, elevation);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(0)), 0.6) << "from elevation " << elevation;
+    const Box& truth = scene.object(0).box;
+    const auto bowl = std::find_if(map.solids().begin(), map.solids().end(),
+                                   [&](const Solid& s) { return (s.box.center - truth.center).norm() < 0.2; });
+    ASSERT_NE(bowl, map.solids().end()) << "from elevation " << elevation;
+    EXPECT_EQ(bowl->shape, Shape::kBowl) << "from elevation " << elevation;
+    const double r = bowl->box.half_extents.x();
+    const Eigen::Vector3d rim = bowl->box.center + Eigen::Vector3d(0, 0, bowl->box.half_extents.z());
+    EXPECT_TRUE(bowl->Holds(rim - Eigen::Vector3d(0, 0, 0.97 * r)));     // the floor
+    EXPECT_TRUE(bowl->Holds(rim + Eigen::Vector3d(0.97 * r, 0, -0.01)));  // the wall below the rim
+    EXPECT_FALSE(bowl->Holds(rim - Eigen::Vector3d(0, 0, 0.5 * r)));     // the hollow
+    EXPECT_FALSE(bowl->Holds(rim + Eigen::Vector3d(0, 0, 0.1 * r)));     // above the rim
+  }
+}
+
 }  // namespace
 }  // namespace els
