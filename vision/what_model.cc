@@ -236,8 +236,9 @@ Eigen::VectorXf CropFeatures(const FeatureMap& map, const Box& box) {
         colours.push_back(map.color(i).cast<double>());
       }
   ColourStatistics(colours, f.data() + 2 * kCells);
-  f[2 * kCells + kColourFeatures] = static_cast<float>(box.half_extents.z());
-  f[2 * kCells + kColourFeatures + 1] = static_cast<float>(box.half_extents.z() * box.half_extents.z());
+  const double size = box.half_extents.maxCoeff();
+  f[2 * kCells + kColourFeatures] = static_cast<float>(size);
+  f[2 * kCells + kColourFeatures + 1] = static_cast<float>(size * size);
   return f;
 }
 

@@ -5,7 +5,8 @@
 // frame (the shares of 3x3x3 samples in each cell that are occupied and seen
 // free), plus colour statistics of its occupied voxels (hue, saturation and
 // value of their mean colour, the hue's second and third harmonics weighed by
-// the saturation, brightness spread, highlights, glints) and its size. Each
+// the saturation, brightness spread, highlights, glints) and its size (its
+// largest half-extent: a bowl is as large as it is wide, not as tall). Each
 // word has a linear template over its own standardised features (hue, its
 // harmonics, saturation and value for colours, all colour statistics for
 // materials, cells and size for shapes and "object", size for sizes); the
