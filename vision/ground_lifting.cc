@@ -390,6 +390,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   };
   enum Kind { kCylinder, kSphere, kBowl, kCube, kKinds = kCube + kCubeYaws };  // kCube + i: a cube turned i steps
   auto height = [](int kind, double size) { return kind == kBowl ? size / 2 : size; };
+  auto flat_top = [](int kind) { return kind == kCylinder || kind >= kCube; };
   // A cube's yaw: the line of sight to its foot, turned (the line's angle
   // kept for the last foot: the fits try every turn at each).
   Eigen::Vector2d sight_foot(std::numeric_limits<double>::quiet_NaN(), 0);
@@ -639,7 +640,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
     }
     // A cube and a cylinder whose silhouettes fit about as well: shading decides.
-    if ((best.kind == kCylinder || best.kind >= kCube) && cylinder.miss < limit && cube.miss < limit && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
+    if (flat_top(best.kind) && cylinder.miss < limit && cube.miss < limit && std::abs(cylinder.miss - cube.miss) < kTieMargin) {
       const int shading = shaded_round(k, r);
       if (shading >= 0) best = shading ? cylinder : cube;
     }
@@ -708,8 +709,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       // Or the region is the shape's top face, whole in the image, its sides
       // the very ground's colour.
       bool top_alone = false;
-      if ((hidden.kind == kCylinder || hidden.kind >= kCube) && step_sum < kCamouflageEdge * steps && r.u0 > 0 && r.v0 > 0 && r.u1 + 1 < w &&
-          r.v1 + 1 < h) {
+      if (flat_top(hidden.kind) && step_sum < kCamouflageEdge * steps && r.u0 > 0 && r.v0 > 0 && r.u1 + 1 < w && r.v1 + 1 < h) {
         const Extent f = silhouette(hidden.kind, hidden.centre, hidden.size, true);
         ConvexHull(projected, face_hull);
         int face = 0, in = 0;
