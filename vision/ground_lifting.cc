@@ -14,7 +14,7 @@
 namespace els {
 namespace {
 
-constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two: a small and a large object's width (and height; a bowl's is half)
+constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two widths (and heights; a bowl's is half)
 constexpr int kGroundColourTolerance = 6;   // from the row's median, summed over the channels (0..765)
 constexpr int kGroundStep = 9;              // the ground grows into neighbours at most this different (0..765)
 constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
@@ -577,6 +577,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const int toward = lasts > hidden_rows && firsts <= hidden_rows ? 1 : firsts > hidden_rows && lasts <= hidden_rows ? -1 : 0;
     const double reach = toward != 0 ? std::max(0.0, 0.5 * (r.v1 - r.v0 + 1) - 0.5 * (r.u1 - r.u0 + 1)) : 0;
     const int columns = reach >= 1 ? kFootColumns : 1;
+    const bool bowls = foot_seen && !side_hidden;  // a bowl is fitted only where its outline is seen whole
     for (int c = 0; c < columns; ++c) {
       const double mid_u = 0.5 * (r.u0 + r.u1) + (columns > 1 ? toward * reach * c / (columns - 1) : 0);
       for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below column mid_u
@@ -591,12 +592,13 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         std::array<std::array<bool, std::size(kSizes)>, 2> too_high;  // [a bowl's][size]
         for (int bowl = 0; bowl < 2; ++bowl)
           for (size_t i = 0; i < std::size(kSizes); ++i) {
-            too_high[bowl][i] = r.v0 - top_centre_row(foot, height(bowl ? kBowl : kCube, kSizes[i])) >= best.miss + kTieMargin;
+            const double top = top_centre_row(foot, height(bowl ? kBowl : kCube, kSizes[i]));
+            too_high[bowl][i] = r.v0 - top >= best.miss + kTieMargin;
             if (too_high[bowl][i]) highest = -std::numeric_limits<double>::infinity();
           }
         for (int kind = kCylinder; kind < kKinds; ++kind)
           for (size_t i = 0; i < std::size(kSizes); ++i) {
-            if (too_high[kind == kBowl][i] || (kind == kBowl && (!foot_seen || side_hidden))) continue;
+            if (too_high[kind == kBowl][i] || (kind == kBowl && !bowls)) continue;
             const double size = kSizes[i];
             const Extent e = silhouette(kind, foot, size);
             highest = std::min(highest, e.top);
@@ -1038,7 +1040,10 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const double yaw = kind >= kCube ? cube_yaw(kind, centre) : 0, cos_yaw = std::cos(yaw), sin_yaw = std::sin(yaw);
     const double half_height = height(kind, size) / 2;
     if (solids != nullptr)
-      solids->push_back({kind == kCylinder ? Shape::kCylinder : kind == kSphere ? Shape::kSphere : kind == kBowl ? Shape::kBowl : Shape::kCube,
+      solids->push_back({kind == kCylinder ? Shape::kCylinder
+                         : kind == kSphere ? Shape::kSphere
+                         : kind == kBowl   ? Shape::kBowl
+                                           : Shape::kCube,
                          Box{centre + Eigen::Vector3d(0, 0, half_height), Eigen::Vector3d(radius, radius, half_height), yaw},
                          r.pixels / (r.pixels + kScorePixels) / (1 + fits[k].miss / kScoreMiss)});
     for (int v = r.v0; v <= r.v1; ++v)

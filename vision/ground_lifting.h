@@ -12,13 +12,14 @@
 // of it and some as bright as the ground), and each region is taken for one
 // object standing on the ground, of one of CLEVR's two sizes (as wide as tall:
 // 0.7 or 1.4): an upright cylinder, a sphere, or a cube turned from the line of
-// sight in steps of 7.5 degrees (or a bowl, a hemisphere rim up as tall as half
-// its width, where its foot and sides are seen; its miss counts 2 more, as from
-// above it has nearly a sphere's outline), whichever silhouette, standing where, best
-// matches the region's top and bottom (the outlines' mean distance over the
-// middle columns, to a fraction of a pixel) and its widths and middles at four
-// heights (when a nearer object hides its foot, bordering more of its columns'
-// lowest pixels than the ground does, a bottom at least as low; when another
+// sight in steps of 7.5 degrees (or a bowl, a hemisphere rim up as tall as
+// half its width, where its foot and sides are seen; its miss counts 2 more,
+// as from above it has nearly a sphere's outline), whichever silhouette,
+// standing where, best matches the region's top and bottom (the outlines'
+// mean distance over the middle columns, to a fraction of a pixel) and its
+// widths and middles at four heights (when a nearer object hides its foot,
+// bordering more of its columns' lowest pixels than the ground does, a bottom
+// at least as low; when another
 // region borders a fifth of its rows' ends, so may hide a side, wider costs a
 // quarter of narrower, and a middle off towards such an end costs nothing; when
 // it borders them on one side only, feet are also tried below columns shifted
@@ -45,9 +46,9 @@
 // pixels whose depth is a guess: the objects' (the ground's is exact); in
 // `solids`, each object's whole shape, scored pixels / (pixels + 100) /
 // (1 + miss / 10) by its region's size and its fit's miss (image rows and
-// columns), which the fusion marks as its hidden inside
-// where the view saw none of it (also where a nearer object hides it), and
-// which a map of such views alone proposes as its objects.
+// columns), which the fusion marks as its hidden inside where the view saw
+// none of it (also where a nearer object hides it), and which a map of such
+// views alone proposes as its objects.
 // Deterministic; thread-safe.
 #pragma once
 

@@ -14,8 +14,9 @@
 // statistics, which their templates weigh too: sigmoid(<template, features>
 // + <unit template, units> + bias). All are trained together by logistic
 // regression on crops (AddViewExamples: true boxes, proposals, empty random
-// boxes): "object" tells objects from empty ones; each attribute word (colours, shapes, sizes, materials)
-// tells, among objects, those with it from the others, p(word | object). A
+// boxes): "object" tells objects from empty ones; each attribute word
+// (colours, shapes, sizes, materials) tells, among objects, those with it from
+// the others, p(word | object). A
 // noun phrase scores p(object) times the product of its words'
 // probabilities, so combinations never seen in training work.
 // Thread-safe for reads.
