@@ -400,6 +400,11 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
   };
   Tally kinds[2];
   int ambiguous = 0, unfitted = 0;  // answers withheld
+  // Why nothing fitted, the first of these that holds: no candidate on the
+  // target (IoU 0.5 in the space's own terms), D_A under the threshold
+  // there, the same two for the anchor, else D_S.
+  std::array<int, 5> why{};
+  const GroundingOptions thresholds;
   ELS_RETURN_IF_ERROR(FuseEachView(session, views, "ground --eval", args.Has("--rgb"), [&](const LoadedView& view, const FeatureMap& map) {
     std::vector<Box> candidates;
     if (gt_boxes) {
@@ -412,13 +417,45 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
       std::vector<Box> rects;
       StatusOr<Grounding> found =
           flat ? GroundInImage(tree, candidates, view.camera.camera, view.rgb, *what, *where, rects)
-               : Ground(tree, candidates, map, *what, *where, GroundingOptions{});
+               : Ground(tree, candidates, map, *what, *where, thresholds);
       ELS_RETURN_IF_ERROR(found.status());
       const Grounding& grounding = *found;
       Tally& t = kinds[refexp.relational];
       ++t.total;
-      if (grounding.ranked.empty() || grounding.ambiguous) {
-        ++(grounding.ambiguous ? ambiguous : unfitted);
+      if (grounding.ambiguous) {
+        ++ambiguous;
+        continue;
+      }
+      if (grounding.ranked.empty()) {
+        ++unfitted;
+        auto covering = [&](int object) {  // the candidate that overlaps a scene object most, at 0.5 or more, or -1
+          const Box& truth = view.scene.object(object).box;
+          int best = -1;
+          double most = 0.5;
+          for (size_t j = 0; j < candidates.size(); ++j) {
+            const double iou = flat ? Iou2d(rects[j], ImageRect(truth, view.camera.camera)) : Iou3d(candidates[j], truth);
+            if (iou >= most) best = static_cast<int>(j), most = iou;
+          }
+          return best;
+        };
+        auto phrase_score = [&](int tree_object, int j) {
+          const Eigen::VectorXf f = flat ? ImageCropFeatures(view.rgb, rects[j]) : CropFeatures(map, candidates[j]);
+          return what->Score(tree.objects[tree_object].attributes, f);
+        };
+        int cause = 0;
+        if (const int target = covering(refexp.target); target >= 0) {
+          ELS_ASSIGN_OR_RETURN(target_score, phrase_score(grounding.referent, target));
+          cause = 1;
+          if (target_score >= thresholds.min_unary) {
+            const int anchor = refexp.anchor >= 0 ? covering(refexp.anchor) : -1;
+            cause = 2;
+            if (anchor >= 0) {
+              ELS_ASSIGN_OR_RETURN(anchor_score, phrase_score(grounding.referent == 0 ? 1 : 0, anchor));
+              cause = anchor_score >= thresholds.min_unary ? 4 : 3;
+            }
+          }
+        }
+        ++why[static_cast<size_t>(cause)];
         continue;
       }
       ++t.answered;
@@ -445,6 +482,11 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
   }
   reply.Line(Format("  withheld   %d ambiguous, %d with nothing that fits", ambiguous, unfitted));
   reply.data()["withheld"] = {{"ambiguous", ambiguous}, {"nothing_fits", unfitted}};
+  reply.Line(Format("  why nothing fits (first that holds): no box on the target %d, its D_A < %.1f %d, no box on the anchor %d, "
+                    "its D_A < %.1f %d, D_S < %.1f %d",
+                    why[0], thresholds.min_unary, why[1], why[2], thresholds.min_unary, why[3], thresholds.min_pairwise, why[4]));
+  reply.data()["withheld"]["why"] = {{"target_unboxed", why[0]}, {"target_phrase", why[1]}, {"anchor_unboxed", why[2]},
+                                     {"anchor_phrase", why[3]}, {"relation", why[4]}};
   reply.Line(Format("referential detection in %s from %s, one %s each: %zu views of %s", space, from,
                     args.Has("--rgb") ? "RGB view lifted by the ground plane" : "RGB-D view", views.size(),
                     split.c_str()));

@@ -42,7 +42,7 @@ std::vector<Refexp> MakeRefexps(const Scene& scene, const std::vector<int>& visi
   std::vector<Refexp> refexps;
   for (int t : visible) {
     const Object& target = scene.object(t);
-    if (const int subset = Unique(scene, t)) refexps.push_back({Phrase(target, subset), t, false});
+    if (const int subset = Unique(scene, t)) refexps.push_back({Phrase(target, subset), t, false, -1});
     // A relational one: the target's shape (and colour) phrase, a visible
     // anchor that is described uniquely, a directional relation that only
     // the target, of those fitting the phrase, has to the anchor.
@@ -64,7 +64,7 @@ std::vector<Refexp> MakeRefexps(const Scene& scene, const std::vector<int>& visi
           if (holding != 1) continue;
           refexps.push_back({Phrase(target, head) + " " + std::string(RelationPhrase(relation)) + " " +
                                  Phrase(scene.object(a), anchor),
-                             t, true});
+                             t, true, a});
           done = true;
           break;
         }

@@ -18,6 +18,7 @@ struct Refexp {
   std::string text;
   int target = -1;      // scene object
   bool relational = false;
+  int anchor = -1;      // a relational one's anchor (scene object)
 };
 
 std::vector<Refexp> MakeRefexps(const Scene& scene, const std::vector<int>& visible);

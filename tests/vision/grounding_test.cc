@@ -227,7 +227,7 @@ TEST(GroundInImageTest, FindsTheRedCubeInTheImage) {
 }
 
 // Each made-up referring expression parses, and by the relation rule only
-// its target fits it.
+// its target fits it; a relational one's anchor is the object it names.
 TEST(RefexpsTest, EachNamesExactlyItsTarget) {
   int relational = 0, total = 0;
   for (uint64_t seed = 0; seed < 10; ++seed) {
@@ -255,6 +255,15 @@ TEST(RefexpsTest, EachNamesExactlyItsTarget) {
       }
       EXPECT_EQ(matching, 1) << r.text;
       EXPECT_EQ(found, r.target) << r.text;
+      // A relational one names its anchor: the one object its second phrase fits.
+      EXPECT_EQ(r.anchor >= 0, r.relational) << r.text;
+      if (r.relational) {
+        int anchors = 0;
+        for (size_t j = 0; j < scene.size(); ++j) anchors += fits(1, scene.object(j));
+        EXPECT_EQ(anchors, 1) << r.text;
+        EXPECT_TRUE(fits(1, scene.object(r.anchor))) << r.text;
+        EXPECT_TRUE(Holds(tree.relations[0].name, scene.object(r.target), scene.object(r.anchor))) << r.text;
+      }
       relational += r.relational;
       ++total;
     }
