@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 
 namespace els {
@@ -185,7 +186,14 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
           if (!seen) inside_[Index(x, y, z)] = static_cast<uint16_t>(inside_[Index(x, y, z)] + 1);
         }
   }
-  if (solids != nullptr) solids_.insert(solids_.end(), solids->begin(), solids->end()), ++shaped_views_;
+  if (solids != nullptr) {
+    const Eigen::Vector2d lo = grid_.min_corner.head<2>(), hi = lo + grid_.voxel_m * Eigen::Vector2d(grid_.nx, grid_.ny);
+    std::copy_if(solids->begin(), solids->end(), std::back_inserter(solids_), [&](const Solid& s) {
+      const Eigen::Vector2d c = s.box.center.head<2>();
+      return (c.array() >= lo.array()).all() && (c.array() < hi.array()).all();
+    });
+    ++shaped_views_;
+  }
   ++views_;
   measured_views_ += guessed == nullptr;
   return Status::Ok();

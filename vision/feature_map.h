@@ -69,7 +69,8 @@ class FeatureMap {
   /// Voxels of one of `solids` (if given: the shapes its guesses came from)
   /// that the view did not see (behind its surfaces, outside the image, or
   /// where it has no depth) count as that shape's hidden inside (`inside`),
-  /// and the map keeps the solids (`solids`).
+  /// and the map keeps the solids whose centres lie over its grid (`solids`;
+  /// one off it was fitted to something outside the workspace).
   Status Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, const ImageMask* guessed = nullptr,
               const std::vector<Solid>* solids = nullptr);
 

@@ -244,6 +244,25 @@ TEST(ProposalsTest, ALiftedMapsProposalsAreItsShapes) {
   }));
 }
 
+// A shape fitted off the map's grid (to something outside the workspace)
+// is not kept, so it is not proposed.
+TEST(ProposalsTest, ALiftedShapeOffTheGridIsNotKept) {
+  const Scene scene = Generated(4, 101);
+  const Frame frame = View(scene, 30, 40);
+  ImageMask guessed;
+  std::vector<Solid> solids;
+  const ImageDepth depth = DepthFromGround(frame.rgb, frame.camera, &guessed, &solids);
+  ASSERT_FALSE(solids.empty());
+  Solid off = solids[0];
+  off.box.center.y() = 13.8;  // the grid ends at y = 4
+  off.score = 1;              // better than any fitted shape
+  solids.push_back(off);
+  FeatureMap map;
+  ASSERT_TRUE(map.Fuse(frame.rgb, depth, frame.camera, &guessed, &solids).ok());
+  EXPECT_EQ(map.solids().size(), solids.size() - 1);
+  for (const Proposal& p : ProposeBoxes(map)) EXPECT_FALSE(p.box == off.box);
+}
+
 // A bowl's rim in two arcs (the near one pinched where something in front
 // hid it, the far one thin) is joined into one component as wide as a bowl.
 // Eroded, the near arc parts in two and the far one vanishes: the parting
