@@ -532,6 +532,25 @@ TEST(GroundLiftingTest, ShadingTellsACylinderFromASquareCube) {
   }
 }
 
+// From higher up the top face's outline tells a cube from a cylinder, and
+// shading does not decide: a bevelled cube's rounded edges shade like a
+// cylinder's side (from 40 degrees it was lifted as a cylinder when shading
+// decided at every elevation).
+TEST(GroundLiftingTest, ABevelledCubeSeenFromAboveIsACube) {
+  const Scene scene = AsSmallAsInClevr(MakeObject(Shape::kCube, Color::kGreen, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0.3), Color::kRed);
+  RenderStyle style;
+  style.cube_bevel = kMaxCubeBevel;
+  TheRenderer().SetStyle(style);
+  const Frame frame = View(scene, 200, 40);
+  TheRenderer().SetStyle(RenderStyle{});
+  FeatureMap map;
+  ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+  const auto cube = std::find_if(map.solids().begin(), map.solids().end(),
+                                 [&](const Solid& s) { return Iou3d(s.box, scene.object(0).box) > 0.5; });
+  ASSERT_NE(cube, map.solids().end());
+  EXPECT_EQ(cube->shape, Shape::kCube);
+}
+
 // With light falling off across the ground, a gray cylinder's lit top has
 // the gray that the ground has elsewhere in its row, so the top is taken for
 // ground at first; no gentle step joins it to the rest of the ground, and
