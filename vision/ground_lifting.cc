@@ -43,7 +43,7 @@ constexpr int kCoverSlack = 3;              // pixels a cover may reach past its
 constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and joins tried, at most
 constexpr double kBowlCost = 2;             // added to a bowl's fit miss (from above its outline is nearly a sphere's)
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
-constexpr double kMaxShadingSight = 30;      // degrees below the horizon the region is seen from, at most, for shading to decide
+constexpr double kMaxShadingSight = 30;     // degrees below the horizon the region is seen from, at most, for shading to decide
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
 constexpr int kFootColumns = 3;             // columns a foot is tried below when one side may be hidden
 constexpr int kOutlineColumns = 8;          // of the middle half, about, whose outline places the top and foot
@@ -644,7 +644,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     // A cube and a cylinder whose silhouettes fit about as well: shading
     // decides, where the view is low (from higher up their tops' outlines
-    // tell them apart, and light falling off across a cube's face looks round).
+    // tell them apart, and a bevelled cube's rounded edges shade round).
     const Eigen::Vector3d middle = ray(0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1));
     const bool low = -middle.z() < std::sin(kMaxShadingSight * std::numbers::pi / 180) * middle.norm();
     if (low && flat_top(best.kind) && cylinder.miss < limit && cube.miss < limit &&
