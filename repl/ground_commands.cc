@@ -426,43 +426,40 @@ Status EvaluateGrounding(Session& session, const Args& args, const std::string& 
         ++ambiguous;
         continue;
       }
+      // A candidate's overlap with a scene object, in the space's own terms.
+      auto overlap = [&](size_t j, int object) {
+        const Box& truth = view.scene.object(object).box;
+        return flat ? Iou2d(rects[j], ImageRect(truth, view.camera.camera)) : Iou3d(candidates[j], truth);
+      };
       if (grounding.ranked.empty()) {
         ++unfitted;
         auto covering = [&](int object) {  // the candidate that overlaps a scene object most, at 0.5 or more, or -1
-          const Box& truth = view.scene.object(object).box;
           int best = -1;
           double most = 0.5;
-          for (size_t j = 0; j < candidates.size(); ++j) {
-            const double iou = flat ? Iou2d(rects[j], ImageRect(truth, view.camera.camera)) : Iou3d(candidates[j], truth);
-            if (iou >= most) best = static_cast<int>(j), most = iou;
-          }
+          for (size_t j = 0; j < candidates.size(); ++j)
+            if (const double iou = overlap(j, object); iou >= most) best = static_cast<int>(j), most = iou;
           return best;
         };
         auto phrase_score = [&](int tree_object, int j) {
           const Eigen::VectorXf f = flat ? ImageCropFeatures(view.rgb, rects[j]) : CropFeatures(map, candidates[j]);
           return what->Score(tree.objects[tree_object].attributes, f);
         };
-        int cause = 0;
-        if (const int target = covering(refexp.target); target >= 0) {
+        auto cause = [&]() -> StatusOr<int> {  // an index into `why`
+          const int target = covering(refexp.target);
+          if (target < 0) return 0;
           ELS_ASSIGN_OR_RETURN(target_score, phrase_score(grounding.referent, target));
-          cause = 1;
-          if (target_score >= thresholds.min_unary) {
-            const int anchor = refexp.anchor >= 0 ? covering(refexp.anchor) : -1;
-            cause = 2;
-            if (anchor >= 0) {
-              ELS_ASSIGN_OR_RETURN(anchor_score, phrase_score(grounding.referent == 0 ? 1 : 0, anchor));
-              cause = anchor_score >= thresholds.min_unary ? 4 : 3;
-            }
-          }
-        }
-        ++why[static_cast<size_t>(cause)];
+          if (target_score < thresholds.min_unary) return 1;
+          const int anchor = refexp.anchor >= 0 ? covering(refexp.anchor) : -1;
+          if (anchor < 0) return 2;
+          ELS_ASSIGN_OR_RETURN(anchor_score, phrase_score(grounding.referent == 0 ? 1 : 0, anchor));
+          return anchor_score < thresholds.min_unary ? 3 : 4;
+        };
+        ELS_ASSIGN_OR_RETURN(c, cause());
+        ++why[static_cast<size_t>(c)];
         continue;
       }
       ++t.answered;
-      const int chosen = grounding.ranked[0].boxes[grounding.referent];
-      const Box& target = view.scene.object(refexp.target).box;
-      t.right += flat ? Iou2d(rects[chosen], ImageRect(target, view.camera.camera)) >= 0.5
-                      : Iou3d(candidates[chosen], target) >= 0.5;
+      t.right += overlap(static_cast<size_t>(grounding.ranked[0].boxes[grounding.referent]), refexp.target) >= 0.5;
     }
     return Status::Ok();
   }));

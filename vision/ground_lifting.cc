@@ -645,10 +645,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     // A cube and a cylinder whose silhouettes fit about as well: shading
     // decides, where the view is low (from higher up their tops' outlines
     // tell them apart, and a bevelled cube's rounded edges shade round).
-    const Eigen::Vector3d middle = ray(0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1));
-    const bool low = -middle.z() < std::sin(kMaxShadingSight * std::numbers::pi / 180) * middle.norm();
-    if (low && flat_top(best.kind) && cylinder.miss < limit && cube.miss < limit &&
-        std::abs(cylinder.miss - cube.miss) < kTieMargin) {
+    auto low = [&] {
+      const Eigen::Vector3d middle = ray(0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1));
+      return -middle.z() < std::sin(kMaxShadingSight * std::numbers::pi / 180) * middle.norm();
+    };
+    if (flat_top(best.kind) && cylinder.miss < limit && cube.miss < limit &&
+        std::abs(cylinder.miss - cube.miss) < kTieMargin && low()) {
       const int shading = shaded_round(k, r);
       if (shading >= 0) best = shading ? cylinder : cube;
     }

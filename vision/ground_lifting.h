@@ -19,13 +19,14 @@
 // mean distance over the middle columns, to a fraction of a pixel) and its
 // widths and middles at four heights (when a nearer object hides its foot,
 // bordering more of its columns' lowest pixels than the ground does, a bottom
-// at least as low; when another
-// region borders a fifth of its rows' ends, so may hide a side, wider costs a
-// quarter of narrower, and a middle off towards such an end costs nothing; when
-// it borders them on one side only, feet are also tried below columns shifted
-// towards that side, the middle half the region's height from its other end at
-// most). A
-// gray region brighter than the ground that fits badly may be the top of a gray
+// at least as low; when another region borders a fifth of its rows' ends, so
+// may hide a side, wider costs a quarter of narrower, and a middle off towards
+// such an end costs nothing; when it borders them on one side only, feet are
+// also tried below columns shifted towards that side, the middle half the
+// region's height from its other end at most); a cube and a cylinder that fit
+// within a pixel of each other, seen from under 30 degrees, are told apart by
+// the shading across the side (flat faces or a smooth curve). A gray region
+// brighter than the ground that fits badly may be the top of a gray
 // object whose side the ground grew over: if a shape fits it better where the
 // ground may hide its foot and sides, and the colour steps along its
 // silhouette's outline show an edge (or the region is that shape's whole top

@@ -44,7 +44,7 @@ inline constexpr int kCropCells = 8;
 inline constexpr int kCropSamples = 3;  // per cell and axis
 // The layout of crop features: occupied then seen-free per cell, colour
 // statistics (hue, saturation, value and the hue's harmonics first), size
-// (half-height, squared).
+// (the largest half-extent, squared).
 inline constexpr int kCropCellFeatures = 2 * kCropCells * kCropCells * kCropCells;
 inline constexpr int kCropColourFeatures = 16;
 inline constexpr int kCropHueFeatures = 10;

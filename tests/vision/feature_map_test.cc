@@ -537,7 +537,8 @@ TEST(GroundLiftingTest, ShadingTellsACylinderFromASquareCube) {
 // cylinder's side (from 40 degrees it was lifted as a cylinder when shading
 // decided at every elevation).
 TEST(GroundLiftingTest, ABevelledCubeSeenFromAboveIsACube) {
-  const Scene scene = AsSmallAsInClevr(MakeObject(Shape::kCube, Color::kGreen, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0.3), Color::kRed);
+  const Scene scene =
+      AsSmallAsInClevr(MakeObject(Shape::kCube, Color::kGreen, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0.3), Color::kRed);
   RenderStyle style;
   style.cube_bevel = kMaxCubeBevel;
   TheRenderer().SetStyle(style);
