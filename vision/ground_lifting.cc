@@ -572,10 +572,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
     const double hidden_rows = kHiddenSide * (r.v1 - r.v0 + 1);
     const bool side_hidden = side_blocked > hidden_rows;
+    const bool first_side = firsts > hidden_rows, last_side = lasts > hidden_rows;
     // When one side only may be hidden, the middle may lie behind it: feet
     // are also tried below columns towards it, as far as half the region's
     // height (about a shape's width) from its other end.
-    const int toward = lasts > hidden_rows && firsts <= hidden_rows ? 1 : firsts > hidden_rows && lasts <= hidden_rows ? -1 : 0;
+    const int toward = last_side && !first_side ? 1 : first_side && !last_side ? -1 : 0;
     const double reach = toward != 0 ? std::max(0.0, 0.5 * (r.v1 - r.v0 + 1) - 0.5 * (r.u1 - r.u0 + 1)) : 0;
     const int columns = reach >= 1 ? kFootColumns : 1;
     const bool bowls = foot_seen && !side_hidden;  // a bowl is fitted only where its outline is seen whole
@@ -630,7 +631,14 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
               const size_t row = static_cast<size_t>(r.v0 + static_cast<int>(f * (r.v1 - r.v0)));
               const auto [lo, hi] = SpanAt(hull, 1, row + 0.5);
               const double excess = (hi > lo ? hi - lo : 0) - row_width[row];
-              miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
+              if (toward != 0 && hi > lo && row_width[row] > 0) {  // past a seen end costs as narrower does
+                const double past_first = std::max(0.0, row_first[row] - lo), past_last = std::max(0.0, hi - (row_last[row] + 1));
+                miss += kWidthWeight * (std::max(0.0, -excess) +
+                                        (first_side || first_hidden[row] ? kHiddenExcess : 1) * past_first +
+                                        (last_side || last_hidden[row] ? kHiddenExcess : 1) * past_last);
+              } else {
+                miss += kWidthWeight * (excess > 0 && side_hidden ? kHiddenExcess * excess : std::abs(excess));
+              }
               if (row_width[row] == 0 || !(hi > lo)) continue;
               const double shift = 0.5 * (lo + hi) - 0.5 * (row_first[row] + row_last[row] + 1);
               if (!(shift < 0 ? first_hidden[row] : last_hidden[row])) miss += kShiftWeight * std::abs(shift);

@@ -21,9 +21,10 @@
 // bordering more of its columns' lowest pixels than the ground does, a bottom
 // at least as low; when another region borders a fifth of its rows' ends, so
 // may hide a side, wider costs a quarter of narrower, and a middle off towards
-// such an end costs nothing; when it borders them on one side only, feet are
-// also tried below columns shifted towards that side, the middle half the
-// region's height from its other end at most); a cube and a cylinder that fit
+// such an end costs nothing; when it borders them on one side only, reaching
+// past the other end, where the ground is seen, costs as narrower does, and
+// feet are also tried below columns shifted towards that side, the middle half
+// the region's height from its other end at most); a cube and a cylinder that fit
 // within a pixel of each other, seen from under 30 degrees, are told apart by
 // the shading across the side (flat faces or a smooth curve). A gray region
 // brighter than the ground that fits badly may be the top of a gray

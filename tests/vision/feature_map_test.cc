@@ -416,6 +416,25 @@ TEST(GroundLiftingTest, AnObjectHiddenOnOneSideHasItsMiddleBehindIt) {
         << "the red cube at x " << x;
 }
 
+
+// A small object mostly behind a large cylinder, seen from 12 degrees, shows a
+// sliver whose far end is its own outline: a silhouette may reach past the
+// end the cylinder hides, not past that one, so it stands behind the cylinder
+// (best IoU 0.29-0.42 when reaching past either end cost a quarter alike).
+TEST(GroundLiftingTest, ASliverBesideANearerObjectReachesOnlyBehindIt) {
+  for (Shape shape : {Shape::kCube, Shape::kCylinder})
+    for (double x : {0.6, -0.6}) {
+      Scene scene;
+      scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
+      scene.Add(MakeObject(shape, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 1.0, 0.3));
+      // Two far spheres frame the view as a whole scene's would (the sliver some 100 pixels).
+      for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
+      const Frame frame = View(scene, 0, 12);
+      FeatureMap map;
+      ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+      EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(1)), 0.5) << scene.object(1).Description();
+    }
+}
 // Two objects of one colour, one partly behind the other, make one region
 // of the image; the nearer one's silhouette peels the farther one off it.
 TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
