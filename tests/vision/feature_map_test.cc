@@ -416,7 +416,6 @@ TEST(GroundLiftingTest, AnObjectHiddenOnOneSideHasItsMiddleBehindIt) {
         << "the red cube at x " << x;
 }
 
-
 // A small object mostly behind a large cylinder, seen from 12 degrees, shows a
 // sliver whose far end is its own outline: a silhouette may reach past the
 // end the cylinder hides, not past that one, so it stands behind the cylinder
@@ -435,6 +434,7 @@ TEST(GroundLiftingTest, ASliverBesideANearerObjectReachesOnlyBehindIt) {
       EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(1)), 0.5) << scene.object(1).Description();
     }
 }
+
 // Two objects of one colour, one partly behind the other, make one region
 // of the image; the nearer one's silhouette peels the farther one off it.
 TEST(GroundLiftingTest, ObjectsOfOneColourOneBehindTheOtherAreTwo) {
