@@ -53,9 +53,10 @@ Status LoadRgb(Session& session, const Args& args, Reply& reply) {
   size_t lifted = 0;
   for (float d : depth.pixels) lifted += d > 0;
   const FeatureMap::Counts counts = map.Count();
-  reply.Line(Format("lifted %s (%dx%d) by the ground plane: %.0f%% of its pixels got a depth; the map has %s, %zu voxels "
-                    "occupied, %zu seen free",
-                    rgb_path.c_str(), rgb.width, rgb.height, 100.0 * lifted / depth.pixels.size(),
+  const std::string at = depth.width == rgb.width ? "" : Format(", at %dx%d", depth.width, depth.height);
+  reply.Line(Format("lifted %s (%dx%d%s) by the ground plane: %.0f%% of its pixels got a depth; the map has %s, %zu "
+                    "voxels occupied, %zu seen free",
+                    rgb_path.c_str(), rgb.width, rgb.height, at.c_str(), 100.0 * lifted / depth.pixels.size(),
                     Count(map.views(), "view").c_str(), counts.occupied, counts.free));
   reply.data()["views"] = map.views();
   reply.data()["occupied"] = counts.occupied;

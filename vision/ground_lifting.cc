@@ -54,6 +54,7 @@ constexpr double kTopShare = 0.85;          // of a top face and of the region, 
 constexpr int kEdgeReach = 3;               // pixels either way of that outline where its step is looked for
 constexpr double kScoreMiss = 10;           // fit miss (rows and columns) that halves a solid's score
 constexpr double kScorePixels = 100;        // region pixels that halve it likewise (small regions are often not objects)
+constexpr int kMaxLiftWidth = 480;          // pixels; a wider image is subsampled by a whole factor first
 constexpr double kMinShading = 5;           // brightness spread (0..765) across a side below which shading tells nothing
 
 int Find(std::vector<int>& parent, int i) {
@@ -1112,6 +1113,17 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
 }
 
 StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera) {
+  const int factor = (rgb.width + kMaxLiftWidth - 1) / kMaxLiftWidth;
+  if (factor > 1) {  // pixel (u, v) is the one nearest the middle of the block from (factor u, factor v)
+    ImageRgb8 small(rgb.width / factor, rgb.height / factor, 3);
+    for (int v = 0; v < small.height; ++v)
+      for (int u = 0; u < small.width; ++u)
+        for (int c = 0; c < 3; ++c) small.at(u, v, c) = rgb.at(factor * u + factor / 2, factor * v + factor / 2, c);
+    Camera scaled = camera;
+    scaled.width = small.width, scaled.height = small.height;
+    scaled.fx /= factor, scaled.fy /= factor, scaled.cx /= factor, scaled.cy /= factor;
+    return FuseFromGround(map, small, scaled);
+  }
   ImageMask guessed;
   std::vector<Solid> solids;
   ImageDepth depth = DepthFromGround(rgb, camera, &guessed, &solids);

@@ -65,7 +65,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
                            std::vector<Solid>* solids = nullptr);
 
 /// DepthFromGround fused into `map`, the object pixels as guesses, the
-/// shapes whole ("load rgb"); returns the lifted depth.
+/// shapes whole ("load rgb"); returns the lifted depth. An image wider than
+/// 480 pixels is first subsampled by the smallest whole factor that makes it
+/// so (the pixel nearest each block's middle; the rules' pixel constants were
+/// set on 320x240 images, CLEVR's own are 480x320), and the depth returned is
+/// the subsampled image's.
 StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const Camera& camera);
 
 }  // namespace els

@@ -87,17 +87,17 @@ void BM_EncodePng256(benchmark::State& state) {
 BENCHMARK(BM_EncodePng256)->Unit(benchmark::kMillisecond);
 
 // The six objects seen from (30, 40) at 320x240.
-Frame SixObjectsView320() {
+Frame SixObjectsView(int width = 320, int height = 240) {
   std::unique_ptr<Renderer> renderer = CreateRenderer().value();
   Frame frame;
-  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+  (void)renderer->Render(SixObjects(), CameraForView({30, 40}, Eigen::Vector3d::Zero(), 12, width, height), frame);
   return frame;
 }
 
 // "load rgbd" without the file reading: fusing one 320x240 RGB-D view into
 // the 160x160x40 feature map, and proposing boxes from it.
 void BM_FuseRgbd320(benchmark::State& state) {
-  const Frame frame = SixObjectsView320();
+  const Frame frame = SixObjectsView();
   FeatureMap map;
   for (auto _ : state) {
     map.Clear();
@@ -109,7 +109,7 @@ BENCHMARK(BM_FuseRgbd320)->Unit(benchmark::kMillisecond);
 // "load rgb" without the file reading: lifting one 320x240 colour image by
 // the ground plane (regions, shape fits), then fusing it.
 void BM_LiftRgb320(benchmark::State& state) {
-  const Frame frame = SixObjectsView320();
+  const Frame frame = SixObjectsView();
   FeatureMap map;
   for (auto _ : state) {
     map.Clear();
@@ -118,10 +118,21 @@ void BM_LiftRgb320(benchmark::State& state) {
 }
 BENCHMARK(BM_LiftRgb320)->Unit(benchmark::kMillisecond);
 
+// The same view at 1920x1440, which is subsampled to 480x360 first.
+void BM_LiftRgb1920(benchmark::State& state) {
+  const Frame frame = SixObjectsView(1920, 1440);
+  FeatureMap map;
+  for (auto _ : state) {
+    map.Clear();
+    benchmark::DoNotOptimize(FuseFromGround(map, frame.rgb, frame.camera));
+  }
+}
+BENCHMARK(BM_LiftRgb1920)->Unit(benchmark::kMillisecond);
+
 // The worst kind of image for the lifting: 8x8 blocks of random colours (a
 // thousand regions, none like the ground), 320x240.
 void BM_LiftRgb320Blocks(benchmark::State& state) {
-  Frame frame = SixObjectsView320();
+  Frame frame = SixObjectsView();
   Rng rng(5);
   for (int v = 0; v < frame.rgb.height; v += 8)
     for (int u = 0; u < frame.rgb.width; u += 8) {
@@ -136,7 +147,7 @@ void BM_LiftRgb320Blocks(benchmark::State& state) {
 BENCHMARK(BM_LiftRgb320Blocks)->Unit(benchmark::kMillisecond);
 
 void BM_Propose(benchmark::State& state) {
-  const Frame frame = SixObjectsView320();
+  const Frame frame = SixObjectsView();
   FeatureMap map;
   (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
   for (auto _ : state) benchmark::DoNotOptimize(ProposeBoxes(map));

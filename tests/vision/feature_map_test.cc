@@ -355,6 +355,28 @@ TEST(GroundLiftingTest, MostObjectsOfGeneratedScenesAreFoundAtAGrazingView) {
   EXPECT_GE(found, 56) << "of " << objects;
 }
 
+// An image wider than 480 pixels is subsampled before it is lifted: a 960x720
+// render is lifted at 480x360, and its objects are still found (66 of 72, as
+// many as when it was lifted whole).
+TEST(GroundLiftingTest, AWideImageIsSubsampledBeforeLifting) {
+  int objects = 0, found = 0;
+  for (uint64_t seed = 0; seed < 12; ++seed) {
+    const Scene scene = Generated(6, 300 + seed);
+    const Frame frame = View(scene, 30.0 * seed, 20, 960, 720);
+    FeatureMap map;
+    const StatusOr<ImageDepth> depth = FuseFromGround(map, frame.rgb, frame.camera);
+    ASSERT_TRUE(depth.ok());
+    EXPECT_EQ(depth->width, 480);
+    EXPECT_EQ(depth->height, 360);
+    const std::vector<Proposal> proposals = ProposeBoxes(map);
+    for (const Object& o : scene.objects()) {
+      ++objects;
+      found += BestIou(proposals, o) >= 0.5;
+    }
+  }
+  EXPECT_GE(found, 63) << "of " << objects;
+}
+
 // A large blue cylinder and `behind` at (x, y), both seen from azimuth 0,
 // elevation 30 and lifted from colour alone: the best 3D IoU of a proposal
 // with each of the two.
