@@ -334,47 +334,45 @@ TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
   }
 }
 
+// Twelve generated scenes of six objects (72 in all), each seen from its own
+// azimuth at `elevation`, width x height, and lifted from colour: how many of
+// the objects a proposal covers at IoU 0.5; `lifted` gets each view's lifted
+// depth size.
+int FoundInLiftedViews(double elevation, int width = 320, int height = 240,
+                       std::vector<std::array<int, 2>>* lifted = nullptr) {
+  int found = 0;
+  for (uint64_t seed = 0; seed < 12; ++seed) {
+    const Scene scene = Generated(6, 300 + seed);
+    const Frame frame = View(scene, 30.0 * seed, elevation, width, height);
+    FeatureMap map;
+    const StatusOr<ImageDepth> depth = FuseFromGround(map, frame.rgb, frame.camera);
+    EXPECT_TRUE(depth.ok());
+    if (!depth.ok()) continue;
+    if (lifted != nullptr) lifted->push_back({depth->width, depth->height});
+    const std::vector<Proposal> proposals = ProposeBoxes(map);
+    for (const Object& o : scene.objects()) found += BestIou(proposals, o) >= 0.5;
+  }
+  return found;
+}
+
 // Seen at a grazing 12 degrees, a pixel of an object's top or foot is some
 // 0.2 m of depth: the fit reads both from the mean of the outline over the
 // middle columns, to a fraction of a pixel. (From the top and bottom rows
 // alone, 53 of these 72 objects were found.)
 TEST(GroundLiftingTest, MostObjectsOfGeneratedScenesAreFoundAtAGrazingView) {
-  int objects = 0, found = 0;
-  for (uint64_t seed = 0; seed < 12; ++seed) {
-    const Scene scene = Generated(6, 300 + seed);
-    const Frame frame = View(scene, 30.0 * seed, 12);
-    FeatureMap map;
-    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
-    const std::vector<Proposal> proposals = ProposeBoxes(map);
-    for (const Object& o : scene.objects()) {
-      ++objects;
-      found += BestIou(proposals, o) >= 0.5;
-    }
-  }
-  std::printf("found %d of %d objects\n", found, objects);
-  EXPECT_GE(found, 56) << "of " << objects;
+  const int found = FoundInLiftedViews(12);
+  std::printf("found %d of 72 objects\n", found);
+  EXPECT_GE(found, 56) << "of 72";
 }
 
 // An image wider than 480 pixels is subsampled before it is lifted: a 960x720
 // render is lifted at 480x360, and its objects are still found (66 of 72, as
 // many as when it was lifted whole).
 TEST(GroundLiftingTest, AWideImageIsSubsampledBeforeLifting) {
-  int objects = 0, found = 0;
-  for (uint64_t seed = 0; seed < 12; ++seed) {
-    const Scene scene = Generated(6, 300 + seed);
-    const Frame frame = View(scene, 30.0 * seed, 20, 960, 720);
-    FeatureMap map;
-    const StatusOr<ImageDepth> depth = FuseFromGround(map, frame.rgb, frame.camera);
-    ASSERT_TRUE(depth.ok());
-    EXPECT_EQ(depth->width, 480);
-    EXPECT_EQ(depth->height, 360);
-    const std::vector<Proposal> proposals = ProposeBoxes(map);
-    for (const Object& o : scene.objects()) {
-      ++objects;
-      found += BestIou(proposals, o) >= 0.5;
-    }
-  }
-  EXPECT_GE(found, 63) << "of " << objects;
+  std::vector<std::array<int, 2>> lifted;
+  EXPECT_GE(FoundInLiftedViews(20, 960, 720, &lifted), 63) << "of 72";
+  ASSERT_EQ(lifted.size(), 12u);
+  for (const auto& size : lifted) EXPECT_EQ(size, (std::array<int, 2>{480, 360}));
 }
 
 // A large blue cylinder and `behind` at (x, y), both seen from azimuth 0,
