@@ -41,7 +41,7 @@ constexpr double kPeelShare = 0.5;          // of the whole's miss the part a si
 constexpr int kCoverMargin = 2;             // pixels around a cover that are its (its rim)
 constexpr int kCoverSlack = 3;              // pixels a cover may reach past its region's top, left and right
 constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and joins tried, at most
-constexpr double kBowlCost = 2;             // added to a bowl's fit miss (from above its outline is nearly a sphere's)
+constexpr double kBowlCost = 1.5;           // added to a bowl's fit miss (from above its outline is nearly a sphere's)
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
 constexpr double kMaxShadingSight = 30;     // degrees below the horizon the region is seen from, at most, for shading to decide
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
@@ -580,9 +580,17 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     const int toward = last_side && !first_side ? 1 : first_side && !last_side ? -1 : 0;
     const double reach = toward != 0 ? std::max(0.0, 0.5 * (r.v1 - r.v0 + 1) - 0.5 * (r.u1 - r.u0 + 1)) : 0;
     const int columns = reach >= 1 ? kFootColumns : 1;
-    const bool bowls = foot_seen && !side_hidden;  // a bowl is fitted only where its outline is seen whole
-    for (int c = 0; c < columns; ++c) {
-      const double mid_u = 0.5 * (r.u0 + r.u1) + (columns > 1 ? toward * reach * c / (columns - 1) : 0);
+    // A bowl is fitted where its foot is seen and its outline is, but for one side.
+    const bool bowls = foot_seen && (!side_hidden || toward != 0);
+    // A bowl is twice as wide as it is tall: its feet are tried further on, as far
+    // as the region's height from its other end (bowl_columns more, bowls only).
+    const double bowl_reach = toward != 0 ? std::max(0.0, (r.v1 - r.v0 + 1) - 0.5 * (r.u1 - r.u0 + 1)) : 0;
+    const int bowl_columns = bowls && bowl_reach - reach >= 1 ? kFootColumns - 1 : 0;
+    for (int c = 0; c < columns + bowl_columns; ++c) {
+      const bool bowl_only = c >= columns;
+      const double mid_u = 0.5 * (r.u0 + r.u1) +
+                           toward * (bowl_only ? reach + (bowl_reach - reach) * (c - columns + 1) / bowl_columns
+                                     : columns > 1 ? reach * c / (columns - 1) : 0);
       for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below column mid_u
         // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
         if (foot_seen && v - r.v1 > best.miss + kTieMargin) break;
@@ -601,7 +609,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           }
         for (int kind = kCylinder; kind < kKinds; ++kind)
           for (size_t i = 0; i < std::size(kSizes); ++i) {
-            if (too_high[kind == kBowl][i] || (kind == kBowl && !bowls)) continue;
+            if (too_high[kind == kBowl][i] || (kind == kBowl ? !bowls : bowl_only)) continue;
             const double size = kSizes[i];
             const Extent e = silhouette(kind, foot, size);
             highest = std::min(highest, e.top);

@@ -836,5 +836,24 @@ TEST(GroundLiftingTest, ABowlInTheOpenIsLiftedAsABowl) {
   }
 }
 
+// A large bowl behind a large cylinder, which hides a third to a half of it,
+// seen from low: it is still lifted as a bowl, its middle behind the
+// cylinder. (A bowl was once fitted only where both sides were seen: a small
+// cube, best IoU 0.25; with its feet tried only as far behind as a shape as
+// wide as it is tall needs, 0.25 at x 1.1 from 12 degrees.)
+TEST(GroundLiftingTest, ABowlANearerObjectHidesAtOneSideIsLiftedAsABowl) {
+  for (double elevation : {12.0, 20.0})
+    for (double x : {1.3, -1.3, 1.1, -1.1}) {
+      Scene scene;
+      scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
+      scene.Add(MakeObject(Shape::kBowl, Color::kRed, SizeClass::kLarge, Material::kRubber, x, 1.0, 0.3));
+      for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
+      const Frame frame = View(scene, 0, elevation);
+      FeatureMap map;
+      ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+      EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(1)), 0.6) << "from elevation " << elevation << ", at x " << x;
+    }
+}
+
 }  // namespace
 }  // namespace els
