@@ -836,11 +836,11 @@ TEST(GroundLiftingTest, ABowlInTheOpenIsLiftedAsABowl) {
   }
 }
 
-// A large bowl behind a large cylinder, which hides a third to a half of it,
-// seen from low: it is still lifted as a bowl, its middle behind the
-// cylinder. (A bowl was once fitted only where both sides were seen: a small
-// cube, best IoU 0.25; with its feet tried only as far behind as a shape as
-// wide as it is tall needs, 0.25 at x 1.1 from 12 degrees.)
+// A large bowl behind a large cylinder, which hides 7% or 22% of its pixels,
+// seen from low: it is still lifted as a bowl, its middle nearer the cylinder
+// than the region's. (A bowl was once fitted only where both sides were seen:
+// a small cube, best IoU 0.25; with its feet tried only as far behind as a
+// shape as wide as it is tall needs, 0.25 at x 1.1 from 12 degrees.)
 TEST(GroundLiftingTest, ABowlANearerObjectHidesAtOneSideIsLiftedAsABowl) {
   for (double elevation : {12.0, 20.0})
     for (double x : {1.3, -1.3, 1.1, -1.1}) {
