@@ -13,8 +13,9 @@
 // object standing on the ground, of one of CLEVR's two sizes (as wide as tall:
 // 0.7 or 1.4): an upright cylinder, a sphere, or a cube turned from the line of
 // sight in steps of 7.5 degrees (or a bowl, a hemisphere rim up as tall as
-// half its width, where its foot and sides are seen; its miss counts 2 more,
-// as from above it has nearly a sphere's outline), whichever silhouette,
+// half its width, where its foot and one side at least are seen, its feet
+// tried as far behind a hidden side as its width needs; its miss counts 1.5
+// more, as from above it has nearly a sphere's outline), whichever silhouette,
 // standing where, best matches the region's top and bottom (the outlines'
 // mean distance over the middle columns, to a fraction of a pixel) and its
 // widths and middles at four heights (when a nearer object hides its foot,

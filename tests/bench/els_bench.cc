@@ -86,7 +86,7 @@ void BM_EncodePng256(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodePng256)->Unit(benchmark::kMillisecond);
 
-// The six objects seen from (30, 40) at 320x240.
+// The six objects seen from (30, 40), width x height.
 Frame SixObjectsView(int width = 320, int height = 240) {
   std::unique_ptr<Renderer> renderer = CreateRenderer().value();
   Frame frame;

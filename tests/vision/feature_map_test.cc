@@ -375,14 +375,17 @@ TEST(GroundLiftingTest, AWideImageIsSubsampledBeforeLifting) {
   for (const auto& size : lifted) EXPECT_EQ(size, (std::array<int, 2>{480, 360}));
 }
 
-// A large blue cylinder and `behind` at (x, y), both seen from azimuth 0,
-// elevation 30 and lifted from colour alone: the best 3D IoU of a proposal
-// with each of the two.
-std::array<double, 2> LiftBehindACylinder(const Object& behind) {
+// A large blue cylinder and `behind` at (x, y), both seen from azimuth 0 and
+// `elevation` and lifted from colour alone: the best 3D IoU of a proposal
+// with each of the two. `framed`: two far spheres frame the view as a whole
+// scene's would (so the two are some 100 pixels wide, not the whole image).
+std::array<double, 2> LiftBehindACylinder(const Object& behind, double elevation = 30, bool framed = false) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
   scene.Add(behind);
-  const Frame frame = View(scene, 0, 30);
+  if (framed)
+    for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
+  const Frame frame = View(scene, 0, elevation);
   FeatureMap map;
   EXPECT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
   const std::vector<Proposal> proposals = ProposeBoxes(map);
@@ -443,15 +446,8 @@ TEST(GroundLiftingTest, AnObjectHiddenOnOneSideHasItsMiddleBehindIt) {
 TEST(GroundLiftingTest, ASliverBesideANearerObjectReachesOnlyBehindIt) {
   for (Shape shape : {Shape::kCube, Shape::kCylinder})
     for (double x : {0.6, -0.6}) {
-      Scene scene;
-      scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
-      scene.Add(MakeObject(shape, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 1.0, 0.3));
-      // Two far spheres frame the view as a whole scene's would (the sliver some 100 pixels).
-      for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
-      const Frame frame = View(scene, 0, 12);
-      FeatureMap map;
-      ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
-      EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(1)), 0.5) << scene.object(1).Description();
+      const Object behind = MakeObject(shape, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 1.0, 0.3);
+      EXPECT_GT(LiftBehindACylinder(behind, 12, true)[1], 0.5) << behind.Description();
     }
 }
 
@@ -844,14 +840,8 @@ TEST(GroundLiftingTest, ABowlInTheOpenIsLiftedAsABowl) {
 TEST(GroundLiftingTest, ABowlANearerObjectHidesAtOneSideIsLiftedAsABowl) {
   for (double elevation : {12.0, 20.0})
     for (double x : {1.3, -1.3, 1.1, -1.1}) {
-      Scene scene;
-      scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
-      scene.Add(MakeObject(Shape::kBowl, Color::kRed, SizeClass::kLarge, Material::kRubber, x, 1.0, 0.3));
-      for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
-      const Frame frame = View(scene, 0, elevation);
-      FeatureMap map;
-      ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
-      EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(1)), 0.6) << "from elevation " << elevation << ", at x " << x;
+      const Object bowl = MakeObject(Shape::kBowl, Color::kRed, SizeClass::kLarge, Material::kRubber, x, 1.0, 0.3);
+      EXPECT_GT(LiftBehindACylinder(bowl, elevation, true)[1], 0.6) << "from elevation " << elevation << ", at x " << x;
     }
 }
 
