@@ -257,6 +257,7 @@ Status EvaluateClevr(Session& session, const std::string& dir, bool from_rgb, Re
       const std::string base = dir + stem;
       ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
       ELS_ASSIGN_OR_RETURN(file, CameraFromJson(camera_text, base + "_camera.json"));
+      file.camera = FromBlenderPixels(file.camera);
       ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
       map.Clear();
       if (from_rgb) {

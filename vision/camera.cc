@@ -67,6 +67,11 @@ std::string CameraToJson(const Camera& camera, double depth_scale) {
   return j.dump(1) + "\n";
 }
 
+Camera FromBlenderPixels(Camera camera) {
+  camera.cx -= 0.5, camera.cy -= 0.5;
+  return camera;
+}
+
 StatusOr<CameraFile> CameraFromJson(std::string_view text, const std::string& source) {
   using json_reader::Node;
   ELS_ASSIGN_OR_RETURN(doc, json_reader::Parse(text, source));

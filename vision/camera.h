@@ -1,7 +1,8 @@
 // Camera: pinhole intrinsics and a pose in the world.
 //
 // Axes are OpenCV's: x right, y down, z forward (the optical axis). X_WC maps
-// camera coordinates to world coordinates. A view (azimuth, elevation) puts
+// camera coordinates to world coordinates. So is K: pixel (u, v)'s centre is
+// at (u, v), as the renderer draws it. A view (azimuth, elevation) puts
 // the camera on a sphere around a target: azimuth 0 is the reference viewer,
 // south of the target looking along +y; azimuth grows counter-clockwise seen
 // from above (90 looks along -x); elevation is the angle above the ground.
@@ -50,5 +51,10 @@ struct CameraFile {
 /// lengths, world_from_camera a rigid transform (rotation orthonormal to
 /// 1e-4, last row 0 0 0 1); errors name the file and the field.
 StatusOr<CameraFile> CameraFromJson(std::string_view text, const std::string& source);
+
+/// A camera whose K puts pixel (u, v)'s centre at (u + 0.5, v + 0.5), as
+/// Blender's does (CLEVR's files: their pixel_coords are K's projections
+/// rounded), made OpenCV's.
+Camera FromBlenderPixels(Camera camera);
 
 }  // namespace els

@@ -41,7 +41,7 @@ constexpr double kPeelShare = 0.5;          // of the whole's miss the part a si
 constexpr int kCoverMargin = 2;             // pixels around a cover that are its (its rim)
 constexpr int kCoverSlack = 3;              // pixels a cover may reach past its region's top, left and right
 constexpr size_t kMaxRegions = 32;          // regions fitted, cuts made, and joins tried, at most
-constexpr double kBowlCost = 1.5;           // added to a bowl's fit miss (from above its outline is nearly a sphere's)
+constexpr double kBowlCost = 1.25;          // added to a bowl's fit miss (from above its outline is nearly a sphere's)
 constexpr double kTieMargin = 1;            // fit misses this close between a cube and a cylinder: shading decides
 constexpr double kMaxShadingSight = 30;     // degrees below the horizon the region is seen from, at most, for shading to decide
 constexpr double kCurvedShare = 0.12;       // of a side's brightness variance two flat faces leave: a cylinder's
@@ -152,9 +152,12 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   if (solids != nullptr) solids->clear();
   const Eigen::Matrix3d R = camera.X_WC.linear();
   const Eigen::Vector3d origin = camera.X_WC.translation();
+  // Image coordinates here are edges': pixel (u, v) covers [u, u + 1) x [v, v + 1).
+  // K's are OpenCV's (a pixel's centre at its whole coordinates), so they are half a pixel less.
+  const double cu = camera.cx + 0.5, cv = camera.cy + 0.5;
   // The ray of pixel (u, v) in world axes, scaled to unit depth along the optical axis.
   auto ray = [&](double u, double v) {
-    return Eigen::Vector3d(R * Eigen::Vector3d((u + 0.5 - camera.cx) / camera.fx, (v + 0.5 - camera.cy) / camera.fy, 1));
+    return Eigen::Vector3d(R * Eigen::Vector3d((u + 0.5 - cu) / camera.fx, (v + 0.5 - cv) / camera.fy, 1));
   };
   auto index = [w](int u, int v) { return static_cast<size_t>(v) * w + u; };
   // Ground seeds: pixels near their row's median colour. The ground then
@@ -418,7 +421,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     auto add = [&](const Eigen::Vector3d& p) {
       const Eigen::Vector3d c = R.transpose() * (p - origin);
       if (c.z() <= 1e-9) return;
-      const double u = camera.fx * c.x() / c.z() + camera.cx, v = camera.fy * c.y() / c.z() + camera.cy;
+      const double u = camera.fx * c.x() / c.z() + cu, v = camera.fy * c.y() / c.z() + cv;
       projected.emplace_back(u, v);
       e.top = std::min(e.top, v);
       e.bottom = std::max(e.bottom, v);
@@ -462,7 +465,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // `foot` (-infinity behind the camera): its silhouette's top is no lower.
   auto top_centre_row = [&](const Eigen::Vector3d& foot, double size) {
     const Eigen::Vector3d top = R.transpose() * (foot + Eigen::Vector3d(0, 0, size) - origin);
-    return top.z() <= 1e-9 ? -std::numeric_limits<double>::infinity() : camera.fy * top.y() / top.z() + camera.cy;
+    return top.z() <= 1e-9 ? -std::numeric_limits<double>::infinity() : camera.fy * top.y() / top.z() + cv;
   };
   struct Fit {
     double miss = std::numeric_limits<double>::infinity();  // image rows and columns
@@ -593,7 +596,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
                                      : columns > 1 ? reach * c / (columns - 1) : 0);
       for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below column mid_u
         // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
-        if (foot_seen && v - r.v1 > best.miss + kTieMargin) break;
+        if (foot_seen && v + 0.5 - (r.v1 + 1) > best.miss + kTieMargin) break;
         const Eigen::Vector3d g = ray(mid_u, v);
         if (g.z() >= -1e-9) continue;
         const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
@@ -615,7 +618,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             highest = std::min(highest, e.top);
             // The top and bottom rows first (they only prune).
             const double top_row = std::abs(e.top - r.v0);
-            const double bottom_row = foot_seen ? std::abs(e.bottom - r.v1) : std::max(0.0, r.v1 - e.bottom);
+            const double bottom_row = foot_seen ? std::abs(e.bottom - (r.v1 + 1)) : std::max(0.0, r.v1 + 1 - e.bottom);
             Fit* rival = kind == kCylinder ? &cylinder : kind >= kCube ? &cube : nullptr;
             if (top_row + bottom_row >= (rival ? std::min(rival->miss, best.miss + kTieMargin) : best.miss)) continue;
             // And its width and middle at a tenth, a quarter, half and three
@@ -632,7 +635,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
               const auto [a, b] = SpanAt(hull, 0, u + 0.5);
               if (!(a <= b)) continue;
               if (top >= 0) top_sum += std::abs(a - top), ++top_n;
-              if (low >= 0) low_sum += std::abs(b - low), ++low_n;
+              if (low >= 0) low_sum += std::abs(b - (low + 1)), ++low_n;
             }
             double miss = (top_n > 0 ? top_sum / top_n : top_row) + (foot_seen && low_n > 0 ? low_sum / low_n : bottom_row);
             if (kind == kBowl) miss += kBowlCost;
@@ -701,8 +704,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // badly. The ground that a shape's silhouette covers is that object's if
   // the region is brighter than the ground (a shadow is not), the shape fits
   // it by kSplitGain better camouflaged, the region is between kMinCamouflage
-  // and kMaxCamouflage of the silhouette, and the colour steps at the outline
-  // of that ground show a side's edge (kCamouflageEdge).
+  // and kMaxCamouflage of the silhouette, and the colour steps at its outline,
+  // where it ends on that ground or on the region, show a side's edge (kCamouflageEdge).
   {
     const std::vector<Eigen::Vector2d> tints = mean_tints(regions.size());
     for (size_t k = 0; k < regions.size(); ++k) {
@@ -725,8 +728,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       for (int v = top; v <= bottom; ++v) {
         const auto [a, b] = columns(hull, v);
         area += std::max(0, b - a + 1);
-        for (const auto& [at, out] : {std::pair(a, -1), std::pair(b, 1)}) {  // the largest step near each end
-          if (a > b || at <= kEdgeReach || at + kEdgeReach + 1 >= w || !ground(at, v)) continue;
+        for (const auto& [at, out] : {std::pair(a, -1), std::pair(b, 1)}) {  // the largest step near each end of ours
+          if (a > b || at <= kEdgeReach || at + kEdgeReach + 1 >= w || !ours(at, v)) continue;
           int largest = 0;
           for (int d = -kEdgeReach; d <= kEdgeReach; ++d)
             if (ours(at + d, v) && ours(at + d + out, v)) largest = std::max(largest, Difference(rgb, at + d, v, at + d + out, v));
@@ -1129,7 +1132,8 @@ StatusOr<ImageDepth> FuseFromGround(FeatureMap& map, const ImageRgb8& rgb, const
         for (int c = 0; c < 3; ++c) small.at(u, v, c) = rgb.at(factor * u + factor / 2, factor * v + factor / 2, c);
     Camera scaled = camera;
     scaled.width = small.width, scaled.height = small.height;
-    scaled.fx /= factor, scaled.fy /= factor, scaled.cx /= factor, scaled.cy /= factor;
+    scaled.fx /= factor, scaled.fy /= factor;  // K's pixel centres are whole: old pixel factor u + factor / 2 is u
+    scaled.cx = (camera.cx - factor / 2) / factor, scaled.cy = (camera.cy - factor / 2) / factor;
     return FuseFromGround(map, small, scaled);
   }
   ImageMask guessed;

@@ -45,6 +45,7 @@ TEST(ClevrPublicTest, OurDepthMatchesClevrsForEveryObject) {
     camera.fy = cam["K"][1][1];
     camera.cx = cam["K"][0][2];
     camera.cy = cam["K"][1][2];
+    camera = FromBlenderPixels(camera);
     Eigen::Matrix4d X;
     for (int r = 0; r < 4; ++r)
       for (int k = 0; k < 4; ++k) X(r, k) = cam["world_from_camera"][r][k];

@@ -365,6 +365,38 @@ TEST(GroundLiftingTest, MostObjectsOfGeneratedScenesAreFoundAtAGrazingView) {
   EXPECT_GE(found, 56) << "of 72";
 }
 
+// K puts a pixel's centre at its whole coordinates (OpenCV's, as the renderer
+// draws), and a region's lowest pixel ends a row below its row: an object in
+// the open, seen from 12 degrees, is then lifted 0.028 m from its depth along
+// the line of sight on average (0.067 m when the fit took K's pixels to start
+// there and compared a silhouette's bottom with that row's top).
+TEST(GroundLiftingTest, AnObjectInTheOpenIsLiftedAtItsDepthFromAGrazingView) {
+  double error = 0;
+  int objects = 0;
+  for (Shape shape : {Shape::kCube, Shape::kSphere, Shape::kCylinder})
+    for (SizeClass size : {SizeClass::kSmall, SizeClass::kLarge})
+      for (int azimuth = 0; azimuth < 360; azimuth += 90)
+        for (double x : {-1.0, 0.0, 1.0}) {
+          Scene scene;  // the object, and two far spheres to frame the view as a scene's
+          scene.Add(MakeObject(shape, Color::kBlue, size, Material::kRubber, x, 0.3 * x, 0.0065 * azimuth));
+          for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
+          const Frame frame = View(scene, azimuth, 12);
+          FeatureMap map;
+          ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+          const Box& truth = scene.object(0).box;
+          const std::vector<Proposal> proposals = ProposeBoxes(map);
+          ASSERT_FALSE(proposals.empty());
+          const Proposal* nearest = &proposals[0];
+          for (const Proposal& p : proposals)
+            if ((p.box.center - truth.center).head<2>().norm() < (nearest->box.center - truth.center).head<2>().norm()) nearest = &p;
+          const Eigen::Vector2d sight = (truth.center - frame.camera.X_WC.translation()).head<2>().normalized();
+          error += std::min(1.0, std::abs((nearest->box.center - truth.center).head<2>().dot(sight)));
+          ++objects;
+        }
+  std::printf("mean depth error %.3f m over %d objects\n", error / objects, objects);
+  EXPECT_LT(error / objects, 0.04);
+}
+
 // An image wider than 480 pixels is subsampled before it is lifted: a 960x720
 // render is lifted at 480x360, and its objects are still found (66 of 72, as
 // many as when it was lifted whole).
