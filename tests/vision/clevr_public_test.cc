@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "lang/file.h"
+#include "vision/camera.h"
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "world/clevr.h"
@@ -71,6 +72,30 @@ TEST(ClevrPublicTest, OurDepthMatchesClevrsForEveryObject) {
   // mostly against the floor's edge agree less well; most agree to mm.
   EXPECT_GE(objects, 35);
   EXPECT_GE(within_1cm, objects * 9 / 10);
+}
+
+// CLEVR's pixel_coords are Blender's projections of 3d_coords, rounded:
+// where K, made OpenCV's, puts a point, plus the half pixel Blender's
+// centres lie on. (Read as OpenCV's, 26 of the 78 coordinates agree.)
+TEST(ClevrPublicTest, TheirCamerasPutPixelCentresAtHalves) {
+  const std::string dir = EvalDir() + "/clevr_public/";
+  if (!std::filesystem::exists(dir + "scenes.json")) GTEST_SKIP() << "no public CLEVR data at " << dir;
+  const nlohmann::json doc = nlohmann::json::parse(ReadFile(dir + "scenes.json").value());
+  int agree = 0, coordinates = 0;
+  for (size_t index = 0; index < doc["scenes"].size(); ++index) {
+    char stem[40];
+    std::snprintf(stem, sizeof stem, "%06zu_camera.json", index);
+    const Camera camera = FromBlenderPixels(CameraFromJson(ReadFile(dir + stem).value(), stem).value().camera);
+    for (const nlohmann::json& o : doc["scenes"][index]["objects"]) {
+      const Eigen::Vector3d p(o["3d_coords"][0], o["3d_coords"][1], o["3d_coords"][2]);
+      const Eigen::Vector3d uv = camera.Project(p);
+      agree += std::lround(uv.x() + 0.5) == o["pixel_coords"][0].get<long>();
+      agree += std::lround(uv.y() + 0.5) == o["pixel_coords"][1].get<long>();
+      coordinates += 2;
+    }
+  }
+  EXPECT_EQ(coordinates, 78);
+  EXPECT_EQ(agree, coordinates);
 }
 
 }  // namespace
