@@ -38,21 +38,12 @@ TEST(ClevrPublicTest, OurDepthMatchesClevrsForEveryObject) {
     const double turn = std::numbers::pi / 2 - std::atan2(behind[1].get<double>(), behind[0].get<double>());
     char stem[24];
     std::snprintf(stem, sizeof stem, "%06zu", index);
-    const nlohmann::json cam = nlohmann::json::parse(ReadFile(dir + stem + "_camera.json").value());
-    Camera camera;
-    camera.width = cam["width"];
-    camera.height = cam["height"];
-    camera.fx = cam["K"][0][0];
-    camera.fy = cam["K"][1][1];
-    camera.cx = cam["K"][0][2];
-    camera.cy = cam["K"][1][2];
-    camera = FromBlenderPixels(camera);
-    Eigen::Matrix4d X;
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 4; ++k) X(r, k) = cam["world_from_camera"][r][k];
+    const std::string camera_path = dir + stem + "_camera.json";
+    const CameraFile file = CameraFromJson(ReadFile(camera_path).value(), camera_path).value();
+    Camera camera = FromBlenderPixels(file.camera);
     // Their world is CLEVR's; ours is turned so that "behind" is +y.
-    camera.X_WC = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * Eigen::Isometry3d(X);
-    const ImageDepth theirs = ReadDepth(dir + stem + "_depth.png", cam["depth_scale"].get<double>()).value();
+    camera.X_WC = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * file.camera.X_WC;
+    const ImageDepth theirs = ReadDepth(dir + stem + "_depth.png", file.depth_scale).value();
     Frame ours;
     ASSERT_TRUE(renderer->Render(scene, camera, ours).ok());
     for (size_t i = 0; i < scene.size(); ++i) {

@@ -365,6 +365,12 @@ TEST(GroundLiftingTest, MostObjectsOfGeneratedScenesAreFoundAtAGrazingView) {
   EXPECT_GE(found, 56) << "of 72";
 }
 
+// Two small spheres 3 m out on either side, which frame a view of a few
+// objects as a whole scene's would (so they are some 100 pixels wide).
+void AddFramingSpheres(Scene& scene) {
+  for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
+}
+
 // K puts a pixel's centre at its whole coordinates (OpenCV's, as the renderer
 // draws), and a region's lowest pixel ends a row below its row: an object in
 // the open, seen from 12 degrees, is then lifted 0.028 m from its depth along
@@ -377,9 +383,9 @@ TEST(GroundLiftingTest, AnObjectInTheOpenIsLiftedAtItsDepthFromAGrazingView) {
     for (SizeClass size : {SizeClass::kSmall, SizeClass::kLarge})
       for (int azimuth = 0; azimuth < 360; azimuth += 90)
         for (double x : {-1.0, 0.0, 1.0}) {
-          Scene scene;  // the object, and two far spheres to frame the view as a scene's
+          Scene scene;
           scene.Add(MakeObject(shape, Color::kBlue, size, Material::kRubber, x, 0.3 * x, 0.0065 * azimuth));
-          for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
+          AddFramingSpheres(scene);
           const Frame frame = View(scene, azimuth, 12);
           FeatureMap map;
           ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
@@ -409,14 +415,13 @@ TEST(GroundLiftingTest, AWideImageIsSubsampledBeforeLifting) {
 
 // A large blue cylinder and `behind` at (x, y), both seen from azimuth 0 and
 // `elevation` and lifted from colour alone: the best 3D IoU of a proposal
-// with each of the two. `framed`: two far spheres frame the view as a whole
-// scene's would (so the two are some 100 pixels wide, not the whole image).
+// with each of the two. `framed`: with AddFramingSpheres (so the two are not
+// the whole image).
 std::array<double, 2> LiftBehindACylinder(const Object& behind, double elevation = 30, bool framed = false) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0, -0.5, 0));
   scene.Add(behind);
-  if (framed)
-    for (double at : {-3.0, 3.0}) scene.Add(MakeObject(Shape::kSphere, Color::kGreen, SizeClass::kSmall, Material::kRubber, at, at, 0));
+  if (framed) AddFramingSpheres(scene);
   const Frame frame = View(scene, 0, elevation);
   FeatureMap map;
   EXPECT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
