@@ -1,11 +1,12 @@
 // Camera: pinhole intrinsics and a pose in the world.
 //
 // Axes are OpenCV's: x right, y down, z forward (the optical axis). X_WC maps
-// camera coordinates to world coordinates. So is K: pixel (u, v)'s centre is
-// at (u, v), as the renderer draws it. A view (azimuth, elevation) puts
-// the camera on a sphere around a target: azimuth 0 is the reference viewer,
-// south of the target looking along +y; azimuth grows counter-clockwise seen
-// from above (90 looks along -x); elevation is the angle above the ground.
+// camera coordinates to world coordinates. K is OpenCV's too: pixel (u, v)'s
+// centre is at (u, v), as the renderer draws it. A view (azimuth, elevation)
+// puts the camera on a sphere around a target: azimuth 0 is the reference
+// viewer, south of the target looking along +y; azimuth grows
+// counter-clockwise seen from above (90 looks along -x); elevation is the
+// angle above the ground.
 #pragma once
 
 #include <Eigen/Geometry>

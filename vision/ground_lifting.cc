@@ -36,6 +36,9 @@ constexpr double kMaxHueTurn = 0.5;         // radians between two regions' hues
 constexpr int kMinJump = 4;                 // pixels an outline must jump by to be cut there
 constexpr int kMinPart = 4;                 // rows or columns a cut leaves on either side
 constexpr size_t kMaxCuts = 4;              // the largest jumps tried
+constexpr int kEdgeStep = 30;               // colour step (0..765) across a line that marks an edge there
+constexpr double kEdgeShare = 0.6;          // of a line's pixels that step so, at least, to be cut there
+constexpr size_t kMaxEdgeCuts = 2;          // the longest such lines tried
 constexpr double kGroundCost = 3;          // region pixels a cover must gain for each ground pixel it takes
 constexpr double kPeelShare = 0.5;          // of the whole's miss the part a silhouette covers may miss, at most
 constexpr int kCoverMargin = 2;             // pixels around a cover that are its (its rim)
@@ -48,9 +51,10 @@ constexpr double kCurvedShare = 0.12;       // of a side's brightness variance t
 constexpr int kFootColumns = 3;             // columns a foot is tried below when one side may be hidden
 constexpr int kOutlineColumns = 8;          // of the middle half, about, whose outline places the top and foot
 constexpr double kMinCamouflage = 0.05;     // of a camouflaged shape's silhouette its region is, at least
-constexpr double kMaxCamouflage = 0.6;      // and at most (else little of it is hidden)
+constexpr double kMaxCamouflage = 0.8;      // and at most (else little of it is hidden)
+constexpr double kMinLitShare = 0.5;        // of a camouflaged region's pixels brighter than the ground, at least (a shadow's: none)
 constexpr double kCamouflageEdge = 12;      // mean colour step (0..765) across the outline of the ground it takes, at least
-constexpr double kTopShare = 0.85;          // of a top face and of the region, at least, both hold: it is the top
+constexpr double kTopShare = 0.75;          // of a top face and of the region, at least, both hold: it is the top
 constexpr int kEdgeReach = 3;               // pixels either way of that outline where its step is looked for
 constexpr double kScoreMiss = 10;           // fit miss (rows and columns) that halves a solid's score
 constexpr double kScorePixels = 100;        // region pixels that halve it likewise (small regions are often not objects)
@@ -702,10 +706,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // A gray object on gray ground: its lit side may have grown into the
   // ground, leaving its top (and a dark edge) as its region, which then fits
   // badly. The ground that a shape's silhouette covers is that object's if
-  // the region is brighter than the ground (a shadow is not), the shape fits
-  // it by kSplitGain better camouflaged, the region is between kMinCamouflage
-  // and kMaxCamouflage of the silhouette, and the colour steps at its outline,
-  // where it ends on that ground or on the region, show a side's edge (kCamouflageEdge).
+  // kMinLitShare of the region is brighter than the ground (of a shadow,
+  // none is), the shape fits it by kSplitGain better camouflaged, the region
+  // is between kMinCamouflage and kMaxCamouflage of the silhouette, and the
+  // colour steps at its outline, where it ends on that ground or on the
+  // region, show a side's edge (kCamouflageEdge).
   {
     const std::vector<Eigen::Vector2d> tints = mean_tints(regions.size());
     for (size_t k = 0; k < regions.size(); ++k) {
@@ -713,11 +718,11 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       if (r.pixels < kMinRegion || !std::isfinite(fits[k].miss) || fits[k].miss < kSplitGain ||
           tints[k].norm() >= kMinTint || !seen_foot(static_cast<int>(k), r))
         continue;
-      int above = 0;  // its brightness above the ground's, summed over its pixels
+      int lit = 0;  // its pixels brighter than their row's ground
       for (int v = r.v0; v <= r.v1; ++v)
         for (int u = r.u0; u <= r.u1; ++u)
-          if (label[index(u, v)] == static_cast<int>(k)) above += Brightness(rgb, u, v) - row_brightness[static_cast<size_t>(v)];
-      if (above < 0) continue;
+          lit += label[index(u, v)] == static_cast<int>(k) && Brightness(rgb, u, v) > row_brightness[static_cast<size_t>(v)];
+      if (lit < kMinLitShare * r.pixels) continue;
       const Fit hidden = fit(static_cast<int>(k), r, fits[k].miss - kSplitGain, true);
       if (!std::isfinite(hidden.miss)) continue;
       const Extent e = silhouette(hidden.kind, hidden.centre, hidden.size);
@@ -830,11 +835,13 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   // Objects of one colour that touch in the image make one region, which one
   // shape fits badly. Such a region is cut where its outline jumps (a row
   // where its left or right end moves, or a column where its top or bottom
-  // does), at the jump whose two parts fit best, if they miss by kSplitGain
-  // less than the whole; or along the silhouette that covers it best, if
-  // the part it covers alone misses by less than that and by at most
-  // kPeelShare of the whole (the rest is a farther object it hides, which
-  // may fit badly); the parts may be cut again.
+  // does) or across a line where most of it steps in colour (a nearer
+  // object's edge), at the cut whose two parts fit best, if they miss by
+  // kSplitGain less than the whole; or along the silhouette that covers it
+  // best, if the part it covers alone misses by less than that and by at
+  // most kPeelShare of the whole (the rest is a farther object it hides,
+  // which may fit badly), unless the cut's two parts miss by kSplitGain less
+  // than the peel's two; the parts may be cut again.
   std::vector<int> first(static_cast<size_t>(std::max(w, h))), last(first.size());
   std::vector<int> piece, largest_piece;  // pixels of a peel's remainder
   std::vector<std::vector<int>> other_pieces;
@@ -848,6 +855,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       int at;
     };
     std::vector<std::pair<int, Cut>> jumps;  // (how far the outline jumps, the cut before it)
+    std::vector<std::pair<int, Cut>> edges;  // (pixels that step in colour across it, the cut before it)
     for (bool rows : {true, false}) {
       const int lo = rows ? whole.v0 : whole.u0, hi = rows ? whole.v1 : whole.u1;
       for (int a = lo; a <= hi; ++a) {
@@ -867,9 +875,27 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
                                   std::abs(last[static_cast<size_t>(a)] - last[static_cast<size_t>(a - 1)]));
         if (jump >= kMinJump) jumps.push_back({jump, {rows, a}});
       }
+      // Lines across which most of the region steps in colour (a nearer object's edge).
+      for (int a = lo + kMinPart; a <= hi - kMinPart; ++a) {
+        int shared = 0, steps = 0;
+        for (int b = rows ? whole.u0 : whole.v0; b <= (rows ? whole.u1 : whole.v1); ++b) {
+          const int u = rows ? b : a, v = rows ? a : b, u2 = rows ? u : u - 1, v2 = rows ? v - 1 : v;
+          if (label[index(u, v)] != static_cast<int>(k) || label[index(u2, v2)] != static_cast<int>(k)) continue;
+          ++shared;
+          steps += Difference(rgb, u, v, u2, v2) >= kEdgeStep;
+        }
+        if (steps >= 2 * kMinPart && steps >= kEdgeShare * shared) edges.push_back({steps, {rows, a}});
+      }
     }
-    std::stable_sort(jumps.begin(), jumps.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    auto larger = [](const auto& x, const auto& y) { return x.first > y.first; };
+    std::stable_sort(jumps.begin(), jumps.end(), larger);
     if (jumps.size() > kMaxCuts) jumps.resize(kMaxCuts);
+    std::stable_sort(edges.begin(), edges.end(), larger);
+    for (size_t i = 0; i < std::min(edges.size(), kMaxEdgeCuts); ++i) {
+      const Cut& cut = edges[i].second;
+      if (std::none_of(jumps.begin(), jumps.end(), [&](const auto& j) { return j.second.rows == cut.rows && j.second.at == cut.at; }))
+        jumps.push_back(edges[i]);
+    }
     auto relabel = [&](const Cut& cut, int from, int to) {
       for (int v = whole.v0; v <= whole.v1; ++v)
         for (int u = whole.u0; u <= whole.u1; ++u)
@@ -930,7 +956,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       peel(static_cast<int>(k), m);
       const Region a = measure(static_cast<int>(k), whole), b = measure(m, whole);
       if (a.pixels >= kMinRegion && b.pixels >= kMinRegion) {
-        peeled = std::isfinite(fit(static_cast<int>(k), a, std::min(best, kPeelShare * fits[k].miss)).miss);
+        const double miss_a = fit(static_cast<int>(k), a, std::min(best, kPeelShare * fits[k].miss)).miss;
+        peeled = std::isfinite(miss_a) && (!chosen || std::isfinite(fit(m, b, best + kSplitGain - miss_a).miss));
       }
       if (!peeled)
         for (int j = 0; j <= static_cast<int>(other_pieces.size()); ++j)

@@ -512,6 +512,25 @@ TEST(GroundLiftingTest, TwoObjectsBehindOneOfTheirColourAreEachOne) {
   for (int i = 0; i < 3; ++i) EXPECT_GT(BestIou(proposals, scene.object(i)), 0.5) << scene.object(i).Description();
 }
 
+// A small yellow cube before a large one, seen from 12° (as in a training
+// scene): the two make one region, and the large one's silhouette covers it
+// badly. The region is cut across the row where the small cube's lit top
+// steps from the large one's shaded side; before, the peel took the large
+// cube's silhouette and the small cube was lost (best IoU 0.00-0.02, 0.65
+// now; the large one's 0.18-0.31, 0.40 now).
+TEST(GroundLiftingTest, ASmallCubeBeforeALargeOneOfItsColourIsCutFromIt) {
+  for (double x : {2.3, 2.5, 2.7}) {
+    Scene scene;
+    scene.Add(MakeObject(Shape::kCube, Color::kYellow, SizeClass::kLarge, Material::kRubber, 2.96, -2.98, 0.35));
+    scene.Add(MakeObject(Shape::kCube, Color::kYellow, SizeClass::kSmall, Material::kMetal, x, 0.1, 5.83));
+    AddFramingSpheres(scene);
+    const Frame frame = View(scene, 180, 12);
+    FeatureMap map;
+    ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+    EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(1)), 0.5) << "the small cube at x " << x;
+  }
+}
+
 // A large sphere whose foot a nearer cube hides, with a small cube of the
 // sphere's colour behind it on either side: the two make one region, and the
 // silhouette that peels the sphere off stands below the region's lowest row.
@@ -827,6 +846,27 @@ TEST(GroundLiftingTest, AGrayObjectsSideOfTheGroundsGrayIsTheObjects) {
     ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
     EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(0)), 0.6) << Name(shape) << " from elevation " << elevation;
   }
+}
+
+// A small gray cylinder or cube seen from above, from each of four azimuths:
+// where its lit side has grown into the ground, its region is its top and a
+// dark side, which can be darker than the ground on the whole (a shadow's
+// test refused it; now half of its pixels brighter than the ground will
+// do) and up to 0.8 of the silhouette camouflage fits (0.6 was allowed).
+// Before, best IoU 0.07 and 0.09 from azimuth 270 at 40°, 0.26 for the
+// cylinder from 0 and 0.42 for the cube from 270 at 60°.
+TEST(GroundLiftingTest, AGrayObjectSeenFromAboveIsLiftedFromAnyAzimuth) {
+  for (double azimuth : {0.0, 90.0, 180.0, 270.0})
+    for (double elevation : {40.0, 60.0})
+      for (Shape shape : {Shape::kCylinder, Shape::kCube}) {
+        const Scene scene =
+            AsSmallAsInClevr(MakeObject(shape, Color::kGray, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, 0.46));
+        const Frame frame = View(scene, azimuth, elevation);
+        FeatureMap map;
+        ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+        EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(0)), 0.6)
+            << Name(shape) << " from azimuth " << azimuth << ", elevation " << elevation;
+      }
 }
 
 // Seen from azimuth 0, a large gray cube's sides have the ground's gray and
