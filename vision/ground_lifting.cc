@@ -598,19 +598,28 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       const double mid_u = 0.5 * (r.u0 + r.u1) +
                            toward * (bowl_only ? reach + (bowl_reach - reach) * (c - columns + 1) / bowl_columns
                                      : columns > 1 ? reach * c / (columns - 1) : 0);
-      for (double v = r.v0; v < h; v += 0.5) {  // the row of the centre's foot below column mid_u
+      for (double v = r.v0; v < h; v += 0.5) {  // the row of the shape's foot
         // A silhouette reaches at least as low as the foot: lower feet only miss the seen bottom more.
         if (foot_seen && v + 0.5 - (r.v1 + 1) > best.miss + kTieMargin) break;
+        // Row v's foot lies below a column that puts the middle of the
+        // shape's outline (half its height, a bowl's rim) in column mid_u:
+        // seen from above, an upright axis leans out from the image's centre.
         const Eigen::Vector3d g = ray(mid_u, v);
         if (g.z() >= -1e-9) continue;
-        const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
+        const Eigen::Vector3d ground_hit = origin + (-origin.z() / g.z()) * g;
         double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
         // A size whose tops all lie higher than the region's by more than any
         // miss kept is skipped (and, as its tops are high, nearer feet are still tried).
         std::array<std::array<bool, std::size(kSizes)>, 2> too_high;  // [a bowl's][size]
+        std::array<std::array<Eigen::Vector3d, std::size(kSizes)>, 2> feet;
         for (int bowl = 0; bowl < 2; ++bowl)
           for (size_t i = 0; i < std::size(kSizes); ++i) {
-            const double top = top_centre_row(foot, height(bowl ? kBowl : kCube, kSizes[i]));
+            const double tall = height(bowl ? kBowl : kCube, kSizes[i]);
+            const Eigen::Vector3d middle = R.transpose() * (ground_hit + Eigen::Vector3d(0, 0, (bowl ? 1 : 0.5) * tall) - origin);
+            const double lean = middle.z() > 1e-9 ? camera.fx * middle.x() / middle.z() + cu - (mid_u + 0.5) : 0;
+            const Eigen::Vector3d shifted = ray(mid_u - lean, v);
+            feet[bowl][i] = shifted.z() < -1e-9 ? Eigen::Vector3d(origin + (-origin.z() / shifted.z()) * shifted) : ground_hit;
+            const double top = top_centre_row(feet[bowl][i], tall);
             too_high[bowl][i] = r.v0 - top >= best.miss + kTieMargin;
             if (too_high[bowl][i]) highest = -std::numeric_limits<double>::infinity();
           }
@@ -618,6 +627,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
           for (size_t i = 0; i < std::size(kSizes); ++i) {
             if (too_high[kind == kBowl][i] || (kind == kBowl ? !bowls : bowl_only)) continue;
             const double size = kSizes[i];
+            const Eigen::Vector3d& foot = feet[kind == kBowl][i];
             const Extent e = silhouette(kind, foot, size);
             highest = std::min(highest, e.top);
             // The top and bottom rows first (they only prune).
