@@ -16,7 +16,9 @@
 // half its width, where its foot and one side at least are seen, its feet
 // tried as far behind a hidden side as its width needs; its miss counts 1.25
 // more, as from above it has nearly a sphere's outline), whichever silhouette,
-// standing where, best matches the region's top and bottom (the outlines'
+// standing where (each foot below the column that puts its outline's middle,
+// which leans out from the image's centre seen from above, in the region's
+// middle), best matches the region's top and bottom (the outlines'
 // mean distance over the middle columns, to a fraction of a pixel) and its
 // widths and middles at four heights (when a nearer object hides its foot,
 // bordering more of its columns' lowest pixels than the ground does, a bottom
