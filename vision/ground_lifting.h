@@ -14,7 +14,7 @@
 // 0.7 or 1.4): an upright cylinder, a sphere, or a cube turned from the line of
 // sight in steps of 7.5 degrees (or a bowl, a hemisphere rim up as tall as
 // half its width, where its foot and one side at least are seen, its feet
-// tried as far behind a hidden side as its width needs; its miss counts 1.25
+// tried as far behind a hidden side as its width needs; its miss counts 0.75
 // more, as from above it has nearly a sphere's outline), whichever silhouette,
 // standing where (each foot below the column that puts its outline's middle,
 // which leans out from the image's centre seen from above, in the region's
