@@ -106,8 +106,9 @@ Status MapExport(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
-// How many pixels of the view show object i, and which objects of its
-// colour it touches in the image (what the colour lifting cannot part).
+// How many pixels of the view show object i, and the numbers (1-based, as
+// "scene show" gives them) of the objects of its colour it touches in the
+// image (what the colour lifting cannot part).
 std::pair<int, std::vector<int>> SeenBeside(const LoadedView& view, int i) {
   const ImageMask& mask = view.mask;
   const uint8_t id = static_cast<uint8_t>(i + 1);
@@ -118,7 +119,7 @@ std::pair<int, std::vector<int>> SeenBeside(const LoadedView& view, int i) {
     const int j = mask.at(u, v) - 1;
     if (j < 0 || j == i || static_cast<size_t>(j) >= view.scene.size()) return;
     if (view.scene.object(j).color != view.scene.object(i).color) return;
-    if (std::find(beside.begin(), beside.end(), j) == beside.end()) beside.push_back(j);
+    if (std::find(beside.begin(), beside.end(), j + 1) == beside.end()) beside.push_back(j + 1);
   };
   for (int v = 0; v < mask.height; ++v)
     for (int u = 0; u < mask.width; ++u) {
@@ -142,7 +143,7 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
   std::vector<std::string> miss_lines;
   std::map<std::string, int> misses_by_elevation;  // "el12" -> count
   ELS_RETURN_IF_ERROR(FuseEachView(session, views, "propose --eval", args.Has("--rgb"), [&](const LoadedView& view, const FeatureMap& map) {
-    const ViewFiles& files = views[images];
+    const ViewFiles& files = views[images];  // views are visited in order; `images` counts those done
     std::vector<Box> truth, truth_rects;
     for (int i : view.Visible()) {
       truth.push_back(view.scene.object(i).box);
@@ -166,15 +167,13 @@ Status EvaluateProposals(Session& session, const Args& args, const std::string& 
         ++misses_by_elevation[elevation];
         const auto [pixels, beside] = SeenBeside(view, i);
         std::string next_to;
-        for (int j : beside) next_to += Format("%s %d", next_to.empty() ? ", beside" : ",", j + 1);
+        for (int j : beside) next_to += Format("%s %d", next_to.empty() ? ", beside" : ",", j);
         if (!beside.empty()) next_to += " of its colour";
         miss_lines.push_back(Format("  %s %s object %d, %s at (%.2f, %.2f): %d pixels%s, best IoU %.2f",
                                     scene_name.c_str(), files.stem.c_str(), i + 1, object.Description().c_str(),
                                     object.box.center.x(), object.box.center.y(), pixels, next_to.c_str(), best));
-        nlohmann::json near = nlohmann::json::array();
-        for (int j : beside) near.push_back(j + 1);
         misses.push_back({{"scene", scene_name}, {"view", files.stem}, {"object", i + 1},
-                          {"description", object.Description()}, {"pixels", pixels}, {"beside", near},
+                          {"description", object.Description()}, {"pixels", pixels}, {"beside", beside},
                           {"best_iou", best}});
       }
     }

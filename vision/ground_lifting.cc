@@ -163,6 +163,8 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
   auto ray = [&](double u, double v) {
     return Eigen::Vector3d(R * Eigen::Vector3d((u + 0.5 - cu) / camera.fx, (v + 0.5 - cv) / camera.fy, 1));
   };
+  // Where a ray going down (d.z() < 0) meets the ground.
+  auto on_ground = [&](const Eigen::Vector3d& d) { return Eigen::Vector3d(origin + (-origin.z() / d.z()) * d); };
   auto index = [w](int u, int v) { return static_cast<size_t>(v) * w + u; };
   // Ground seeds: pixels near their row's median colour. The ground then
   // grows into neighbours of a like colour and the row's chromaticity, so
@@ -606,7 +608,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
         // seen from above, an upright axis leans out from the image's centre.
         const Eigen::Vector3d g = ray(mid_u, v);
         if (g.z() >= -1e-9) continue;
-        const Eigen::Vector3d ground_hit = origin + (-origin.z() / g.z()) * g;
+        const Eigen::Vector3d ground_hit = on_ground(g);
         double highest = std::numeric_limits<double>::infinity();  // of the silhouettes' tops
         // A size whose tops all lie higher than the region's by more than any
         // miss kept is skipped (and, as its tops are high, nearer feet are still tried).
@@ -618,7 +620,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
             const Eigen::Vector3d middle = R.transpose() * (ground_hit + Eigen::Vector3d(0, 0, (bowl ? 1 : 0.5) * tall) - origin);
             const double lean = middle.z() > 1e-9 ? camera.fx * middle.x() / middle.z() + cu - (mid_u + 0.5) : 0;
             const Eigen::Vector3d shifted = ray(mid_u - lean, v);
-            feet[bowl][i] = shifted.z() < -1e-9 ? Eigen::Vector3d(origin + (-origin.z() / shifted.z()) * shifted) : ground_hit;
+            feet[bowl][i] = shifted.z() < -1e-9 ? on_ground(shifted) : ground_hit;
             const double top = top_centre_row(feet[bowl][i], tall);
             too_high[bowl][i] = r.v0 - top >= best.miss + kTieMargin;
             if (too_high[bowl][i]) highest = -std::numeric_limits<double>::infinity();
@@ -805,7 +807,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     auto try_foot = [&](int u, int v) {
       const Eigen::Vector3d g = ray(u, v);
       if (g.z() >= -1e-9) return;
-      const Eigen::Vector3d foot = origin + (-origin.z() / g.z()) * g;
+      const Eigen::Vector3d foot = on_ground(g);
       for (int kind = kCylinder; kind < kKinds; kind += kind < kCube ? 1 : 2)  // cubes 15 degrees apart
         for (double size : kSizes) {
           if (top_centre_row(foot, height(kind, size)) < r.v0 - kCoverSlack) continue;  // a cheap test first

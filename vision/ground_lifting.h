@@ -36,7 +36,8 @@
 // silhouette's outline show an edge (or the region is that shape's whole top
 // face), the ground in that silhouette is its. A
 // region that fits badly (touching objects of one colour, or a metal one
-// mirroring its neighbour) is cut where its outline jumps, if its parts fit
+// mirroring its neighbour) is cut where its outline jumps or across a line
+// where most of it steps in colour (a nearer object's edge), if its parts fit
 // better, or along the silhouette that covers most of it and little ground (a
 // nearer object), if that part alone fits better (each piece of 40 pixels or
 // more left outside it is a part of its own). Two bordering regions of one hue

@@ -938,14 +938,10 @@ TEST(GroundLiftingTest, ABowlInTheOpenIsLiftedAsABowl) {
 // seen from low: it is still lifted as a bowl, its middle nearer the cylinder
 // than the region's. (A bowl was once fitted only where both sides were seen:
 // a small cube, best IoU 0.25; with its feet tried only as far behind as a
-// shape as wide as it is tall needs, 0.25 at x 1.1 from 12 degrees.) At x 1.1
-// from 12 degrees the bowl and a small cube fit within a tenth of a pixel
-// (misses 6.61 and 6.69, and 6.17 and 6.15 since feet are placed by their
-// outline's middle): a tie the outline cannot break, left out.
+// shape as wide as it is tall needs, 0.25 at x 1.1 from 12 degrees.)
 TEST(GroundLiftingTest, ABowlANearerObjectHidesAtOneSideIsLiftedAsABowl) {
   for (double elevation : {12.0, 20.0})
     for (double x : {1.3, -1.3, 1.1, -1.1}) {
-      if (elevation == 12.0 && std::abs(x) < 1.2) continue;
       const Object bowl = MakeObject(Shape::kBowl, Color::kRed, SizeClass::kLarge, Material::kRubber, x, 1.0, 0.3);
       EXPECT_GT(LiftBehindACylinder(bowl, elevation, true)[1], 0.6) << "from elevation " << elevation << ", at x " << x;
     }
