@@ -17,6 +17,8 @@ namespace {
 constexpr double kSizes[] = {0.7, 1.4};     // CLEVR's two widths (and heights; a bowl's is half)
 constexpr int kGroundColourTolerance = 6;   // from the row's median, summed over the channels (0..765)
 constexpr int kGroundStep = 9;              // the ground grows into neighbours at most this different (0..765)
+constexpr int kAlongEdge = 16;              // brightness step across a step up that marks it as along an edge
+                                            // (0..765; times 1 + the image's median neighbour step, its noise)
 constexpr int kJoinTolerance = 36;          // neighbours of one region differ by at most this (0..765)
 constexpr double kChromaTolerance = 0.05;   // or their r, g shares of r + g + b differ by at most this
 constexpr double kWidthWeight = 0.5;        // of a pixel of width misfit, against one of the top or bottom row
@@ -200,8 +202,30 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
     }
   }
+  // The image's noise: the median brightness step between neighbours in a row.
+  std::array<int, 766> steps{};
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u + 1 < w; ++u) ++steps[static_cast<size_t>(std::abs(Brightness(rgb, u + 1, v) - Brightness(rgb, u, v)))];
+  int noise = 0;
+  for (int seen = steps[0]; 2 * seen < (w - 1) * h; seen += steps[static_cast<size_t>(++noise)]) {}
+  const int edge_step = kAlongEdge * (1 + noise);
   auto ground_like = [&](int u, int v, int u2, int v2) {  // (u2, v2) may join the ground pixel (u, v)
     if (Difference(rgb, u, v, u2, v2) > kGroundStep) return false;
+    // A step up in brightness that runs along an edge (the pixels to either
+    // side of it differ, beside it and a pixel before and after) is onto a
+    // blend of the ground and a brighter face: the ground would climb such
+    // blends into the face a little at a time.
+    if (Brightness(rgb, u2, v2) > Brightness(rgb, u, v)) {
+      const int du = u2 - u, dv = v2 - v;  // the step; (dv, du) is its side
+      int across = 0, lines = 0;
+      for (int t = -1; t <= 1; ++t) {
+        const int ua = u2 + dv + t * du, va = v2 + du + t * dv, ub = u2 - dv + t * du, vb = v2 - du + t * dv;
+        if (std::min({ua, va, ub, vb}) < 0 || std::max(ua, ub) >= w || std::max(va, vb) >= h) continue;
+        across += Brightness(rgb, ua, va) - Brightness(rgb, ub, vb);
+        ++lines;
+      }
+      if (lines > 0 && std::abs(across) > edge_step * lines) return false;
+    }
     if (Brightness(rgb, u2, v2) < 30) return true;  // too dark to tell a colour
     return LikeChroma(ChromaAt(rgb, u2, v2), row_chroma[static_cast<size_t>(v2)]);
   };

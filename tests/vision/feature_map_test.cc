@@ -909,6 +909,34 @@ TEST(GroundLiftingTest, AGrayCubeIsLiftedFromItsTopFaceAlone) {
   }
 }
 
+// In a dim render with bevelled cubes, the back edge of a gray cube's top
+// face on a ground of nearly its gray is a ramp of blends along the rows, a
+// few of 765 brighter each pixel: the ground climbed it into the face, and
+// then into the whole cube (3D IoU 0.00 from 40 degrees before). The styles
+// are two of those `dataset generate --style random` draws.
+TEST(GroundLiftingTest, TheGroundDoesNotClimbAlongAnEdgeIntoAGrayCube) {
+  RenderStyle a;
+  a.key = {0.62f, 0.37f, 0.70f}, a.fill = {-0.70f, 0.72f, 0.37f}, a.gains = {1.23f, 1.03f, 0.84f};
+  a.ground = 0.2f, a.exposure = 0.45f, a.saturation = 0.84f, a.gamma = 0.85f, a.white = {1.05f, 0.93f, 1.03f};
+  a.cube_bevel = 0.13f, a.shadow = 0.63f, a.shadow_blur = 0.24f, a.light_gradient = {0, 0.036f};
+  RenderStyle b;
+  b.key = {0.71f, 0.23f, 0.66f}, b.fill = {-0.68f, -0.73f, 0.84f}, b.gains = {1.37f, 0.68f, 0.61f};
+  b.ground = 0.2f, b.exposure = 0.37f, b.saturation = 0.69f, b.gamma = 0.88f, b.white = {0.99f, 0.95f, 0.98f};
+  b.cube_bevel = 0.14f, b.shadow = 0.37f, b.shadow_blur = 0.22f, b.light_gradient = {0.052f, -0.022f};
+  const Scene scene =
+      AsSmallAsInClevr(MakeObject(Shape::kCube, Color::kGray, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0.46));
+  for (const RenderStyle* style : {&a, &b})
+    for (double elevation : {40.0, 60.0}) {
+      TheRenderer().SetStyle(*style);
+      const Frame frame = View(scene, 0, elevation);
+      TheRenderer().SetStyle(RenderStyle{});
+      FeatureMap map;
+      ASSERT_TRUE(FuseFromGround(map, frame.rgb, frame.camera).ok());
+      EXPECT_GT(BestIou(ProposeBoxes(map), scene.object(0)), 0.7)
+          << "style " << (style == &a ? "a" : "b") << ", elevation " << elevation;
+    }
+}
+
 // A bowl in the open, twice as wide as it is tall, is lifted as a bowl: its
 // box is its own and the shape holds its wall, not its hollow (with no bowl
 // among the shapes, the best 3D IoUs were 0.48, 0.45 and 0.43).
