@@ -203,19 +203,20 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
     }
   }
   // The image's noise: the median brightness step between neighbours in a row.
-  std::array<int, 766> steps{};
+  std::array<int, 766> step_counts{};
   for (int v = 0; v < h; ++v)
-    for (int u = 0; u + 1 < w; ++u) ++steps[static_cast<size_t>(std::abs(Brightness(rgb, u + 1, v) - Brightness(rgb, u, v)))];
+    for (int u = 0; u + 1 < w; ++u) ++step_counts[static_cast<size_t>(std::abs(Brightness(rgb, u + 1, v) - Brightness(rgb, u, v)))];
   int noise = 0;
-  for (int seen = steps[0]; 2 * seen < (w - 1) * h; seen += steps[static_cast<size_t>(++noise)]) {}
+  for (int seen = step_counts[0]; 2 * seen < (w - 1) * h; seen += step_counts[static_cast<size_t>(++noise)]) {}
   const int edge_step = kAlongEdge * (1 + noise);
   auto ground_like = [&](int u, int v, int u2, int v2) {  // (u2, v2) may join the ground pixel (u, v)
     if (Difference(rgb, u, v, u2, v2) > kGroundStep) return false;
+    const int brightness = Brightness(rgb, u2, v2);
     // A step up in brightness that runs along an edge (the pixels to either
     // side of it differ, beside it and a pixel before and after) is onto a
     // blend of the ground and a brighter face: the ground would climb such
     // blends into the face a little at a time.
-    if (Brightness(rgb, u2, v2) > Brightness(rgb, u, v)) {
+    if (brightness > Brightness(rgb, u, v)) {
       const int du = u2 - u, dv = v2 - v;  // the step; (dv, du) is its side
       int across = 0, lines = 0;
       for (int t = -1; t <= 1; ++t) {
@@ -226,7 +227,7 @@ ImageDepth DepthFromGround(const ImageRgb8& rgb, const Camera& camera, ImageMask
       }
       if (lines > 0 && std::abs(across) > edge_step * lines) return false;
     }
-    if (Brightness(rgb, u2, v2) < 30) return true;  // too dark to tell a colour
+    if (brightness < 30) return true;  // too dark to tell a colour
     return LikeChroma(ChromaAt(rgb, u2, v2), row_chroma[static_cast<size_t>(v2)]);
   };
   for (size_t next = 0; next < queue.size(); ++next) {

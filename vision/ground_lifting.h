@@ -4,7 +4,9 @@
 // The ground is seeded by the pixels near their row's median colour (objects
 // cover less than half of a row) and grows into neighbours of a like colour and
 // of the ground's chromaticity, so soft shadows and light falling off stay
-// ground; the rest are objects'. A ground pixel's depth is where its ray meets
+// ground, but not up a step that runs along an edge (the pixels either side
+// of it differ by more than the image's noise allows), onto a blend of the
+// ground and a brighter face; the rest are objects'. A ground pixel's depth is where its ray meets
 // z = 0. Object pixels are split into regions of like colour or chromaticity
 // (highlights join the region they border most; a hued region's pixels of the
 // ground's chromaticity that reach the ground through each other, a shadow
