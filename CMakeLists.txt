@@ -55,7 +55,19 @@ add_library(els_bullet INTERFACE)
 target_include_directories(els_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(els_bullet INTERFACE ${BULLET_LIBRARIES})
 
-# One static library per folder, linked only along lang, world -> vision -> control -> repl.
+# One static library per folder, linked only along
+# lang/base -> lang -> world -> vision -> control -> repl/eval -> repl.
+# Each library sees only its own folder's headers and those of the libraries
+# it links: its include root (build/include/TARGET) holds a link to its folder
+# alone, so a wrong include fails to compile.
+function(els_includes target folder)
+  set(root ${PROJECT_BINARY_DIR}/include/${target})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+
 add_subdirectory(lang)
 add_subdirectory(world)
 add_subdirectory(vision)

@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 
 #include "control/kinematic_chain.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

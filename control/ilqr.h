@@ -15,7 +15,7 @@
 #include <functional>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

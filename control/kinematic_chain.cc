@@ -1,6 +1,6 @@
 #include "control/kinematic_chain.h"
 
-#include "lang/demand.h"
+#include "lang/base/demand.h"
 
 namespace els {
 

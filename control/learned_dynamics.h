@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "control/tool_control.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

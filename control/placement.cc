@@ -2,10 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 
 #include "control/ilqr.h"
+#include "lang/base/format.h"
 #include "lang/lexicon.h"
 #include "vision/flat_space.h"
 #include "world/attributes.h"
@@ -19,16 +18,6 @@ namespace {
 constexpr double kClearance = 0.3;    // scene units between a goal (or the wrist) and what else is on the table
 constexpr double kCarryGap = 0.3;     // scene units of air under the carried object
 constexpr double kReleaseGap = 0.05;  // scene units above the support when it opens
-
-std::string Printf(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string Printf(const char* format, ...) {
-  char text[200];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(text, sizeof text, format, args);
-  va_end(args);
-  return text;
-}
 
 // The height of the surface under `xy` (scene units): a bowl's floor within
 // its rim, another box's top, else the table.
@@ -190,7 +179,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
   ELS_ASSIGN_OR_RETURN(model, LinearDynamics::Fit(data));
   report.transitions = static_cast<int>(data.size());
   report.dynamics_residual = model.residual();
-  say(Printf("dynamics learned from %d transitions of %d rollouts (residual %.4f)", report.transitions,
+  say(Format("dynamics learned from %d transitions of %d rollouts (residual %.4f)", report.transitions,
              options.rollouts.rollouts, report.dynamics_residual));
 
   // iLQR on the learned model: costs in metres (3D) or image-plane units (2D).
@@ -246,14 +235,14 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
     result.ilqr = std::move(solved);
     if (reachable) break;
     if (attempt == kPlans)
-      return FailedPrecondition(Printf("none of %d plans to goals G_S drew for \"%s\" stays within the arm's reach",
+      return FailedPrecondition(Format("none of %d plans to goals G_S drew for \"%s\" stays within the arm's reach",
                                        kPlans, std::string(relation).c_str()));
   }
   const Eigen::Vector3d& g = report.goal;
   if (options.flat) {
-    say(Printf("2D goal from G_S in the image: (%.2f, %.2f) (%d draws)", g.x(), g.y(), report.goal_samples));
+    say(Format("2D goal from G_S in the image: (%.2f, %.2f) (%d draws)", g.x(), g.y(), report.goal_samples));
   } else {
-    say(Printf("goal from G_S: (%.2f, %.2f, %.2f) in scene units (%d draws)", g.x(), g.y(), g.z(),
+    say(Format("goal from G_S: (%.2f, %.2f, %.2f) in scene units (%d draws)", g.x(), g.y(), g.z(),
                report.goal_samples));
   }
   const IlqrResult& plan = result.ilqr;
@@ -262,7 +251,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
   report.planned_error_m = options.flat ? (predicted.tail<2>() - goal_state.tail<2>()).norm() * s
                                         : (predicted.tail<3>() - goal_state.tail<3>()).norm();
   report.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  say(Printf("iLQR: cost %.1f -> %.3f in %d iterations; planned %.1f mm from the goal", plan.costs.front(),
+  say(Format("iLQR: cost %.1f -> %.3f in %d iterations; planned %.1f mm from the goal", plan.costs.front(),
              plan.costs.back(), plan.iterations, report.planned_error_m * 1000));
   return result;
 }
@@ -292,7 +281,7 @@ StatusOr<PlacementReport> ExecutePlacement(ToolController& tool, const Placement
   const Eigen::VectorXd reached = tool.State();
   report.reached_error_m = options.flat ? (Flatten(reached, s).tail<2>() - goal_state.tail<2>()).norm() * s
                                         : (reached.tail<3>() - planned.object_goal).norm();
-  say(Printf("carried to %.1f mm from the goal", report.reached_error_m * 1000));
+  say(Format("carried to %.1f mm from the goal", report.reached_error_m * 1000));
   const Eigen::Vector2d over = reached.segment<2>(4) / s;
   const double release_z = (SupportHeight(over, seen) + seen.object.half_extents.z() + kReleaseGap) * s;
   Eigen::Vector4d down = tool.command();

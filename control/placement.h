@@ -30,7 +30,7 @@
 #include "control/ilqr.h"
 #include "control/learned_dynamics.h"
 #include "control/table_world.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/box.h"
 #include "world/where_model.h"
 

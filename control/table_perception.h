@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/feature_map.h"
 #include "vision/proposals.h"
 

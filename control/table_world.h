@@ -16,7 +16,7 @@
 #include <memory>
 
 #include "control/kinematic_chain.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/camera.h"
 #include "vision/feature_map.h"
 #include "world/arm_world.h"

@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "control/kinematic_chain.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/arm_world.h"
 
 namespace els {

@@ -1,2 +1,4 @@
-add_library(els_lang STATIC dependency_tree.cc file.cc lexicon.cc parser.cc quote.cc suggest.cc tree_text.cc conllu.cc)
-target_include_directories(els_lang PUBLIC ${PROJECT_SOURCE_DIR})
+add_subdirectory(base)
+add_library(els_lang STATIC dependency_tree.cc lexicon.cc parser.cc tree_text.cc conllu.cc)
+els_includes(els_lang lang)
+target_link_libraries(els_lang PUBLIC els_base)

@@ -5,7 +5,7 @@
 
 #include "lang/lexicon.h"
 #include "lang/parser.h"
-#include "lang/quote.h"
+#include "lang/base/quote.h"
 
 namespace els {
 namespace {

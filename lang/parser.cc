@@ -4,8 +4,8 @@
 #include <cctype>
 
 #include "lang/lexicon.h"
-#include "lang/quote.h"
-#include "lang/suggest.h"
+#include "lang/base/quote.h"
+#include "lang/base/suggest.h"
 
 namespace els {
 namespace {

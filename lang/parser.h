@@ -17,7 +17,7 @@
 #include <string_view>
 
 #include "lang/dependency_tree.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

@@ -4,8 +4,8 @@
 
 #include "lang/lexicon.h"
 #include "lang/parser.h"
-#include "lang/quote.h"
-#include "lang/suggest.h"
+#include "lang/base/quote.h"
+#include "lang/base/suggest.h"
 
 namespace els {
 namespace {

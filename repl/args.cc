@@ -4,8 +4,8 @@
 #include <charconv>
 #include <cmath>
 
-#include "lang/quote.h"
-#include "lang/suggest.h"
+#include "lang/base/quote.h"
+#include "lang/base/suggest.h"
 
 namespace els {
 namespace {

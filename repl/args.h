@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lang/base/format.h"
 #include "lang/dependency_tree.h"
 #include "repl/args.h"
 #include "repl/session.h"
@@ -109,8 +110,5 @@ nlohmann::json BoxJson(const Box& box);
 std::string Count(size_t n, const char* noun);
 /// The positional words joined by spaces (a typed utterance).
 std::string JoinedPositional(const Args& args);
-
-/// printf into a std::string.
-std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
 }  // namespace els

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/parser.h"
 #include "repl/command.h"
 #include "vision/assignment.h"

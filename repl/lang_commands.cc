@@ -2,7 +2,7 @@
 #include <cctype>
 
 #include "lang/conllu.h"
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/lexicon.h"
 #include "lang/parser.h"
 #include "lang/tree_text.h"

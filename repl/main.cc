@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "repl/line_editor.h"
 #include "repl/session.h"
 

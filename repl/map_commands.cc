@@ -3,7 +3,7 @@
 #include <cmath>
 #include <map>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "repl/command.h"
 #include "vision/dataset.h"
 #include "vision/detection_eval.h"

@@ -1,7 +1,7 @@
 // render, snapshot
 #include <set>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "repl/command.h"
 #include "vision/feature_map.h"
 #include "vision/image_io.h"

@@ -1,13 +1,11 @@
 #include "repl/session.h"
 
 #include <algorithm>
-#include <cstdarg>
-#include <cstdio>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/lexicon.h"
-#include "lang/quote.h"
-#include "lang/suggest.h"
+#include "lang/base/quote.h"
+#include "lang/base/suggest.h"
 #include "repl/command.h"
 #include "control/kinematic_chain.h"
 #include "world/arm_world.h"
@@ -22,21 +20,6 @@
 namespace els {
 
 std::atomic<bool> Session::interrupted_{false};
-
-std::string Format(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  const int n = std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  if (n < static_cast<int>(sizeof buffer)) return std::string(buffer, n > 0 ? n : 0);
-  std::string big(static_cast<size_t>(n) + 1, '\0');
-  va_start(args, format);
-  std::vsnprintf(big.data(), big.size(), format, args);
-  va_end(args);
-  big.resize(static_cast<size_t>(n));
-  return big;
-}
 
 std::span<const Command> Commands() {
   static const std::vector<Command> table = [] {
@@ -98,9 +81,12 @@ StatusOr<std::pair<const Command*, size_t>> Find(const std::vector<std::string>&
     for (std::string& n : near) n = words[0] + " " + n;
     return InvalidArgument("unknown command " + Quote(words[0] + " " + words[1]) + DidYouMeanText(near));
   }
-  const std::vector<std::string> names = Names();
-  return InvalidArgument("unknown command " + Quote(words[0]) + DidYouMean(words[0], names) +
-                         "; type \"help\" for the list");
+  // A sub-command typed alone ("clear" for "scene clear", "map clear").
+  std::vector<std::string> whole;
+  for (const Command& c : Commands())
+    if (c.name.ends_with(" " + words[0])) whole.emplace_back(c.name);
+  const std::string suggestion = whole.empty() ? DidYouMean(words[0], Names()) : DidYouMeanText(whole);
+  return InvalidArgument("unknown command " + Quote(words[0]) + suggestion + "; type \"help\" for the list");
 }
 
 }  // namespace
@@ -345,6 +331,9 @@ bool Session::NeedsMore(std::string_view text) const {
     for (size_t i = 1; i < last.words.size(); ++i)
       if (!last.words[i].starts_with("--")) utterance += (utterance.empty() ? "" : " ") + last.words[i];
   } else if (IsUtteranceStart(last.words[0])) {
+    // A command's bare name ("set") is that command, not the start of an
+    // instruction.
+    if (last.words.size() == 1 && Find(last.words).ok()) return false;
     utterance = last.text;
   } else {
     return false;

@@ -19,7 +19,7 @@
 #include <Eigen/Core>
 
 #include "lang/dependency_tree.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "repl/args.h"
 #include "vision/camera.h"
 #include "vision/image.h"

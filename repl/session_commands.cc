@@ -1,6 +1,6 @@
 // help, set, source, quit.
-#include "lang/file.h"
-#include "lang/suggest.h"
+#include "lang/base/file.h"
+#include "lang/base/suggest.h"
 #include "repl/command.h"
 #include "vision/ground_lifting.h"
 

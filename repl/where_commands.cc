@@ -1,9 +1,9 @@
 // train where, where
 #include <cmath>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/lexicon.h"
-#include "lang/suggest.h"
+#include "lang/base/suggest.h"
 #include "repl/command.h"
 #include "vision/flat_space.h"
 #include "world/relations.h"

@@ -10,8 +10,9 @@ function(els_test name)
 endfunction()
 
 els_test(lang_tests
-  lang/conllu_test.cc lang/file_test.cc lang/parser_test.cc lang/quote_test.cc lang/status_test.cc
-  lang/suggest_test.cc lang/tree_text_test.cc)
+  lang/base/file_test.cc lang/base/format_test.cc lang/base/quote_test.cc lang/base/status_test.cc
+  lang/base/suggest_test.cc
+  lang/conllu_test.cc lang/parser_test.cc lang/tree_text_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)
 target_compile_definitions(lang_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <utility>
 
-#include "world/json_reader.h"
+#include "lang/base/json_reader.h"
 
 namespace els {
 

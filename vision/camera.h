@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/lexicon.h"
 #include "lang/parser.h"
 #include "lang/tree_text.h"

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/camera.h"
 #include "vision/image.h"
 #include "world/scene.h"

@@ -60,7 +60,7 @@
 // Deterministic; thread-safe.
 #pragma once
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/camera.h"
 #include "vision/feature_map.h"
 #include "vision/image.h"

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "lang/dependency_tree.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/camera.h"
 #include "vision/feature_map.h"
 #include "vision/image.h"

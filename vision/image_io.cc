@@ -9,7 +9,7 @@
 #include <cstring>
 #include <strings.h>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 
 namespace els {
 namespace {

@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/image.h"
 
 namespace els {

@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/camera.h"
 #include "vision/image.h"
 #include "vision/render_style.h"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/camera.h"
 #include "vision/feature_map.h"
 #include "vision/image.h"

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "world/attributes.h"
-#include "world/json_reader.h"
+#include "lang/base/json_reader.h"
 
 namespace els {
 namespace {

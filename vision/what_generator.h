@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "lang/dependency_tree.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "vision/what_model.h"
 #include "world/random.h"
 

@@ -11,7 +11,7 @@
 #include "vision/proposals.h"
 #include "world/attributes.h"
 #include "world/intersection.h"
-#include "world/json_reader.h"
+#include "lang/base/json_reader.h"
 
 namespace els {
 namespace {

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "lang/dependency_tree.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/imagination.h"
 #include "world/where_model.h"
 

@@ -21,7 +21,7 @@
 #include <memory>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/robot.h"
 #include "world/scene.h"
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "lang/file.h"
-#include "world/json_reader.h"
+#include "lang/base/file.h"
+#include "lang/base/json_reader.h"
 
 namespace els {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/scene.h"
 
 namespace els {

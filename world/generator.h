@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <functional>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/scene.h"
 
 namespace els {

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "lang/dependency_tree.h"
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/random.h"
 #include "world/scene.h"
 #include "world/size_model.h"

@@ -11,7 +11,7 @@
 #include <functional>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/scene.h"
 
 namespace els {

@@ -3,7 +3,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 
 namespace els {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

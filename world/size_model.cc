@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "world/json_reader.h"
+#include "lang/base/json_reader.h"
 
 namespace els {
 

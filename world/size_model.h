@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 #include "world/attributes.h"
 #include "world/random.h"
 #include "world/scene.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "lang/lexicon.h"
-#include "world/json_reader.h"
+#include "lang/base/json_reader.h"
 #include "world/relations.h"
 
 namespace els {

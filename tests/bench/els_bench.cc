@@ -7,7 +7,7 @@
 
 #include "control/placement.h"
 #include "control/table_world.h"
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/parser.h"
 #include "repl/session.h"
 #include "vision/feature_map.h"

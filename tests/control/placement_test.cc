@@ -5,7 +5,7 @@
 #include <string>
 
 #include "control/table_world.h"
-#include "lang/file.h"
+#include "lang/base/file.h"
 
 namespace els {
 namespace {

@@ -177,6 +177,7 @@ TEST(SessionTest, IncompleteInputAsksForMore) {
   EXPECT_FALSE(c.session.NeedsMore("a red cyliner and"));  // an error, not a continuation
   EXPECT_FALSE(c.session.NeedsMore("scene show"));
   EXPECT_FALSE(c.session.NeedsMore("set seed"));
+  EXPECT_FALSE(c.session.NeedsMore("set"));  // the command, not an instruction
 }
 
 TEST(SessionTest, UtterancesRunWithoutACommand) {

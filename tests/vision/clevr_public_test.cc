@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "vision/camera.h"
 #include "vision/image_io.h"
 #include "vision/renderer.h"

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <map>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/parser.h"
 #include "world/relations.h"
 #include "world/scene_json.h"

@@ -5,7 +5,7 @@
 #include <functional>
 #include <numbers>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "lang/parser.h"
 #include "vision/renderer.h"
 #include "vision/refexps.h"

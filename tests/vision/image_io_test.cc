@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 #include "tests/temp_path.h"
 
 namespace els {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 
 namespace els {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "lang/file.h"
+#include "lang/base/file.h"
 
 namespace els {
 namespace {

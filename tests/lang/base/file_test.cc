@@ -1,4 +1,4 @@
-#include "lang/file.h"
+#include "lang/base/file.h"
 
 #include <gtest/gtest.h>
 

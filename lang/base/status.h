@@ -2,8 +2,8 @@
 //
 // Every library of els reports caller mistakes and environment failures
 // (bad arguments, missing files, malformed input) through these types; they
-// never abort. lang sits at the bottom of the dependency graph, so the type
-// lives here and every other folder may use it. Values are immutable after
+// never abort. lang/base sits at the bottom of the dependency graph, so the
+// type lives here and every other library may use it. Values are immutable after
 // construction and safe to copy between threads.
 #pragma once
 

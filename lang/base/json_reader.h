@@ -1,5 +1,5 @@
-// Internal to world/: typed access to a parsed JSON document whose errors
-// name the file and the JSON path ("s.json: objects[2].size: ...").
+// Typed access to a parsed JSON document whose errors name the file and
+// the JSON path ("s.json: objects[2].size: ..."). For the .cc files that read JSON.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "lang/status.h"
-#include "lang/suggest.h"
+#include "lang/base/status.h"
+#include "lang/base/suggest.h"
 
 namespace els::json_reader {
 

@@ -1,4 +1,4 @@
-#include "lang/suggest.h"
+#include "lang/base/suggest.h"
 
 #include <gtest/gtest.h>
 

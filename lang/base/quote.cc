@@ -1,4 +1,4 @@
-#include "lang/quote.h"
+#include "lang/base/quote.h"
 
 #include <cstdio>
 

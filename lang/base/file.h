@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 namespace els {
 

@@ -1,4 +1,4 @@
-#include "lang/status.h"
+#include "lang/base/status.h"
 
 #include <gtest/gtest.h>
 
