@@ -149,6 +149,7 @@ Eigen::VectorXd Flatten(const Eigen::VectorXd& x, double s) {
 
 StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_view relation, const TableView& seen,
                                       const WhereModel& where, const PlacementOptions& options) {
+  const bool flat = options.space == Space::k2d;  // the image plane of the reference view
   if (!where.Knows(relation) && relation != "in")
     return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");
   const auto started = std::chrono::steady_clock::now();
@@ -171,7 +172,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
   rollout_options.seed = options.seed + 1;
   rollout_options.interrupted = options.interrupted;
   ELS_ASSIGN_OR_RETURN(data, CollectRollouts(world, tool.chain(), world.held(), rollout_options));
-  if (options.flat)
+  if (flat)
     for (Transition& t : data) {
       t.x = Flatten(t.x, s);
       t.next = Flatten(t.next, s);
@@ -184,10 +185,10 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
 
   // iLQR on the learned model: costs in metres (3D) or image-plane units (2D).
   IlqrProblem problem;
-  problem.x0 = options.flat ? Flatten(x0, s) : x0;
+  problem.x0 = flat ? Flatten(x0, s) : x0;
   problem.horizon = options.horizon;
-  Eigen::VectorXd q(options.flat ? 4 : kStateSize);
-  if (options.flat) {
+  Eigen::VectorXd q(flat ? 4 : kStateSize);
+  if (flat) {
     q.setConstant(1e2);  // one unit of the image plane weighs as 10 cm
   } else {
     q << 1e4, 1e4, 1e4, 1, 1e4, 1e4, 1e4;
@@ -213,7 +214,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
   constexpr int kPlans = 10;
   for (int attempt = 1;; ++attempt) {
     int draws = 0;
-    if (options.flat) {
+    if (flat) {
       ELS_ASSIGN_OR_RETURN(goal, SampleFlatGoal(relation, seen, where, options, rng, draws));
       report.goal << goal, 0;
       goal_state = Eigen::VectorXd(4);
@@ -230,7 +231,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
     problem.goal = goal_state;
     ELS_ASSIGN_OR_RETURN(solved, SolveIlqr(problem, {}, ilqr_options));
     bool reachable = true;
-    for (size_t t = 1; t < solved.x.size() && reachable && !options.flat; ++t)
+    for (size_t t = 1; t < solved.x.size() && reachable && !flat; ++t)
       reachable = tool.Reach(solved.x[t].head<4>()).ok();
     result.ilqr = std::move(solved);
     if (reachable) break;
@@ -239,7 +240,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
                                        kPlans, std::string(relation).c_str()));
   }
   const Eigen::Vector3d& g = report.goal;
-  if (options.flat) {
+  if (flat) {
     say(Format("2D goal from G_S in the image: (%.2f, %.2f) (%d draws)", g.x(), g.y(), report.goal_samples));
   } else {
     say(Format("goal from G_S: (%.2f, %.2f, %.2f) in scene units (%d draws)", g.x(), g.y(), g.z(),
@@ -248,7 +249,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
   const IlqrResult& plan = result.ilqr;
   report.costs = plan.costs;
   const Eigen::VectorXd& predicted = plan.x.back();
-  report.planned_error_m = options.flat ? (predicted.tail<2>() - goal_state.tail<2>()).norm() * s
+  report.planned_error_m = flat ? (predicted.tail<2>() - goal_state.tail<2>()).norm() * s
                                         : (predicted.tail<3>() - goal_state.tail<3>()).norm();
   report.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   say(Format("iLQR: cost %.1f -> %.3f in %d iterations; planned %.1f mm from the goal", plan.costs.front(),
@@ -258,6 +259,7 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
 
 StatusOr<PlacementReport> ExecutePlacement(ToolController& tool, const PlacementPlan& planned, const TableView& seen,
                                            const PlacementOptions& options) {
+  const bool flat = options.space == Space::k2d;
   ArmWorld& world = tool.world();
   const double s = world.setup().scale_m;
   PlacementReport report = planned.report;
@@ -271,7 +273,7 @@ StatusOr<PlacementReport> ExecutePlacement(ToolController& tool, const Placement
   // Closed loop: the plan's feedback gains correct what the model missed.
   for (int t = 0; t < static_cast<int>(plan.u.size()); ++t) {
     if (options.interrupted && options.interrupted()) return Interrupted();
-    const Eigen::VectorXd x = options.flat ? Flatten(tool.State(), s) : tool.State();
+    const Eigen::VectorXd x = flat ? Flatten(tool.State(), s) : tool.State();
     Eigen::Vector4d u = plan.u[t];
     if (!plan.K.empty()) u += plan.K[t] * (x - plan.x[t]);
     u = u.cwiseMax(-u_max).cwiseMin(u_max);
@@ -279,7 +281,7 @@ StatusOr<PlacementReport> ExecutePlacement(ToolController& tool, const Placement
     if (options.after_step) ELS_RETURN_IF_ERROR(options.after_step());
   }
   const Eigen::VectorXd reached = tool.State();
-  report.reached_error_m = options.flat ? (Flatten(reached, s).tail<2>() - goal_state.tail<2>()).norm() * s
+  report.reached_error_m = flat ? (Flatten(reached, s).tail<2>() - goal_state.tail<2>()).norm() * s
                                         : (reached.tail<3>() - planned.object_goal).norm();
   say(Format("carried to %.1f mm from the goal", report.reached_error_m * 1000));
   const Eigen::Vector2d over = reached.segment<2>(4) / s;

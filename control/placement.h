@@ -32,6 +32,7 @@
 #include "control/table_world.h"
 #include "lang/base/status.h"
 #include "world/box.h"
+#include "world/space.h"
 #include "world/where_model.h"
 
 namespace els {
@@ -45,7 +46,7 @@ struct TableView {
 };
 
 struct PlacementOptions {
-  bool flat = false;        // the 2D baseline
+  Space space = Space::k3d;
   uint64_t seed = 0;
   int horizon = 30;         // control steps of 0.1 s
   int goal_tries = 1000;

@@ -185,21 +185,6 @@ StatusOr<std::string> Args::Text(std::string_view flag, std::string fallback) co
   return text ? *text : fallback;
 }
 
-std::optional<long long> ParseInt(std::string_view text) {
-  long long v = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end || text.empty()) return std::nullopt;
-  return v;
-}
-
-std::optional<double> ParseNumber(std::string_view text) {
-  double v = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end || text.empty() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 StatusOr<std::pair<int, int>> ParseSize(std::string_view text, int max) {
   const size_t x = text.find('x');

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lang/base/number.h"
 #include "lang/base/status.h"
 
 namespace els {
@@ -74,9 +75,5 @@ class Args {
 StatusOr<std::pair<int, int>> ParseSize(std::string_view text, int max);
 /// "30,40" into two numbers; errors as for ParseSize.
 StatusOr<std::pair<double, double>> ParsePair(std::string_view text);
-/// A whole decimal integer, or nullopt.
-std::optional<long long> ParseInt(std::string_view text);
-/// A whole finite decimal number, or nullopt.
-std::optional<double> ParseNumber(std::string_view text);
 
 }  // namespace els

@@ -12,10 +12,12 @@
 #include <string_view>
 #include <vector>
 
+#include "control/instruction.h"
 #include "lang/base/format.h"
 #include "lang/dependency_tree.h"
 #include "repl/args.h"
 #include "repl/session.h"
+#include "repl/eval/view_fusion.h"
 #include "vision/dataset.h"
 #include "vision/feature_map.h"
 #include "world/box.h"
@@ -44,9 +46,11 @@ struct Command {
   std::vector<FlagSpec> flags;
   std::string_view summary;
   Handler handler;
+  std::string_view topic = {};  // help's group; set by Commands() unless a row names its own
 };
 
-/// Every command, in the order help lists them.
+/// Every command, in the order help lists them: by topic (session,
+/// language, scene, perception, robot, training, evaluation).
 std::span<const Command> Commands();
 
 /// "scene generate [--objects N] [--seed S]".
@@ -54,6 +58,7 @@ std::string Usage(const Command& command);
 
 // Rows contributed by each file of handlers.
 void AddDatasetCommands(std::vector<Command>& table);
+void AddEvalCommands(std::vector<Command>& table);
 void AddGroundCommands(std::vector<Command>& table);
 void AddLangCommands(std::vector<Command>& table);
 void AddMapCommands(std::vector<Command>& table);
@@ -81,29 +86,31 @@ bool IsIncompleteUtterance(std::string_view text);
 StatusOr<DependencyTree> ReadTree(std::string_view text);
 /// Grounds a referring expression typed at the prompt.
 Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& reply);
-/// Carries out an instruction with the robot ("do"): progress lines as it
-/// goes unless `quiet`; `frames`, if not empty, a folder for PNG frames.
-Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat, const std::string& frames,
-                         bool quiet, Reply& reply);
+/// How "do" reports as it goes.
+struct DoOptions {
+  Space space = Space::k3d;
+  std::string frames;  // a folder for a PNG per control step; empty: none
+  bool quiet = false;  // no progress lines
+};
+/// The models an instruction needs, its planner in `space`.
+StatusOr<InstructionModels> InstructionModelsFor(Session& session, Space space);
+/// Carries out an instruction with the robot ("do").
+Status FollowInstruction(Session& session, const DependencyTree& tree, const DoOptions& options, Reply& reply);
 
 /// --seed S, or the session's seed ("set seed").
 StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args);
 /// --size WxH (each side 1..4096), or `fallback`.
 StatusOr<std::pair<int, int>> SizeFlag(const Args& args, const char* fallback);
-/// --space 3d|2d (default 3d): true for the 2D baseline.
-StatusOr<bool> FlatFlag(const Args& args);
+/// --space 3d|2d (default 3d).
+StatusOr<Space> SpaceFlag(const Args& args);
 /// The --space flag's row of a command's flag table.
 inline constexpr FlagSpec kSpaceFlag{"--space", "", "3d|2d", "3d (default), or 2d: the paper's baseline in one reference view"};
 /// The session's feature map, or FailedPrecondition when no view is loaded.
 StatusOr<const FeatureMap*> LoadedMap(Session& session);
 /// The last imagined scene's canvas map; an error before "imagine".
 StatusOr<const FeatureMap*> ImaginedMap(Session& session);
-/// Each view (by ListViews) loaded and fused alone into a map, handed to
-/// `visit`; a progress line labelled `label`; Ctrl-C stops it. `from_rgb`:
-/// the view's depth is not used but lifted from its colour image by the
-/// ground plane ("load rgb").
-Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label, bool from_rgb,
-                    const std::function<Status(const LoadedView&, const FeatureMap&)>& visit);
+/// The evaluation harnesses' progress (the session's) and Ctrl-C.
+EvalHooks Hooks(Session& session);
 /// {"center": [x, y, z], "size": [sx, sy, sz], "yaw": rad}.
 nlohmann::json BoxJson(const Box& box);
 /// "1 object", "3 objects".

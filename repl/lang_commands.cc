@@ -153,10 +153,11 @@ void ShowFlat(const Scene& canvas, Reply& reply) {
 // Imagines a description into the session's scene (3D) or prints its flat
 // canvas (2D); with several samples, each from the next seed, the first
 // becomes the scene.
-Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, int samples, bool flat,
+Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, int samples, Space space,
                    Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
-  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(flat));
+  const bool flat = space == Space::k2d;
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
+  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(space));
   int held = 0;
   nlohmann::json all = nlohmann::json::array();  // with several samples
   auto collect = [&](const char* key) {
@@ -223,11 +224,11 @@ Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, 
 
 Status ImagineCommand(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
-  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
+  ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
   ELS_ASSIGN_OR_RETURN(samples, args.Int("--samples", 1, 1, 100));
   StatusOr<DependencyTree> tree = ReadTree(JoinedPositional(args));
   if (!tree.ok()) return Status(tree.status().code(), "imagine: " + tree.status().message());
-  return ImagineTree(session, *tree, seed, static_cast<int>(samples), flat, reply);
+  return ImagineTree(session, *tree, seed, static_cast<int>(samples), space, reply);
 }
 
 std::string RelationText(const DependencyTree& t, int r) {
@@ -236,76 +237,18 @@ std::string RelationText(const DependencyTree& t, int r) {
          " " + t.objects[t.mentions[rel.object].object].attributes.Describe();
 }
 
-StatusOr<CanvasSpace> SpaceOf(Session& session, bool flat, const AffordOptions& options) {
-  ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
-  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(flat));
-  return flat ? Space2d(*where, *sizes, options.min_probability) : Space3d(*where, *sizes, options.min_probability);
-}
-
-// A labelled file: one "label<TAB>description" per line.
-struct Labelled {
-  int line = 0;
-  bool affordable = false;
-  DependencyTree tree;
-};
-
-StatusOr<std::vector<Labelled>> ReadLabelled(const std::string& path) {
-  ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
-  std::vector<Labelled> items;
-  int line_number = 0;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
-    if (line.empty()) continue;
-    const size_t tab = line.find('\t');
-    const std::string label = line.substr(0, tab);
-    if (tab == std::string::npos || (label != "affordable" && label != "impossible"))
-      return Corrupt(path + ":" + std::to_string(line_number) + ": expected affordable|impossible TAB description");
-    StatusOr<DependencyTree> tree = ParseUtterance(line.substr(tab + 1));
-    if (!tree.ok()) return Status(tree.status().code(), path + ":" + std::to_string(line_number) + ": " + tree.status().message());
-    items.push_back({line_number, label == "affordable", std::move(*tree)});
-  }
-  return items;
-}
-
-// The affordability accuracy on a labelled file, in 3D and 2D unless
-// --space names one.
-Status AffordEval(Session& session, const std::string& path, const AffordOptions& options,
-                  const std::vector<bool>& spaces, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(items, ReadLabelled(path));
-  for (bool flat : spaces) {
-    ELS_ASSIGN_OR_RETURN(space, SpaceOf(session, flat, options));
-    const char* name = flat ? "2D" : "3D";
-    int right = 0;
-    nlohmann::json wrong = nlohmann::json::array();
-    for (const Labelled& item : items) {
-      if (Session::interrupted()) return Interrupted();
-      ELS_ASSIGN_OR_RETURN(judged, Afford(item.tree, space, options));
-      if (judged.affordable == item.affordable) {
-        ++right;
-      } else {
-        reply.Line(Format("%s:%d: %s judged %s, labelled %s", path.c_str(), item.line, name,
-                          judged.affordable ? "affordable" : "impossible", item.affordable ? "affordable" : "impossible"));
-        wrong.push_back(item.line);
-      }
-    }
-    const size_t total = items.size();
-    reply.Line(Format("%s affordability: %d of %zu right (%.1f%%) on %s", name, right, total,
-                      total ? 100.0 * right / total : 0.0, path.c_str()));
-    reply.data()[flat ? "2d" : "3d"] = {{"right", right}, {"total", total}, {"wrong_lines", std::move(wrong)}};
-  }
-  return Status::Ok();
+StatusOr<CanvasSpace> SpaceOf(Session& session, Space space, const AffordOptions& options) {
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
+  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(space));
+  return space == Space::k2d ? Space2d(*where, *sizes, options.min_probability) : Space3d(*where, *sizes, options.min_probability);
 }
 
 // Judges a description; in 3D the (best) canvas becomes the scene.
-Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptions& options, bool flat,
+Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptions& options, Space space,
                  Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(space, SpaceOf(session, flat, options));
-  ELS_ASSIGN_OR_RETURN(judged, Afford(tree, space, options));
+  const bool flat = space == Space::k2d;
+  ELS_ASSIGN_OR_RETURN(canvas_space, SpaceOf(session, space, options));
+  ELS_ASSIGN_OR_RETURN(judged, Afford(tree, canvas_space, options));
   reply.data()["affordable"] = judged.affordable;
   reply.data()["tries"] = judged.tries;
   const char* in = flat ? " in 2D" : "";
@@ -341,18 +284,10 @@ Status AffordCommand(Session& session, const Args& args, Reply& reply) {
   options.seed = seed;
   ELS_ASSIGN_OR_RETURN(tries, args.Int("--tries", options.max_tries, 1, 100000));
   options.max_tries = static_cast<int>(tries);
-  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
-  ELS_ASSIGN_OR_RETURN(eval, args.Text("--eval", ""));
-  const std::string text = JoinedPositional(args);
-  if (!eval.empty()) {
-    if (!text.empty()) return args.Error("takes either a description or --eval FILE, not both");
-    return AffordEval(session, eval, options, args.Has("--space") ? std::vector<bool>{flat} : std::vector<bool>{false, true},
-                      reply);
-  }
-  if (text.empty()) return args.Error("needs a description, or --eval FILE");
-  StatusOr<DependencyTree> tree = ReadTree(text);
+  ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
+  StatusOr<DependencyTree> tree = ReadTree(JoinedPositional(args));
   if (!tree.ok()) return Status(tree.status().code(), "afford: " + tree.status().message());
-  return JudgeTree(session, *tree, options, flat, reply);
+  return JudgeTree(session, *tree, options, space, reply);
 }
 
 Status Utterance(Session& session, const Args& args, Reply& reply) {
@@ -362,10 +297,10 @@ Status Utterance(Session& session, const Args& args, Reply& reply) {
   if (tree->kind == UtteranceKind::kDescription) {  // imagined and judged
     AffordOptions options;
     options.seed = session.seed();
-    return JudgeTree(session, *tree, options, false, reply);
+    return JudgeTree(session, *tree, options, Space::k3d, reply);
   }
   if (tree->kind == UtteranceKind::kReferringExpression) return GroundUtterance(session, *tree, reply);
-  return FollowInstruction(session, *tree, false, "", false, reply);
+  return FollowInstruction(session, *tree, DoOptions{}, reply);
 }
 
 }  // namespace
@@ -389,9 +324,8 @@ bool IsIncompleteUtterance(std::string_view text) {
 }
 
 void AddLangCommands(std::vector<Command>& t) {
-  t.push_back({"afford", "[TEXT]", 0, 1000,
+  t.push_back({"afford", "TEXT", 1, 1000,
                {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
-                {"--eval", "", "FILE", "judge each \"label<TAB>description\" line of FILE; print the accuracy in 3D and 2D"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
                "judge whether a description can hold (D_S checks); name the relations that conflict",

@@ -1,18 +1,13 @@
 // load rgbd, load rgb, map show|clear|export, propose
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "lang/base/file.h"
 #include "repl/command.h"
-#include "vision/dataset.h"
-#include "vision/detection_eval.h"
 #include "vision/feature_map.h"
-#include "vision/flat_space.h"
 #include "vision/ground_lifting.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
-#include "world/intersection.h"
 
 namespace els {
 namespace {
@@ -106,114 +101,7 @@ Status MapExport(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
-// How many pixels of the view show object i, and the numbers (1-based, as
-// "scene show" gives them) of the objects of its colour it touches in the
-// image (what the colour lifting cannot part).
-std::pair<int, std::vector<int>> SeenBeside(const LoadedView& view, int i) {
-  const ImageMask& mask = view.mask;
-  const uint8_t id = static_cast<uint8_t>(i + 1);
-  int pixels = 0;
-  std::vector<int> beside;
-  auto touch = [&](int u, int v) {
-    if (u < 0 || v < 0 || u >= mask.width || v >= mask.height) return;
-    const int j = mask.at(u, v) - 1;
-    if (j < 0 || j == i || static_cast<size_t>(j) >= view.scene.size()) return;
-    if (view.scene.object(j).color != view.scene.object(i).color) return;
-    if (std::find(beside.begin(), beside.end(), j + 1) == beside.end()) beside.push_back(j + 1);
-  };
-  for (int v = 0; v < mask.height; ++v)
-    for (int u = 0; u < mask.width; ++u) {
-      if (mask.at(u, v) != id) continue;
-      ++pixels;
-      touch(u + 1, v), touch(u - 1, v), touch(u, v + 1), touch(u, v - 1);
-    }
-  std::sort(beside.begin(), beside.end());
-  return {pixels, beside};
-}
-
-// AP at IoU 0.5 of the proposals from single views of a dataset split's
-// scenes: in 3D, and projected into the view.
-Status EvaluateProposals(Session& session, const Args& args, const std::string& split, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(limit, args.Int("--scenes", 1000000, 1, 1000000));
-  ELS_ASSIGN_OR_RETURN(views, ListViews(split, args.Values("--views"), static_cast<int>(limit)));
-  const bool list_misses = args.Has("--misses");
-  std::vector<Detection> in_3d, in_2d;
-  int positives = 0, images = 0;
-  nlohmann::json misses = nlohmann::json::array();
-  std::vector<std::string> miss_lines;
-  std::map<std::string, int> misses_by_elevation;  // "el12" -> count
-  ELS_RETURN_IF_ERROR(FuseEachView(session, views, "propose --eval", args.Has("--rgb"), [&](const LoadedView& view, const FeatureMap& map) {
-    const ViewFiles& files = views[images];  // views are visited in order; `images` counts those done
-    std::vector<Box> truth, truth_rects;
-    for (int i : view.Visible()) {
-      truth.push_back(view.scene.object(i).box);
-      truth_rects.push_back(ImageRect(view.scene.object(i).box, view.camera.camera));
-    }
-    std::vector<Box> boxes, rects;
-    std::vector<double> scores;
-    for (const Proposal& p : ProposeBoxes(map)) {
-      boxes.push_back(p.box);
-      rects.push_back(ImageRect(p.box, view.camera.camera));
-      scores.push_back(p.score);
-    }
-    if (list_misses) {
-      const std::string scene_name = files.scene_dir.substr(files.scene_dir.find_last_of('/') + 1);
-      const std::string elevation = files.stem.substr(files.stem.find("_el") + 1);
-      for (int i : view.Visible()) {
-        const Object& object = view.scene.object(i);
-        double best = 0;
-        for (const Box& b : boxes) best = std::max(best, Iou3d(b, object.box));
-        if (best >= 0.5) continue;
-        ++misses_by_elevation[elevation];
-        const auto [pixels, beside] = SeenBeside(view, i);
-        std::string next_to;
-        for (int j : beside) next_to += Format("%s %d", next_to.empty() ? ", beside" : ",", j);
-        if (!beside.empty()) next_to += " of its colour";
-        miss_lines.push_back(Format("  %s %s object %d, %s at (%.2f, %.2f): %d pixels%s, best IoU %.2f",
-                                    scene_name.c_str(), files.stem.c_str(), i + 1, object.Description().c_str(),
-                                    object.box.center.x(), object.box.center.y(), pixels, next_to.c_str(), best));
-        misses.push_back({{"scene", scene_name}, {"view", files.stem}, {"object", i + 1},
-                          {"description", object.Description()}, {"pixels", pixels}, {"beside", beside},
-                          {"best_iou", best}});
-      }
-    }
-    const std::vector<Detection> d3 = MatchDetections(boxes, scores, truth, Iou3d, 0.5);
-    const std::vector<Detection> d2 = MatchDetections(rects, scores, truth_rects, Iou2d, 0.5);
-    in_3d.insert(in_3d.end(), d3.begin(), d3.end());
-    in_2d.insert(in_2d.end(), d2.begin(), d2.end());
-    positives += static_cast<int>(truth.size());
-    ++images;
-    return Status::Ok();
-  }));
-  const double ap3 = AveragePrecision(in_3d, positives), ap2 = AveragePrecision(in_2d, positives);
-  auto recall = [positives](const std::vector<Detection>& d) {
-    return static_cast<double>(std::count_if(d.begin(), d.end(), [](const Detection& x) { return x.true_positive; })) /
-           positives;
-  };
-  reply.Line(Format("proposals from one %s: AP@0.5 %.3f in 3D, %.3f projected to 2D (recall %.3f, %.3f)",
-                    args.Has("--rgb") ? "RGB view lifted by the ground plane" : "RGB-D view", ap3,
-                    ap2, recall(in_3d), recall(in_2d)));
-  reply.Line(Format("over %d views of %s: %d objects in view, %zu proposals", images, split.c_str(), positives,
-                    in_3d.size()));
-  reply.data()["ap_3d"] = ap3;
-  reply.data()["ap_2d"] = ap2;
-  reply.data()["views"] = images;
-  reply.data()["objects"] = positives;
-  reply.data()["proposals"] = in_3d.size();
-  if (list_misses) {
-    std::string by = misses_by_elevation.empty() ? "" : ":";
-    for (const auto& [elevation, n] : misses_by_elevation)
-      by += Format(" %s %d", elevation.c_str(), n);
-    reply.Line(Format("missed %zu of %d objects (no proposal at IoU 0.5)%s", misses.size(), positives, by.c_str()));
-    for (const std::string& line : miss_lines) reply.Line(line);
-    reply.data()["misses"] = std::move(misses);
-  }
-  return Status::Ok();
-}
-
 Status Propose(Session& session, const Args& args, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(split, args.Text("--eval", ""));
-  if (!split.empty()) return EvaluateProposals(session, args, split, reply);
   ELS_ASSIGN_OR_RETURN(map, LoadedMap(session));
   const std::vector<Proposal> proposals = ProposeBoxes(*map);
   reply.Line(Count(proposals.size(), "proposal") + " (metres, degrees; world frame of the loaded cameras)");
@@ -244,12 +132,7 @@ void AddMapCommands(std::vector<Command>& t) {
   t.push_back({"map export", "FILE", 1, 1,
                {{"--imagined", "", "", "the last imagined scene's canvas (G_A's appearance painted) instead of the map"}},
                "write the occupied voxels as coloured points (PLY)", MapExport});
-  t.push_back({"propose", "", 0, 0,
-               {{"--eval", "", "DIR", "instead: AP@0.5 (3D, 2D) of proposals from each view of a dataset split DIR"},
-                {"--views", "", "STEM ...", "with --eval: only these views (e.g. az030_el40)"},
-                {"--scenes", "", "N", "with --eval: only the first N scenes"},
-                {"--rgb", "", "", "with --eval: lift each view from its colour image alone (as load rgb)"},
-                {"--misses", "", "", "with --eval: count by elevation and list the objects no proposal overlaps at IoU 0.5 (numbered as \"scene show\" does)"}},
+  t.push_back({"propose", "", 0, 0, {},
                "amodal 3D boxes of the objects in the map, with scores", Propose});
 }
 

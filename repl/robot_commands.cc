@@ -4,8 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "control/placement.h"
-#include "control/table_perception.h"
+#include "control/instruction.h"
 #include "control/table_world.h"
 #include "lang/lexicon.h"
 #include "repl/command.h"
@@ -126,150 +125,75 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
-// The instruction's object and anchor, found by perception in one RGB-D
-// image of the robot's camera.
-struct Grounded {
-  TableView seen;
-  int anchor_truth = -1;  // the simulator's object the anchor box is (for the verdict)
-  double object_score = 0, anchor_score = 0;
-  std::string line;  // what was perceived, for the user
-};
-
-StatusOr<Grounded> Perceive(Session& session, ArmWorld& world, const DependencyTree& tree) {
-  const Relation& goal = tree.relations[tree.goal];
-  const int object = tree.mentions[tree.target].object, anchor = tree.mentions[goal.object].object;
-  if (world.held() < 0) return FailedPrecondition("the gripper holds nothing to place");
-  // Render the table from the robot's camera and lift it into the map.
-  const Camera camera = RobotCamera();
-  ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
-  Frame frame;
-  ELS_RETURN_IF_ERROR(renderer->Render(world.CurrentScene(), camera, frame));
-  FeatureMap& map = session.NewMap(RobotMapGrid());
-  ELS_RETURN_IF_ERROR(map.Fuse(frame.rgb, frame.depth, camera));
-  session.set_last_view({camera, frame.rgb});
-  const Eigen::Isometry3d X_WT = world.ToolPose();
-  ELS_ASSIGN_OR_RETURN(sight, SeeTable(map, InScene(world, X_WT.translation()), ToolYaw(X_WT),
-                                       kGripOpening / world.setup().scale_m));
-  // Ground the two phrases jointly, without the goal (it does not hold yet).
-  DependencyTree refexp = tree;
-  refexp.kind = UtteranceKind::kReferringExpression;
-  refexp.relations.erase(refexp.relations.begin() + tree.goal);
-  std::vector<Box> candidates{sight.held};
-  for (const Proposal& p : sight.proposals) candidates.push_back(p.box);
-  ELS_ASSIGN_OR_RETURN(what, session.what_model());
-  ELS_ASSIGN_OR_RETURN(where, session.where_model());
-  GroundingOptions options;
-  if (session.camera_frame()) options.view = camera;
-  std::vector<Eigen::VectorXf> features{sight.held_features};
-  for (const Proposal& p : sight.proposals) features.push_back(CropFeatures(map, p.box));
-  ELS_ASSIGN_OR_RETURN(grounding, Ground(refexp, candidates, features, *what, *where, options));
-  auto phrase = [&](int o) { return "\"the " + tree.objects[o].attributes.Describe() + "\""; };
-  if (grounding.ranked.empty())
-    return FailedPrecondition("nothing on the table fits " + phrase(object) + " and " + phrase(anchor) +
-                              " (D_A 0.4 or more for each, in the robot camera's view)");
-  // Either phrase may be the ambiguous one: ground with each as the referent.
-  refexp.target = goal.object;
-  ELS_ASSIGN_OR_RETURN(by_anchor, Ground(refexp, candidates, features, *what, *where, options));
-  auto candidate = [](int i) { return i == 0 ? std::string("the box in the gripper") : Format("proposal %d", i); };
-  for (const Grounding* g : {&grounding, &by_anchor})
-    if (g->ambiguous) {
-      const int o = g->referent;
-      const Assignment &a = g->ranked[0], &b = g->ranked[1];
-      return FailedPrecondition(Format("%s is ambiguous: %s (score %.3f) or %s (score %.3f); which one is meant?",
-                                       phrase(o).c_str(), candidate(a.boxes[o]).c_str(), a.score,
-                                       candidate(b.boxes[o]).c_str(), b.score));
-    }
-  const Assignment& best = grounding.ranked[0];
-  if (best.boxes[object] != 0)
-    return FailedPrecondition(phrase(object) + " is on the table, not in the gripper; the arm places only what it holds");
-  Grounded g;
-  g.seen.object = sight.held;
-  g.seen.anchor = candidates[best.boxes[anchor]];
-  g.seen.anchor_is_bowl = tree.objects[anchor].attributes.shape == "bowl";
-  for (size_t i = 1; i < candidates.size(); ++i)
-    if (static_cast<int>(i) != best.boxes[anchor]) g.seen.others.push_back(candidates[i]);
-  g.object_score = best.unary[object];
-  g.anchor_score = best.unary[anchor];
-  // The simulator's object under the anchor's box, for the verdict only.
-  const Scene truth = world.CurrentScene();
-  double nearest = 1e9;
-  for (size_t i = 0; i < truth.size(); ++i) {
-    const double d = (truth.object(i).box.center - g.seen.anchor.center).head<2>().norm();
-    if (static_cast<int>(i) != world.held() && d < nearest) nearest = d, g.anchor_truth = static_cast<int>(i);
-  }
-  if (nearest > 0.5)
-    return FailedPrecondition(phrase(anchor) + " was grounded where the table has no object");
-  const Eigen::Vector3d& a = g.seen.anchor.center;
-  g.line = Format("perceived: %s in the gripper (D_A %.3f); %s at (%.2f, %.2f) (D_A %.3f) among %zu proposals",
-                  phrase(object).c_str(), g.object_score, phrase(anchor).c_str(), a.x(), a.y(), g.anchor_score,
-                  sight.proposals.size());
-  session.set_referent(g.seen.anchor);
-  return g;
-}
-
 }  // namespace
 
-Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat, const std::string& frames,
-                         bool quiet, Reply& reply) {
-  if (tree.kind != UtteranceKind::kInstruction)
-    return InvalidArgument("not an instruction (\"put the red cube left of the green bowl\"); a " +
-                           std::string(Name(tree.kind)) + " goes to " +
-                           (tree.kind == UtteranceKind::kDescription ? "afford" : "ground"));
+StatusOr<InstructionModels> InstructionModelsFor(Session& session, Space space) {
+  InstructionModels models;
+  ELS_ASSIGN_OR_RETURN(what, session.what_model());
+  ELS_ASSIGN_OR_RETURN(where, session.where_model());
+  ELS_ASSIGN_OR_RETURN(placement, session.where_model(space));
+  models.what = what;
+  models.where = where;
+  models.placement = placement;
+  return models;
+}
+
+Status FollowInstruction(Session& session, const DependencyTree& tree, const DoOptions& options, Reply& reply) {
+  ELS_RETURN_IF_ERROR(CheckInstruction(tree));
   ELS_ASSIGN_OR_RETURN(world, Table(session));
-  const std::string relation = tree.relations[tree.goal].name;
-  ELS_ASSIGN_OR_RETURN(where, session.where_model(flat));
-  if (!where->Knows(relation) && relation != "in")
-    return FailedPrecondition(Format("the arm cannot put something \"%s\" another: the %s where model has not learned it",
-                                     std::string(RelationPhrase(relation)).c_str(), flat ? "2D" : "3D"));
-  if (!frames.empty()) {
+  ELS_ASSIGN_OR_RETURN(models, InstructionModelsFor(session, options.space));
+  if (!options.frames.empty()) {
     std::error_code error;
-    std::filesystem::create_directories(frames, error);
-    if (error) return NotFound("cannot make the frames folder " + frames + ": " + error.message());
+    std::filesystem::create_directories(options.frames, error);
+    if (error) return NotFound("cannot make the frames folder " + options.frames + ": " + error.message());
   }
-  const auto started = std::chrono::steady_clock::now();
-  ELS_ASSIGN_OR_RETURN(grounded, Perceive(session, *world, tree));
-  if (!quiet) session.Say(grounded.line);
-  ToolController tool(*world, session.chain(), world->held());
-  const int object = world->held();
-  PlacementOptions options;
-  options.flat = flat;
-  options.seed = session.seed();
-  options.interrupted = [] { return Session::interrupted(); };
-  std::vector<std::string> said;
-  options.progress = [&](const std::string& line) {
-    if (!quiet) session.Say("  " + line);
-    said.push_back(line);
-  };
+  ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
+  InstructionOptions follow;
+  follow.space = options.space;
+  follow.seed = session.seed();
+  follow.camera_frame = session.camera_frame();
+  follow.interrupted = [] { return Session::interrupted(); };
+  if (!options.quiet) follow.say = [&session](const std::string& line) { session.Say(line); };
   int frame = 0;
   const Camera camera = RobotCamera();
-  options.after_step = [&]() -> Status {
-    if (frames.empty()) return Status::Ok();
+  follow.after_step = [&]() -> Status {
+    if (options.frames.empty()) return Status::Ok();
     ELS_ASSIGN_OR_RETURN(image, Picture(session, *world, camera));
-    return WriteRgbPng(image, Format("%s/frame_%04d.png", frames.c_str(), frame++));
+    return WriteRgbPng(image, Format("%s/frame_%04d.png", options.frames.c_str(), frame++));
   };
-  StatusOr<PlacementReport> placed = PlaceHeldObject(tool, relation, grounded.seen, *where, options);
-  session.set_scene(world->CurrentScene());  // the world as it is, whatever happened
-  ELS_RETURN_IF_ERROR(placed.status());
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const PlacementCheck check = CheckPlacement(*world, object, grounded.anchor_truth, relation);
-  reply.data()["perceived"] = grounded.line;
-  reply.data()["steps"] = said;
-  const Eigen::Vector3d final_position = world->CurrentScene().object(object).box.center;
-  reply.Line(Format("%s: %s (%s planner)", check.success ? "success" : "failure", check.verdict.c_str(),
-                    flat ? "2D" : "3D"));
-  reply.data()["success"] = check.success;
-  reply.data()["verdict"] = check.verdict;
-  reply.data()["relation"] = relation;
+  FeatureMap map;
+  InstructionReport report;
+  const Status followed = FollowInstruction(*world, session.chain(), *renderer, tree, models, follow, map, report);
+  // The session sees what was perceived and the world as it is, whatever happened.
+  if (!report.rgb.pixels.empty()) {
+    session.SetMap(std::move(map));
+    session.set_last_view({report.camera, report.rgb});
+  }
+  if (!report.perceived.empty()) {
+    session.set_referent(report.anchor);
+    session.set_scene(world->CurrentScene());
+  }
+  ELS_RETURN_IF_ERROR(followed);
+  const bool flat = options.space == Space::k2d;
+  reply.data()["perceived"] = report.perceived;
+  reply.data()["steps"] = report.steps;
+  reply.Line(Format("%s: %s (%s planner)", report.check.success ? "success" : "failure", report.check.verdict.c_str(),
+                    Name(options.space)));
+  reply.data()["success"] = report.check.success;
+  reply.data()["verdict"] = report.check.verdict;
+  reply.data()["relation"] = report.relation;
   reply.data()["space"] = flat ? "2d" : "3d";
-  reply.data()["final_position"] = {final_position.x(), final_position.y(), final_position.z()};  // scene units
-  const Eigen::Vector3d final_m = world->ObjectPosition(object);
-  reply.data()["final_position_m"] = {final_m.x(), final_m.y(), final_m.z()};  // the table frame, metres
-  reply.data()["goal"] = {placed->goal.x(), placed->goal.y(), placed->goal.z()};
-  reply.data()["plan_ms"] = placed->plan_seconds * 1000;  // wall times: JSON only, so text output stays the same
-  reply.data()["seconds"] = seconds;
-  reply.data()["costs"] = placed->costs;
-  if (!frames.empty()) {
-    reply.Line(Format("wrote %d frames to %s", frame, frames.c_str()));
+  const Eigen::Vector3d& p = report.final_position;
+  reply.data()["final_position"] = {p.x(), p.y(), p.z()};  // scene units
+  const Eigen::Vector3d& p_m = report.final_position_m;
+  reply.data()["final_position_m"] = {p_m.x(), p_m.y(), p_m.z()};  // the table frame, metres
+  const Eigen::Vector3d& goal = report.placement.goal;
+  reply.data()["goal"] = {goal.x(), goal.y(), goal.z()};
+  reply.data()["plan_ms"] = report.placement.plan_seconds * 1000;  // wall times: JSON only, so text output stays the same
+  reply.data()["seconds"] = report.seconds;
+  reply.data()["costs"] = report.placement.costs;
+  if (!options.frames.empty()) {
+    reply.Line(Format("wrote %d frames to %s", frame, options.frames.c_str()));
     reply.data()["frames"] = frame;
   }
   return Status::Ok();
@@ -278,67 +202,14 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, bool flat
 namespace {
 
 Status Do(Session& session, const Args& args, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
+  DoOptions options;
+  ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
+  options.space = space;
   ELS_ASSIGN_OR_RETURN(frames, args.Text("--frames", ""));
+  options.frames = frames;
   StatusOr<DependencyTree> tree = ReadTree(JoinedPositional(args));
   if (!tree.ok()) return Status(tree.status().code(), tree.status().message());
-  return FollowInstruction(session, *tree, flat, frames, false, reply);
-}
-
-// The paper's Table 3: seven relations x N seeded tables, 3D and 2D.
-Status Eval(Session& session, const Args& args, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(trials, args.Int("--trials", 5, 1, 100));
-  ELS_ASSIGN_OR_RETURN(distractors, args.Int("--distractors", 2, 0, 4));
-  std::vector<bool> spaces{false, true};
-  if (args.Has("--space")) {
-    ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
-    spaces = {flat};
-  }
-  static const char* kRelations[] = {"left", "left-behind", "left-front", "right", "right-behind", "right-front", "in"};
-  ELS_ASSIGN_OR_RETURN(robot, session.robot());
-  reply.Line(Format("%-13s%s", "relation", spaces.size() == 2 ? "     3D     2D" : spaces[0] ? "     2D" : "     3D"));
-  int total[2] = {0, 0};
-  const uint64_t seed = session.seed();
-  nlohmann::json table = nlohmann::json::object();
-  double slowest = 0;
-  for (const char* relation : kRelations) {
-    std::string row = Format("%-13s", relation);
-    for (bool flat : spaces) {
-      int successes = 0;
-      for (int t = 0; t < trials; ++t) {
-        if (Session::interrupted()) return Interrupted();
-        ELS_ASSIGN_OR_RETURN(world, MakeTableWorld(*robot, session.chain(), {seed + static_cast<uint64_t>(t),
-                                                                             static_cast<int>(distractors)}));
-        world->Step(24);
-        session.set_arm_world(std::move(world));
-        const std::string text = "put the red cube " + std::string(RelationPhrase(relation)) + " the green bowl";
-        ELS_ASSIGN_OR_RETURN(tree, ReadTree(text));
-        Reply trial;
-        const auto started = std::chrono::steady_clock::now();
-        Status s = FollowInstruction(session, tree, flat, "", true, trial);
-        slowest = std::max(slowest, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
-        if (s.code() == StatusCode::kInterrupted) return s;
-        const bool success = s.ok() && trial.data()["success"].get<bool>();
-        successes += success;
-        session.Say(Format("  %s %s trial %d: %s", flat ? "2D" : "3D", relation, t + 1,
-                           s.ok() ? trial.data()["verdict"].get<std::string>().c_str() : s.message().c_str()));
-      }
-      total[flat] += successes;
-      row += Format("  %5s", Format("%d/%d", successes, static_cast<int>(trials)).c_str());
-      table[relation][flat ? "2d" : "3d"] = successes;
-    }
-    reply.Line(row);
-  }
-  std::string sum = Format("%-13s", "all");
-  for (bool flat : spaces) sum += Format("  %5s", Format("%d/%d", total[flat], static_cast<int>(7 * trials)).c_str());
-  reply.Line(sum);
-  reply.Line(Format("paper: 31/35 (3D) vs 11/35 (2D); seeds %llu..%llu, %lld distractors",
-                    static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed + trials - 1),
-                    static_cast<long long>(distractors)));
-  reply.data()["slowest_seconds"] = slowest;
-  reply.data()["table"] = std::move(table);
-  reply.data()["trials"] = trials;
-  return Status::Ok();
+  return FollowInstruction(session, *tree, options, reply);
 }
 
 }  // namespace
@@ -354,11 +225,6 @@ void AddRobotCommands(std::vector<Command>& t) {
                {{"--view", "", "AZ,EL", "view the table from here (default: the robot's camera)"},
                 {"--size", "", "WxH", "image size (default 480x320)"}},
                "write a PNG of the table and the arm (the arm drawn as its links)", Snapshot});
-  t.push_back({"robot eval", "", 0, 0,
-               {{"--trials", "", "N", "seeded tables per relation (default 5; seeds S..S+N-1)"},
-                {"--distractors", "", "N", "distractors on each table (default 2)"},
-                kSpaceFlag},
-               "the paper's Table 3: seven placement relations x N trials, 3D and 2D planners", Eval});
   const std::vector<FlagSpec> flags = {
       kSpaceFlag, {"--frames", "", "DIR", "write a PNG of the robot camera's view after every control step"}};
   t.push_back({"do", "TEXT", 1, 1000, flags,

@@ -24,15 +24,29 @@ std::atomic<bool> Session::interrupted_{false};
 std::span<const Command> Commands() {
   static const std::vector<Command> table = [] {
     std::vector<Command> t;
-    AddSessionCommands(t);
-    AddLangCommands(t);
-    AddSceneCommands(t);
-    AddRenderCommands(t);
-    AddDatasetCommands(t);
-    AddWhereCommands(t);
-    AddMapCommands(t);
-    AddGroundCommands(t);
-    AddRobotCommands(t);
+    auto add = [&t](std::string_view topic, void (*rows)(std::vector<Command>&)) {
+      const size_t first = t.size();
+      rows(t);
+      for (size_t i = first; i < t.size(); ++i)
+        if (t[i].topic.empty()) t[i].topic = topic;
+    };
+    add("session", AddSessionCommands);
+    add("language", AddLangCommands);
+    add("scene", AddSceneCommands);
+    add("scene", AddRenderCommands);
+    add("perception", AddMapCommands);
+    add("perception", AddGroundCommands);
+    add("robot", AddRobotCommands);
+    add("training", AddDatasetCommands);
+    add("training", AddWhereCommands);
+    add("evaluation", AddEvalCommands);
+    // Grouped for help: rows of a topic together, in the order added.
+    static constexpr std::string_view topics[] = {"session", "language", "scene", "perception",
+                                                  "robot", "training", "evaluation"};
+    std::stable_sort(t.begin(), t.end(), [](const Command& a, const Command& b) {
+      return std::find(std::begin(topics), std::end(topics), a.topic) <
+             std::find(std::begin(topics), std::end(topics), b.topic);
+    });
     return t;
   }();
   return table;
@@ -103,10 +117,9 @@ FeatureMap& Session::map() {
   return *map_;
 }
 
-FeatureMap& Session::NewMap(const MapGrid& grid) {
+void Session::SetMap(FeatureMap map) {
   clear_map();
-  map_ = std::make_unique<FeatureMap>(grid);
-  return *map_;
+  map_ = std::make_unique<FeatureMap>(std::move(map));
 }
 
 void Session::clear_map() {
@@ -141,17 +154,18 @@ StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string
 
 }  // namespace
 
-StatusOr<const WhereModel*> Session::where_model(bool flat) {
+StatusOr<const WhereModel*> Session::where_model(Space space) {
+  const bool flat = space == Space::k2d;
   return LoadModel(where_models_[flat], flat ? "where2d.json" : "where.json");
 }
 
-StatusOr<const WhatModel*> Session::what_model(bool flat, bool lifted) {
-  if (flat) return LoadModel(what_models_[1], "what2d.json");
-  return lifted ? LoadModel(what_models_[2], "what_rgb.json") : LoadModel(what_models_[0], "what.json");
+StatusOr<const WhatModel*> Session::what_model(Space space, Sensing sensing) {
+  if (space == Space::k2d) return LoadModel(what_models_[2], "what2d.json");
+  return sensing == Sensing::kRgb ? LoadModel(what_models_[1], "what_rgb.json") : LoadModel(what_models_[0], "what.json");
 }
 
-StatusOr<const WhatModel*> Session::what_model_for(const FeatureMap& map, bool flat) {
-  return what_model(flat, map.lifted_only());
+StatusOr<const WhatModel*> Session::what_model_for(const FeatureMap& map, Space space) {
+  return what_model(space, map.lifted_only() ? Sensing::kRgb : Sensing::kRgbd);
 }
 
 StatusOr<const WhatGenerator*> Session::what_generator() {
@@ -186,7 +200,8 @@ const FeatureMap& Session::imagined_map() {
   return *imagined_map_;
 }
 
-StatusOr<const SizeModel*> Session::size_model(bool flat) {
+StatusOr<const SizeModel*> Session::size_model(Space space) {
+  const bool flat = space == Space::k2d;
   return LoadModel(size_models_[flat], flat ? "size2d.json" : "size.json");
 }
 

@@ -23,7 +23,9 @@
 #include "repl/args.h"
 #include "vision/camera.h"
 #include "vision/image.h"
+#include "vision/sensing.h"
 #include "world/scene.h"
+#include "world/space.h"
 
 namespace els {
 
@@ -93,8 +95,8 @@ class Session {
   StatusOr<Renderer*> renderer();
   /// The 3D feature map that "load" fuses views into, created on first call.
   FeatureMap& map();
-  /// Replaces the map with an empty one over `grid` (views, referent cleared).
-  FeatureMap& NewMap(const MapGrid& grid);
+  /// Replaces the map with `map` (last view and referent cleared).
+  void SetMap(FeatureMap map);
   /// The last view fused into the map: its camera ("set frame camera") and
   /// colour image (the 2D baseline grounds in it). Empty before any.
   struct LastView {
@@ -110,13 +112,14 @@ class Session {
   /// The learned models, each read on first call from $ELS_MODELS (by
   /// default the models/ folder of the source tree): where.json and
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
-  StatusOr<const WhereModel*> where_model(bool flat = false);
-  StatusOr<const SizeModel*> size_model(bool flat = false);
-  /// The what detector D_A, from what.json (what2d.json: the 2D baseline's;
-  /// what_rgb.json: the one for maps lifted from colour alone).
-  StatusOr<const WhatModel*> what_model(bool flat = false, bool lifted = false);
+  StatusOr<const WhereModel*> where_model(Space space = Space::k3d);
+  StatusOr<const SizeModel*> size_model(Space space = Space::k3d);
+  /// The what detector D_A: what.json for maps of RGB-D views, what_rgb.json
+  /// for maps lifted from colour alone; in 2D, what2d.json (it reads the
+  /// image, whatever the sensing).
+  StatusOr<const WhatModel*> what_model(Space space = Space::k3d, Sensing sensing = Sensing::kRgbd);
   /// D_A for `map`: what_rgb.json's if every view of it was lifted ("load rgb").
-  StatusOr<const WhatModel*> what_model_for(const FeatureMap& map, bool flat = false);
+  StatusOr<const WhatModel*> what_model_for(const FeatureMap& map, Space space = Space::k3d);
   /// The what generator G_A, from what_generator.json.
   StatusOr<const WhatGenerator*> what_generator();
   /// The appearance G_A drew for each object of the last imagined scene,
@@ -161,7 +164,7 @@ class Session {
   std::optional<Box> referent_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
-  std::unique_ptr<WhatModel> what_models_[3];  // 3D, 2D, lifted
+  std::unique_ptr<WhatModel> what_models_[3];  // RGB-D, colour alone, 2D
   std::unique_ptr<WhatGenerator> what_generator_;
   Imagined imagined_;
   std::unique_ptr<FeatureMap> imagined_map_;

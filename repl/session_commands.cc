@@ -2,7 +2,6 @@
 #include "lang/base/file.h"
 #include "lang/base/suggest.h"
 #include "repl/command.h"
-#include "vision/ground_lifting.h"
 
 namespace els {
 namespace {
@@ -12,12 +11,15 @@ Status Help(Session& session, const Args& args, Reply& reply) {
     size_t width = 0;
     for (const Command& c : Commands()) width = std::max(width, c.name.size());
     nlohmann::json list = nlohmann::json::array();
+    std::string_view topic;
     for (const Command& c : Commands()) {
+      if (c.topic != topic) reply.Line(std::string(c.topic) + ":");
+      topic = c.topic;
       reply.Line(Format("  %-*s  %.*s", static_cast<int>(width), std::string(c.name).c_str(),
                         static_cast<int>(c.summary.size()), c.summary.data()));
-      list.push_back({{"name", c.name}, {"usage", Usage(c)}, {"summary", c.summary}});
+      list.push_back({{"name", c.name}, {"topic", c.topic}, {"usage", Usage(c)}, {"summary", c.summary}});
     }
-    reply.Line("Type \"help COMMAND\" for its arguments; a line may hold several commands split by ';'.");
+    reply.Line("Type \"help COMMAND\" for its arguments, \"help TOPIC\" for a topic's; a line may hold several commands split by ';'.");
     reply.Line("A line that starts with no command is an utterance (\"a red cube is left of a ball\"); see \"help parse\".");
     reply.data()["commands"] = std::move(list);
     return Status::Ok();
@@ -27,7 +29,9 @@ Status Help(Session& session, const Args& args, Reply& reply) {
   std::vector<std::string> names, group;
   for (const Command& c : Commands()) {
     names.emplace_back(c.name);
-    if (c.name.starts_with(topic + " ")) group.emplace_back(c.name);
+    if (names.back() != c.topic && std::find(names.begin(), names.end(), c.topic) == names.end())
+      names.emplace_back(c.topic);
+    if (c.name.starts_with(topic + " ") || c.topic == topic) group.emplace_back(c.name);
   }
   for (const Command& c : Commands()) {
     if (c.name != topic) continue;
@@ -50,7 +54,7 @@ Status Help(Session& session, const Args& args, Reply& reply) {
   if (!group.empty()) {
     nlohmann::json list = nlohmann::json::array();
     for (const Command& c : Commands()) {
-      if (!c.name.starts_with(topic + " ")) continue;
+      if (!c.name.starts_with(topic + " ") && c.topic != topic) continue;
       reply.Line("  " + Usage(c));
       reply.Line("      " + std::string(c.summary));
       list.push_back({{"name", c.name}, {"usage", Usage(c)}, {"summary", c.summary}});
@@ -118,11 +122,11 @@ StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args) {
   return static_cast<uint64_t>(seed);
 }
 
-StatusOr<bool> FlatFlag(const Args& args) {
+StatusOr<Space> SpaceFlag(const Args& args) {
   const StatusOr<std::string> space = args.Text("--space", "3d");  // not moved out: GCC 12 warns on a moved short string
   if (!space.ok()) return space.status();
-  if (*space == "2d") return true;
-  if (*space == "3d") return false;
+  if (*space == "2d") return Space::k2d;
+  if (*space == "3d") return Space::k3d;
   return args.Error("--space takes 3d or 2d, got \"" + *space + "\"");
 }
 
@@ -138,22 +142,9 @@ StatusOr<const FeatureMap*> ImaginedMap(Session& session) {
   return &session.imagined_map();
 }
 
-Status FuseEachView(Session& session, const std::vector<ViewFiles>& views, const std::string& label, bool from_rgb,
-                    const std::function<Status(const LoadedView&, const FeatureMap&)>& visit) {
-  FeatureMap map;
-  for (size_t v = 0; v < views.size(); ++v) {
-    if (Session::interrupted()) return Interrupted();
-    session.Progress(label, static_cast<int>(v), static_cast<int>(views.size()));
-    ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
-    map.Clear();
-    if (from_rgb) {
-      ELS_RETURN_IF_ERROR(FuseFromGround(map, view.rgb, view.camera.camera).status());
-    } else {
-      ELS_RETURN_IF_ERROR(map.Fuse(view.rgb, view.depth, view.camera.camera));
-    }
-    ELS_RETURN_IF_ERROR(visit(view, map));
-  }
-  return Status::Ok();
+EvalHooks Hooks(Session& session) {
+  return {[&session](std::string_view label, int done, int total) { session.Progress(label, done, total); },
+          [] { return Session::interrupted(); }};
 }
 
 nlohmann::json BoxJson(const Box& b) {

@@ -1,11 +1,16 @@
-// train where, where
+// train where, train size, train what, where
+#include <algorithm>
 #include <cmath>
 
 #include "lang/base/file.h"
 #include "lang/lexicon.h"
 #include "lang/base/suggest.h"
 #include "repl/command.h"
+#include "vision/dataset.h"
 #include "vision/flat_space.h"
+#include "vision/what_generator.h"
+#include "vision/what_model.h"
+#include "world/random.h"
 #include "world/relations.h"
 #include "world/scene_json.h"
 #include "world/size_model.h"
@@ -57,7 +62,8 @@ StatusOr<std::vector<SizeExample>> SizeExamplesOf(const std::string& split_dir, 
 }
 
 Status TrainWhere(Session& session, const Args& args, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
+  ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
+  const bool flat = space == Space::k2d;
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
   ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "where2d.json" : "where.json"));
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
@@ -81,7 +87,8 @@ Status TrainWhere(Session& session, const Args& args, Reply& reply) {
 }
 
 Status TrainSize(Session& session, const Args& args, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(flat, FlatFlag(args));
+  ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
+  const bool flat = space == Space::k2d;
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
   ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "size2d.json" : "size.json"));
   ELS_ASSIGN_OR_RETURN(train, SizeExamplesOf(data + "/train", flat));
@@ -109,6 +116,72 @@ Status TrainSize(Session& session, const Args& args, Reply& reply) {
   ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
   reply.Line("wrote " + output);
   reply.data()["output"] = output;
+  return Status::Ok();
+}
+
+StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::string& split,
+                                                 const std::vector<std::string>& stems, int scenes, uint64_t seed,
+                                                 Space space, Sensing sensing) {
+  ELS_ASSIGN_OR_RETURN(views, ListViews(split, stems, scenes));
+  Rng rng(seed);
+  std::vector<WhatExample> examples;
+  ELS_RETURN_IF_ERROR(FuseEachView(views, sensing, "crops of " + split, Hooks(session), [&](const LoadedView& view, const FeatureMap& map) {
+    if (space == Space::k2d) {
+      AddImageExamples(view.scene, view.Visible(), map, view.rgb, view.camera.camera, rng, examples);
+    } else {
+      AddViewExamples(view.scene, view.Visible(), map, rng, examples);
+    }
+    return Status::Ok();
+  }));
+  return examples;
+}
+
+Status TrainWhat(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
+  const bool flat = space == Space::k2d, lifted = args.Has("--rgb");
+  const Sensing sensing = lifted ? Sensing::kRgb : Sensing::kRgbd;
+  if (flat && lifted) return args.Error("--rgb trains the 3D D_A (the 2D one reads the image, not the map)");
+  if (lifted && args.Has("--generator")) return args.Error("--generator: G_A is fitted to RGB-D crops; train it without --rgb");
+  ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
+  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "what2d.json" : lifted ? "what_rgb.json" : "what.json"));
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
+  const std::vector<std::string> stems = args.Values("--views");
+  ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed, space, sensing));
+  ELS_ASSIGN_OR_RETURN(model, WhatModel::Train(train, WhatTrainingOptions{}));
+  reply.Line(Format("trained %s D_A on %zu crops of %s/train%s", flat ? "2D" : "3D", train.size(), data.c_str(),
+                    lifted ? ", each view lifted from its colour image" : ""));
+  StatusOr<std::vector<WhatExample>> test =
+      SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1, space, sensing);
+  nlohmann::json accuracy = nlohmann::json::object();
+  if (test.ok()) {
+    for (const std::string& word : model.Words()) {
+      // "object" over every crop; an attribute word over the crops of objects.
+      int right = 0, holds = 0, crops = 0;
+      for (const WhatExample& e : *test) {
+        if (word != "object" && e.words.empty()) continue;
+        const bool truth = word == "object" ? !e.words.empty()
+                                            : std::find(e.words.begin(), e.words.end(), word) != e.words.end();
+        ++crops;
+        holds += truth;
+        right += (model.WordProbability(word, e.features).value() > 0.5) == truth;
+      }
+      const double a = crops ? static_cast<double>(right) / crops : 0;
+      reply.Line(Format("  test  %-9s accuracy %.3f over %d crops (%d hold)", word.c_str(), a, crops, holds));
+      accuracy[word] = a;
+    }
+  }
+  reply.data()["test"] = std::move(accuracy);
+  ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
+  reply.Line("wrote " + output);
+  reply.data()["output"] = output;
+  if (!flat && !lifted) {  // G_A, from the same crops
+    ELS_ASSIGN_OR_RETURN(generator_path, args.Text("--generator", "what_generator.json"));
+    ELS_ASSIGN_OR_RETURN(generator, WhatGenerator::Train(train));
+    ELS_RETURN_IF_ERROR(WriteFile(generator_path, generator.ToJson()));
+    reply.Line("wrote " + generator_path + " (G_A)");
+    reply.data()["generator"] = generator_path;
+  }
   return Status::Ok();
 }
 
@@ -154,8 +227,19 @@ void AddWhereCommands(std::vector<Command>& t) {
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
                "train the where classifier D_S and generator G_S; print their accuracy per relation", TrainWhere});
+  t.push_back({"train what", "", 0, 0,
+               {{"--data", "", "DIR", "a dataset with rendered views: trains on DIR/train, tests on DIR/test"},
+                {"--output", "-o", "FILE", "where to write the model (default what.json)"},
+                {"--generator", "", "FILE", "3D: where to write G_A, fitted to the same crops (default what_generator.json)"},
+                {"--rgb", "", "", "train on maps lifted from each view's colour image alone (as load rgb; default output what_rgb.json)"},
+                {"--views", "", "STEM ...", "only these views (e.g. az030_el40)"},
+                {"--scenes", "", "N", "only the first N scenes of each split"},
+                {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"},
+                kSpaceFlag},
+               "train the what detector D_A on crops of the map (true boxes, proposals); print its test accuracy per word",
+               TrainWhat});
   t.push_back({"where", "A RELATION B", 3, 3, {},
-               "the learned classifier's probability that scene object A is RELATION of object B", Where});
+               "the learned classifier's probability that scene object A is RELATION of object B", Where, "language"});
 }
 
 }  // namespace els

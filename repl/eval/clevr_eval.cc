@@ -1,0 +1,108 @@
+#include "repl/eval/clevr_eval.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "lang/base/file.h"
+#include "lang/base/number.h"
+#include "lang/parser.h"
+#include "vision/camera.h"
+#include "vision/ground_lifting.h"
+#include "vision/grounding.h"
+#include "vision/image_io.h"
+#include "vision/proposals.h"
+
+namespace els {
+namespace {
+
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t from = 0;
+  for (size_t tab; (tab = line.find('\t', from)) != std::string::npos; from = tab + 1)
+    fields.push_back(line.substr(from, tab - from));
+  fields.push_back(line.substr(from));
+  return fields;
+}
+
+// Fuses image `image` of the folder into `map` (cleared first); its camera.
+StatusOr<Camera> LoadImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map) {
+  char stem[32];
+  std::snprintf(stem, sizeof stem, "/%06lld", image);
+  const std::string base = dir + stem;
+  ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
+  ELS_ASSIGN_OR_RETURN(file, CameraFromJson(camera_text, base + "_camera.json"));
+  file.camera = FromBlenderPixels(file.camera);
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
+  map.Clear();
+  if (sensing == Sensing::kRgb) {
+    ELS_RETURN_IF_ERROR(FuseFromGround(map, rgb, file.camera).status());
+  } else {
+    ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", file.depth_scale));
+    ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera));
+  }
+  return file.camera;
+}
+
+}  // namespace
+
+StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const WhatModel& what,
+                                  const WhereModel& where, const EvalHooks& hooks) {
+  ELS_ASSIGN_OR_RETURN(scenes_text, ReadFile(dir + "/scenes.json"));
+  const nlohmann::json scenes = nlohmann::json::parse(scenes_text, nullptr, false);
+  if (scenes.is_discarded() || !scenes.contains("scenes")) return Corrupt(InFile(dir + "/scenes.json", "not a CLEVR scenes file"));
+  ELS_ASSIGN_OR_RETURN(lines, ReadFile(dir + "/refexps.tsv"));
+  ClevrEval out;
+  int line_number = 0;
+  size_t start = 0;
+  FeatureMap map;
+  long long loaded = -1;
+  Camera camera;
+  while (start < lines.size()) {
+    if (hooks.Interrupted()) return Interrupted();
+    size_t end = lines.find('\n', start);
+    if (end == std::string::npos) end = lines.size();
+    const std::string line = lines.substr(start, end - start);
+    start = end + 1;
+    ++line_number;
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = Fields(line);
+    const std::string where_text = dir + "/refexps.tsv:" + std::to_string(line_number);
+    if (fields.size() != 4) return Corrupt(where_text + ": expected image TAB target TAB kind TAB expression");
+    const std::optional<long long> image = ParseInt(fields[0]), target = ParseInt(fields[1]);
+    if (!image || !target || *image < 0 || *image >= static_cast<long long>(scenes["scenes"].size()))
+      return Corrupt(where_text + ": bad image or target index");
+    const nlohmann::json& objects = scenes["scenes"][*image]["objects"];
+    if (*target < 0 || *target >= static_cast<long long>(objects.size())) return Corrupt(where_text + ": bad target");
+    if (loaded != *image) {
+      ELS_ASSIGN_OR_RETURN(fused, LoadImage(dir, *image, sensing, map));
+      camera = fused;
+      loaded = *image;
+    }
+    StatusOr<DependencyTree> tree = ParseUtterance(fields[3]);
+    if (!tree.ok()) return Status(tree.status().code(), where_text + ": " + tree.status().message());
+    std::vector<Box> candidates;
+    for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
+    GroundingOptions options;
+    options.view = camera;
+    ELS_ASSIGN_OR_RETURN(grounding, Ground(*tree, candidates, map, what, where, options));
+    bool ok = false;
+    if (!grounding.ranked.empty() && !grounding.ambiguous) {
+      const Box& box = candidates[grounding.ranked[0].boxes[grounding.referent]];
+      double nearest = 1e9;
+      int index = -1;
+      for (size_t i = 0; i < objects.size(); ++i) {
+        const auto& c = objects[i]["3d_coords"];
+        const double d = std::hypot(c[0].get<double>() - box.center.x(), c[1].get<double>() - box.center.y());
+        if (d < nearest) nearest = d, index = static_cast<int>(i);
+      }
+      ok = index == *target && nearest <= 0.5;
+    }
+    ++out.total;
+    out.right += ok;
+    if (!ok) out.wrong.push_back(where_text + ": wrong: " + fields[3]);
+  }
+  return out;
+}
+
+}  // namespace els

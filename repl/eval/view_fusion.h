@@ -1,0 +1,35 @@
+// Each view of a dataset split fused alone into a map, for the evaluation
+// harnesses: the loop they share, with progress and Ctrl-C.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lang/base/status.h"
+#include "vision/dataset.h"
+#include "vision/feature_map.h"
+#include "vision/sensing.h"
+
+namespace els {
+
+/// How a long evaluation reports progress and learns it should stop. Both
+/// may be empty.
+struct EvalHooks {
+  std::function<void(std::string_view label, int done, int total)> progress;
+  std::function<bool()> interrupted;  // polled between views and items
+  bool Interrupted() const { return interrupted && interrupted(); }
+};
+
+/// Loads each view in order, fuses it alone into a fresh map (its depth, or
+/// its colour lifted by the ground plane) and hands both to `visit`.
+/// Interrupted when the hooks say so; the first error of a view or of
+/// `visit` stops the loop.
+Status FuseEachView(const std::vector<ViewFiles>& views, Sensing sensing, const std::string& label,
+                    const EvalHooks& hooks, const std::function<Status(const LoadedView&, const FeatureMap&)>& visit);
+
+/// Fuses one view into `map` (cleared first) by `sensing`.
+Status FuseView(const LoadedView& view, Sensing sensing, FeatureMap& map);
+
+}  // namespace els
