@@ -25,7 +25,7 @@ target_compile_definitions(world_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
-  vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/dataset_test.cc vision/feature_map_test.cc
+  vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/compare_test.cc vision/dataset_test.cc vision/feature_map_test.cc
   vision/flat_space_test.cc vision/grounding_test.cc vision/what_generator_test.cc
   vision/image_io_test.cc
   vision/renderer_test.cc
@@ -33,9 +33,14 @@ els_test(vision_tests
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 target_compile_definitions(vision_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
+els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/instruction_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
 target_link_libraries(control_tests PRIVATE els_control "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 target_compile_definitions(control_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+els_test(eval_tests repl/eval/afford_eval_test.cc repl/eval/clevr_eval_test.cc repl/eval/grounding_eval_test.cc
+  repl/eval/proposal_eval_test.cc repl/eval/table3_test.cc)
+target_link_libraries(eval_tests PRIVATE els_eval "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
+target_compile_definitions(eval_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(repl_tests repl/args_test.cc repl/session_test.cc)
 target_link_libraries(repl_tests PRIVATE els_repl els_media_static nlohmann_json::nlohmann_json)

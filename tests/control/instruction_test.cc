@@ -1,0 +1,86 @@
+#include "control/instruction.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "control/table_world.h"
+#include "lang/base/file.h"
+#include "lang/parser.h"
+#include "vision/renderer.h"
+#include "vision/what_model.h"
+#include "world/arm_world.h"
+#include "world/where_model.h"
+
+namespace els {
+namespace {
+
+template <typename Model>
+Model Shipped(const std::string& name) {
+  const std::string path = std::string(ELS_SOURCE_DIR) + "/models/" + name;
+  return Model::FromJson(ReadFile(path).value(), path).value();
+}
+
+struct Fixture {
+  Robot robot = LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value();
+  KinematicChain chain = ChainOf(robot);
+  WhatModel what = Shipped<WhatModel>("what.json");
+  WhereModel where = Shipped<WhereModel>("where.json");
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  InstructionModels Models() const { return {&what, &where, &where}; }
+};
+
+TEST(InstructionTest, PerceivesGroundsAndPlacesTheHeldCube) {
+  Fixture f;
+  auto world = MakeTableWorld(f.robot, f.chain, {2, 1}).value();
+  world->Step(24);
+  const DependencyTree tree = ParseUtterance("put the red cube left of the green bowl").value();
+  std::vector<std::string> said;
+  InstructionOptions options;
+  options.say = [&](const std::string& line) { said.push_back(line); };
+  int steps = 0;
+  options.after_step = [&] {
+    ++steps;
+    return Status::Ok();
+  };
+  FeatureMap map;
+  InstructionReport report;
+  const Status s = FollowInstruction(*world, f.chain, *f.renderer, tree, f.Models(), options, map, report);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(report.relation, "left");
+  EXPECT_TRUE(report.perceived.starts_with("perceived: \"the red cube\" in the gripper")) << report.perceived;
+  ASSERT_FALSE(said.empty());
+  EXPECT_EQ(said[0], report.perceived);
+  EXPECT_EQ(said.size(), report.steps.size() + 1);  // each step's line, indented
+  EXPECT_GT(steps, 0);
+  EXPECT_EQ(map.views(), 1);
+  EXPECT_EQ(report.rgb.width, report.camera.width);
+  // The anchor was grounded on the bowl (object 1 of the table).
+  const Box& bowl = world->CurrentScene().object(1).box;
+  EXPECT_LT((report.anchor.center - bowl.center).head<2>().norm(), 0.5);
+  EXPECT_TRUE(report.check.success) << report.check.verdict;
+  EXPECT_LT(report.final_position.x(), bowl.center.x());
+}
+
+TEST(InstructionTest, SaysWhatItCannotDo) {
+  Fixture f;
+  auto world = MakeTableWorld(f.robot, f.chain, {0, 0}).value();
+  world->Step(24);
+  FeatureMap map;
+  InstructionReport report;
+  const DependencyTree refexp = ParseUtterance("the red cube").value();
+  Status s = FollowInstruction(*world, f.chain, *f.renderer, refexp, f.Models(), {}, map, report);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(report.perceived.empty());
+  // The bowl is on the table: the arm places only what it holds.
+  const DependencyTree wrong = ParseUtterance("put the green bowl left of the red cube").value();
+  s = FollowInstruction(*world, f.chain, *f.renderer, wrong, f.Models(), {}, map, report);
+  EXPECT_EQ(s.code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(s.message().find("not in the gripper"), std::string::npos) << s.message();
+  EXPECT_EQ(map.views(), 1);  // it did look
+  EXPECT_EQ(world->held(), 0);
+}
+
+}  // namespace
+}  // namespace els

@@ -1,0 +1,58 @@
+#include "repl/eval/table3.h"
+
+#include <gtest/gtest.h>
+
+#include "control/table_world.h"
+#include "tests/repl/eval/eval_data.h"
+#include "vision/renderer.h"
+#include "world/arm_world.h"
+
+namespace els {
+namespace {
+
+TEST(Table3Test, RunsEachRelationSpaceAndTrialOnce) {
+  const Robot robot = LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value();
+  const KinematicChain chain = ChainOf(robot);
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  const WhereModel where2d = ReadShippedModel<WhereModel>("where2d.json");
+  const InstructionModels models3d{&ShippedWhat(), &ShippedWhere(), &ShippedWhere()};
+  const InstructionModels models2d{&ShippedWhat(), &ShippedWhere(), &where2d};
+  Table3Options options;
+  options.trials = 1;
+  options.distractors = 1;
+  options.relations = {"left", "in"};
+  std::vector<Table3Trial> heard;
+  StatusOr<Table3> table = RunTable3(robot, chain, *renderer, models3d, models2d, options, EvalHooks{},
+                                     [&](const Table3Trial& t) { heard.push_back(t); });
+  ASSERT_TRUE(table.ok()) << table.status().message();
+  ASSERT_EQ(table->trials.size(), 4u);  // 2 relations x 2 spaces x 1 trial
+  ASSERT_EQ(heard.size(), 4u);
+  EXPECT_EQ(table->trials[0].relation, "left");
+  EXPECT_EQ(table->trials[0].space, Space::k3d);
+  EXPECT_EQ(table->trials[1].space, Space::k2d);
+  EXPECT_EQ(table->trials[3].relation, "in");
+  int successes = 0;
+  for (const Table3Trial& t : table->trials) {
+    EXPECT_FALSE(t.outcome.empty());
+    successes += t.success;
+  }
+  EXPECT_EQ(table->Successes(Space::k3d) + table->Successes(Space::k2d), successes);
+  EXPECT_EQ(table->Successes("left", Space::k3d), table->trials[0].success ? 1 : 0);
+  EXPECT_TRUE(table->trials[0].success) << table->trials[0].outcome;  // the 3D planner, as Table 3 shows
+  EXPECT_GT(table->slowest_seconds, 0);
+  ASSERT_NE(table->last_world, nullptr);
+  EXPECT_EQ(Table3Relations().size(), 7u);
+}
+
+TEST(Table3Test, StopsWhenInterrupted) {
+  const Robot robot = LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value();
+  const KinematicChain chain = ChainOf(robot);
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  const InstructionModels models{&ShippedWhat(), &ShippedWhere(), &ShippedWhere()};
+  EvalHooks hooks;
+  hooks.interrupted = [] { return true; };
+  EXPECT_EQ(RunTable3(robot, chain, *renderer, models, models, {}, hooks, {}).status().code(), StatusCode::kInterrupted);
+}
+
+}  // namespace
+}  // namespace els
