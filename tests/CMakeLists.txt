@@ -25,15 +25,19 @@ target_compile_definitions(world_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
-  vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/compare_test.cc vision/dataset_test.cc vision/feature_map_test.cc
-  vision/flat_space_test.cc vision/grounding_test.cc vision/what_generator_test.cc
+  vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/compare_test.cc vision/dataset_test.cc vision/detection_eval_test.cc vision/feature_map_test.cc
+  vision/ground_lifting_test.cc vision/lifting/camouflage_test.cc vision/lifting/cuts_test.cc vision/lifting/ground_test.cc
+  vision/lifting/joins_test.cc vision/lifting/regions_test.cc vision/lifting/shape_fit_test.cc vision/lifting/surface_test.cc
+  vision/proposals_test.cc
+  vision/flat_space_test.cc vision/grounding_test.cc vision/refexps_test.cc vision/what_generator_test.cc vision/what_model_test.cc
   vision/image_io_test.cc
   vision/renderer_test.cc
   vision/snapshot_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 target_compile_definitions(vision_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/instruction_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
+els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/instruction_test.cc
+  control/learned_dynamics_test.cc control/table_perception_test.cc control/tool_control_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
 target_link_libraries(control_tests PRIVATE els_control "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 target_compile_definitions(control_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

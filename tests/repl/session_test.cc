@@ -137,9 +137,8 @@ TEST(SessionTest, CompareMatchesAnImaginedSceneToItsOwnRender) {
     }
   }
   std::filesystem::remove_all(dir);
-  std::printf("compare: %d of %d imagined objects with a proposal of their own matched to it\n", matched, own);
   EXPECT_GE(own, 20);
-  EXPECT_GE(matched, 0.85 * own);
+  EXPECT_GE(matched, 0.85 * own) << matched << " of " << own << " imagined objects with a proposal of their own";
 }
 
 // The grounded box belongs to the loaded cameras' world: "snapshot --map"

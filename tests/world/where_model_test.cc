@@ -45,7 +45,6 @@ TEST_F(WhereModelTest, ClassifierIsAccurateOnHeldOutScenes) {
       right += predicted == static_cast<bool>((e.holds >> r) & 1u);
     }
     const double accuracy = static_cast<double>(right) / test.size();
-    std::printf("D_S %-13s held-out accuracy %.3f (%zu pairs)\n", names[r].c_str(), accuracy, test.size());
     EXPECT_GT(accuracy, 0.95) << names[r];
   }
   EXPECT_FALSE(model_->Knows("in"));
@@ -64,7 +63,6 @@ TEST_F(WhereModelTest, GeneratorSamplesOffsetsWhereTheRelationHolds) {
       subject.box.center += model_->SampleOffset(names[r], rng).value();
       holds += Holds(names[r], subject, anchor);
     }
-    std::printf("G_S %-13s %.3f of samples satisfy the relation\n", names[r].c_str(), static_cast<double>(holds) / n);
     EXPECT_GT(holds, n * 0.9) << names[r];
   }
 }
