@@ -144,6 +144,17 @@ std::vector<std::string> Args::Values(std::string_view flag) const {
   return {};
 }
 
+std::string Args::Line() const {
+  auto word = [](const std::string& w) { return w.find_first_of(" \t\"") == std::string::npos ? w : Quote(w); };
+  std::string line = command_;
+  for (const std::string& p : positional_) line.append(" ").append(word(p));
+  for (const auto& [flag, values] : flags_) {
+    line.append(" ").append(flag);
+    for (const std::string& v : values) line.append(" ").append(word(v));
+  }
+  return line;
+}
+
 Status Args::Error(std::string_view message) const {
   return InvalidArgument(command_ + ": " + std::string(message));
 }

@@ -59,6 +59,10 @@ class Args {
   /// The arguments of a typed utterance: its whole text as one positional.
   static StatusOr<Args> Utterance(std::string_view text);
 
+  /// The command as it could be typed again: its name, the positional
+  /// arguments, then each flag with its values (a word with a blank quoted).
+  std::string Line() const;
+
   /// Messages that start "COMMAND: ".
   Status Error(std::string_view message) const;
 

@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -65,10 +66,20 @@ int Interactive(els::Session& session) {
   return 0;
 }
 
+// The source tree els was built in: the folder above its binary's
+// (build/els), where models/ and world/robots/ are.
+std::string Home() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return ".";
+  return exe.parent_path().parent_path().string();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   els::SessionOptions options;
+  options.home = Home();
   std::string commands, script;
   bool have_commands = false;
   for (int i = 1; i < argc; ++i) {

@@ -139,10 +139,10 @@ StatusOr<Renderer*> Session::renderer() {
 namespace {
 
 template <typename Model>
-StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string& name) {
+StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string& home, const std::string& name) {
   if (!slot) {
     const char* env = std::getenv("ELS_MODELS");
-    const std::string path = std::string(env ? env : ELS_MODELS_DIR) + "/" + name;
+    const std::string path = (env ? std::string(env) : home + "/models") + "/" + name;
     StatusOr<std::string> text = ReadFile(path);
     if (!text.ok())
       return Status(text.status().code(), text.status().message() + " (scripts/train-models builds it)");
@@ -156,12 +156,13 @@ StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string
 
 StatusOr<const WhereModel*> Session::where_model(Space space) {
   const bool flat = space == Space::k2d;
-  return LoadModel(where_models_[flat], flat ? "where2d.json" : "where.json");
+  return LoadModel(where_models_[flat], options_.home, flat ? "where2d.json" : "where.json");
 }
 
 StatusOr<const WhatModel*> Session::what_model(Space space, Sensing sensing) {
-  if (space == Space::k2d) return LoadModel(what_models_[2], "what2d.json");
-  return sensing == Sensing::kRgb ? LoadModel(what_models_[1], "what_rgb.json") : LoadModel(what_models_[0], "what.json");
+  if (space == Space::k2d) return LoadModel(what_models_[2], options_.home, "what2d.json");
+  if (sensing == Sensing::kRgb) return LoadModel(what_models_[1], options_.home, "what_rgb.json");
+  return LoadModel(what_models_[0], options_.home, "what.json");
 }
 
 StatusOr<const WhatModel*> Session::what_model_for(const FeatureMap& map, Space space) {
@@ -169,7 +170,7 @@ StatusOr<const WhatModel*> Session::what_model_for(const FeatureMap& map, Space 
 }
 
 StatusOr<const WhatGenerator*> Session::what_generator() {
-  return LoadModel(what_generator_, "what_generator.json");
+  return LoadModel(what_generator_, options_.home, "what_generator.json");
 }
 
 void Session::set_imagined(Imagined imagined) {
@@ -202,13 +203,13 @@ const FeatureMap& Session::imagined_map() {
 
 StatusOr<const SizeModel*> Session::size_model(Space space) {
   const bool flat = space == Space::k2d;
-  return LoadModel(size_models_[flat], flat ? "size2d.json" : "size.json");
+  return LoadModel(size_models_[flat], options_.home, flat ? "size2d.json" : "size.json");
 }
 
 StatusOr<const Robot*> Session::robot() {
   if (!robot_) {
     const char* env = std::getenv("ELS_ROBOT");
-    ELS_ASSIGN_OR_RETURN(robot, LoadUrdf(env ? env : ELS_ROBOT_URDF));
+    ELS_ASSIGN_OR_RETURN(robot, LoadUrdf(env ? std::string(env) : options_.home + "/world/robots/iiwa7.urdf"));
     robot_ = std::make_unique<Robot>(std::move(robot));
     chain_ = std::make_unique<KinematicChain>(ChainOf(*robot_));
   }

@@ -48,6 +48,9 @@ struct SessionOptions {
   // Redraws one status line (a terminal's progress bar); without it, long
   // commands print plain progress lines to `out` instead (not in JSON mode).
   std::function<void(std::string_view)> progress_bar;
+  // The folder that holds models/ and world/robots/ (the source tree; els
+  // finds it from where its binary is). $ELS_MODELS and $ELS_ROBOT override.
+  std::string home;
 };
 
 class Session {
@@ -110,7 +113,7 @@ class Session {
   const std::optional<Box>& referent() const { return referent_; }
   void set_referent(std::optional<Box> box) { referent_ = box; }
   /// The learned models, each read on first call from $ELS_MODELS (by
-  /// default the models/ folder of the source tree): where.json and
+  /// default the models/ folder of the home): where.json and
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
   StatusOr<const WhereModel*> where_model(Space space = Space::k3d);
   StatusOr<const SizeModel*> size_model(Space space = Space::k3d);
@@ -134,7 +137,7 @@ class Session {
   /// The last imagined scene's canvas as a feature map: each appearance
   /// painted at its box (PaintCrop). Built on first call after "imagine".
   const FeatureMap& imagined_map();
-  /// The arm's URDF (world/robots/iiwa7.urdf, or $ELS_ROBOT) and its chain,
+  /// The arm's URDF (the home's world/robots/iiwa7.urdf, or $ELS_ROBOT) and its chain,
   /// read on first call.
   StatusOr<const Robot*> robot();
   const KinematicChain& chain() const { return *chain_; }

@@ -1,8 +1,11 @@
 // train where, train size, train what, where
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 #include "lang/base/file.h"
+#include "lang/base/json_text.h"
 #include "lang/lexicon.h"
 #include "lang/base/suggest.h"
 #include "repl/command.h"
@@ -61,7 +64,24 @@ StatusOr<std::vector<SizeExample>> SizeExamplesOf(const std::string& split_dir, 
   return examples;
 }
 
+// Writes a model's JSON to `path` with its recipe inside: the command that
+// trained it, the dataset's options (DATA/dataset.json), the source commit
+// ($ELS_SOURCE_COMMIT, as scripts/train-models sets it) and the training's
+// wall time.
+Status WriteModel(const Args& args, const std::string& data, const std::string& path, const std::string& model,
+                  std::chrono::steady_clock::time_point started) {
+  nlohmann::json doc = nlohmann::json::parse(model);
+  nlohmann::json recipe = {{"command", args.Line()}};
+  StatusOr<std::string> dataset = ReadFile(data + "/dataset.json");
+  if (dataset.ok()) recipe["dataset"] = nlohmann::json::parse(*dataset, nullptr, false);
+  if (const char* commit = std::getenv("ELS_SOURCE_COMMIT")) recipe["source_commit"] = commit;
+  recipe["seconds"] = std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() * 10) / 10;
+  doc["recipe"] = std::move(recipe);
+  return WriteFile(path, JsonText(doc));
+}
+
 Status TrainWhere(Session& session, const Args& args, Reply& reply) {
+  const auto started = std::chrono::steady_clock::now();
   ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
   const bool flat = space == Space::k2d;
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
@@ -80,13 +100,14 @@ Status TrainWhere(Session& session, const Args& args, Reply& reply) {
   reply.data()["train"] = Evaluate(model, train, reply, "train");
   StatusOr<std::vector<WhereExample>> test = WhereExamples(data + "/test", flat);
   if (test.ok()) reply.data()["test"] = Evaluate(model, *test, reply, "test");
-  ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
+  ELS_RETURN_IF_ERROR(WriteModel(args, data, output, model.ToJson(), started));
   reply.Line("wrote " + output);
   reply.data()["output"] = output;
   return Status::Ok();
 }
 
 Status TrainSize(Session& session, const Args& args, Reply& reply) {
+  const auto started = std::chrono::steady_clock::now();
   ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
   const bool flat = space == Space::k2d;
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
@@ -113,7 +134,7 @@ Status TrainSize(Session& session, const Args& args, Reply& reply) {
     }
   }
   reply.data()["kinds"] = std::move(kinds);
-  ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
+  ELS_RETURN_IF_ERROR(WriteModel(args, data, output, model.ToJson(), started));
   reply.Line("wrote " + output);
   reply.data()["output"] = output;
   return Status::Ok();
@@ -137,6 +158,7 @@ StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::st
 }
 
 Status TrainWhat(Session& session, const Args& args, Reply& reply) {
+  const auto started = std::chrono::steady_clock::now();
   ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
   const bool flat = space == Space::k2d, lifted = args.Has("--rgb");
   const Sensing sensing = lifted ? Sensing::kRgb : Sensing::kRgbd;
@@ -172,13 +194,13 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
     }
   }
   reply.data()["test"] = std::move(accuracy);
-  ELS_RETURN_IF_ERROR(WriteFile(output, model.ToJson()));
+  ELS_RETURN_IF_ERROR(WriteModel(args, data, output, model.ToJson(), started));
   reply.Line("wrote " + output);
   reply.data()["output"] = output;
   if (!flat && !lifted) {  // G_A, from the same crops
     ELS_ASSIGN_OR_RETURN(generator_path, args.Text("--generator", "what_generator.json"));
     ELS_ASSIGN_OR_RETURN(generator, WhatGenerator::Train(train));
-    ELS_RETURN_IF_ERROR(WriteFile(generator_path, generator.ToJson()));
+    ELS_RETURN_IF_ERROR(WriteModel(args, data, generator_path, generator.ToJson(), started));
     reply.Line("wrote " + generator_path + " (G_A)");
     reply.data()["generator"] = generator_path;
   }

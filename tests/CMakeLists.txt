@@ -10,7 +10,7 @@ function(els_test name)
 endfunction()
 
 els_test(lang_tests
-  lang/base/file_test.cc lang/base/format_test.cc lang/base/quote_test.cc lang/base/status_test.cc
+  lang/base/file_test.cc lang/base/format_test.cc lang/base/json_text_test.cc lang/base/quote_test.cc lang/base/status_test.cc
   lang/base/suggest_test.cc
   lang/conllu_test.cc lang/parser_test.cc lang/tree_text_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)
@@ -48,6 +48,7 @@ target_compile_definitions(eval_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_D
 
 els_test(repl_tests repl/args_test.cc repl/session_test.cc)
 target_link_libraries(repl_tests PRIVATE els_repl els_media_static nlohmann_json::nlohmann_json)
+target_compile_definitions(repl_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Transcript tests: .els scripts carrying their expected output as FileCheck
 # lines, run by LLVM's lit.

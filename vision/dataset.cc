@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lang/base/file.h"
+#include "lang/base/json_text.h"
 #include "lang/lexicon.h"
 #include "lang/parser.h"
 #include "lang/tree_text.h"
@@ -59,6 +60,22 @@ StatusOr<nlohmann::json> Descriptions(const Scene& scene, int count, Rng& rng) {
 
 }  // namespace
 
+std::string DatasetJson(const DatasetOptions& o) {
+  const nlohmann::json doc = {{"format", "els-dataset"},
+                              {"version", 1},
+                              {"scenes", o.scenes},
+                              {"train", o.train},
+                              {"azimuths", o.azimuths},
+                              {"elevations", std::vector<double>(o.elevation_list.begin(), o.elevation_list.begin() + o.elevations)},
+                              {"azimuth_offset_deg", o.azimuth_offset_deg},
+                              {"size", {o.width, o.height}},
+                              {"descriptions", o.descriptions},
+                              {"bowl_fraction", o.bowl_fraction},
+                              {"style", o.random_style ? "random" : "default"},
+                              {"seed", o.seed}};
+  return JsonText(doc);
+}
+
 StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOptions& o) {
   if (o.scenes < 1 || o.train < 0 || o.train > o.scenes)
     return InvalidArgument("a dataset needs at least one scene and at most as many training scenes as scenes");
@@ -71,6 +88,7 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
   ELS_RETURN_IF_ERROR(MakeDirectory(dir));
   ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/train"));
   ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/test"));
+  ELS_RETURN_IF_ERROR(WriteFile(dir + "/dataset.json", DatasetJson(o)));
   ELS_ASSIGN_OR_RETURN(renderer, CreateRenderer());
   DatasetSummary summary;
   Frame frame;

@@ -5,7 +5,8 @@
 // and s; seeds derived from it if its objects do not fit), so every shard of
 // a sharded run writes exactly the files one run would. A scene has 3 to 10
 // objects. Scenes 0 .. train-1 go to DIR/train/, the rest to DIR/test/; scene
-// s lives in DIR/SPLIT/NNNNNN/:
+// s lives in DIR/SPLIT/NNNNNN/, and DIR/dataset.json holds the options
+// (DatasetJson; the same for every shard):
 //   scene.json                      the els scene (world/scene_json.h)
 //   descriptions.json               [{"text", "tree", "subject", "object", "relation"}]
 //   azAAA_elEE_{rgb,depth,mask}.png and azAAA_elEE_camera.json, one set per view
@@ -48,6 +49,9 @@ struct DatasetSummary {
 };
 
 StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOptions& options);
+
+/// The options that decide a dataset's contents, as DIR/dataset.json.
+std::string DatasetJson(const DatasetOptions& options);
 
 /// One rendered view of a dataset scene: DIR/STEM_{rgb,depth,mask}.png and
 /// STEM_camera.json, with STEM like "az030_el40".

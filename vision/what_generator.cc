@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "world/attributes.h"
+#include "lang/base/json_text.h"
 #include "lang/base/json_reader.h"
 
 namespace els {
@@ -152,7 +153,7 @@ std::string WhatGenerator::ToJson() const {
   }
   const nlohmann::json doc = {{"format", "els-what-generator"}, {"version", 2}, {"features", kCropFeatures},
                               {"spread", vector(spread_)}, {"words", words}};
-  return doc.dump() + "\n";
+  return JsonText(doc);
 }
 
 StatusOr<WhatGenerator> WhatGenerator::FromJson(std::string_view text, const std::string& source) {

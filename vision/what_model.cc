@@ -11,6 +11,7 @@
 #include "vision/proposals.h"
 #include "world/attributes.h"
 #include "world/intersection.h"
+#include "lang/base/json_text.h"
 #include "lang/base/json_reader.h"
 
 namespace els {
@@ -522,7 +523,7 @@ std::string WhatModel::ToJson() const {
   const nlohmann::json doc = {{"format", "els-what"}, {"version", 2},        {"features", mean_.size()},
                               {"mean", vector(mean_)}, {"scale", vector(scale_)}, {"units", units},
                               {"templates", templates}};
-  return doc.dump() + "\n";
+  return JsonText(doc);
 }
 
 StatusOr<WhatModel> WhatModel::FromJson(std::string_view text, const std::string& source) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "lang/base/json_text.h"
 #include "lang/base/json_reader.h"
 
 namespace els {
@@ -83,7 +84,7 @@ std::string SizeModel::ToJson() const {
                      {"sigma", {kind.sigma.x(), kind.sigma.y(), kind.sigma.z()}}});
   }
   const nlohmann::json doc = {{"format", "els-size"}, {"version", 1}, {"kinds", kinds}};
-  return doc.dump() + "\n";
+  return JsonText(doc);
 }
 
 StatusOr<SizeModel> SizeModel::FromJson(std::string_view text, const std::string& source) {

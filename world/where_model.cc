@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lang/lexicon.h"
+#include "lang/base/json_text.h"
 #include "lang/base/json_reader.h"
 #include "world/relations.h"
 
@@ -188,7 +189,7 @@ std::string WhereModel::ToJson() const {
                            {"mixture", {{"weights", l.mixture.weights}, {"means", means}, {"sigmas", sigmas}}}};
   }
   Json doc = {{"format", "els-where"}, {"version", 1}, {"relations", relations}};
-  return doc.dump() + "\n";
+  return JsonText(doc);
 }
 
 StatusOr<WhereModel> WhereModel::FromJson(std::string_view text, const std::string& source) {

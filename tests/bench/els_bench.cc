@@ -26,6 +26,13 @@
 namespace els {
 namespace {
 
+// A session that reads the source tree's models and robot.
+SessionOptions InSourceTree() {
+  SessionOptions options;
+  options.home = ELS_SOURCE_DIR;
+  return options;
+}
+
 void BM_GenerateScene10(benchmark::State& state) {
   GeneratorOptions options;
   options.num_objects = 10;
@@ -159,7 +166,7 @@ BENCHMARK(BM_Propose)->Unit(benchmark::kMillisecond);
 void BM_SessionGround(benchmark::State& state) {
   const std::string dir = TempPath("els_bench_ground");
   std::filesystem::create_directories(dir);
-  Session session(SessionOptions{});
+  Session session(InSourceTree());
   for (const std::string& line : {std::string("scene generate --seed 7"), "render --view 30,40 --size 320x240 -o " + dir + "/v",
                                   "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json",
                                   std::string("ground the purple cube right of the gray cube")})
@@ -194,7 +201,7 @@ BENCHMARK(BM_PlanPlacement)->Unit(benchmark::kMillisecond)->UseRealTime();
 // A whole typed instruction: robot camera render, fusion, grounding, goal,
 // learned dynamics, iLQR, execution in Bullet, release and the verdict.
 void BM_SessionInstruction(benchmark::State& state) {
-  Session session(SessionOptions{});
+  Session session(InSourceTree());
   for (auto _ : state) {
     state.PauseTiming();
     if (!session.Run("robot reset --seed 3 --distractors 2").ok()) state.SkipWithError("robot reset failed");
@@ -209,7 +216,7 @@ BENCHMARK(BM_SessionInstruction)->Unit(benchmark::kMillisecond)->UseRealTime()->
 void BM_SessionLoadRgbd(benchmark::State& state) {
   const std::string dir = TempPath("els_bench_load");
   std::filesystem::create_directories(dir);
-  Session session(SessionOptions{});
+  Session session(InSourceTree());
   const std::string load = "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json";
   for (const std::string& line : {std::string("scene generate --seed 7"), "render --view 30,40 --size 320x240 -o " + dir + "/v", load})
     if (!session.Run(line).ok()) state.SkipWithError(("failed: " + line).c_str());
@@ -228,7 +235,7 @@ void BM_Parse30Words(benchmark::State& state) {
 BENCHMARK(BM_Parse30Words)->Unit(benchmark::kMicrosecond);
 
 void BM_SessionParseCommand(benchmark::State& state) {
-  Session session(SessionOptions{});
+  Session session(InSourceTree());
   for (auto _ : state)
     benchmark::DoNotOptimize(session.Run("parse a large red metal cube is to the left of a small blue rubber sphere"));
 }
@@ -257,7 +264,7 @@ BENCHMARK(BM_Imagine4)->Unit(benchmark::kMillisecond);
 void BM_SessionImagineCompare(benchmark::State& state) {
   const std::string dir = TempPath("els_bench_compare");
   std::filesystem::create_directories(dir);
-  Session session(SessionOptions{});
+  Session session(InSourceTree());
   const std::string imagine = std::string("imagine ") + kFourObjects;
   for (const std::string& line : {imagine, "render --view 30,40 --size 320x240 -o " + dir + "/v",
                                   "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json"})
@@ -284,7 +291,7 @@ void BM_Afford4(benchmark::State& state) {
 BENCHMARK(BM_Afford4)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_SessionShow(benchmark::State& state) {
-  Session session(SessionOptions{});
+  Session session(InSourceTree());
   (void)session.Run("scene generate --seed 3");
   for (auto _ : state) benchmark::DoNotOptimize(session.Run("scene show"));
 }

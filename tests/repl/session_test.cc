@@ -23,7 +23,7 @@ struct Captured {
   Session session;
   explicit Captured(bool json = false, bool keep_going = false)
       : session(SessionOptions{json, keep_going, [this](std::string_view s) { out.emplace_back(s); },
-                               [this](std::string_view s) { err.emplace_back(s); }, {}}) {}
+                               [this](std::string_view s) { err.emplace_back(s); }, {}, ELS_SOURCE_DIR}) {}
 };
 
 TEST(SessionTest, GenerateThenShowListsTheObjects) {

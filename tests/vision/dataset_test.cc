@@ -50,7 +50,8 @@ TEST(DatasetTest, ShardsWriteExactlyTheFilesOfOneRun) {
     ASSERT_TRUE(GenerateDataset((root / "sharded").string(), o).ok());
   }
   const auto a = Files(root / "whole"), b = Files(root / "sharded");
-  EXPECT_EQ(a.size(), 5u * (2 + 4 * 4));  // scene, descriptions, 4 views x 4 files
+  EXPECT_EQ(a.size(), 1 + 5u * (2 + 4 * 4));  // dataset.json; per scene: scene, descriptions, 4 views x 4 files
+  EXPECT_TRUE(a.count("dataset.json"));
   EXPECT_TRUE(a == b);
   EXPECT_TRUE(a.count("train/000002/az180_el20_mask.png"));
   EXPECT_TRUE(a.count("test/000003/scene.json"));
