@@ -178,8 +178,9 @@ Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, 
     ImagineOptions options;
     options.seed = seed + k;
     ELS_ASSIGN_OR_RETURN(imagined, Imagine(tree, *where, *sizes, options));
+    std::string replaced;
     if (k == 0) {
-      session.set_scene(imagined.scene);
+      replaced = session.ReplaceScene(imagined.scene, "imagine");
       // Appearance, when G_A is at hand: each drawn object as it was drawn.
       Session::Imagined appearance;
       StatusOr<const WhatGenerator*> generator = session.what_generator();
@@ -198,6 +199,7 @@ Status ImagineTree(Session& session, const DependencyTree& tree, uint64_t seed, 
     }
     reply.Line(Format("imagined %zu object%s (%d offset%s drawn from G_S)", imagined.scene.size(),
                       imagined.scene.size() == 1 ? "" : "s", imagined.samples, imagined.samples == 1 ? "" : "s"));
+    if (!replaced.empty()) reply.Line(replaced);
     if (imagined.crowded > 0)
       reply.Line(Format("%d object%s still overlap%s another after %d tries", imagined.crowded,
                         imagined.crowded == 1 ? "" : "s", imagined.crowded == 1 ? "s" : "", options.max_tries));
@@ -272,7 +274,8 @@ Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptio
     ShowFlat(judged.best, reply);
     return Status::Ok();
   }
-  session.set_scene(judged.best);
+  const std::string replaced = session.ReplaceScene(judged.best, "afford");
+  if (!replaced.empty()) reply.Line(replaced);
   reply.Line(judged.affordable ? "the canvas (now the scene):" : "the best canvas (now the scene):");
   ShowScene(session.scene(), reply, "scene");
   return Status::Ok();

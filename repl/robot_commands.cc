@@ -82,7 +82,7 @@ Status Reset(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(robot, session.robot());
   ELS_ASSIGN_OR_RETURN(world, MakeTableWorld(*robot, session.chain(), {seed, static_cast<int>(distractors)}));
   world->Step(24);
-  session.set_scene(world->CurrentScene());
+  session.ReplaceScene(world->CurrentScene(), "robot reset");
   session.set_referent(std::nullopt);
   reply.Line(Format("the %s at a table with a small red cube held over a large green bowl and %s (seed %llu)",
                     robot->name.c_str(), Count(static_cast<size_t>(distractors), "distractor").c_str(),

@@ -38,7 +38,7 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
   options.num_objects = static_cast<int>(n);
   options.interrupted = [] { return Session::interrupted(); };
   ELS_ASSIGN_OR_RETURN(scene, GenerateScene(options, seed));
-  session.set_scene(scene);
+  session.ReplaceScene(scene, "scene generate");
   reply.data()["seed"] = seed;
   Summarize(session.scene(), reply, Format("generated %s (seed %llu)", Count(scene.size(), "object").c_str(),
                                                  static_cast<unsigned long long>(seed)));
@@ -51,8 +51,15 @@ Status Show(Session& session, const Args& args, Reply& reply) {
 }
 
 Status Clear(Session& session, const Args& args, Reply& reply) {
-  session.set_scene(Scene());
+  session.ReplaceScene(Scene(), "scene clear");
   Summarize(session.scene(), reply, "the scene is empty");
+  return Status::Ok();
+}
+
+Status Undo(Session& session, const Args& args, Reply& reply) {
+  const std::optional<std::string> back = session.UndoScene();
+  if (!back) return FailedPrecondition("no command has replaced the scene yet");
+  Summarize(session.scene(), reply, *back + ", " + Count(session.scene().size(), "object"));
   return Status::Ok();
 }
 
@@ -68,7 +75,7 @@ Status Save(Session& session, const Args& args, Reply& reply) {
 Status Load(Session& session, const Args& args, Reply& reply) {
   const std::string& path = args.positional()[0];
   ELS_ASSIGN_OR_RETURN(scene, LoadScene(path));
-  session.set_scene(std::move(scene));
+  session.ReplaceScene(std::move(scene), "scene load");
   reply.data()["path"] = path;
   Summarize(session.scene(), reply, "loaded " + Count(session.scene().size(), "object") + " from " + path);
   return Status::Ok();
@@ -78,7 +85,7 @@ Status ImportClevr(Session& session, const Args& args, Reply& reply) {
   const std::string& path = args.positional()[0];
   ELS_ASSIGN_OR_RETURN(index, args.Int("--index", 0, 0, std::numeric_limits<int>::max()));
   ELS_ASSIGN_OR_RETURN(scene, ImportClevrScene(path, static_cast<int>(index)));
-  session.set_scene(std::move(scene));
+  session.ReplaceScene(std::move(scene), "scene import-clevr");
   reply.data()["path"] = path;
   reply.data()["index"] = index;
   Summarize(session.scene(), reply,
@@ -152,7 +159,7 @@ Status Settle(Session& session, const Args& args, Reply& reply) {
   }
   reply.Line(Format("%s after %.2f s of simulation; %zu of %zu objects moved more than 5 mm",
                     result.at_rest() ? "at rest" : "still moving", seconds, moved, settled.size()));
-  session.set_scene(std::move(settled));
+  session.ReplaceScene(std::move(settled), "scene settle");
   reply.data()["at_rest"] = result.at_rest();
   reply.data()["seconds"] = seconds;
   reply.data()["settled"] = std::move(objects);
@@ -186,6 +193,8 @@ void AddSceneCommands(std::vector<Command>& t) {
                "make a random CLEVR-like scene (CLEVR's placement rules, CGAL-checked)", Generate});
   t.push_back({"scene show", "", 0, 0, {}, "list the objects: attributes, position, yaw, box", Show});
   t.push_back({"scene clear", "", 0, 0, {}, "remove every object", Clear});
+  t.push_back({"scene undo", "", 0, 0, {},
+               "bring back the scene the last command replaced (imagine, afford, generate, load, ...); again: redo", Undo});
   t.push_back({"scene save", "FILE", 1, 1, {}, "write the scene as els scene JSON", Save});
   t.push_back({"scene load", "FILE", 1, 1, {}, "read a scene written by \"scene save\"", Load});
   t.push_back({"scene import-clevr", "FILE", 1, 1,

@@ -117,6 +117,24 @@ FeatureMap& Session::map() {
   return *map_;
 }
 
+std::string Session::ReplaceScene(Scene scene, std::string_view by) {
+  const size_t before = scene_.size();
+  replaced_ = std::move(scene_);
+  replaced_by_ = by;
+  undone_ = false;
+  scene_ = std::move(scene);
+  if (before == 0) return "";
+  return Format("\"%.*s\" replaced the scene of %s (\"scene undo\" brings it back)", static_cast<int>(by.size()),
+                by.data(), Count(before, "object").c_str());
+}
+
+std::optional<std::string> Session::UndoScene() {
+  if (!replaced_) return std::nullopt;
+  std::swap(scene_, *replaced_);
+  undone_ = !undone_;
+  return (undone_ ? "the scene from before \"" : "the scene \"") + replaced_by_ + (undone_ ? "\" is back" : "\" made is back");
+}
+
 void Session::SetMap(FeatureMap map) {
   clear_map();
   map_ = std::make_unique<FeatureMap>(std::move(map));

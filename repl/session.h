@@ -86,7 +86,14 @@ class Session {
 
   // State, for the command handlers and tests.
   const Scene& scene() const { return scene_; }
+  /// Follows the world the scene is of (the robot's table) as it moves.
   void set_scene(Scene scene) { scene_ = std::move(scene); }
+  /// A command `by` makes `scene` the scene; the one it replaces is kept for
+  /// UndoScene. Returns a line saying what was replaced, empty if nothing was.
+  std::string ReplaceScene(Scene scene, std::string_view by);
+  /// Swaps the scene with the one the last ReplaceScene replaced (again:
+  /// back), and says which is back; nullopt when there is none.
+  std::optional<std::string> UndoScene();
   uint64_t seed() const { return seed_; }
   /// Spatial words as seen from the last loaded camera ("set frame camera").
   bool camera_frame() const { return camera_frame_; }
@@ -157,6 +164,9 @@ class Session {
 
   SessionOptions options_;
   Scene scene_;
+  std::optional<Scene> replaced_;  // the scene before the last ReplaceScene
+  std::string replaced_by_;
+  bool undone_ = false;  // the scene is the one from before replaced_by_
   uint64_t seed_ = 0;
   bool camera_frame_ = false;
   bool quit_ = false;
