@@ -182,10 +182,10 @@ void AddGroundCommands(std::vector<Command>& t) {
   t.push_back({"ground", "TEXT", 1, 1000,
                {{"--boxes", "", "proposals|gt", "candidates: proposals from the map (default) or the scene's true boxes"},
                 kSpaceFlag},
-               "find the box a referring expression means in the loaded map (D_A, D_S)", GroundCommand});
+               "find the box a referring expression means in the loaded map (what and where detectors)", GroundCommand});
   t.push_back({"what", "N", 1, 1, {}, "the what detector's probability of each word for proposal N of the map", What});
   t.push_back({"compare", "", 0, 0, {},
-               "match the imagined scene's objects (G_A's appearance painted in its canvas) to distinct proposals of the map, nearest in features",
+               "match the imagined scene's objects (their drawn appearance) to distinct proposals of the map, nearest in features",
                Compare});
 }
 

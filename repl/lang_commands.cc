@@ -331,13 +331,13 @@ void AddLangCommands(std::vector<Command>& t) {
                {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
-               "judge whether a description can hold (D_S checks); name the relations that conflict",
+               "judge whether a description can hold (the where classifier checks each relation); name the relations that conflict",
                AffordCommand});
   t.push_back({"imagine", "TEXT", 1, 1000,
                {{"--seed", "", "S", "random seed (default: the session's)"},
                 {"--samples", "", "K", "draw K canvases (seeds S, S+1, ...), 1 to 100; the first becomes the scene"},
                 kSpaceFlag},
-               "draw a description's objects into a 3D canvas (G_S offsets, CGAL IoU); it becomes the scene",
+               "draw a description's objects into a 3D canvas (learned offsets, no interpenetration); it becomes the scene",
                ImagineCommand});
   t.push_back({"parse", "[TEXT]", 0, 1000,
                {{"--conllu", "", "", "print CoNLL-U (Universal Dependencies) instead of the tree"},

@@ -16,7 +16,7 @@
 namespace {
 
 constexpr char kUsage[] =
-    "usage: els [--json] [--keep-going] [-c COMMANDS] [SCRIPT.els]\n"
+    "usage: els [--json] [--keep-going] [--echo] [-c COMMANDS] [SCRIPT.els]\n"
     "\n"
     "With no SCRIPT and no -c, reads commands from the terminal (line editing,\n"
     "history in ~/.els_history or $ELS_HISTORY, Tab completes) or from piped input.\n"
@@ -24,6 +24,7 @@ constexpr char kUsage[] =
     "  -c COMMANDS    run COMMANDS (';' or newlines between them), then exit\n"
     "  --json         print one JSON object per command\n"
     "  --keep-going   in a script, go on after a failed command (exit code still 1)\n"
+    "  --echo         print each line of a script as \"els> LINE\" before its output\n"
     "  --version      print the version\n"
     "  --help         print this help\n"
     "\n"
@@ -88,6 +89,8 @@ int main(int argc, char** argv) {
       options.json = true;
     } else if (arg == "--keep-going") {
       options.keep_going = true;
+    } else if (arg == "--echo") {
+      options.echo = true;
     } else if (arg == "-c") {
       if (i + 1 >= argc) {
         std::fprintf(stderr, "els: -c needs COMMANDS\n%s", kUsage);

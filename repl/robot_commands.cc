@@ -228,7 +228,7 @@ void AddRobotCommands(std::vector<Command>& t) {
   const std::vector<FlagSpec> flags = {
       kSpaceFlag, {"--frames", "", "DIR", "write a PNG of the robot camera's view after every control step"}};
   t.push_back({"do", "TEXT", 1, 1000, flags,
-               "carry out an instruction with the arm: perceive, ground, G_S goal, learned dynamics, iLQR, execute",
+               "carry out an instruction with the arm: perceive, ground, draw a goal, plan by iLQR on learned dynamics, execute",
                Do});
   t.push_back({"place", "TEXT", 1, 1000, flags, "the same as do", Do});
 }

@@ -343,6 +343,10 @@ Status Session::RunScript(std::string_view text, const std::string& name) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::string where = name + ":" + std::to_string(line_number);
+    if (options_.echo && !options_.json && source_depth_ == 1) {
+      StatusOr<std::vector<CommandLine>> commands = SplitCommands(line);
+      if (!commands.ok() || !commands->empty()) options_.out("els> " + std::string(line));
+    }
     Status s = Run(line, where);
     if (!s.ok()) {
       if (first.ok()) first = Status(s.code(), where);

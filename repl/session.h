@@ -43,6 +43,7 @@ class WhatGenerator;
 struct SessionOptions {
   bool json = false;        // one JSON object per command instead of text
   bool keep_going = false;  // scripts go on after a failed command
+  bool echo = false;        // a script's lines (not those it sources) printed as "els> LINE" before their output
   std::function<void(std::string_view)> out;  // command output, whole lines
   std::function<void(std::string_view)> err;  // error messages, whole lines
   // Redraws one status line (a terminal's progress bar); without it, long

@@ -248,7 +248,7 @@ void AddWhereCommands(std::vector<Command>& t) {
                 {"--output", "-o", "FILE", "where to write the model (default where.json, where2d.json)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
-               "train the where classifier D_S and generator G_S; print their accuracy per relation", TrainWhere});
+               "train the where classifier and generator; print their accuracy per relation", TrainWhere});
   t.push_back({"train what", "", 0, 0,
                {{"--data", "", "DIR", "a dataset with rendered views: trains on DIR/train, tests on DIR/test"},
                 {"--output", "-o", "FILE", "where to write the model (default what.json)"},
@@ -258,7 +258,7 @@ void AddWhereCommands(std::vector<Command>& t) {
                 {"--scenes", "", "N", "only the first N scenes of each split"},
                 {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"},
                 kSpaceFlag},
-               "train the what detector D_A on crops of the map (true boxes, proposals); print its test accuracy per word",
+               "train the what detector on crops of the map (true boxes, proposals); print its test accuracy per word",
                TrainWhat});
   t.push_back({"where", "A RELATION B", 3, 3, {},
                "the learned classifier's probability that scene object A is RELATION of object B", Where, "language"});

@@ -22,7 +22,7 @@ struct Captured {
   std::vector<std::string> out, err;
   Session session;
   explicit Captured(bool json = false, bool keep_going = false)
-      : session(SessionOptions{json, keep_going, [this](std::string_view s) { out.emplace_back(s); },
+      : session(SessionOptions{json, keep_going, /*echo=*/false, [this](std::string_view s) { out.emplace_back(s); },
                                [this](std::string_view s) { err.emplace_back(s); }, {}, ELS_SOURCE_DIR}) {}
 };
 
@@ -92,7 +92,7 @@ TEST(SessionTest, SameSeedSameOutput) {
 // imagined object should be matched by appearance alone (G_A's draw painted
 // in the canvas, against the proposals' crops) to the proposal at its own
 // place. Some objects have none (hidden, or a proposal off by more than
-// 0.35 m); of those that do, at least 85% (27 of 29 measured) must be matched to it.
+// 0.35 m); of those that do, at least 85% must be matched to it.
 TEST(SessionTest, CompareMatchesAnImaginedSceneToItsOwnRender) {
   const std::string dir = TempPath("els_compare_test").string();
   std::filesystem::create_directories(dir);

@@ -50,16 +50,14 @@ TEST(GroundLiftingTest, ALoneObjectIsLiftedNearItsTrueDepth) {
 
 // Seen at a grazing 12 degrees, a pixel of an object's top or foot is some
 // 0.2 m of depth: the fit reads both from the mean of the outline over the
-// middle columns, to a fraction of a pixel. (From the top and bottom rows
-// alone, 53 of these 72 objects were found.)
+// middle columns, to a fraction of a pixel.
 TEST(GroundLiftingTest, MostObjectsOfGeneratedScenesAreFoundAtAGrazingView) {
   const int found = FoundInLiftedViews(12);
   EXPECT_GE(found, 56) << "of 72";
 }
 
 // An image wider than 480 pixels is subsampled before it is lifted: a 960x720
-// render is lifted at 480x360, and its objects are still found (66 of 72, as
-// many as when it was lifted whole).
+// render is lifted at 480x360, and its objects are still found.
 TEST(GroundLiftingTest, AWideImageIsSubsampledBeforeLifting) {
   std::vector<std::array<int, 2>> lifted;
   EXPECT_GE(FoundInLiftedViews(20, 960, 720, &lifted), 63) << "of 72";

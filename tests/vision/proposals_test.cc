@@ -39,9 +39,7 @@ TEST(ProposalsTest, FindMostObjectsOfGeneratedScenesFromOneView) {
 
 // A turned cube and a cylinder that nearly touch (a test scene's) make one
 // component of occupied voxels, as wide as a bowl's: one box took both, or a
-// box took the cube and a sliver of the cylinder (before, in each of these
-// views one of the two or both had a best IoU under 0.5, 0.09 to 0.49; the
-// other at most 0.52). Eroded, its footprint
+// box would take the cube and a sliver of the cylinder. Eroded, its footprint
 // parts, and each part is proposed as an object. Not asked for, as they stay
 // one box: from depth at azimuths 0 and 45.
 TEST(ProposalsTest, TouchingObjectsAreTwo) {
@@ -119,8 +117,7 @@ TEST(ProposalsTest, ALiftedShapeOffTheGridIsNotKept) {
 // A bowl's rim in two arcs (the near one pinched where something in front
 // hid it, the far one thin) is joined into one component as wide as a bowl.
 // Eroded, the near arc parts in two and the far one vanishes: the parting
-// would leave the far arc to no piece (it wrote out of bounds before it
-// checked), so the rim stays whole, one bowl.
+// would leave the far arc to no piece, so the rim stays whole, one bowl.
 TEST(ProposalsTest, ARimWhoseArcsErodeUnevenlyIsOneBowl) {
   FeatureMap map;
   const MapGrid& g = map.grid();

@@ -2,8 +2,7 @@
 // each with the reason for its default. Colour differences are sums over the
 // three channels (0..765); lengths are image pixels, rows and columns of
 // images about 320x240 (wider ones are subsampled first); misses are a fit's
-// rows and columns. What each rule measured when it was set, and what was
-// tried instead: vision/ground_lifting.md.
+// rows and columns. The stages that use them: vision/lifting/README.md.
 #pragma once
 
 #include <cstddef>

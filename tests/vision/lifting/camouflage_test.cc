@@ -15,8 +15,7 @@ namespace {
 // Seen from azimuth 0, a small gray cylinder's or cube's lit side has the
 // ground's gray, and the ground grows over it: what is left of the object is
 // its top and a dark edge. Fitted where the ground may hide its foot and sides,
-// the shape's silhouette takes back its side (3D IoU 0.00, 0.24 and 0.00
-// before).
+// the shape's silhouette takes back its side.
 TEST(LiftingCamouflageTest, AGrayObjectsSideOfTheGroundsGrayIsTheObjects) {
   for (const auto& [shape, elevation] : {std::pair(Shape::kCylinder, 20.0), std::pair(Shape::kCylinder, 40.0),
                                          std::pair(Shape::kCube, 20.0)}) {
@@ -30,11 +29,9 @@ TEST(LiftingCamouflageTest, AGrayObjectsSideOfTheGroundsGrayIsTheObjects) {
 
 // A small gray cylinder or cube seen from above, from each of four azimuths:
 // where its lit side has grown into the ground, its region is its top and a
-// dark side, which can be darker than the ground on the whole (a shadow's
-// test refused it; now half of its pixels brighter than the ground will
-// do) and up to 0.8 of the silhouette camouflage fits (0.6 was allowed).
-// Before, best IoU 0.07 and 0.09 from azimuth 270 at 40°, 0.26 for the
-// cylinder from 0 and 0.42 for the cube from 270 at 60°.
+// dark side, which can be darker than the ground on the whole: half of its
+// pixels brighter than the ground will do, and it may be up to
+// max_camouflage of the silhouette camouflage fits.
 TEST(LiftingCamouflageTest, AGrayObjectSeenFromAboveIsLiftedFromAnyAzimuth) {
   for (double azimuth : {0.0, 90.0, 180.0, 270.0})
     for (double elevation : {40.0, 60.0})
@@ -51,8 +48,7 @@ TEST(LiftingCamouflageTest, AGrayObjectSeenFromAboveIsLiftedFromAnyAzimuth) {
 
 // Seen from azimuth 0, a large gray cube's sides have the ground's gray and
 // no edge shows where they meet it: its region is its top face alone. That
-// face, whole, fixes where the cube stands (3D IoU 0.00 from elevation 20 and
-// 0.16 from 40 before).
+// face, whole, fixes where the cube stands.
 TEST(LiftingCamouflageTest, AGrayCubeIsLiftedFromItsTopFaceAlone) {
   for (double elevation : {20.0, 40.0}) {
     const Scene scene =

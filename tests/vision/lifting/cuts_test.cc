@@ -39,9 +39,8 @@ TEST(LiftingCutsTest, TwoObjectsBehindOneOfTheirColourAreEachOne) {
 // A small yellow cube before a large one, seen from 12° (as in a training
 // scene): the two make one region, and the large one's silhouette covers it
 // badly. The region is cut across the row where the small cube's lit top
-// steps from the large one's shaded side; before, the peel took the large
-// cube's silhouette and the small cube was lost (best IoU 0.00-0.02, 0.65
-// now; the large one's 0.18-0.31, 0.40 now).
+// steps from the large one's shaded side, not peeled along the large cube's
+// silhouette (which would lose the small cube).
 TEST(LiftingCutsTest, ASmallCubeBeforeALargeOneOfItsColourIsCutFromIt) {
   for (double x : {2.3, 2.5, 2.7}) {
     Scene scene;
@@ -57,9 +56,8 @@ TEST(LiftingCutsTest, ASmallCubeBeforeALargeOneOfItsColourIsCutFromIt) {
 
 // A large sphere whose foot a nearer cube hides, with a small cube of the
 // sphere's colour behind it on either side: the two make one region, and the
-// silhouette that peels the sphere off stands below the region's lowest row.
-// (With feet searched only a few rows below it, the best IoU for the sphere
-// was 0.41 with the small cube on the left; on the right all three were lost.)
+// silhouette that peels the sphere off stands below the region's lowest row
+// (feet are searched down to half the region's height below it).
 TEST(LiftingCutsTest, ASilhouettePeelsOffAnObjectWhoseFootIsHidden) {
   for (double x : {-0.9, 0.9}) {
     Scene scene;

@@ -36,9 +36,9 @@ TEST(LiftingGroundTest, ASoftShadowAndLightFallingOffAreGround) {
 
 // In a dim render with bevelled cubes, the back edge of a gray cube's top
 // face on a ground of nearly its gray is a ramp of blends along the rows, a
-// few of 765 brighter each pixel: the ground climbed it into the face, and
-// then into the whole cube (3D IoU 0.00 from 40 degrees before). The styles
-// are two of those `dataset generate --style random` draws.
+// few of 765 brighter each pixel, which the ground would climb into the
+// face and the whole cube; it stops at the edge. The styles are two of
+// those `dataset generate --style random` draws.
 TEST(LiftingGroundTest, TheGroundDoesNotClimbAlongAnEdgeIntoAGrayCube) {
   RenderStyle a;
   a.key = {0.62f, 0.37f, 0.70f}, a.fill = {-0.70f, 0.72f, 0.37f}, a.gains = {1.23f, 1.03f, 0.84f};

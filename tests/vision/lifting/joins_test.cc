@@ -14,9 +14,7 @@ namespace {
 
 // Seen from 60 degrees, a small metal object's lit top and shaded side are
 // two regions of the image; joined (they share a hue, and one shape fits
-// them together better), the object is lifted whole. The best proposal's IoU
-// with it was 0.56 (cylinders) and 0.68 (cubes) with each region fitted
-// alone, 0.70 and 0.80 joined.
+// them together better), the object is lifted whole.
 TEST(LiftingJoinsTest, AMetalObjectsTopAndSideAreOneObject) {
   for (Color color : {Color::kRed, Color::kGreen})
     for (Shape shape : {Shape::kCylinder, Shape::kCube}) {
@@ -31,8 +29,7 @@ TEST(LiftingJoinsTest, AMetalObjectsTopAndSideAreOneObject) {
 // With light falling off across the ground, a gray cylinder's lit top has
 // the gray that the ground has elsewhere in its row, so the top is taken for
 // ground at first; no gentle step joins it to the rest of the ground, and
-// with it the cylinder fits far better (it was placed at a 3D IoU of 0.38
-// and 0.31 without it).
+// with it the cylinder fits far better.
 TEST(LiftingJoinsTest, AnObjectsFaceOfTheGroundsColourIsTheObjects) {
   for (double azimuth : {90.0, 180.0}) {
     const Scene scene = AsSmallAsInClevr(MakeObject(Shape::kCylinder, Color::kGray, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, 0));
@@ -63,7 +60,9 @@ TEST(LiftingJoinsTest, TheStageOnlyJoins) {
     lifter.JoinParts();
     EXPECT_LE(RegionsOf(lifter, 1), before);
     for (size_t k = 0; k < lifter.regions().size(); ++k)
-      if (lifter.regions()[k].pixels == 0) EXPECT_FALSE(std::isfinite(lifter.fits()[k].miss));
+      if (lifter.regions()[k].pixels == 0) {
+        EXPECT_FALSE(std::isfinite(lifter.fits()[k].miss));
+      }
     const auto [share, k] = HeldBy(frame, lifter, 0);
     EXPECT_GT(share, 0.85) << Name(shape);
     EXPECT_TRUE(std::isfinite(lifter.fits()[static_cast<size_t>(k)].miss));

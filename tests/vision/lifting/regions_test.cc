@@ -16,11 +16,8 @@ namespace {
 // through the soft edge between them: the shadow's pixels have the
 // ground's chromaticity, not the object's hue, and reach the ground through
 // each other, so they are trimmed back to ground and the object is lifted
-// as it stands. (Untrimmed, 1390, 1023 and 2452 of the ground's pixels were
-// called the object's, and the best proposal's IoU was 0.81, 0.72, 0.81;
-// the last three shadows, longer, are 18-35% of the region, trimmed
-// because none of their pixels is as bright as the ground: 2823, 4629 and
-// 4980 pixels, IoU 0.71, 0 and 0.97, while a fringe's share was bounded.)
+// as it stands. The longer shadows, beyond max_fringe of the region, are
+// trimmed too, because none of their pixels is as bright as the ground.
 TEST(LiftingRegionsTest, AShadowChainedToAnObjectThroughASoftEdgeIsGround) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCylinder, Color::kBlue, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0));

@@ -46,9 +46,8 @@ TEST(LiftingShapeFitTest, AnObjectInTheOpenIsLiftedAtItsDepthFromAGrazingView) {
 // Seen from above, an object off the image's middle leans out from it (its
 // axis points away from the image's centre), so the middle of its outline is
 // not above its foot: a small cube, sphere and cylinder near the image's left
-// and right edges, seen from 60 degrees, are lifted where they stand (best
-// IoUs 0.75-0.81, mean 0.771, when feet were tried below the region's middle;
-// 0.80-0.98 now). A small bowl there is still taken for a sphere (0.41).
+// and right edges, seen from 60 degrees, are lifted where they stand. (A
+// small bowl there is still taken for a sphere: not asked for.)
 TEST(LiftingShapeFitTest, AnObjectOffTheImagesMiddleSeenFromAboveIsLiftedWhereItStands) {
   double sum = 0, least = 1;
   int objects = 0;
@@ -79,8 +78,7 @@ TEST(LiftingShapeFitTest, AnObjectHalfHiddenByANearerOneIsPlaced) {
 // A farther object whose foot a nearer one hides is placed by its top, even
 // where a pixel of ground shows between the two outlines (as anti-aliased
 // edges leave): its foot is seen only when ground lies below more of its
-// columns' lowest pixels than other objects do. (With one pixel of ground
-// enough, the best IoU was 0.00 for the sphere and 0.37 for the cylinder.)
+// columns' lowest pixels than other objects do.
 TEST(LiftingShapeFitTest, APixelOfGroundBelowAHiddenFootDoesNotPlaceIt) {
   for (Shape shape : {Shape::kSphere, Shape::kCylinder}) {
     Scene scene;
@@ -106,8 +104,7 @@ TEST(LiftingShapeFitTest, APixelOfGroundBelowAHiddenFootDoesNotPlaceIt) {
 
 // A small cube half behind a large cylinder shows only its outer part: its
 // middle lies behind the cylinder, so its foot is also tried below columns
-// shifted that way (best IoU 0.55 and 0.60 when it was tried only below the
-// part that shows; 0.73 and 0.81 now).
+// shifted that way, not only below the part that shows.
 TEST(LiftingShapeFitTest, AnObjectHiddenOnOneSideHasItsMiddleBehindIt) {
   for (double x : {1.0, 1.1})
     EXPECT_GT(LiftBehindACylinder(MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, x, 1.0, 0.3))[1], 0.7)
@@ -159,8 +156,7 @@ TEST(LiftingShapeFitTest, ShadingTellsACylinderFromASquareCube) {
 
 // From higher up the top face's outline tells a cube from a cylinder, and
 // shading does not decide: a bevelled cube's rounded edges shade like a
-// cylinder's side (from 40 degrees it was lifted as a cylinder when shading
-// decided at every elevation).
+// cylinder's side, so shading decides only from low views.
 TEST(LiftingShapeFitTest, ABevelledCubeSeenFromAboveIsACube) {
   const Scene scene =
       AsSmallAsInClevr(MakeObject(Shape::kCube, Color::kGreen, SizeClass::kLarge, Material::kRubber, 0.3, 0.2, 0.3), Color::kRed);
@@ -209,8 +205,7 @@ TEST(LiftingShapeFitTest, ACubeTurnedAnyWayIsLiftedNearItsTrueDepth) {
 }
 
 // A bowl in the open, twice as wide as it is tall, is lifted as a bowl: its
-// box is its own and the shape holds its wall, not its hollow (with no bowl
-// among the shapes, the best 3D IoUs were 0.48, 0.45 and 0.43).
+// box is its own and the shape holds its wall, not its hollow.
 TEST(LiftingShapeFitTest, ABowlInTheOpenIsLiftedAsABowl) {
   for (const auto& [size, elevation] : {std::pair(SizeClass::kLarge, 20.0), std::pair(SizeClass::kSmall, 40.0),
                                         std::pair(SizeClass::kLarge, 60.0)}) {
@@ -235,9 +230,8 @@ TEST(LiftingShapeFitTest, ABowlInTheOpenIsLiftedAsABowl) {
 
 // A large bowl behind a large cylinder, which hides 7% or 22% of its pixels,
 // seen from low: it is still lifted as a bowl, its middle nearer the cylinder
-// than the region's. (A bowl was once fitted only where both sides were seen:
-// a small cube, best IoU 0.25; with its feet tried only as far behind as a
-// shape as wide as it is tall needs, 0.25 at x 1.1 from 12 degrees.)
+// than the region's: a bowl is fitted where one side is hidden, its feet tried
+// as far behind it as a bowl's width needs.
 TEST(LiftingShapeFitTest, ABowlANearerObjectHidesAtOneSideIsLiftedAsABowl) {
   for (double elevation : {12.0, 20.0})
     for (double x : {1.3, -1.3, 1.1, -1.1}) {

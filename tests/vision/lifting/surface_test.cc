@@ -28,9 +28,7 @@ TEST(LiftingSurfaceTest, ALiftedShapesHiddenInsideIsMarked) {
 
 // A lifted shape is completed where a nearer object hides it: every point of
 // a large cube whose lower front a small cylinder hides is the cube's
-// (occupied, or inside it). Before, inside was marked only behind the pixels
-// the cube showed, and 201 of these 2197 points, behind the cylinder, were
-// unknown.
+// (occupied, or inside it), behind the cylinder too.
 TEST(LiftingSurfaceTest, AShapesPartANearerObjectHidesIsItsInside) {
   Scene scene;
   scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 0, 1.0, 0));
