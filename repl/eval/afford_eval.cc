@@ -1,6 +1,7 @@
 #include "repl/eval/afford_eval.h"
 
 #include "lang/base/file.h"
+#include "lang/base/lines.h"
 #include "lang/parser.h"
 
 namespace els {
@@ -8,14 +9,10 @@ namespace els {
 StatusOr<std::vector<LabelledDescription>> ReadLabelledDescriptions(const std::string& path) {
   ELS_ASSIGN_OR_RETURN(text, ReadFile(path));
   std::vector<LabelledDescription> items;
-  int line_number = 0;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
+  const std::vector<std::string_view> lines = SplitLines(text);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const int line_number = static_cast<int>(i) + 1;
+    const std::string line(lines[i]);
     if (line.empty()) continue;
     const size_t tab = line.find('\t');
     const std::string label = line.substr(0, tab);

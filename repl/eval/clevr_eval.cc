@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lang/base/file.h"
+#include "lang/base/lines.h"
 #include "lang/base/number.h"
 #include "lang/parser.h"
 #include "vision/camera.h"
@@ -53,18 +54,14 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const
   if (scenes.is_discarded() || !scenes.contains("scenes")) return Corrupt(InFile(dir + "/scenes.json", "not a CLEVR scenes file"));
   ELS_ASSIGN_OR_RETURN(lines, ReadFile(dir + "/refexps.tsv"));
   ClevrEval out;
-  int line_number = 0;
-  size_t start = 0;
   FeatureMap map;
   long long loaded = -1;
   Camera camera;
-  while (start < lines.size()) {
+  const std::vector<std::string_view> rows = SplitLines(lines);
+  for (size_t i = 0; i < rows.size(); ++i) {
     if (hooks.Interrupted()) return Interrupted();
-    size_t end = lines.find('\n', start);
-    if (end == std::string::npos) end = lines.size();
-    const std::string line = lines.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
+    const int line_number = static_cast<int>(i) + 1;
+    const std::string line(rows[i]);
     if (line.empty()) continue;
     const std::vector<std::string> fields = Fields(line);
     const std::string where_text = dir + "/refexps.tsv:" + std::to_string(line_number);

@@ -67,9 +67,7 @@ TEST(LiftingCamouflageTest, TheStageGivesAGrayObjectItsSideBack) {
   const Scene scene = AsSmallAsInClevr(MakeObject(Shape::kCylinder, Color::kGray, SizeClass::kSmall, Material::kRubber, 0.3, 0.2, 0));
   const Frame frame = RenderView(scene, 0, 20);
   Lifter lifter(frame.rgb, frame.camera, LiftingOptions{});
-  lifter.FindGround();
-  lifter.MakeRegions();
-  lifter.FitRegions();
+  RunThrough(lifter, Through::kFit);
   const auto [share, k] = HeldBy(frame, lifter, 0);
   ASSERT_GE(k, 0);
   const Region before = lifter.regions()[static_cast<size_t>(k)];

@@ -81,10 +81,7 @@ TEST(LiftingCutsTest, TheStagePartsTwoObjectsOfOneRegion) {
   scene.Add(MakeObject(Shape::kSphere, Color::kBlue, SizeClass::kSmall, Material::kRubber, 0.8, 0.5, 0));
   const Frame frame = RenderView(scene, 0, 30);
   Lifter lifter(frame.rgb, frame.camera, LiftingOptions{});
-  lifter.FindGround();
-  lifter.MakeRegions();
-  lifter.FitRegions();
-  lifter.FindCamouflaged();
+  RunThrough(lifter, Through::kCamouflage);
   ASSERT_EQ(HeldBy(frame, lifter, 0).second, HeldBy(frame, lifter, 1).second);  // one region
   lifter.CutTouching();
   const int cylinder = HeldBy(frame, lifter, 0).second, sphere = HeldBy(frame, lifter, 1).second;

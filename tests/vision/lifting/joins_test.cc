@@ -51,11 +51,7 @@ TEST(LiftingJoinsTest, TheStageOnlyJoins) {
     const Scene scene = AsSmallAsInClevr(MakeObject(shape, Color::kRed, SizeClass::kSmall, Material::kMetal, 0.3, 0.2, 0.4));
     const Frame frame = RenderView(scene, 180, 60);
     Lifter lifter(frame.rgb, frame.camera, LiftingOptions{});
-    lifter.FindGround();
-    lifter.MakeRegions();
-    lifter.FitRegions();
-    lifter.FindCamouflaged();
-    lifter.CutTouching();
+    RunThrough(lifter, Through::kCuts);
     const int before = RegionsOf(lifter, 1);
     lifter.JoinParts();
     EXPECT_LE(RegionsOf(lifter, 1), before);

@@ -125,6 +125,19 @@ inline std::pair<double, int> HeldBy(const Frame& frame, const Lifter& lifter, i
   return best;
 }
 
+/// The lifting's stages in order, for running a lifter up to one of them.
+enum class Through { kGround, kRegions, kFit, kCamouflage, kCuts, kJoins };
+
+/// Runs `lifter`'s stages from the first through `last`.
+inline void RunThrough(Lifter& lifter, Through last) {
+  lifter.FindGround();
+  if (last >= Through::kRegions) lifter.MakeRegions();
+  if (last >= Through::kFit) lifter.FitRegions();
+  if (last >= Through::kCamouflage) lifter.FindCamouflaged();
+  if (last >= Through::kCuts) lifter.CutTouching();
+  if (last >= Through::kJoins) lifter.JoinParts();
+}
+
 /// The lifter's regions of `min_pixels` or more.
 inline int RegionsOf(const Lifter& lifter, int min_pixels) {
   int n = 0;

@@ -48,8 +48,7 @@ TEST(LiftingRegionsTest, EachObjectIsMostlyOneRegion) {
   const Scene scene = Generated(5, 17);
   const Frame frame = RenderView(scene, 40, 30);
   Lifter lifter(frame.rgb, frame.camera, LiftingOptions{});
-  lifter.FindGround();
-  lifter.MakeRegions();
+  RunThrough(lifter, Through::kRegions);
   for (size_t i = 0; i < scene.size(); ++i) {
     if (std::count(frame.mask.pixels.begin(), frame.mask.pixels.end(), i + 1) < 200) continue;
     EXPECT_GT(HeldBy(frame, lifter, static_cast<int>(i)).first, 0.8) << scene.object(i).Description();

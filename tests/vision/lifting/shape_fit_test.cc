@@ -248,9 +248,7 @@ TEST(LiftingShapeFitTest, ALoneObjectsRegionIsFittedAsItsKindAndSize) {
       scene.Add(MakeObject(shape, Color::kRed, size, Material::kRubber, 0.3, 0.2, 0.4));
       const Frame frame = RenderView(scene, 0, 30);
       Lifter lifter(frame.rgb, frame.camera, LiftingOptions{});
-      lifter.FindGround();
-      lifter.MakeRegions();
-      lifter.FitRegions();
+      RunThrough(lifter, Through::kFit);
       const auto [share, k] = HeldBy(frame, lifter, 0);
       ASSERT_GE(k, 0);
       const ShapeFit& fit = lifter.fits()[static_cast<size_t>(k)];

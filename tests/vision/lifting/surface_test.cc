@@ -53,12 +53,7 @@ TEST(LiftingSurfaceTest, EachFittedRegionIsASolidAndItsPixelsLieOnIt) {
   const Scene scene = Generated(4, 23);
   const Frame frame = RenderView(scene, 20, 30);
   Lifter lifter(frame.rgb, frame.camera, LiftingOptions{});
-  lifter.FindGround();
-  lifter.MakeRegions();
-  lifter.FitRegions();
-  lifter.FindCamouflaged();
-  lifter.CutTouching();
-  lifter.JoinParts();
+  RunThrough(lifter, Through::kJoins);
   std::vector<Solid> solids;
   lifter.FillDepth(&solids);
   const size_t fitted = static_cast<size_t>(std::count_if(lifter.fits().begin(), lifter.fits().end(),
