@@ -1,28 +1,14 @@
 // ground, what, compare
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 
-#include "lang/base/file.h"
 #include "lang/parser.h"
 #include "repl/command.h"
-#include "repl/eval/grounding_eval.h"
 #include "vision/compare.h"
-#include "vision/dataset.h"
-#include "vision/detection_eval.h"
-#include "vision/flat_space.h"
 #include "vision/feature_map.h"
-#include "vision/ground_lifting.h"
 #include "vision/grounding.h"
-#include "vision/image_io.h"
 #include "vision/proposals.h"
-#include "vision/refexps.h"
 #include "vision/what_generator.h"
 #include "vision/what_model.h"
-#include "world/intersection.h"
-#include "world/random.h"
 #include "world/where_model.h"
 
 namespace els {

@@ -1,22 +1,16 @@
-// robot reset|status|snapshot|eval, do, place
-#include <chrono>
+// robot reset|status|snapshot, do, place
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "control/instruction.h"
 #include "control/table_world.h"
-#include "lang/lexicon.h"
 #include "repl/command.h"
 #include "vision/feature_map.h"
-#include "vision/flat_space.h"
-#include "vision/grounding.h"
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "vision/snapshot.h"
-#include "vision/what_model.h"
 #include "world/arm_world.h"
-#include "world/where_model.h"
 
 namespace els {
 namespace {

@@ -29,6 +29,9 @@
 
 namespace els {
 
+/// What grounding chooses among: the map's proposals, or the scene's true boxes.
+enum class Candidates { kProposals, kTrueBoxes };
+
 struct GroundingOptions {
   double min_unary = 0.4;
   double min_pairwise = 0.5;

@@ -9,15 +9,13 @@
 #include <vector>
 
 #include "repl/eval/view_fusion.h"
+#include "vision/grounding.h"
 #include "world/space.h"
 
 namespace els {
 
 class WhatModel;
 class WhereModel;
-
-/// What grounding chooses among.
-enum class Candidates { kProposals, kTrueBoxes };
 
 struct GroundingEvalOptions {
   Space space = Space::k3d;
