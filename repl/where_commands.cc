@@ -44,21 +44,21 @@ nlohmann::json Evaluate(const WhereModel& model, const std::vector<WhereExample>
 }
 
 // The where examples of a dataset split, with flat boxes for the 2D baseline.
-StatusOr<std::vector<WhereExample>> WhereExamples(const std::string& split_dir, bool flat) {
+StatusOr<std::vector<WhereExample>> WhereExamples(const std::string& split_dir, Space space) {
   ELS_ASSIGN_OR_RETURN(scenes, LoadSplitScenes(split_dir));
   std::vector<WhereExample> examples;
   for (const Scene& scene : scenes) {
-    const std::vector<WhereExample> pairs = flat ? FlatPairExamples(scene) : PairExamples(scene);
+    const std::vector<WhereExample> pairs = space == Space::k2d ? FlatPairExamples(scene) : PairExamples(scene);
     examples.insert(examples.end(), pairs.begin(), pairs.end());
   }
   return examples;
 }
 
-StatusOr<std::vector<SizeExample>> SizeExamplesOf(const std::string& split_dir, bool flat) {
+StatusOr<std::vector<SizeExample>> SizeExamplesOf(const std::string& split_dir, Space space) {
   ELS_ASSIGN_OR_RETURN(scenes, LoadSplitScenes(split_dir));
   std::vector<SizeExample> examples;
   for (const Scene& scene : scenes) {
-    const std::vector<SizeExample> some = SizeExamples(flat ? FlatScene(scene) : scene);
+    const std::vector<SizeExample> some = SizeExamples(space == Space::k2d ? FlatScene(scene) : scene);
     examples.insert(examples.end(), some.begin(), some.end());
   }
   return examples;
@@ -83,22 +83,21 @@ Status WriteModel(const Args& args, const std::string& data, const std::string& 
 Status TrainWhere(Session& session, const Args& args, Reply& reply) {
   const auto started = std::chrono::steady_clock::now();
   ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
-  const bool flat = space == Space::k2d;
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
-  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "where2d.json" : "where.json"));
+  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", space == Space::k2d ? "where2d.json" : "where.json"));
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
-  ELS_ASSIGN_OR_RETURN(train, WhereExamples(data + "/train", flat));
+  ELS_ASSIGN_OR_RETURN(train, WhereExamples(data + "/train", space));
   WhereTrainingOptions options;
   options.seed = seed;
   ELS_ASSIGN_OR_RETURN(model, WhereModel::Train(train, options));
   std::string learned;
   for (const std::string& name : RelationNames())
     if (model.Knows(name)) learned += (learned.empty() ? "" : " ") + name;
-  reply.Line(Format("trained %s on %zu pairs of %s/train; learned: %s", flat ? "2D" : "3D", train.size(), data.c_str(),
+  reply.Line(Format("trained %s on %zu pairs of %s/train; learned: %s", Name(space), train.size(), data.c_str(),
                     learned.empty() ? "nothing (too few examples)" : learned.c_str()));
   reply.data()["learned"] = learned;
   reply.data()["train"] = Evaluate(model, train, reply, "train");
-  StatusOr<std::vector<WhereExample>> test = WhereExamples(data + "/test", flat);
+  StatusOr<std::vector<WhereExample>> test = WhereExamples(data + "/test", space);
   if (test.ok()) reply.data()["test"] = Evaluate(model, *test, reply, "test");
   ELS_RETURN_IF_ERROR(WriteModel(args, data, output, model.ToJson(), started));
   reply.Line("wrote " + output);
@@ -109,13 +108,12 @@ Status TrainWhere(Session& session, const Args& args, Reply& reply) {
 Status TrainSize(Session& session, const Args& args, Reply& reply) {
   const auto started = std::chrono::steady_clock::now();
   ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
-  const bool flat = space == Space::k2d;
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
-  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "size2d.json" : "size.json"));
-  ELS_ASSIGN_OR_RETURN(train, SizeExamplesOf(data + "/train", flat));
+  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", space == Space::k2d ? "size2d.json" : "size.json"));
+  ELS_ASSIGN_OR_RETURN(train, SizeExamplesOf(data + "/train", space));
   ELS_ASSIGN_OR_RETURN(model, SizeModel::Train(train));
-  reply.Line(Format("trained %s on %zu objects of %s/train", flat ? "2D" : "3D", train.size(), data.c_str()));
-  StatusOr<std::vector<SizeExample>> test = SizeExamplesOf(data + "/test", flat);
+  reply.Line(Format("trained %s on %zu objects of %s/train", Name(space), train.size(), data.c_str()));
+  StatusOr<std::vector<SizeExample>> test = SizeExamplesOf(data + "/test", space);
   nlohmann::json kinds = nlohmann::json::array();
   for (Shape shape : {Shape::kCube, Shape::kSphere, Shape::kCylinder, Shape::kBowl}) {
     for (SizeClass size : {SizeClass::kSmall, SizeClass::kLarge}) {
@@ -171,7 +169,7 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   const std::vector<std::string> stems = args.Values("--views");
   ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed, space, sensing));
   ELS_ASSIGN_OR_RETURN(model, WhatModel::Train(train, WhatTrainingOptions{}));
-  reply.Line(Format("trained %s D_A on %zu crops of %s/train%s", flat ? "2D" : "3D", train.size(), data.c_str(),
+  reply.Line(Format("trained %s D_A on %zu crops of %s/train%s", Name(space), train.size(), data.c_str(),
                     lifted ? ", each view lifted from its colour image" : ""));
   StatusOr<std::vector<WhatExample>> test =
       SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1, space, sensing);
