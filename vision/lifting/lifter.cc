@@ -7,23 +7,6 @@
 
 namespace els {
 
-int Difference(const ImageRgb8& rgb, int u, int v, int u2, int v2) {
-  int d = 0;
-  for (int c = 0; c < 3; ++c) d += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
-  return d;
-}
-
-Chroma ChromaAt(const ImageRgb8& rgb, int u, int v) {
-  const int sum = Brightness(rgb, u, v);
-  if (sum == 0) return {1.0 / 3, 1.0 / 3};
-  return {rgb.at(u, v, 0) / static_cast<double>(sum), rgb.at(u, v, 1) / static_cast<double>(sum)};
-}
-
-Eigen::Vector2d TintAt(const ImageRgb8& rgb, int u, int v) {
-  const Chroma c = ChromaAt(rgb, u, v);
-  return {c[0] - 1.0 / 3, c[1] - 1.0 / 3};
-}
-
 void ConvexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& hull) {
   if (p.size() < 3) {
     hull = p;
@@ -44,20 +27,6 @@ void ConvexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& h
     hull[k++] = p[i];
   }
   hull.resize(k > 1 ? k - 1 : k);
-}
-
-std::pair<double, double> SpanAt(const std::vector<Eigen::Vector2d>& hull, int axis, double at) {
-  const int other = 1 - axis;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d& a = hull[i];
-    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
-    if ((a[axis] - at) * (b[axis] - at) > 0 || a[axis] == b[axis]) continue;
-    const double x = a[other] + (b[other] - a[other]) * (at - a[axis]) / (b[axis] - a[axis]);
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-  }
-  return {lo, hi};
 }
 
 void Region::Extend(int u, int v) {
@@ -84,23 +53,6 @@ Lifter::Lifter(const ImageRgb8& rgb, const Camera& camera, const LiftingOptions&
     const double a = 2 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(circle_.size());
     circle_[i] = {std::cos(a), std::sin(a)};
   }
-}
-
-bool Lifter::LikeChroma(const Chroma& a, const Chroma& b) const {
-  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) <= o_.chroma_tolerance;
-}
-
-Eigen::Vector3d Lifter::Ray(double u, double v) const {
-  return Eigen::Vector3d(R_ * Eigen::Vector3d((u + 0.5 - cu_) / camera_.fx, (v + 0.5 - cv_) / camera_.fy, 1));
-}
-
-Eigen::Vector3d Lifter::OnGround(const Eigen::Vector3d& d) const {
-  return Eigen::Vector3d(origin_ + (-origin_.z() / d.z()) * d);
-}
-
-double Lifter::GroundDepth(int u, int v) const {
-  const Eigen::Vector3d r = Ray(u, v);
-  return r.z() < -1e-9 ? -origin_.z() / r.z() : 0.0;
 }
 
 std::vector<Eigen::Vector2d> Lifter::MeanTints(size_t regions) const {

@@ -5,7 +5,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -17,20 +20,49 @@
 
 namespace els {
 
+// The pixel helpers are inline: every stage calls them once a pixel or more.
+
 /// The brightness at (u, v): r + g + b (0..765).
 inline int Brightness(const ImageRgb8& rgb, int u, int v) { return rgb.at(u, v, 0) + rgb.at(u, v, 1) + rgb.at(u, v, 2); }
-/// How far apart the colours at (u, v) and (u2, v2) are, summed over the channels.
-int Difference(const ImageRgb8& rgb, int u, int v, int u2, int v2);
-/// The chromaticity at (u, v): the r and g shares of r + g + b.
+/// A chromaticity: the r and g shares of r + g + b.
 using Chroma = std::array<double, 2>;
-Chroma ChromaAt(const ImageRgb8& rgb, int u, int v);
+/// How far apart the colours at (u, v) and (u2, v2) are, summed over the channels.
+inline int Difference(const ImageRgb8& rgb, int u, int v, int u2, int v2) {
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d += std::abs(rgb.at(u, v, c) - rgb.at(u2, v2, c));
+  return d;
+}
+/// The chromaticity at (u, v).
+inline Chroma ChromaAt(const ImageRgb8& rgb, int u, int v) {
+  const int sum = Brightness(rgb, u, v);
+  if (sum == 0) return {1.0 / 3, 1.0 / 3};
+  return {rgb.at(u, v, 0) / static_cast<double>(sum), rgb.at(u, v, 1) / static_cast<double>(sum)};
+}
 /// The chromaticity at (u, v) less gray's.
-Eigen::Vector2d TintAt(const ImageRgb8& rgb, int u, int v);
+inline Eigen::Vector2d TintAt(const ImageRgb8& rgb, int u, int v) {
+  const Chroma c = ChromaAt(rgb, u, v);
+  return {c[0] - 1.0 / 3, c[1] - 1.0 / 3};
+}
+
 /// The convex hull of `p` (Andrew's monotone chain), counter-clockwise; `p` is reordered.
 void ConvexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& hull);
 /// Where a convex polygon crosses the line on which coordinate `axis` (0: the
-/// image column, 1: the row) is `at`: the other coordinate's [lo, hi], empty if lo > hi.
-std::pair<double, double> SpanAt(const std::vector<Eigen::Vector2d>& hull, int axis, double at);
+/// image column, 1: the row) is `at`: the other coordinate's [lo, hi], empty if
+/// lo > hi. Inline: the fits call it in their innermost loop.
+inline std::pair<double, double> SpanAt(const std::vector<Eigen::Vector2d>& hull, int axis, double at) {
+  const int other = 1 - axis;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    if ((a[axis] - at) * (b[axis] - at) > 0 || a[axis] == b[axis]) continue;
+    const double x = a[other] + (b[other] - a[other]) * (at - a[axis]) / (b[axis] - a[axis]);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return {lo, hi};
+}
+
 
 /// A region's pixel count and bounds.
 struct Region {
@@ -144,5 +176,22 @@ class Lifter {
   std::vector<int> piece_, largest_piece_;
   std::vector<std::vector<int>> other_pieces_;
 };
+
+inline bool Lifter::LikeChroma(const Chroma& a, const Chroma& b) const {
+  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) <= o_.chroma_tolerance;
+}
+
+inline Eigen::Vector3d Lifter::Ray(double u, double v) const {
+  return Eigen::Vector3d(R_ * Eigen::Vector3d((u + 0.5 - cu_) / camera_.fx, (v + 0.5 - cv_) / camera_.fy, 1));
+}
+
+inline Eigen::Vector3d Lifter::OnGround(const Eigen::Vector3d& d) const {
+  return Eigen::Vector3d(origin_ + (-origin_.z() / d.z()) * d);
+}
+
+inline double Lifter::GroundDepth(int u, int v) const {
+  const Eigen::Vector3d r = Ray(u, v);
+  return r.z() < -1e-9 ? -origin_.z() / r.z() : 0.0;
+}
 
 }  // namespace els
