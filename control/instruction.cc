@@ -35,7 +35,6 @@ StatusOr<Grounded> Perceive(ArmWorld& world, Renderer& renderer, const Dependenc
   const Camera camera = RobotCamera();
   Frame frame;
   ELS_RETURN_IF_ERROR(renderer.Render(world.CurrentScene(), camera, frame));
-  map = FeatureMap(RobotMapGrid());
   ELS_RETURN_IF_ERROR(map.Fuse(frame.rgb, frame.depth, camera));
   report.camera = camera;
   report.rgb = frame.rgb;

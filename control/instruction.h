@@ -69,8 +69,8 @@ struct InstructionReport {
 /// is an instruction.
 Status CheckInstruction(const DependencyTree& tree);
 
-/// Carries out `tree` (an instruction) in `world`; `map` receives the
-/// perceived view (replaced, over RobotMapGrid()).
+/// Carries out `tree` (an instruction) in `world`; the perceived view is
+/// fused into `map`, which should be empty and over RobotMapGrid().
 Status FollowInstruction(ArmWorld& world, const KinematicChain& chain, Renderer& renderer, const DependencyTree& tree,
                          const InstructionModels& models, const InstructionOptions& options, FeatureMap& map,
                          InstructionReport& report);

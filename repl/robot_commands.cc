@@ -155,13 +155,13 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, const DoO
     ELS_ASSIGN_OR_RETURN(image, Picture(session, *world, camera));
     return WriteRgbPng(image, Format("%s/frame_%04d.png", options.frames.c_str(), frame++));
   };
-  FeatureMap map;
+  FeatureMap map(RobotMapGrid());
   InstructionReport report;
   const Status followed = FollowInstruction(*world, session.chain(), *renderer, tree, models, follow, map, report);
   // The session sees what was perceived and the world as it is, whatever happened.
   if (!report.rgb.pixels.empty()) {
     session.SetMap(std::move(map));
-    session.set_last_view({report.camera, report.rgb});
+    session.set_last_view({report.camera, std::move(report.rgb)});
   }
   if (!report.perceived.empty()) {
     session.set_referent(report.anchor);

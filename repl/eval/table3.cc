@@ -32,7 +32,7 @@ StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Rend
                            const Table3Options& options, const EvalHooks& hooks,
                            const std::function<void(const Table3Trial&)>& on_trial) {
   Table3 table;
-  FeatureMap map;
+  FeatureMap map(RobotMapGrid());
   for (const std::string& relation : options.relations) {
     const std::string text = "put the red cube " + std::string(RelationPhrase(relation)) + " the green bowl";
     ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(text));
@@ -48,6 +48,7 @@ StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Rend
         instruction.camera_frame = options.camera_frame;
         instruction.interrupted = hooks.interrupted;
         InstructionReport report;
+        map.Clear();
         const auto started = std::chrono::steady_clock::now();
         Status s = FollowInstruction(*world, chain, renderer, tree, space == Space::k2d ? models2d : models3d,
                                      instruction, map, report);

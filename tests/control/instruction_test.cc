@@ -44,7 +44,7 @@ TEST(InstructionTest, PerceivesGroundsAndPlacesTheHeldCube) {
     ++steps;
     return Status::Ok();
   };
-  FeatureMap map;
+  FeatureMap map(RobotMapGrid());
   InstructionReport report;
   const Status s = FollowInstruction(*world, f.chain, *f.renderer, tree, f.Models(), options, map, report);
   ASSERT_TRUE(s.ok()) << s.message();
@@ -67,7 +67,7 @@ TEST(InstructionTest, SaysWhatItCannotDo) {
   Fixture f;
   auto world = MakeTableWorld(f.robot, f.chain, {0, 0}).value();
   world->Step(24);
-  FeatureMap map;
+  FeatureMap map(RobotMapGrid());
   InstructionReport report;
   const DependencyTree refexp = ParseUtterance("the red cube").value();
   Status s = FollowInstruction(*world, f.chain, *f.renderer, refexp, f.Models(), {}, map, report);
