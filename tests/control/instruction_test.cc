@@ -57,7 +57,7 @@ TEST(InstructionTest, PerceivesGroundsAndPlacesTheHeldCube) {
   EXPECT_EQ(map.views(), 1);
   EXPECT_EQ(report.rgb.width, report.camera.width);
   // The anchor was grounded on the bowl (object 1 of the table).
-  const Box& bowl = world->CurrentScene().object(1).box;
+  const Box bowl = world->CurrentScene().object(1).box;
   EXPECT_LT((report.anchor.center - bowl.center).head<2>().norm(), 0.5);
   EXPECT_TRUE(report.check.success) << report.check.verdict;
   EXPECT_LT(report.final_position.x(), bowl.center.x());
