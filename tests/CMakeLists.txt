@@ -1,11 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# ELS_SOURCE_DIR, found at run time from the binary's path (tests/source_dir.h).
+function(els_source_dir target)
+  target_compile_definitions(${target} PRIVATE "ELS_SOURCE_DIR=els::test::SourceDir()")
+  target_compile_options(${target} PRIVATE "SHELL:-include ${PROJECT_SOURCE_DIR}/tests/source_dir.h")
+endfunction()
+
 # One test binary per library, its sources mirroring the library's folder.
 function(els_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  els_source_dir(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
@@ -14,14 +21,12 @@ els_test(lang_tests
   lang/base/suggest_test.cc
   lang/conllu_test.cc lang/parser_test.cc lang/tree_text_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)
-target_compile_definitions(lang_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(world_tests
   world/attributes_test.cc world/box_test.cc world/clevr_test.cc world/generator_test.cc
   world/intersection_test.cc world/physics_test.cc world/relations_test.cc world/scene_json_test.cc
   world/affordance_test.cc world/imagination_test.cc world/robot_test.cc world/size_model_test.cc
   world/where_model_test.cc world/arm_world_test.cc)
-target_compile_definitions(world_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
@@ -34,21 +39,17 @@ els_test(vision_tests
   vision/renderer_test.cc
   vision/snapshot_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
-target_compile_definitions(vision_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/instruction_test.cc
   control/learned_dynamics_test.cc control/table_perception_test.cc control/tool_control_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
 target_link_libraries(control_tests PRIVATE els_control "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
-target_compile_definitions(control_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(eval_tests repl/eval/afford_eval_test.cc repl/eval/clevr_eval_test.cc repl/eval/grounding_eval_test.cc
   repl/eval/proposal_eval_test.cc repl/eval/table3_test.cc)
 target_link_libraries(eval_tests PRIVATE els_eval "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
-target_compile_definitions(eval_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 els_test(repl_tests repl/args_test.cc repl/session_test.cc)
 target_link_libraries(repl_tests PRIVATE els_repl els_media_static nlohmann_json::nlohmann_json)
-target_compile_definitions(repl_tests PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Transcript tests: .els scripts carrying their expected output as FileCheck
 # lines, run by LLVM's lit.
@@ -75,5 +76,5 @@ if(ELS_BENCH)
   add_executable(els_bench bench/els_bench.cc)
   target_link_libraries(els_bench PRIVATE els_repl els_media_static benchmark::benchmark)
   target_include_directories(els_bench PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(els_bench PRIVATE ELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  els_source_dir(els_bench)
 endif()

@@ -219,7 +219,7 @@ TEST(ParserTest, ReadingsListEveryProjectiveAttachment) {
 // 3 relations, and one mention per determiner.
 TEST(ParserTest, AffordDevDescriptionsAllParse) {
   const char* env = std::getenv("ELS_EVAL_DIR");
-  const std::string path = std::string(env ? env : ELS_SOURCE_DIR "/../shared/eval") + "/afford_dev.tsv";
+  const std::string path = (env ? std::string(env) : std::string(ELS_SOURCE_DIR) + "/../shared/eval") + "/afford_dev.tsv";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
   std::ifstream in(path);
   std::string line;

@@ -31,7 +31,9 @@ Attributes PhraseOf(const Object& o) {
 // A map compared with itself at its scene's true boxes: each object goes to
 // the proposal on it, each to a different one.
 TEST(CompareTest, AMapMatchesItsOwnObjectsToTheirProposals) {
-  const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 4}, 21).value();
+  GeneratorOptions options;
+  options.num_objects = 4;
+  const Scene scene = GenerateScene(options, 21).value();
   std::unique_ptr<Renderer> renderer = CreateRenderer().value();
   const Framing framing = FrameScene(scene, 4.0 / 3);
   FeatureMap map;
