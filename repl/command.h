@@ -20,6 +20,7 @@
 #include "repl/eval/view_fusion.h"
 #include "vision/dataset.h"
 #include "vision/feature_map.h"
+#include "world/affordance.h"
 #include "world/box.h"
 
 namespace els {
@@ -97,6 +98,8 @@ StatusOr<InstructionModels> InstructionModelsFor(Session& session, Space space);
 /// Carries out an instruction with the robot ("do").
 Status FollowInstruction(Session& session, const DependencyTree& tree, const DoOptions& options, Reply& reply);
 
+/// How canvases of `space` are drawn and judged, with the session's models.
+StatusOr<CanvasSpace> CanvasSpaceOf(Session& session, Space space, const AffordOptions& options);
 /// --seed S, or the session's seed ("set seed").
 StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args);
 /// --size WxH (each side 1..4096), or `fallback`.

@@ -1,4 +1,4 @@
-// eval afford|proposals|ground|clevr: the harnesses of repl/eval/, printed.
+// eval afford|proposals|ground|clevr|robot: the harnesses of repl/eval/, printed.
 #include "repl/command.h"
 #include "repl/eval/afford_eval.h"
 #include "repl/eval/clevr_eval.h"
@@ -6,9 +6,7 @@
 #include "repl/eval/proposal_eval.h"
 #include "repl/eval/table3.h"
 #include "world/arm_world.h"
-#include "vision/flat_space.h"
 #include "vision/grounding.h"
-#include "world/affordance.h"
 
 namespace els {
 namespace {
@@ -39,10 +37,7 @@ Status EvalAfford(Session& session, const Args& args, Reply& reply) {
   const std::string& path = args.positional()[0];
   ELS_ASSIGN_OR_RETURN(items, ReadLabelledDescriptions(path));
   for (Space space : spaces) {
-    ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
-    ELS_ASSIGN_OR_RETURN(sizes, session.size_model(space));
-    const CanvasSpace canvas = space == Space::k2d ? Space2d(*where, *sizes, options.min_probability)
-                                                   : Space3d(*where, *sizes, options.min_probability);
+    ELS_ASSIGN_OR_RETURN(canvas, CanvasSpaceOf(session, space, options));
     ELS_ASSIGN_OR_RETURN(result, EvaluateAffordability(items, canvas, options, Hooks(session)));
     const char* name = Name(space);
     size_t next = 0;
@@ -131,7 +126,7 @@ Status EvalGround(Session& session, const Args& args, Reply& reply) {
                     options.candidates == Candidates::kTrueBoxes ? "true boxes" : "proposals", ViewKind(options.sensing),
                     views.size(), args.positional()[0].c_str()));
   if (space == Space::k2d) return Status::Ok();
-  ELS_ASSIGN_OR_RETURN(invariance, MeasureViewInvariance(views, options.sensing, *what));
+  ELS_ASSIGN_OR_RETURN(invariance, MeasureViewInvariance(views, options.sensing, *what, Hooks(session)));
   if (!invariance) return Status::Ok();
   const ViewInvariance& v = *invariance;
   reply.Line(Format("  view invariance, views 180 degrees apart: cosine of crop features %.3f for the same object, "

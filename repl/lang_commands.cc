@@ -239,17 +239,11 @@ std::string RelationText(const DependencyTree& t, int r) {
          " " + t.objects[t.mentions[rel.object].object].attributes.Describe();
 }
 
-StatusOr<CanvasSpace> SpaceOf(Session& session, Space space, const AffordOptions& options) {
-  ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
-  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(space));
-  return space == Space::k2d ? Space2d(*where, *sizes, options.min_probability) : Space3d(*where, *sizes, options.min_probability);
-}
-
 // Judges a description; in 3D the (best) canvas becomes the scene.
 Status JudgeTree(Session& session, const DependencyTree& tree, const AffordOptions& options, Space space,
                  Reply& reply) {
   const bool flat = space == Space::k2d;
-  ELS_ASSIGN_OR_RETURN(canvas_space, SpaceOf(session, space, options));
+  ELS_ASSIGN_OR_RETURN(canvas_space, CanvasSpaceOf(session, space, options));
   ELS_ASSIGN_OR_RETURN(judged, Afford(tree, canvas_space, options));
   reply.data()["affordable"] = judged.affordable;
   reply.data()["tries"] = judged.tries;
@@ -307,6 +301,12 @@ Status Utterance(Session& session, const Args& args, Reply& reply) {
 }
 
 }  // namespace
+
+StatusOr<CanvasSpace> CanvasSpaceOf(Session& session, Space space, const AffordOptions& options) {
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
+  ELS_ASSIGN_OR_RETURN(sizes, session.size_model(space));
+  return space == Space::k2d ? Space2d(*where, *sizes, options.min_probability) : Space3d(*where, *sizes, options.min_probability);
+}
 
 bool IsUtteranceStart(std::string_view first_word) {
   if (first_word.starts_with("(")) return true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "lang/base/file.h"
+#include "lang/base/lines.h"
 #include "lang/lexicon.h"
 #include "lang/base/quote.h"
 #include "lang/base/suggest.h"
@@ -334,15 +335,10 @@ Status Session::RunCommand(const CommandLine& line, std::string_view where) {
 Status Session::RunScript(std::string_view text, const std::string& name) {
   ++source_depth_;
   Status first;
-  size_t line_number = 0;
-  size_t start = 0;
-  while (!quit_) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::string where = name + ":" + std::to_string(line_number);
+  const std::vector<std::string_view> lines = SplitLines(text);
+  for (size_t i = 0; i < lines.size() && !quit_; ++i) {
+    const std::string_view line = lines[i];
+    const std::string where = name + ":" + std::to_string(i + 1);
     if (options_.echo && !options_.json && source_depth_ == 1) {
       StatusOr<std::vector<CommandLine>> commands = SplitCommands(line);
       if (!commands.ok() || !commands->empty()) options_.out("els> " + std::string(line));
@@ -352,8 +348,6 @@ Status Session::RunScript(std::string_view text, const std::string& name) {
       if (first.ok()) first = Status(s.code(), where);
       if (!options_.keep_going || s.code() == StatusCode::kInterrupted) break;
     }
-    if (end == text.size()) break;
-    start = end + 1;
   }
   --source_depth_;
   return first;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "lang/dependency_tree.h"
-#include "repl/eval/view_fusion.h"
+#include "repl/eval/hooks.h"
 #include "world/affordance.h"
 
 namespace els {

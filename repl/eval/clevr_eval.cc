@@ -9,7 +9,6 @@
 #include "lang/base/number.h"
 #include "lang/parser.h"
 #include "vision/camera.h"
-#include "vision/ground_lifting.h"
 #include "vision/grounding.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
@@ -35,13 +34,12 @@ StatusOr<Camera> LoadImage(const std::string& dir, long long image, Sensing sens
   ELS_ASSIGN_OR_RETURN(file, CameraFromJson(camera_text, base + "_camera.json"));
   file.camera = FromBlenderPixels(file.camera);
   ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
-  map.Clear();
-  if (sensing == Sensing::kRgb) {
-    ELS_RETURN_IF_ERROR(FuseFromGround(map, rgb, file.camera).status());
-  } else {
-    ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", file.depth_scale));
-    ELS_RETURN_IF_ERROR(map.Fuse(rgb, depth, file.camera));
+  ImageDepth depth;
+  if (sensing == Sensing::kRgbd) {
+    ELS_ASSIGN_OR_RETURN(read, ReadDepth(base + "_depth.png", file.depth_scale));
+    depth = std::move(read);
   }
+  ELS_RETURN_IF_ERROR(FuseView(rgb, depth, file.camera, sensing, map));
   return file.camera;
 }
 
@@ -57,6 +55,7 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const
   FeatureMap map;
   long long loaded = -1;
   Camera camera;
+  std::vector<Box> candidates;  // the loaded image's proposals
   const std::vector<std::string_view> rows = SplitLines(lines);
   for (size_t i = 0; i < rows.size(); ++i) {
     if (hooks.Interrupted()) return Interrupted();
@@ -75,11 +74,11 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const
       ELS_ASSIGN_OR_RETURN(fused, LoadImage(dir, *image, sensing, map));
       camera = fused;
       loaded = *image;
+      candidates.clear();
+      for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
     }
     StatusOr<DependencyTree> tree = ParseUtterance(fields[3]);
     if (!tree.ok()) return Status(tree.status().code(), where_text + ": " + tree.status().message());
-    std::vector<Box> candidates;
-    for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
     GroundingOptions options;
     options.view = camera;
     ELS_ASSIGN_OR_RETURN(grounding, Ground(*tree, candidates, map, what, where, options));

@@ -95,7 +95,7 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
 }
 
 StatusOr<std::optional<ViewInvariance>> MeasureViewInvariance(const std::vector<ViewFiles>& views, Sensing sensing,
-                                                              const WhatModel& what) {
+                                                              const WhatModel& what, const EvalHooks& hooks) {
   double same[2] = {0, 0}, other[2] = {0, 0};
   int n_same = 0, n_other = 0;
   auto cosine = [](const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
@@ -115,6 +115,7 @@ StatusOr<std::optional<ViewInvariance>> MeasureViewInvariance(const std::vector<
   };
   FeatureMap a_map, b_map;
   for (const ViewFiles& a : views) {
+    if (hooks.Interrupted()) return Interrupted();
     // The partner: azimuth + 180 at the same elevation, in the same scene.
     const int azimuth = std::atoi(a.stem.c_str() + 2);
     if (azimuth >= 180) continue;
@@ -124,8 +125,8 @@ StatusOr<std::optional<ViewInvariance>> MeasureViewInvariance(const std::vector<
     if (!std::filesystem::exists(b.scene_dir + "/" + b.stem + "_camera.json")) continue;
     ELS_ASSIGN_OR_RETURN(va, LoadView(a));
     ELS_ASSIGN_OR_RETURN(vb, LoadView(b));
-    ELS_RETURN_IF_ERROR(FuseView(va, sensing, a_map));
-    ELS_RETURN_IF_ERROR(FuseView(vb, sensing, b_map));
+    ELS_RETURN_IF_ERROR(FuseView(va.rgb, va.depth, va.camera.camera, sensing, a_map));
+    ELS_RETURN_IF_ERROR(FuseView(vb.rgb, vb.depth, vb.camera.camera, sensing, b_map));
     const std::vector<int> in_a = va.Visible(), in_b = vb.Visible();
     std::vector<int> both;
     for (int i : in_a)

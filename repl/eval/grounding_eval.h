@@ -62,6 +62,6 @@ struct ViewInvariance {
 
 /// Empty when no view has its partner in the list.
 StatusOr<std::optional<ViewInvariance>> MeasureViewInvariance(const std::vector<ViewFiles>& views, Sensing sensing,
-                                                              const WhatModel& what);
+                                                              const WhatModel& what, const EvalHooks& hooks = {});
 
 }  // namespace els

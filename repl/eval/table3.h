@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "control/instruction.h"
-#include "repl/eval/view_fusion.h"
+#include "repl/eval/hooks.h"
 
 namespace els {
 

@@ -8,19 +8,12 @@
 #include <vector>
 
 #include "lang/base/status.h"
+#include "repl/eval/hooks.h"
 #include "vision/dataset.h"
 #include "vision/feature_map.h"
 #include "vision/sensing.h"
 
 namespace els {
-
-/// How a long evaluation reports progress and learns it should stop. Both
-/// may be empty.
-struct EvalHooks {
-  std::function<void(std::string_view label, int done, int total)> progress;
-  std::function<bool()> interrupted;  // polled between views and items
-  bool Interrupted() const { return interrupted && interrupted(); }
-};
 
 /// Loads each view in order, fuses it alone into a fresh map (its depth, or
 /// its colour lifted by the ground plane) and hands both to `visit`.
@@ -29,7 +22,8 @@ struct EvalHooks {
 Status FuseEachView(const std::vector<ViewFiles>& views, Sensing sensing, const std::string& label,
                     const EvalHooks& hooks, const std::function<Status(const LoadedView&, const FeatureMap&)>& visit);
 
-/// Fuses one view into `map` (cleared first) by `sensing`.
-Status FuseView(const LoadedView& view, Sensing sensing, FeatureMap& map);
+/// Fuses one view into `map` (cleared first) by `sensing`: its depth, or its
+/// colour lifted by the ground plane (then `depth` is not read and may be empty).
+Status FuseView(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, Sensing sensing, FeatureMap& map);
 
 }  // namespace els
