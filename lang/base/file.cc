@@ -3,6 +3,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace els {
 
@@ -31,14 +35,35 @@ StatusOr<std::string> ReadFile(const std::string& path) {
   return contents;
 }
 
-Status WriteFile(const std::string& path, std::string_view contents) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
+namespace {
+
+// Writes `contents` to `target`; errors name `path`, the file the caller asked for.
+Status WriteTo(const std::string& target, const std::string& path, std::string_view contents) {
+  std::FILE* f = std::fopen(target.c_str(), "wb");
   if (f == nullptr) return IoError(InFile(path, std::string("cannot write: ") + std::strerror(errno)));
-  const bool wrote = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
+  const bool wrote = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() && std::fflush(f) == 0;
   const int err = errno;
   if (std::fclose(f) != 0 || !wrote)
     return IoError(InFile(path, std::string("cannot write: ") + std::strerror(err)));
   return Status::Ok();
+}
+
+}  // namespace
+
+Status WriteFile(const std::string& path, std::string_view contents) {
+  // A device, a FIFO or a symbolic link is written as it is; anything else
+  // through a temporary file in the same folder, renamed over the old one,
+  // so that a failure or a kill leaves the old file or the whole new one.
+  struct stat old;
+  const bool exists = ::lstat(path.c_str(), &old) == 0;
+  if (exists && !S_ISREG(old.st_mode)) return WriteTo(path, path, contents);
+  const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  Status written = WriteTo(temp, path, contents);
+  if (written.ok() && exists) (void)::chmod(temp.c_str(), old.st_mode & 07777);
+  if (written.ok() && std::rename(temp.c_str(), path.c_str()) != 0)
+    written = IoError(InFile(path, std::string("cannot write: ") + std::strerror(errno)));
+  if (!written.ok()) std::remove(temp.c_str());
+  return written;
 }
 
 }  // namespace els

@@ -11,7 +11,9 @@ namespace els {
 /// The bytes of `path`, or NotFound / IoError naming it and the OS reason.
 StatusOr<std::string> ReadFile(const std::string& path);
 
-/// Replaces `path` with `contents`; IoError names the path and the reason.
+/// Replaces `path` with `contents`, through a temporary file in its folder and
+/// a rename (the old file or the whole new one, never a part); a device, FIFO
+/// or symbolic link is written in place. IoError names the path and the reason.
 Status WriteFile(const std::string& path, std::string_view contents);
 
 /// `message` prefixed with "PATH: ", the convention for errors about a file.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "tests/temp_path.h"
 
 namespace els {
@@ -27,6 +29,33 @@ TEST(FileTest, UnwritablePathIsAnIoErrorNamingThePath) {
   const Status s = WriteFile("/nonexistent/dir/out.png", "x");
   EXPECT_EQ(s.code(), StatusCode::kIoError);
   EXPECT_EQ(s.message(), "/nonexistent/dir/out.png: cannot write: No such file or directory");
+}
+
+// The old file stays whole until the new one replaces it, and no temporary
+// file is left beside it; its permissions are kept.
+TEST(FileTest, AWriteReplacesTheOldFileWholeAndLeavesNothingBeside) {
+  const std::filesystem::path dir = TempPath("replace");
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "scene.json").string();
+  ASSERT_TRUE(WriteFile(path, "old").ok());
+  std::filesystem::permissions(path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  ASSERT_TRUE(WriteFile(path, "new contents").ok());
+  EXPECT_EQ(ReadFile(path).value(), "new contents");
+  EXPECT_EQ(std::filesystem::status(path).permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+}
+
+// A directory is not replaced: the write fails and names the path.
+TEST(FileTest, ADirectoryIsNotWrittenOver) {
+  const std::filesystem::path dir = TempPath("a_dir");
+  std::filesystem::create_directories(dir);
+  const Status s = WriteFile(dir.string(), "x");
+  EXPECT_EQ(s.code(), StatusCode::kIoError);
+  EXPECT_EQ(s.message(), dir.string() + ": cannot write: Is a directory");
+  EXPECT_TRUE(std::filesystem::is_directory(dir));
 }
 
 }  // namespace
