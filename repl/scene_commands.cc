@@ -117,6 +117,7 @@ Status Relations(Session& session, const Args& args, Reply& reply) {
   const Scene& scene = session.scene();
   nlohmann::json all = nlohmann::json::array();
   for (size_t i = 0; i < scene.size(); ++i) {
+    if (Session::interrupted()) return Interrupted();
     std::string line = Format("%3zu %-28s", i + 1, scene.object(i).Description().c_str());
     for (const std::string& name : RelationNames()) {
       std::string objects;

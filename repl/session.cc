@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "lang/base/file.h"
+#include "lang/base/json_text.h"
 #include "lang/base/lines.h"
 #include "lang/lexicon.h"
 #include "lang/base/quote.h"
@@ -264,7 +265,7 @@ void Session::ReportError(std::string_view command, const Status& status, std::s
     j["ok"] = false;
     j["error"] = status.message();
     if (!where.empty()) j["where"] = where;
-    options_.out(j.dump());
+    options_.out(DumpJson(j));
   }
   options_.err(message);
 }
@@ -325,7 +326,7 @@ Status Session::RunCommand(const CommandLine& line, std::string_view where) {
     j["command"] = command.name;
     j["ok"] = true;
     for (auto& [key, value] : reply.data().items()) j[key] = value;
-    options_.out(j.dump());
+    options_.out(DumpJson(j));
   } else {
     for (const std::string& line : reply.lines()) options_.out(line);
   }

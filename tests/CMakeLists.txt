@@ -17,7 +17,7 @@ function(els_test name)
 endfunction()
 
 els_test(lang_tests
-  lang/base/file_test.cc lang/base/format_test.cc lang/base/json_text_test.cc lang/base/lines_test.cc lang/base/quote_test.cc lang/base/status_test.cc
+  lang/base/file_test.cc lang/base/format_test.cc lang/base/json_reader_test.cc lang/base/json_text_test.cc lang/base/lines_test.cc lang/base/quote_test.cc lang/base/status_test.cc
   lang/base/suggest_test.cc
   lang/conllu_test.cc lang/parser_test.cc lang/tree_text_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)

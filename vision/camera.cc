@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "lang/base/json_reader.h"
+#include "lang/base/json_text.h"
 
 namespace els {
 
@@ -64,7 +65,7 @@ std::string CameraToJson(const Camera& camera, double depth_scale) {
   j["world_from_camera"] = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) j["world_from_camera"].push_back({x(r, 0), x(r, 1), x(r, 2), x(r, 3)});
   j["depth_scale"] = depth_scale;
-  return j.dump(1) + "\n";
+  return DumpJson(j, 1) + "\n";
 }
 
 Camera FromBlenderPixels(Camera camera) {

@@ -114,7 +114,7 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
     ELS_RETURN_IF_ERROR(MakeDirectory(scene_dir));
     ELS_RETURN_IF_ERROR(SaveScene(scene, scene_dir + "/scene.json"));
     ELS_ASSIGN_OR_RETURN(descriptions, Descriptions(scene, o.descriptions, rng));
-    ELS_RETURN_IF_ERROR(WriteFile(scene_dir + "/descriptions.json", descriptions.dump(1) + "\n"));
+    ELS_RETURN_IF_ERROR(WriteFile(scene_dir + "/descriptions.json", DumpJson(descriptions, 1) + "\n"));
     summary.descriptions += static_cast<int>(descriptions.size());
     const Framing framing = FrameScene(scene, static_cast<double>(o.width) / o.height);
     Rng style_rng(SceneSeed(seed, -1));  // its own stream: the scenes do not change with it

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "lang/base/file.h"
+#include "lang/base/format.h"
 #include "lang/base/json_reader.h"
 
 namespace els {
@@ -28,7 +29,9 @@ StatusOr<Object> ReadClevrObject(const Node& node, double turn_rad) {
   const double x = c * coords[0] - s * coords[1];
   const double y = s * coords[0] + c * coords[1];
   const double yaw = std::remainder(rotation + turn_rad, 2 * std::numbers::pi);
-  return MakeObject(shape, color, size, material, x, y, yaw);
+  Object object = MakeObject(shape, color, size, material, x, y, yaw);
+  if (const std::string problem = BoxProblem(object.box); !problem.empty()) return node.Error(problem);
+  return object;
 }
 
 }  // namespace
@@ -52,6 +55,8 @@ StatusOr<Scene> ClevrSceneFromJson(std::string_view text, const std::string& sou
   const double turn = std::numbers::pi / 2 - std::atan2(behind[1], behind[0]);
   ELS_ASSIGN_OR_RETURN(objects, scene_node.Field("objects"));
   ELS_ASSIGN_OR_RETURN(n, objects.ArraySize());
+  if (n > kMaxSceneObjects)
+    return objects.Error(Format("%zu objects; a scene holds at most %zu", n, kMaxSceneObjects));
   Scene scene;
   for (size_t i = 0; i < n; ++i) {
     ELS_ASSIGN_OR_RETURN(object, ReadClevrObject(objects.At(i), turn));

@@ -28,6 +28,17 @@ struct Object {
 Object MakeObject(Shape shape, Color color, SizeClass size, Material material, double x_m,
                   double y_m, double yaw_rad);
 
+/// The most objects a scene file may hold (scene load, import-clevr): the
+/// pairwise commands (check, relations) stay interactive below it.
+inline constexpr size_t kMaxSceneObjects = 200;
+/// How far from the origin a centre may be and how large a half-extent,
+/// metres: a table's world, with room; past it float maths loses the scene.
+inline constexpr double kWorldExtentM = 1000, kMaxHalfExtentM = 100;
+
+/// What is wrong with `box` as part of a scene ("centre is 1e+06 m from the
+/// origin (at most 1000)"), or "" when nothing is.
+std::string BoxProblem(const Box& box);
+
 class Scene {
  public:
   Scene() = default;

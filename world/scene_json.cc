@@ -4,7 +4,9 @@
 #include <filesystem>
 
 #include "lang/base/file.h"
+#include "lang/base/format.h"
 #include "lang/base/json_reader.h"
+#include "lang/base/json_text.h"
 
 namespace els {
 namespace {
@@ -38,11 +40,8 @@ StatusOr<Object> ReadObject(const Node& node) {
   ELS_ASSIGN_OR_RETURN(half, Vector3(node, "half_extents"));
   ELS_ASSIGN_OR_RETURN(yaw_node, node.Field("yaw_rad"));
   ELS_ASSIGN_OR_RETURN(yaw, yaw_node.Number());
-  if ((half.array() <= 0).any()) {
-    ELS_ASSIGN_OR_RETURN(half_node, node.Field("half_extents"));
-    return half_node.Error("half-extents must be positive");
-  }
   o.box = {center, half, yaw};
+  if (const std::string problem = BoxProblem(o.box); !problem.empty()) return node.Error(problem);
   return o;
 }
 
@@ -65,7 +64,7 @@ std::string SceneToJson(const Scene& scene) {
   doc["format"] = "els-scene";
   doc["version"] = 1;
   doc["objects"] = std::move(objects);
-  return doc.dump(1) + "\n";
+  return DumpJson(doc, 1) + "\n";
 }
 
 StatusOr<Scene> SceneFromJson(std::string_view text, const std::string& source) {
@@ -74,6 +73,8 @@ StatusOr<Scene> SceneFromJson(std::string_view text, const std::string& source) 
   ELS_RETURN_IF_ERROR(root.ExpectFormat("els-scene"));
   ELS_ASSIGN_OR_RETURN(objects, root.Field("objects"));
   ELS_ASSIGN_OR_RETURN(n, objects.ArraySize());
+  if (n > kMaxSceneObjects)
+    return objects.Error(Format("%zu objects; a scene holds at most %zu", n, kMaxSceneObjects));
   Scene scene;
   for (size_t i = 0; i < n; ++i) {
     ELS_ASSIGN_OR_RETURN(object, ReadObject(objects.At(i)));
@@ -83,6 +84,10 @@ StatusOr<Scene> SceneFromJson(std::string_view text, const std::string& source) 
 }
 
 Status SaveScene(const Scene& scene, const std::string& path) {
+  // Never a file that LoadScene would refuse.
+  for (size_t i = 0; i < scene.size(); ++i)
+    if (const std::string problem = BoxProblem(scene.object(i).box); !problem.empty())
+      return InvalidArgument(InFile(path, Format("not written: object %zu: %s", i + 1, problem.c_str())));
   return WriteFile(path, SceneToJson(scene));
 }
 

@@ -16,27 +16,46 @@ namespace els::json_reader {
 
 using Json = nlohmann::json;
 
-/// Parses `text`; a syntax error names the line and column.
+namespace internal {
+
+// "LINE:COLUMN" of the 1-based byte `byte` of `text`.
+inline std::string LineColumn(std::string_view text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+}  // namespace internal
+
+/// Parses `text`; a syntax error or a number past double's range names the
+/// line and column. Throws nothing.
 inline StatusOr<Json> Parse(std::string_view text, const std::string& source) {
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
     // e.what() reads "[json.exception.parse_error.101] parse error at line
     // 3, column 15: syntax error while parsing value - unexpected '}'; ...".
     std::string what = e.what();
     const size_t dash = what.find(" - ");
     if (dash != std::string::npos) what = what.substr(dash + 3);
-    return Corrupt(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                   ": JSON syntax error: " + what);
+    return Corrupt(source + ":" + internal::LineColumn(text, e.byte) + ": JSON syntax error: " + what);
+  } catch (const Json::exception& e) {
+    // A number past double's range: "[json.exception.out_of_range.406]
+    // number overflow parsing '1e400'".
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    if (e.id != 406 || open == std::string::npos || close <= open) return Corrupt(source + ": " + what);
+    const std::string token = what.substr(open + 1, close - open - 1);
+    const size_t at = text.find(token);
+    return Corrupt(source + ":" + internal::LineColumn(text, at == std::string_view::npos ? 0 : at + 1) +
+                   ": number " + token + " is out of range (beyond +-1.8e308)");
   }
 }
 

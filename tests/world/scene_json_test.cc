@@ -49,6 +49,16 @@ const std::string kWrongType = WithObject(R"("yaw_rad":0)", R"("yaw_rad":"north"
 const std::string kShortVector = WithObject("[0,0,0.5]", "[0,0]");
 const std::string kBadColour = WithObject(R"("red")", R"("rde")");
 const std::string kNegative = WithObject("[0.5,0.5,0.5]", "[0.5,-0.5,0.5]");
+const std::string kOverflow = WithObject("[0,0,0.5]", "[1e400,0,0.5]");
+const std::string kFar = WithObject("[0,0,0.5]", "[0,2e3,0.5]");
+const std::string kHuge = WithObject("[0.5,0.5,0.5]", "[0.5,500,0.5]");
+
+std::string ManyObjects(size_t n) {
+  std::string text = R"({"format":"els-scene","version":1,"objects":[)";
+  for (size_t i = 0; i < n; ++i) text += (i ? "," : "") + std::string(kObject);
+  return text + "]}";
+}
+const std::string kTooMany = ManyObjects(kMaxSceneObjects + 1);
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, SceneJsonErrorTest,
@@ -62,7 +72,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{kBadColour.c_str(),
                 "s.json: objects[0].color: expected \"gray\", \"red\", \"blue\", \"green\", \"brown\", \"purple\", "
                 "\"cyan\" or \"yellow\", got \"rde\" (did you mean \"red\"?)"},
-        BadCase{kNegative.c_str(), "s.json: objects[0].half_extents: half-extents must be positive"}));
+        BadCase{kNegative.c_str(), "s.json: objects[0]: half-extent -0.5 m is not positive"},
+        BadCase{kOverflow.c_str(), "s.json:1:120: number 1e400 is out of range (beyond +-1.8e308)"},
+        BadCase{kFar.c_str(), "s.json: objects[0]: centre is 2000 m from the origin (at most 1000)"},
+        BadCase{kHuge.c_str(), "s.json: objects[0]: half-extent 500 m is too large (at most 100)"},
+        BadCase{kTooMany.c_str(), "s.json: objects: 201 objects; a scene holds at most 200"}));
+
+TEST(SceneJsonTest, SaveRefusesWhatLoadWouldRefuse) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kMetal, 1e308, 0, 0));
+  Box box = scene.object(0).box;
+  box.center.x() *= 10;  // inf, as a simulation of such a scene makes it
+  scene.SetBox(0, box);
+  const Status saved = SaveScene(scene, "/nonexistent/s.json");
+  EXPECT_EQ(saved.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(saved.message(), "/nonexistent/s.json: not written: object 1: a number is not finite");
+}
 
 }  // namespace
 }  // namespace els
