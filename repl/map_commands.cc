@@ -17,8 +17,9 @@ Status LoadRgbd(Session& session, const Args& args, Reply& reply) {
   const std::string &rgb_path = p[0], &depth_path = p[1], &camera_path = p[2];
   ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(camera_path));
   ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, camera_path));
-  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path));
-  ELS_ASSIGN_OR_RETURN(depth, ReadDepth(depth_path, camera.depth_scale));
+  const ImageExtent extent{camera.camera.width, camera.camera.height};
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path, extent, camera_path));
+  ELS_ASSIGN_OR_RETURN(depth, ReadDepth(depth_path, camera.depth_scale, extent, camera_path));
   FeatureMap& map = session.map();
   Status fused = map.Fuse(rgb, depth, camera.camera);
   if (!fused.ok())
@@ -38,12 +39,8 @@ Status LoadRgb(Session& session, const Args& args, Reply& reply) {
   const std::string &rgb_path = args.positional()[0], &camera_path = args.positional()[1];
   ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(camera_path));
   ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, camera_path));
-  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path));
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path, {camera.camera.width, camera.camera.height}, camera_path));
   FeatureMap& map = session.map();
-  if (rgb.width != camera.camera.width || rgb.height != camera.camera.height)
-    return InvalidArgument(Format("%s is %dx%d but %s is for %dx%d images; the map keeps its %s", rgb_path.c_str(),
-                                  rgb.width, rgb.height, camera_path.c_str(), camera.camera.width, camera.camera.height,
-                                  Count(map.views(), "view").c_str()));
   ELS_ASSIGN_OR_RETURN(depth, FuseFromGround(map, rgb, camera.camera));
   session.set_last_view({camera.camera, rgb});
   size_t lifted = 0;

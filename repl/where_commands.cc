@@ -77,6 +77,8 @@ Status WriteModel(const Args& args, const std::string& data, const std::string& 
   if (const char* commit = std::getenv("ELS_SOURCE_COMMIT")) recipe["source_commit"] = commit;
   recipe["seconds"] = std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() * 10) / 10;
   doc["recipe"] = std::move(recipe);
+  if (const std::string bad = NonFinitePath(doc); !bad.empty())  // dump() would write null
+    return Internal(InFile(path, "not written: the trained model's " + bad + " is not finite"));
   return WriteFile(path, JsonText(doc));
 }
 

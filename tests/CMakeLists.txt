@@ -35,7 +35,7 @@ els_test(vision_tests
   vision/lifting/joins_test.cc vision/lifting/regions_test.cc vision/lifting/shape_fit_test.cc vision/lifting/surface_test.cc
   vision/proposals_test.cc
   vision/flat_space_test.cc vision/grounding_test.cc vision/refexps_test.cc vision/what_generator_test.cc vision/what_model_test.cc
-  vision/image_io_test.cc
+  vision/image_header_test.cc vision/image_io_test.cc
   vision/renderer_test.cc
   vision/snapshot_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)

@@ -29,7 +29,11 @@ Status CheckView(const View& view) {
     std::snprintf(text, sizeof text, "elevation must be in [0, 90) degrees, got %g", view.elevation_deg);
     return InvalidArgument(text);
   }
-  if (!std::isfinite(view.azimuth_deg)) return InvalidArgument("azimuth must be a finite number");
+  if (!(std::abs(view.azimuth_deg) <= 360)) {
+    char text[80];
+    std::snprintf(text, sizeof text, "azimuth must be in [-360, 360] degrees, got %g", view.azimuth_deg);
+    return InvalidArgument(text);
+  }
   return Status::Ok();
 }
 

@@ -180,11 +180,13 @@ StatusOr<LoadedView> LoadView(const ViewFiles& view) {
   ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
   ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, base + "_camera.json"));
   loaded.camera = camera;
-  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
+  const ImageExtent extent{camera.camera.width, camera.camera.height};
+  const std::string camera_path = base + "_camera.json";
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png", extent, camera_path));
   loaded.rgb = std::move(rgb);
-  ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", camera.depth_scale));
+  ELS_ASSIGN_OR_RETURN(depth, ReadDepth(base + "_depth.png", camera.depth_scale, extent, camera_path));
   loaded.depth = std::move(depth);
-  ELS_ASSIGN_OR_RETURN(mask, ReadMaskPng(base + "_mask.png"));
+  ELS_ASSIGN_OR_RETURN(mask, ReadMaskPng(base + "_mask.png", extent, camera_path));
   loaded.mask = std::move(mask);
   return loaded;
 }

@@ -36,8 +36,9 @@ bool IsExr(const std::string& path) {
 // OpenCV decodes and encodes EXR only when this is set.
 void EnableExr() { setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0); }
 
-StatusOr<cv::Mat> Read(const std::string& path, int flags) {
+StatusOr<cv::Mat> Read(const std::string& path, int flags, ImageExtent expected, const std::string& expected_from) {
   ELS_ASSIGN_OR_RETURN(bytes, ReadFile(path));
+  ELS_RETURN_IF_ERROR(CheckImageHeader(bytes, path, expected, expected_from).status());
   cv::Mat mat;
   try {
     mat = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, bytes.data()), flags);
@@ -86,8 +87,8 @@ StatusOr<std::string> EncodeRgbPng(const ImageRgb8& image) {
   return std::string(bytes.begin(), bytes.end());
 }
 
-StatusOr<ImageRgb8> ReadRgbPng(const std::string& path) {
-  ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_COLOR));
+StatusOr<ImageRgb8> ReadRgbPng(const std::string& path, ImageExtent expected, const std::string& expected_from) {
+  ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_COLOR, expected, expected_from));
   ImageRgb8 image(mat.cols, mat.rows, 3);
   cv::Mat rgb(mat.rows, mat.cols, CV_8UC3, image.pixels.data());
   cv::cvtColor(mat, rgb, cv::COLOR_BGR2RGB);
@@ -100,17 +101,18 @@ Status WriteDepthExr(const ImageDepth& depth_m, const std::string& path) {
   return Write(mat, path, ".exr");
 }
 
-StatusOr<ImageDepth> ReadDepth(const std::string& path, double depth_scale) {
+StatusOr<ImageDepth> ReadDepth(const std::string& path, double depth_scale, ImageExtent expected,
+                               const std::string& expected_from) {
   if (IsExr(path)) {
     EnableExr();
-    ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_UNCHANGED));
+    ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_UNCHANGED, expected, expected_from));
     if (mat.depth() != CV_32F || mat.channels() != 1)
       return Corrupt(InFile(path, "EXR depth must be one 32-bit float channel, got " + Describe(mat)));
     ImageDepth depth(mat.cols, mat.rows, 1);
     std::memcpy(depth.pixels.data(), mat.data, depth.pixels.size() * sizeof(float));
     return depth;
   }
-  ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR));
+  ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR, expected, expected_from));
   if (mat.depth() != CV_16U || mat.channels() != 1)
     return Corrupt(InFile(path, "depth must be a 16-bit single-channel image, got " + Describe(mat)));
   ImageDepth depth(mat.cols, mat.rows, 1);
@@ -120,8 +122,8 @@ StatusOr<ImageDepth> ReadDepth(const std::string& path, double depth_scale) {
   return depth;
 }
 
-StatusOr<ImageMask> ReadMaskPng(const std::string& path) {
-  ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_UNCHANGED));
+StatusOr<ImageMask> ReadMaskPng(const std::string& path, ImageExtent expected, const std::string& expected_from) {
+  ELS_ASSIGN_OR_RETURN(mat, Read(path, cv::IMREAD_UNCHANGED, expected, expected_from));
   if (mat.depth() != CV_8U || mat.channels() != 1)
     return Corrupt(InFile(path, "mask must be an 8-bit single-channel image, got " + Describe(mat)));
   ImageMask mask(mat.cols, mat.rows, 1);

@@ -13,6 +13,7 @@
 
 #include "lang/base/status.h"
 #include "vision/image.h"
+#include "vision/image_header.h"
 
 namespace els {
 
@@ -23,11 +24,17 @@ Status WriteDepthPng(const ImageDepth& depth_m, const std::string& path, double 
 Status WriteMaskPng(const ImageMask& mask, const std::string& path);
 Status WriteDepthExr(const ImageDepth& depth_m, const std::string& path);
 
-StatusOr<ImageRgb8> ReadRgbPng(const std::string& path);
+/// The readers check the header before decoding (see image_header.h): at
+/// most kMaxImagePixels, and `expected` when it is known, which the camera
+/// file `expected_from` says.
+StatusOr<ImageRgb8> ReadRgbPng(const std::string& path, ImageExtent expected = {},
+                               const std::string& expected_from = "");
 /// A 16-bit single-channel PNG, divided by `depth_scale`; or, for a name
 /// ending in .exr, a 32-bit float single-channel EXR in metres.
-StatusOr<ImageDepth> ReadDepth(const std::string& path, double depth_scale = kDepthScale);
-StatusOr<ImageMask> ReadMaskPng(const std::string& path);
+StatusOr<ImageDepth> ReadDepth(const std::string& path, double depth_scale = kDepthScale, ImageExtent expected = {},
+                               const std::string& expected_from = "");
+StatusOr<ImageMask> ReadMaskPng(const std::string& path, ImageExtent expected = {},
+                                const std::string& expected_from = "");
 
 /// PNG bytes of `image`, for callers that write elsewhere (and benchmarks).
 StatusOr<std::string> EncodeRgbPng(const ImageRgb8& image);

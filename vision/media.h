@@ -13,11 +13,12 @@
 
 #include "lang/base/status.h"
 #include "vision/image.h"
+#include "vision/image_header.h"
 #include "vision/renderer.h"
 
 namespace els {
 
-inline constexpr int kMediaApiVersion = 3;
+inline constexpr int kMediaApiVersion = 4;
 
 struct MediaApi {
   int version;
@@ -27,9 +28,9 @@ struct MediaApi {
   Status (*write_depth_png)(const ImageDepth&, const std::string&, double);
   Status (*write_mask_png)(const ImageMask&, const std::string&);
   Status (*write_depth_exr)(const ImageDepth&, const std::string&);
-  StatusOr<ImageRgb8> (*read_rgb_png)(const std::string&);
-  StatusOr<ImageDepth> (*read_depth)(const std::string&, double);
-  StatusOr<ImageMask> (*read_mask_png)(const std::string&);
+  StatusOr<ImageRgb8> (*read_rgb_png)(const std::string&, ImageExtent, const std::string&);
+  StatusOr<ImageDepth> (*read_depth)(const std::string&, double, ImageExtent, const std::string&);
+  StatusOr<ImageMask> (*read_mask_png)(const std::string&, ImageExtent, const std::string&);
   StatusOr<std::string> (*encode_rgb_png)(const ImageRgb8&);
   StatusOr<ImageRgb8> (*contact_sheet)(const std::vector<ImageRgb8>&, const std::vector<std::string>&);
 };

@@ -49,9 +49,15 @@ Status WriteDepthPng(const ImageDepth& depth, const std::string& path, double sc
 }
 Status WriteMaskPng(const ImageMask& mask, const std::string& path) { ELS_FORWARD(write_mask_png(mask, path)); }
 Status WriteDepthExr(const ImageDepth& depth, const std::string& path) { ELS_FORWARD(write_depth_exr(depth, path)); }
-StatusOr<ImageRgb8> ReadRgbPng(const std::string& path) { ELS_FORWARD(read_rgb_png(path)); }
-StatusOr<ImageDepth> ReadDepth(const std::string& path, double scale) { ELS_FORWARD(read_depth(path, scale)); }
-StatusOr<ImageMask> ReadMaskPng(const std::string& path) { ELS_FORWARD(read_mask_png(path)); }
+StatusOr<ImageRgb8> ReadRgbPng(const std::string& path, ImageExtent expected, const std::string& from) {
+  ELS_FORWARD(read_rgb_png(path, expected, from));
+}
+StatusOr<ImageDepth> ReadDepth(const std::string& path, double scale, ImageExtent expected, const std::string& from) {
+  ELS_FORWARD(read_depth(path, scale, expected, from));
+}
+StatusOr<ImageMask> ReadMaskPng(const std::string& path, ImageExtent expected, const std::string& from) {
+  ELS_FORWARD(read_mask_png(path, expected, from));
+}
 StatusOr<std::string> EncodeRgbPng(const ImageRgb8& image) { ELS_FORWARD(encode_rgb_png(image)); }
 StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels) {
   ELS_FORWARD(contact_sheet(tiles, labels));

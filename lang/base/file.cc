@@ -5,8 +5,11 @@
 #include <cstring>
 #include <string>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "lang/base/format.h"
 
 namespace els {
 
@@ -16,35 +19,69 @@ std::string InFile(const std::string& path, std::string_view message) {
   return text;
 }
 
-StatusOr<std::string> ReadFile(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
+StatusOr<std::string> ReadFile(const std::string& path, size_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     const int err = errno;
-    std::string reason = std::strerror(err);
-    if (err == ENOENT) return NotFound(InFile(path, "cannot open: " + reason));
-    return IoError(InFile(path, "cannot open: " + reason));
+    if (err == EINTR) return Interrupted();
+    const std::string reason = InFile(path, std::string("cannot open: ") + std::strerror(err));
+    return err == ENOENT ? NotFound(reason) : IoError(reason);
   }
+  struct stat info;
+  if (::fstat(fd, &info) != 0 || S_ISDIR(info.st_mode) || S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)) {
+    const bool folder = S_ISDIR(info.st_mode);
+    ::close(fd);
+    return InvalidArgument(InFile(path, folder ? "is a folder, not a file" : "is a device, not a file"));
+  }
+  const auto too_large = [&] {
+    ::close(fd);
+    return InvalidArgument(InFile(path, Format("larger than %zu MiB, the most a file may be", max_bytes >> 20)));
+  };
+  if (S_ISREG(info.st_mode) && static_cast<unsigned long long>(info.st_size) > max_bytes) return too_large();
   std::string contents;
+  if (S_ISREG(info.st_mode)) contents.reserve(static_cast<size_t>(info.st_size));
   char buffer[1 << 16];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) contents.append(buffer, n);
-  const bool failed = std::ferror(f) != 0;
-  const int err = errno;
-  std::fclose(f);
-  if (failed) return IoError(InFile(path, std::string("cannot read: ") + std::strerror(err)));
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n == 0) break;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      if (err == EINTR) return Interrupted();  // Ctrl-C while a FIFO blocks
+      return IoError(InFile(path, std::string("cannot read: ") + std::strerror(err)));
+    }
+    if (contents.size() + static_cast<size_t>(n) > max_bytes) return too_large();
+    contents.append(buffer, static_cast<size_t>(n));
+  }
+  ::close(fd);
   return contents;
 }
 
 namespace {
 
-// Writes `contents` to `target`; errors name `path`, the file the caller asked for.
-Status WriteTo(const std::string& target, const std::string& path, std::string_view contents) {
-  std::FILE* f = std::fopen(target.c_str(), "wb");
-  if (f == nullptr) return IoError(InFile(path, std::string("cannot write: ") + std::strerror(errno)));
-  const bool wrote = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() && std::fflush(f) == 0;
-  const int err = errno;
-  if (std::fclose(f) != 0 || !wrote)
-    return IoError(InFile(path, std::string("cannot write: ") + std::strerror(err)));
+// Writes `contents` to `target` (and to disk, when `sync`); errors name
+// `path`, the file the caller asked for, with errno of the call that failed.
+Status WriteTo(const std::string& target, const std::string& path, std::string_view contents, bool sync) {
+  const auto failed = [&](int err) { return IoError(InFile(path, std::string("cannot write: ") + std::strerror(err))); };
+  const int fd = ::open(target.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return failed(errno);
+  size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      return failed(err);
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (sync && ::fsync(fd) != 0) {
+    const int err = errno;
+    ::close(fd);
+    return failed(err);
+  }
+  if (::close(fd) != 0) return failed(errno);
   return Status::Ok();
 }
 
@@ -52,13 +89,14 @@ Status WriteTo(const std::string& target, const std::string& path, std::string_v
 
 Status WriteFile(const std::string& path, std::string_view contents) {
   // A device, a FIFO or a symbolic link is written as it is; anything else
-  // through a temporary file in the same folder, renamed over the old one,
-  // so that a failure or a kill leaves the old file or the whole new one.
+  // through a temporary file in the same folder, on disk before it is
+  // renamed over the old one, so that a failure, a kill or a power cut
+  // leaves the old file or the whole new one.
   struct stat old;
   const bool exists = ::lstat(path.c_str(), &old) == 0;
-  if (exists && !S_ISREG(old.st_mode)) return WriteTo(path, path, contents);
+  if (exists && !S_ISREG(old.st_mode)) return WriteTo(path, path, contents, /*sync=*/false);
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  Status written = WriteTo(temp, path, contents);
+  Status written = WriteTo(temp, path, contents, /*sync=*/true);
   if (written.ok() && exists) (void)::chmod(temp.c_str(), old.st_mode & 07777);
   if (written.ok() && std::rename(temp.c_str(), path.c_str()) != 0)
     written = IoError(InFile(path, std::string("cannot write: ") + std::strerror(errno)));

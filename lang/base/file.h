@@ -8,8 +8,14 @@
 
 namespace els {
 
-/// The bytes of `path`, or NotFound / IoError naming it and the OS reason.
-StatusOr<std::string> ReadFile(const std::string& path);
+/// The most bytes ReadFile reads: past it a file is refused (256 MiB; the
+/// largest file els reads, a 4096 x 4096 PNG, is at most 50 MiB).
+inline constexpr size_t kMaxFileBytes = size_t{256} << 20;
+
+/// The bytes of `path`, or an error naming it: NotFound, IoError with the OS
+/// reason, InvalidArgument for a folder, a device or more than `max_bytes`,
+/// Interrupted when a signal cuts a blocking read (a FIFO) short.
+StatusOr<std::string> ReadFile(const std::string& path, size_t max_bytes = kMaxFileBytes);
 
 /// Replaces `path` with `contents`, through a temporary file in its folder and
 /// a rename (the old file or the whole new one, never a part); a device, FIFO

@@ -33,10 +33,11 @@ StatusOr<Camera> LoadImage(const std::string& dir, long long image, Sensing sens
   ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(base + "_camera.json"));
   ELS_ASSIGN_OR_RETURN(file, CameraFromJson(camera_text, base + "_camera.json"));
   file.camera = FromBlenderPixels(file.camera);
-  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png"));
+  const ImageExtent extent{file.camera.width, file.camera.height};
+  ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(base + "_rgb.png", extent, base + "_camera.json"));
   ImageDepth depth;
   if (sensing == Sensing::kRgbd) {
-    ELS_ASSIGN_OR_RETURN(read, ReadDepth(base + "_depth.png", file.depth_scale));
+    ELS_ASSIGN_OR_RETURN(read, ReadDepth(base + "_depth.png", file.depth_scale, extent, base + "_camera.json"));
     depth = std::move(read);
   }
   ELS_RETURN_IF_ERROR(FuseView(rgb, depth, file.camera, sensing, map));

@@ -38,6 +38,7 @@ TEST(CameraTest, ViewsCircleTheTargetAtTheGivenDistance) {
 TEST(CameraTest, ElevationMustBeBelowVertical) {
   EXPECT_TRUE(CheckView({0, 0}).ok());
   EXPECT_EQ(CheckView({0, 95}).message(), "elevation must be in [0, 90) degrees, got 95");
+  EXPECT_EQ(CheckView({1e308, 30}).message(), "azimuth must be in [-360, 360] degrees, got 1e+308");
   EXPECT_FALSE(CheckView({0, -1}).ok());
 }
 

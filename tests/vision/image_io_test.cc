@@ -59,7 +59,12 @@ TEST(ImageIoTest, CorruptAndMissingFilesAreNamed) {
   StatusOr<ImageRgb8> bad = ReadRgbPng(Temp("bad.png"));
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.status().code(), StatusCode::kCorrupt);
-  EXPECT_EQ(bad.status().message(), Temp("bad.png") + ": not a readable image (corrupt or not PNG/JPEG/EXR)");
+  EXPECT_EQ(bad.status().message(), Temp("bad.png") + ": not a PNG, JPEG or EXR image");
+  // A whole header, a body cut short.
+  ASSERT_TRUE(WriteRgbPng(ImageRgb8(8, 8, 3), Temp("cut.png")).ok());
+  ASSERT_TRUE(WriteFile(Temp("cut.png"), ReadFile(Temp("cut.png")).value().substr(0, 40)).ok());
+  EXPECT_EQ(ReadRgbPng(Temp("cut.png")).status().message(),
+            Temp("cut.png") + ": not a readable image (corrupt or not PNG/JPEG/EXR)");
   EXPECT_EQ(ReadMaskPng("/nonexistent.png").status().code(), StatusCode::kNotFound);
   EXPECT_EQ(WriteMaskPng(ImageMask(2, 2, 1), "/nonexistent/dir/m.png").code(), StatusCode::kIoError);
 }

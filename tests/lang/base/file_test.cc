@@ -58,5 +58,25 @@ TEST(FileTest, ADirectoryIsNotWrittenOver) {
   EXPECT_TRUE(std::filesystem::is_directory(dir));
 }
 
+TEST(FileTest, FoldersDevicesAndOversizedFilesAreRefusedNotRead) {
+  const std::filesystem::path dir = TempPath("read_dir");
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(ReadFile(dir.string()).status().message(), dir.string() + ": is a folder, not a file");
+  const StatusOr<std::string> zero = ReadFile("/dev/zero");
+  EXPECT_EQ(zero.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(zero.status().message(), "/dev/zero: is a device, not a file");
+  const std::string path = TempPath("big");
+  ASSERT_TRUE(WriteFile(path, std::string(3 << 20, 'x')).ok());
+  EXPECT_EQ(ReadFile(path, 2 << 20).status().message(), path + ": larger than 2 MiB, the most a file may be");
+  EXPECT_TRUE(ReadFile(path, 3 << 20).ok());
+}
+
+// errno is read where the write failed: a full device says so.
+TEST(FileTest, AFullDiskIsNamedAsOne) {
+  const Status s = WriteFile("/dev/full", "x");
+  EXPECT_EQ(s.code(), StatusCode::kIoError);
+  EXPECT_EQ(s.message(), "/dev/full: cannot write: No space left on device");
+}
+
 }  // namespace
 }  // namespace els
