@@ -5,8 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <cstdlib>
-#include <iostream>
-#include <sstream>
+#include <optional>
 #include <string>
 
 #include "lang/base/file.h"
@@ -28,10 +27,31 @@ constexpr char kUsage[] =
     "  --version      print the version\n"
     "  --help         print this help\n"
     "\n"
-    "Scripts stop at the first failed command with FILE:LINE: and exit code 1.\n"
+    "Scripts stop at the first failed command with FILE:LINE: and exit code 1,\n"
+    "or at Ctrl-C with exit code 130. Piped input runs line by line as it comes.\n"
     "Type \"help\" in the shell for its commands.\n";
 
 void OnInterrupt(int) { els::Session::Interrupt(); }
+
+// 0, or 130 after Ctrl-C (as shells report SIGINT), or 1.
+int ExitCode(const els::Status& status) {
+  if (status.ok()) return 0;
+  return status.code() == els::StatusCode::kInterrupted ? 130 : 1;
+}
+
+// The next line of `f` without its "\n" or "\r\n"; false at the end, or
+// when a signal cuts the read short.
+bool ReadLine(std::FILE* f, std::string& line) {
+  line.clear();
+  for (int c; (c = std::getc(f)) != EOF;) {
+    if (c == '\n') {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      return true;
+    }
+    line.push_back(static_cast<char>(c));
+  }
+  return !line.empty() && !std::ferror(f);
+}
 
 void PrintLine(std::FILE* f, std::string_view s) {
   std::fwrite(s.data(), 1, s.size(), f);
@@ -129,17 +149,22 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
 
   els::Session session(options);
-  if (have_commands) return session.RunScript(commands, "-c").ok() ? 0 : 1;
+  if (have_commands) return ExitCode(session.RunScript(commands, "-c"));
   if (!script.empty()) {
     els::StatusOr<std::string> text = els::ReadFile(script);
     if (!text.ok()) {
       std::fprintf(stderr, "els: %s\n", text.status().message().c_str());
-      return 1;
+      return ExitCode(text.status());
     }
-    return session.RunScript(*text, script).ok() ? 0 : 1;
+    return ExitCode(session.RunScript(*text, script));
   }
   if (isatty(STDIN_FILENO)) return Interactive(session);
-  std::ostringstream input;
-  input << std::cin.rdbuf();
-  return session.RunScript(input.str(), "<stdin>").ok() ? 0 : 1;
+  // Piped input: each line runs as it arrives.
+  std::string line;
+  return ExitCode(session.RunScript(
+      [&]() -> std::optional<std::string_view> {
+        if (!ReadLine(stdin, line)) return std::nullopt;
+        return line;
+      },
+      "<stdin>"));
 }

@@ -271,12 +271,23 @@ void Session::ReportError(std::string_view command, const Status& status, std::s
 }
 
 Status Session::Run(std::string_view line, std::string_view where) {
+  ClearInterrupt();  // a Ctrl-C before this line was typed is not for it
+  return RunLine(line, where);
+}
+
+Status Session::RunLine(std::string_view line, std::string_view where) {
   StatusOr<std::vector<CommandLine>> commands = SplitCommands(line);
   if (!commands.ok()) {
     ReportError("", commands.status(), where);
     return commands.status();
   }
   for (const CommandLine& command : *commands) {
+    // A Ctrl-C during a command that does not poll stops what follows it.
+    if (interrupted()) {
+      ReportError(command.words[0], Status(StatusCode::kInterrupted, "interrupted (Ctrl-C) before " +
+                                                                         Quote(command.text)), where);
+      return Interrupted();
+    }
     Status s = RunCommand(command, where);
     if (!s.ok()) return s;
     if (quit_) break;
@@ -285,7 +296,6 @@ Status Session::Run(std::string_view line, std::string_view where) {
 }
 
 Status Session::RunCommand(const CommandLine& line, std::string_view where) {
-  ClearInterrupt();
   const std::vector<std::string>& words = line.words;
   StatusOr<std::pair<const Command*, size_t>> found = Find(words);
   // "set" is a command and an instruction verb: a line that parses as an
@@ -334,21 +344,38 @@ Status Session::RunCommand(const CommandLine& line, std::string_view where) {
 }
 
 Status Session::RunScript(std::string_view text, const std::string& name) {
+  const std::vector<std::string_view> lines = SplitLines(text);
+  size_t next = 0;
+  return RunScript([&]() -> std::optional<std::string_view> {
+    if (next == lines.size()) return std::nullopt;
+    return lines[next++];
+  }, name);
+}
+
+Status Session::RunScript(const std::function<std::optional<std::string_view>()>& next_line,
+                          const std::string& name) {
   ++source_depth_;
   Status first;
-  const std::vector<std::string_view> lines = SplitLines(text);
-  for (size_t i = 0; i < lines.size() && !quit_; ++i) {
-    const std::string_view line = lines[i];
-    const std::string where = name + ":" + std::to_string(i + 1);
+  for (size_t number = 1; !quit_; ++number) {
+    std::optional<std::string_view> line = next_line();
+    if (!line) break;
+    // A UTF-8 byte-order mark, as some editors start a file with.
+    if (number == 1 && line->starts_with("\xEF\xBB\xBF")) line->remove_prefix(3);
+    const std::string where = name + ":" + std::to_string(number);
     if (options_.echo && !options_.json && source_depth_ == 1) {
-      StatusOr<std::vector<CommandLine>> commands = SplitCommands(line);
-      if (!commands.ok() || !commands->empty()) options_.out("els> " + std::string(line));
+      StatusOr<std::vector<CommandLine>> commands = SplitCommands(*line);
+      if (!commands.ok() || !commands->empty()) options_.out("els> " + std::string(*line));
     }
-    Status s = Run(line, where);
+    Status s = RunLine(*line, where);
     if (!s.ok()) {
       if (first.ok()) first = Status(s.code(), where);
       if (!options_.keep_going || s.code() == StatusCode::kInterrupted) break;
     }
+  }
+  // Ctrl-C during the last command, or while the next line was awaited.
+  if (interrupted() && first.code() != StatusCode::kInterrupted) {
+    ReportError("", Status(StatusCode::kInterrupted, "interrupted (Ctrl-C); the script stops here"), name);
+    first = Status(StatusCode::kInterrupted, name);
   }
   --source_depth_;
   return first;

@@ -59,9 +59,9 @@ class Session {
   explicit Session(SessionOptions options);
   ~Session();
 
-  /// Runs the commands on one line. `where` ("file:12") prefixes errors; an
-  /// empty `where` means interactive. In JSON mode each command prints one
-  /// object, errors included. Returns the first failure.
+  /// Runs the commands on one typed line. `where` ("file:12") prefixes
+  /// errors; an empty `where` means interactive. In JSON mode each command
+  /// prints one object, errors included. Returns the first failure.
   Status Run(std::string_view line, std::string_view where = "");
 
   /// Runs a script line by line; stops at the first failure unless
@@ -69,6 +69,10 @@ class Session {
   /// the returned Status, OK only if every command succeeded, holds just
   /// "NAME:LINE" of the first failure.
   Status RunScript(std::string_view text, const std::string& name);
+  /// The same, for lines as they arrive (piped input): `next_line` returns
+  /// each in turn, nullopt at the end. A Ctrl-C stops the script with
+  /// Interrupted, during a command that polls for it or not.
+  Status RunScript(const std::function<std::optional<std::string_view>()>& next_line, const std::string& name);
 
   /// True when `text` stops where more must follow: inside a quote, or an
   /// utterance (typed, or after "parse") that ends after "and", "a red", ...
@@ -160,6 +164,8 @@ class Session {
   void Say(std::string_view line);
 
  private:
+  // Run without clearing a pending Ctrl-C, for scripts.
+  Status RunLine(std::string_view line, std::string_view where);
   Status RunCommand(const CommandLine& line, std::string_view where);
   void ReportError(std::string_view command, const Status& status, std::string_view where);
 

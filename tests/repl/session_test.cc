@@ -50,6 +50,42 @@ TEST(SessionTest, UnknownCommandSuggestsAndKeepsTheScene) {
   EXPECT_EQ(c.session.scene(), before);
 }
 
+// A Ctrl-C during a command that never polls for it (here: while "set"
+// prints) stops the script after that command, with or without keep_going.
+TEST(SessionTest, CtrlCDuringACommandThatDoesNotPollStopsTheScript) {
+  for (bool keep_going : {false, true}) {
+    Session::ClearInterrupt();
+    std::vector<std::string> out, err;
+    Session session(SessionOptions{false, keep_going, false,
+                                   [&](std::string_view s) {
+                                     out.emplace_back(s);
+                                     Session::Interrupt();
+                                   },
+                                   [&](std::string_view s) { err.emplace_back(s); }, {}, ELS_SOURCE_DIR});
+    const Status s = session.RunScript("set seed 3; set seed 4\nset seed 5\n", "t.els");
+    EXPECT_EQ(s.code(), StatusCode::kInterrupted);
+    EXPECT_EQ(s.message(), "t.els:1");
+    EXPECT_EQ(out, (std::vector<std::string>{"seed 3"}));
+    EXPECT_EQ(err, (std::vector<std::string>{"t.els:1: interrupted (Ctrl-C) before \"set seed 4\""}));
+    EXPECT_TRUE(session.Run("set").ok()) << "a typed line after the script runs";
+  }
+}
+
+TEST(SessionTest, ScriptsReadLinesAsTheyArriveAndSkipAByteOrderMark) {
+  Captured c;
+  std::vector<std::string> lines = {"\xEF\xBB\xBFset seed 3", "set"};
+  size_t next = 0;
+  const Status s = c.session.RunScript(
+      [&]() -> std::optional<std::string_view> {
+        if (next == 1) EXPECT_EQ(c.out.size(), 1u) << "line 1 ran before line 2 was read";
+        if (next == lines.size()) return std::nullopt;
+        return lines[next++];
+      },
+      "<stdin>");
+  EXPECT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(c.out.front(), "seed 3");
+}
+
 TEST(SessionTest, ScriptsStopAtTheFirstErrorWithFileAndLine) {
   Captured c;
   const Status s = c.session.RunScript("set seed 3\n# a comment\nscene lod x.json\nscene generate\n", "t.els");
