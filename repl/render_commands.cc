@@ -69,6 +69,14 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     views.push_back(view);
   }
   ELS_ASSIGN_OR_RETURN(size, SizeFlag(args, "320x240"));
+  // A sheet the shell could not read back is not made.
+  if (views.size() > static_cast<size_t>(kMaxSheetViews))
+    return args.Error(Format("--views: %zu views; a sheet holds at most %d", views.size(), kMaxSheetViews));
+  const ImageExtent sheet_extent = SheetExtent(static_cast<int>(views.size()), {size.first, size.second});
+  if (static_cast<long long>(sheet_extent.width) * sheet_extent.height > kMaxImagePixels)
+    return args.Error(Format("%zu views of %dx%d make a %dx%d sheet, past %lld pixels (4096x4096); use a smaller --size",
+                             views.size(), size.first, size.second, sheet_extent.width, sheet_extent.height,
+                             kMaxImagePixels));
   if (args.Has("--map") && args.Has("--imagined")) return args.Error("--map and --imagined: choose one");
   const FeatureMap* voxels = nullptr;  // drawn instead of the scene
   if (args.Has("--map")) {

@@ -11,10 +11,10 @@ namespace els {
 StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels) {
   if (tiles.empty()) return InvalidArgument("a contact sheet needs at least one image");
   const int n = static_cast<int>(tiles.size());
-  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const int rows = (n + columns - 1) / columns;
   const int w = tiles[0].width, h = tiles[0].height;
-  ImageRgb8 sheet(w * columns, h * rows, 3, 255);
+  const ImageExtent extent = SheetExtent(n, {w, h});
+  const int columns = extent.width / w;
+  ImageRgb8 sheet(extent.width, extent.height, 3, 255);
   cv::Mat out(sheet.height, sheet.width, CV_8UC3, sheet.pixels.data());
   for (int i = 0; i < n; ++i) {
     cv::Mat tile(h, w, CV_8UC3, const_cast<uint8_t*>(tiles[i].pixels.data()));

@@ -32,6 +32,12 @@ Framing FramePoints(const std::vector<Eigen::Vector3d>& points, double aspect) {
 
 }  // namespace
 
+ImageExtent SheetExtent(int n, ImageExtent tile) {
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const int rows = (n + columns - 1) / columns;
+  return {tile.width * columns, tile.height * rows};
+}
+
 Framing FrameScene(const Scene& scene, double aspect) {
   std::vector<Eigen::Vector3d> corners;
   for (const Object& o : scene.objects())

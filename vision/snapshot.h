@@ -8,6 +8,7 @@
 #include "vision/camera.h"
 #include "vision/feature_map.h"
 #include "vision/image.h"
+#include "vision/image_header.h"
 #include "world/scene.h"
 
 namespace els {
@@ -31,8 +32,15 @@ void DrawSegment(ImageRgb8& image, const Eigen::Vector3d& a_W, const Eigen::Vect
 /// camera are skipped), two pixels wide, in `rgb`.
 void DrawBox(ImageRgb8& image, const Box& box, const Camera& camera, const Eigen::Vector3i& rgb);
 
-/// Tiles of equal size in a grid of ceil(sqrt(n)) columns, each with its
-/// label written in its top-left corner (OpenCV).
+/// The most views a contact sheet holds.
+inline constexpr int kMaxSheetViews = 64;
+
+/// The size of a sheet of `n` tiles of `tile`: a grid of ceil(sqrt(n))
+/// columns and as many rows as it takes.
+ImageExtent SheetExtent(int n, ImageExtent tile);
+
+/// Tiles of equal size laid out as SheetExtent says, each with its label
+/// written in its top-left corner (OpenCV).
 StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels);
 
 }  // namespace els
