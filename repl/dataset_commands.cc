@@ -57,16 +57,19 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
     return args.Error("--shard expects K/N with 0 <= K < N, got \"" + shard_text + "\"");
   o.shard = static_cast<int>(*k);
   o.shards = static_cast<int>(*n);
+  o.resume = args.Has("--resume");
   o.progress = [&](int done, int total) { session.Progress("scenes", done, total); };
   o.interrupted = [] { return Session::interrupted(); };
   ELS_ASSIGN_OR_RETURN(summary, GenerateDataset(dir, o));
-  reply.Line(Format("wrote %d scene%s to %s (%d views, %d descriptions); scenes 0-%d are train/, %d-%d test/",
+  reply.Line(Format("wrote %d scene%s to %s (%d views, %d descriptions)%s; scenes 0-%d are train/, %d-%d test/",
                     summary.scenes, summary.scenes == 1 ? "" : "s", dir.c_str(), summary.views, summary.descriptions,
-                    o.train - 1, o.train, o.scenes - 1));
+                    summary.kept ? Format(", kept %d complete", summary.kept).c_str() : "", o.train - 1, o.train,
+                    o.scenes - 1));
   reply.data()["dir"] = dir;
   reply.data()["scenes"] = summary.scenes;
   reply.data()["views"] = summary.views;
   reply.data()["descriptions"] = summary.descriptions;
+  reply.data()["kept"] = summary.kept;
   reply.data()["train"] = o.train;
   reply.data()["test"] = o.scenes - o.train;
   return Status::Ok();
@@ -85,7 +88,8 @@ void AddDatasetCommands(std::vector<Command>& t) {
                 {"--size", "", "WxH", "image size (default 128x128)"},
                 {"--descriptions", "", "D", "two-object descriptions per scene (default 4)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
-                {"--shard", "", "K/N", "make only scenes s with s % N == K (default 0/1)"}},
+                {"--shard", "", "K/N", "make only scenes s with s % N == K (default 0/1)"},
+                {"--resume", "", "", "DIR holds this dataset (same options): keep its complete scenes, write the rest"}},
                "write rendered scenes and true descriptions to train and test on", Generate});
 }
 

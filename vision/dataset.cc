@@ -1,10 +1,13 @@
 #include "vision/dataset.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "lang/base/file.h"
+#include "lang/base/format.h"
 #include "lang/base/json_text.h"
 #include "lang/lexicon.h"
 #include "lang/parser.h"
@@ -58,7 +61,31 @@ StatusOr<nlohmann::json> Descriptions(const Scene& scene, int count, Rng& rng) {
   return list;
 }
 
+// A folder for the dataset `o`: a new or empty one, or one that holds the
+// same dataset (its dataset.json is this run's) to resume or to add a shard.
+Status ClaimFolder(const std::string& dir, const DatasetOptions& o) {
+  std::error_code error;
+  if (!std::filesystem::exists(dir, error) || std::filesystem::is_empty(dir, error)) return MakeDirectory(dir);
+  if (!std::filesystem::is_directory(dir, error)) return InvalidArgument(InFile(dir, "is not a folder"));
+  const std::string manifest = dir + "/dataset.json";
+  StatusOr<std::string> old = ReadFile(manifest);
+  if (!old.ok())
+    return FailedPrecondition(InFile(dir, "is not empty and holds no dataset (dataset.json); choose a new folder"));
+  if (*old != DatasetJson(o))
+    return FailedPrecondition(InFile(dir, "holds another dataset (" + manifest +
+                                              " differs from these options); choose a new folder or remove it"));
+  if (!o.resume && o.shards == 1)
+    return FailedPrecondition(InFile(dir, "already holds this dataset; add --resume to keep its complete scenes "
+                                          "and write the rest"));
+  return Status::Ok();
+}
+
 }  // namespace
+
+std::string ElevationName(double elevation_deg) {
+  const double whole = std::round(elevation_deg);
+  return whole == elevation_deg ? Format("el%02d", static_cast<int>(whole)) : Format("el%g", elevation_deg);
+}
 
 std::string DatasetJson(const DatasetOptions& o) {
   const nlohmann::json doc = {{"format", "els-dataset"},
@@ -84,8 +111,14 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
   if (o.elevations < 1 || o.elevations > static_cast<int>(o.elevation_list.size()))
     return InvalidArgument("asked for " + std::to_string(o.elevations) + " elevations of " +
                            std::to_string(o.elevation_list.size()));
-  for (double e : o.elevation_list) ELS_RETURN_IF_ERROR(CheckView(View{o.azimuth_offset_deg, e}));
-  ELS_RETURN_IF_ERROR(MakeDirectory(dir));
+  for (size_t e = 0; e < o.elevation_list.size(); ++e) {
+    ELS_RETURN_IF_ERROR(CheckView(View{o.azimuth_offset_deg, o.elevation_list[e]}));
+    for (size_t f = 0; f < e; ++f)
+      if (ElevationName(o.elevation_list[f]) == ElevationName(o.elevation_list[e]))
+        return InvalidArgument(Format("elevations %g and %g would both be named %s", o.elevation_list[f],
+                                      o.elevation_list[e], ElevationName(o.elevation_list[e]).c_str()));
+  }
+  ELS_RETURN_IF_ERROR(ClaimFolder(dir, o));
   ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/train"));
   ELS_RETURN_IF_ERROR(MakeDirectory(dir + "/test"));
   ELS_RETURN_IF_ERROR(WriteFile(dir + "/dataset.json", DatasetJson(o)));
@@ -94,6 +127,21 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
   Frame frame;
   const int total = (o.scenes - o.shard + o.shards - 1) / o.shards;
   for (int s = o.shard; s < o.scenes; s += o.shards) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d", s);
+    const std::string split_dir = dir + (s < o.train ? "/train/" : "/test/");
+    const std::string scene_dir = split_dir + name;
+    // Each scene is written aside and renamed in whole: a folder named like
+    // a scene is a complete one, which a resumed run keeps.
+    std::error_code error;
+    if (std::filesystem::exists(scene_dir, error)) {
+      ++summary.kept;
+      if (o.progress) o.progress(summary.scenes + summary.kept, total);
+      continue;
+    }
+    const std::string partial = split_dir + "." + name + ".partial";
+    std::filesystem::remove_all(partial, error);  // left by a killed run
+    ELS_RETURN_IF_ERROR(MakeDirectory(partial));
     const uint64_t seed = SceneSeed(o.seed, s);
     Rng rng(seed);
     GeneratorOptions generator;
@@ -108,13 +156,9 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
       generated = GenerateScene(generator, SceneSeed(seed, attempt));
     if (!generated.ok()) return generated.status();
     const Scene& scene = *generated;
-    char name[32];
-    std::snprintf(name, sizeof name, "/%06d", s);
-    const std::string scene_dir = dir + (s < o.train ? "/train" : "/test") + name;
-    ELS_RETURN_IF_ERROR(MakeDirectory(scene_dir));
-    ELS_RETURN_IF_ERROR(SaveScene(scene, scene_dir + "/scene.json"));
+    ELS_RETURN_IF_ERROR(SaveScene(scene, partial + "/scene.json"));
     ELS_ASSIGN_OR_RETURN(descriptions, Descriptions(scene, o.descriptions, rng));
-    ELS_RETURN_IF_ERROR(WriteFile(scene_dir + "/descriptions.json", DumpJson(descriptions, 1) + "\n"));
+    ELS_RETURN_IF_ERROR(WriteFile(partial + "/descriptions.json", DumpJson(descriptions, 1) + "\n"));
     summary.descriptions += static_cast<int>(descriptions.size());
     const Framing framing = FrameScene(scene, static_cast<double>(o.width) / o.height);
     Rng style_rng(SceneSeed(seed, -1));  // its own stream: the scenes do not change with it
@@ -126,9 +170,8 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
         renderer->SetStyle(o.random_style ? RandomRenderStyle(style_rng) : RenderStyle{});
         ELS_RETURN_IF_ERROR(renderer->Render(scene, camera, frame));
         char stem[48];
-        std::snprintf(stem, sizeof stem, "/az%03d_el%02d_", static_cast<int>(std::lround(view.azimuth_deg)),
-                      static_cast<int>(view.elevation_deg));
-        const std::string prefix = scene_dir + stem;
+        std::snprintf(stem, sizeof stem, "/az%03d_", static_cast<int>(std::lround(view.azimuth_deg)));
+        const std::string prefix = partial + stem + ElevationName(view.elevation_deg) + "_";
         ELS_RETURN_IF_ERROR(WriteRgbPng(frame.rgb, prefix + "rgb.png"));
         ELS_RETURN_IF_ERROR(WriteDepthPng(frame.depth, prefix + "depth.png"));
         ELS_RETURN_IF_ERROR(WriteMaskPng(frame.mask, prefix + "mask.png"));
@@ -136,8 +179,10 @@ StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOp
         ++summary.views;
       }
     }
+    if (std::rename(partial.c_str(), scene_dir.c_str()) != 0)
+      return IoError(InFile(scene_dir, std::string("cannot move the scene in: ") + std::strerror(errno)));
     ++summary.scenes;
-    if (o.progress) o.progress(summary.scenes, total);
+    if (o.progress) o.progress(summary.scenes + summary.kept, total);
   }
   return summary;
 }

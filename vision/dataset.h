@@ -5,11 +5,13 @@
 // and s; seeds derived from it if its objects do not fit), so every shard of
 // a sharded run writes exactly the files one run would. A scene has 3 to 10
 // objects. Scenes 0 .. train-1 go to DIR/train/, the rest to DIR/test/; scene
-// s lives in DIR/SPLIT/NNNNNN/, and DIR/dataset.json holds the options
+// s lives in DIR/SPLIT/NNNNNN/, written as DIR/SPLIT/.NNNNNN.partial/ and
+// renamed once complete, and DIR/dataset.json holds the options
 // (DatasetJson; the same for every shard):
 //   scene.json                      the els scene (world/scene_json.h)
 //   descriptions.json               [{"text", "tree", "subject", "object", "relation"}]
 //   azAAA_elEE_{rgb,depth,mask}.png and azAAA_elEE_camera.json, one set per view
+//                                   (elEE as ElevationName writes it)
 // A description names two objects ("a small red metal cube is left of a
 // large blue rubber sphere.", the paper's training condition) and one
 // relation that holds between them by world/relations.h.
@@ -40,15 +42,23 @@ struct DatasetOptions {
   bool random_style = false;     // each view in a RandomRenderStyle (vision/render_style.h), else the default
   int shard = 0, shards = 1;     // this run makes scenes s with s % shards == shard
   uint64_t seed = 0;
+  bool resume = false;           // write into a folder that holds this dataset, keeping its complete scenes
   std::function<void(int done, int total)> progress;  // after each scene; may be empty
   std::function<bool()> interrupted;                  // polled between views; may be empty
 };
 
 struct DatasetSummary {
   int scenes = 0, views = 0, descriptions = 0;  // written by this run
+  int kept = 0;                                 // complete scenes a resumed run found
 };
 
+/// Writes the dataset into `dir`, which must be new, empty, or hold the same
+/// dataset (its dataset.json equal to DatasetJson(options)) with `resume`
+/// set or with shards > 1. FailedPrecondition otherwise, before writing.
 StatusOr<DatasetSummary> GenerateDataset(const std::string& dir, const DatasetOptions& options);
+
+/// "el20" for 20 degrees, "el20.5" for 20.5: a view's name part.
+std::string ElevationName(double elevation_deg);
 
 /// The options that decide a dataset's contents, as DIR/dataset.json.
 std::string DatasetJson(const DatasetOptions& options);

@@ -99,8 +99,10 @@ StatusOr<Scene> LoadScene(const std::string& path) {
 StatusOr<std::vector<std::string>> SplitSceneDirs(const std::string& split_dir) {
   std::error_code error;
   std::vector<std::string> dirs;
-  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error))
+  for (const auto& entry : std::filesystem::directory_iterator(split_dir, error)) {
+    if (entry.path().filename().string().starts_with(".")) continue;  // a scene still being written
     if (std::filesystem::exists(entry.path() / "scene.json")) dirs.push_back(entry.path().string());
+  }
   if (error) return NotFound(InFile(split_dir, "cannot list: " + error.message()));
   if (dirs.empty()) return NotFound(InFile(split_dir, "no scenes (*/scene.json) here; see \"dataset generate\""));
   std::sort(dirs.begin(), dirs.end());
