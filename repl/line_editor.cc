@@ -2,6 +2,7 @@
 
 #include <editline/readline.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -40,8 +41,15 @@ LineEditor::LineEditor(std::string history_path, Completer completer)
   rl_readline_name = "els";
   rl_attempted_completion_function = Complete;
   using_history();
-  stifle_history(1000);
-  if (!history_path_.empty()) read_history(history_path_.c_str());
+  stifle_history(static_cast<int>(kHistoryLines));
+  if (history_path_.empty()) return;
+  StatusOr<HistoryFile> history = HistoryFile::Open(history_path_);
+  if (!history.ok()) {
+    std::fprintf(stderr, "els: %s; this session's lines are not saved\n", history.status().message().c_str());
+    return;
+  }
+  for (const std::string& line : history->lines()) add_history(line.c_str());
+  history_ = std::make_unique<HistoryFile>(std::move(*history));
 }
 
 LineEditor::~LineEditor() = default;
@@ -53,8 +61,11 @@ std::optional<std::string> LineEditor::Read(const std::string& prompt) {
   std::free(line);
   if (!text.empty()) {
     add_history(text.c_str());
-    // Save at once (at most 1000 lines), so that a crash or a kill loses nothing.
-    if (!history_path_.empty()) write_history(history_path_.c_str());
+    // Saved at once, so that a crash or a kill loses nothing.
+    if (history_) {
+      const Status saved = history_->Append(text);
+      if (!saved.ok()) std::fprintf(stderr, "els: %s\n", saved.message().c_str());
+    }
   }
   return text;
 }

@@ -1,15 +1,18 @@
 // LineEditor: interactive line input with history and completion (libedit).
 //
-// History is read from and appended to one file. Completion asks a
+// History is read from and appended to one file (history_file.h). Completion asks a
 // callback for the words that complete the text before the cursor. One
 // LineEditor per process (libedit's readline interface is global).
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "repl/history_file.h"
 
 namespace els {
 
@@ -26,6 +29,7 @@ class LineEditor {
 
  private:
   std::string history_path_;
+  std::unique_ptr<HistoryFile> history_;  // null: lines are not saved
 };
 
 }  // namespace els

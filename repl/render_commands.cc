@@ -33,13 +33,13 @@ Status RenderCommand(Session& session, const Args& args, Reply& reply) {
   ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
   const std::string rgb = prefix + "_rgb.png", depth = prefix + "_depth.png",
                     mask = prefix + "_mask.png", cam = prefix + "_camera.json";
+  std::vector<std::string> files = {rgb, depth, mask, cam};
+  if (args.Has("--exr")) files.push_back(prefix + "_depth.exr");
+  // All or none: a new colour image beside an old mask would be one view no more.
+  for (const std::string& f : files) ELS_RETURN_IF_ERROR(CheckWritable(f));
   ELS_RETURN_IF_ERROR(WriteRgbPng(frame.rgb, rgb));
   ELS_RETURN_IF_ERROR(WriteDepthPng(frame.depth, depth));
-  std::vector<std::string> files = {rgb, depth, mask, cam};
-  if (args.Has("--exr")) {
-    files.push_back(prefix + "_depth.exr");
-    ELS_RETURN_IF_ERROR(WriteDepthExr(frame.depth, files.back()));
-  }
+  if (args.Has("--exr")) ELS_RETURN_IF_ERROR(WriteDepthExr(frame.depth, files.back()));
   ELS_RETURN_IF_ERROR(WriteMaskPng(frame.mask, mask));
   ELS_RETURN_IF_ERROR(WriteFile(cam, CameraToJson(camera, kDepthScale)));
   std::set<int> visible;

@@ -48,7 +48,7 @@ els_test(eval_tests repl/eval/afford_eval_test.cc repl/eval/clevr_eval_test.cc r
   repl/eval/proposal_eval_test.cc repl/eval/table3_test.cc)
 target_link_libraries(eval_tests PRIVATE els_eval "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 
-els_test(repl_tests repl/args_test.cc repl/session_test.cc)
+els_test(repl_tests repl/args_test.cc repl/history_file_test.cc repl/session_test.cc)
 target_link_libraries(repl_tests PRIVATE els_repl els_media_static nlohmann_json::nlohmann_json)
 
 # Transcript tests: .els scripts carrying their expected output as FileCheck

@@ -87,6 +87,17 @@ Status WriteTo(const std::string& target, const std::string& path, std::string_v
 
 }  // namespace
 
+Status CheckWritable(const std::string& path) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+    return InvalidArgument(InFile(path, "is a folder; nothing was written"));
+  const size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  if (::access(folder.c_str(), W_OK) != 0)
+    return IoError(InFile(path, std::string("cannot write: ") + std::strerror(errno) + "; nothing was written"));
+  return Status::Ok();
+}
+
 Status WriteFile(const std::string& path, std::string_view contents) {
   // A device, a FIFO or a symbolic link is written as it is; anything else
   // through a temporary file in the same folder, on disk before it is

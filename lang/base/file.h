@@ -22,6 +22,11 @@ StatusOr<std::string> ReadFile(const std::string& path, size_t max_bytes = kMaxF
 /// or symbolic link is written in place. IoError names the path and the reason.
 Status WriteFile(const std::string& path, std::string_view contents);
 
+/// OK when WriteFile(path, ...) may write there: `path` is not a folder and
+/// its folder exists and is writable. For commands that write several files,
+/// to refuse before writing any.
+Status CheckWritable(const std::string& path);
+
 /// `message` prefixed with "PATH: ", the convention for errors about a file.
 std::string InFile(const std::string& path, std::string_view message);
 
