@@ -1,5 +1,6 @@
 #include "lang/conllu.h"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -290,7 +291,11 @@ StatusOr<DependencyTree> TreeFromConllu(std::string_view conllu) {
     if (line[0] == '#') continue;
     const std::vector<std::string> f = Split(line, '\t');
     const std::string where = "CoNLL-U line " + std::to_string(line_number) + ": ";
-    if (f.size() != 10) return InvalidArgument(where + "expected 10 tab-separated fields, got " + std::to_string(f.size()));
+    if (f.size() != 10) {
+      const bool spaced = f.size() == 1 && std::count(line.begin(), line.end(), ' ') >= 9;
+      return InvalidArgument(where + "expected 10 tab-separated fields, got " + std::to_string(f.size()) +
+                             (spaced ? " (its fields are separated by spaces; CoNLL-U takes tabs)" : ""));
+    }
     if (f[0].find_first_of("-.") != std::string::npos) continue;  // multi-word tokens, empty nodes
     if (f[0] != std::to_string(rows.size() + 1))
       return InvalidArgument(where + "expected word ID " + std::to_string(rows.size() + 1) + ", got " + Quote(f[0]));
@@ -324,11 +329,17 @@ StatusOr<DependencyTree> TreeFromConllu(std::string_view conllu) {
 }
 
 bool LooksLikeConllu(std::string_view text) {
+  // A comment ("# text = ..."), a tab, or lines that each start with a word
+  // number: CoNLL-U, even when its columns are wrong (TreeFromConllu says
+  // how). An utterance has none of these.
+  size_t numbered = 0, lines = 0;
   for (const std::string& line : Split(text, '\n')) {
-    if (line.empty() || line[0] == '#') continue;
-    return Split(line, '\t').size() == 10;
+    if (line.empty()) continue;
+    if (line[0] == '#' || line.find('\t') != std::string::npos) return true;
+    ++lines;
+    numbered += line[0] >= '1' && line[0] <= '9';
   }
-  return false;
+  return lines > 1 && numbered == lines;
 }
 
 }  // namespace els

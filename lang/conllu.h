@@ -25,7 +25,8 @@ std::string TreeToConllu(const DependencyTree& tree, std::string_view text);
 /// Reads one sentence of CoNLL-U; errors name the line.
 StatusOr<DependencyTree> TreeFromConllu(std::string_view conllu);
 
-/// True when `text` looks like CoNLL-U (a line of ten tab-separated fields).
+/// True when `text` looks like CoNLL-U: a "#" comment, a tab, or several
+/// lines that each start with a word number (its fields may still be wrong).
 bool LooksLikeConllu(std::string_view text);
 
 }  // namespace els

@@ -118,7 +118,7 @@ StatusOr<Args> Args::Parse(std::string_view command, const std::vector<std::stri
   for (const auto& [name, values] : args.flags_)
     for (const FlagSpec& f : flags)
       if (name == f.name && !f.value.empty() && values.empty())
-        return args.Error(name + " expects " + std::string(f.value));
+        return args.Error(name + " needs its value, " + name + " " + std::string(f.value) + ": " + std::string(f.help));
   for (const FlagSpec& f : flags)
     if (f.required && !args.Has(f.name))
       return args.Error("needs " + std::string(f.alias.empty() ? f.name : f.alias) + " " + std::string(f.value));

@@ -315,7 +315,12 @@ Status Session::RunCommand(const CommandLine& line, std::string_view where) {
     status = args.status();
   } else {
     const int n = static_cast<int>(args->positional().size());
-    if (n < command.min_positional || n > command.max_positional) {
+    if (n > command.max_positional && command.max_positional > 1) {
+      std::string what(command.positional);  // "[TEXT]": "TEXT"
+      std::erase(what, '['), std::erase(what, ']');
+      status = InvalidArgument(Format("%.*s: %s has %d words; at most %d are read", static_cast<int>(command.name.size()),
+                                      command.name.data(), what.c_str(), n, command.max_positional));
+    } else if (n < command.min_positional || n > command.max_positional) {
       status = InvalidArgument(std::string(command.name) + ": expected " +
                                (command.max_positional == 0 ? std::string("no arguments")
                                                             : "arguments " + std::string(command.positional)) +

@@ -8,6 +8,7 @@
 
 #include "lang/base/json_reader.h"
 #include "lang/base/json_text.h"
+#include "world/scene.h"
 
 namespace els {
 
@@ -115,6 +116,12 @@ StatusOr<CameraFile> CameraFromJson(std::string_view text, const std::string& so
   if (!X.allFinite() || X.row(3) != Eigen::RowVector4d(0, 0, 0, 1) ||
       !(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-4) || R.determinant() < 0)
     return x.Error("expected a rigid transform: an orthonormal rotation, a translation, and 0 0 0 1 below");
+  const double far = X.topRightCorner<3, 1>().cwiseAbs().maxCoeff();
+  if (far > kWorldExtentM) {
+    char text[96];
+    std::snprintf(text, sizeof text, "the camera is %g m from the origin (at most %g)", far, kWorldExtentM);
+    return x.Error(text);
+  }
   c.X_WC.matrix() = X;
   if (doc.contains("depth_scale")) {
     ELS_ASSIGN_OR_RETURN(scale, root.Field("depth_scale"));

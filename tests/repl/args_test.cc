@@ -46,7 +46,7 @@ TEST(ArgsTest, PositionalsFlagsAliasesAndLists) {
 TEST(ArgsTest, ErrorsNameTheFlagAndTheValue) {
   EXPECT_EQ(Args::Parse("cmd", {"--objets", "3"}, kFlags).status().message(),
             "cmd: unknown flag \"--objets\" (did you mean \"--objects\"?)");
-  EXPECT_EQ(Args::Parse("cmd", {"--objects"}, kFlags).status().message(), "cmd: --objects expects N");
+  EXPECT_EQ(Args::Parse("cmd", {"--objects"}, kFlags).status().message(), "cmd: --objects needs its value, --objects N: count");
   EXPECT_EQ(Args::Parse("cmd", {"--fast", "x"}, kFlags)->positional(), Words{"x"});  // a switch takes no value
   EXPECT_EQ(Args::Parse("cmd", {"--objects", "1", "--objects", "2"}, kFlags).status().message(),
             "cmd: --objects is given twice");
