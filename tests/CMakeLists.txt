@@ -62,13 +62,25 @@ add_test(NAME transcripts
     ${CMAKE_CURRENT_SOURCE_DIR}/transcripts)
 set_tests_properties(transcripts PROPERTIES LABELS transcript)
 
-# The parser fuzzer: clang's libFuzzer (configure with clang++ and ELS_FUZZ).
+# The fuzzers, one per input format: clang's libFuzzer (configure with
+# clang++ and ELS_FUZZ); their seed corpora are fuzz/corpus/NAME/.
 if(ELS_FUZZ)
-  add_executable(parse_fuzzer fuzz/parse_fuzzer.cc)
-  target_link_libraries(parse_fuzzer PRIVATE els_lang)
-  target_include_directories(parse_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
-  target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
+  function(els_fuzzer name)
+    add_executable(${name}_fuzzer fuzz/${name}_fuzzer.cc)
+    target_link_libraries(${name}_fuzzer PRIVATE ${ARGN})
+    target_include_directories(${name}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+  endfunction()
+  els_fuzzer(parse els_lang)
+  els_fuzzer(conllu els_lang)
+  els_fuzzer(tree_text els_lang)
+  els_fuzzer(scene els_world)
+  els_fuzzer(clevr els_world)
+  els_fuzzer(camera els_vision)
+  els_fuzzer(model els_vision)
+  els_fuzzer(image els_media_static)
+  els_fuzzer(command els_repl "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 endif()
 
 if(ELS_BENCH)
