@@ -59,12 +59,13 @@ StatusOr<std::string> ReadFile(const std::string& path, size_t max_bytes) {
 
 namespace {
 
-// Writes `contents` to `target` (and to disk, when `sync`); errors name
-// `path`, the file the caller asked for, with errno of the call that failed.
-Status WriteTo(const std::string& target, const std::string& path, std::string_view contents, bool sync) {
-  const auto failed = [&](int err) { return IoError(InFile(path, std::string("cannot write: ") + std::strerror(err))); };
-  const int fd = ::open(target.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) return failed(errno);
+Status CannotWrite(const std::string& path, int err) {
+  return IoError(InFile(path, std::string("cannot write: ") + std::strerror(err)));
+}
+
+// Writes `contents` to the open `fd` (and to disk, when `sync`); errors name
+// `path` with errno of the call that failed. Closes `fd` on failure only.
+Status WriteAll(int fd, const std::string& path, std::string_view contents, bool sync) {
   size_t done = 0;
   while (done < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
@@ -72,17 +73,21 @@ Status WriteTo(const std::string& target, const std::string& path, std::string_v
     if (n <= 0) {
       const int err = n < 0 ? errno : ENOSPC;
       ::close(fd);
-      return failed(err);
+      return CannotWrite(path, err);
     }
     done += static_cast<size_t>(n);
   }
   if (sync && ::fsync(fd) != 0) {
     const int err = errno;
     ::close(fd);
-    return failed(err);
+    return CannotWrite(path, err);
   }
-  if (::close(fd) != 0) return failed(errno);
   return Status::Ok();
+}
+
+std::string FolderOf(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
 }
 
 }  // namespace
@@ -91,27 +96,49 @@ Status CheckWritable(const std::string& path) {
   struct stat info;
   if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
     return InvalidArgument(InFile(path, "is a folder; nothing was written"));
-  const size_t slash = path.rfind('/');
-  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-  if (::access(folder.c_str(), W_OK) != 0)
+  if (::access(FolderOf(path).c_str(), W_OK) != 0)
     return IoError(InFile(path, std::string("cannot write: ") + std::strerror(errno) + "; nothing was written"));
   return Status::Ok();
 }
 
 Status WriteFile(const std::string& path, std::string_view contents) {
-  // A device, a FIFO or a symbolic link is written as it is; anything else
-  // through a temporary file in the same folder, on disk before it is
-  // renamed over the old one, so that a failure, a kill or a power cut
-  // leaves the old file or the whole new one.
+  // A device, a FIFO or a symbolic link is written as it is. Anything else
+  // goes to an unnamed file in the same folder (O_TMPFILE; where the file
+  // system has none, a named one), on disk before it gets a temporary name
+  // and is renamed over the old file: a failure, a kill or a power cut
+  // leaves the old file or the whole new one, and a kill while writing
+  // leaves nothing beside it.
   struct stat old;
   const bool exists = ::lstat(path.c_str(), &old) == 0;
-  if (exists && !S_ISREG(old.st_mode)) return WriteTo(path, path, contents, /*sync=*/false);
+  if (exists && !S_ISREG(old.st_mode)) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd < 0) return CannotWrite(path, errno);
+    ELS_RETURN_IF_ERROR(WriteAll(fd, path, contents, /*sync=*/false));
+    return ::close(fd) == 0 ? Status::Ok() : CannotWrite(path, errno);
+  }
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  Status written = WriteTo(temp, path, contents, /*sync=*/true);
-  if (written.ok() && exists) (void)::chmod(temp.c_str(), old.st_mode & 07777);
-  if (written.ok() && std::rename(temp.c_str(), path.c_str()) != 0)
-    written = IoError(InFile(path, std::string("cannot write: ") + std::strerror(errno)));
-  if (!written.ok()) std::remove(temp.c_str());
+  int fd = ::open(FolderOf(path).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  const bool unnamed = fd >= 0;
+  if (!unnamed) fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return CannotWrite(path, errno);
+  if (exists) (void)::fchmod(fd, old.st_mode & 07777);
+  Status written = WriteAll(fd, path, contents, /*sync=*/true);
+  if (!written.ok()) {
+    if (!unnamed) ::unlink(temp.c_str());
+    return written;
+  }
+  if (unnamed) {
+    const std::string self = "/proc/self/fd/" + std::to_string(fd);
+    ::unlink(temp.c_str());  // a stale one of an earlier process with this pid
+    if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+      const int err = errno;
+      ::close(fd);
+      return CannotWrite(path, err);
+    }
+  }
+  if (::close(fd) != 0) written = CannotWrite(path, errno);
+  if (written.ok() && std::rename(temp.c_str(), path.c_str()) != 0) written = CannotWrite(path, errno);
+  if (!written.ok()) ::unlink(temp.c_str());
   return written;
 }
 
