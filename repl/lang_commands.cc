@@ -95,6 +95,8 @@ Status Parse(Session& session, const Args& args, Reply& reply) {
   if (!file.empty()) {
     if (!text.empty()) return args.Error("takes either text or --file, not both");
     ELS_ASSIGN_OR_RETURN(contents, ReadFile(file));
+    if (contents.find_first_not_of(" \t\r\n") == std::string::npos)
+      return args.Error(InFile(file, "is empty; it should hold an utterance, a tree or CoNLL-U"));
     text = contents;
   }
   if (text.empty()) return args.Error("needs an utterance, a tree, or --file FILE");

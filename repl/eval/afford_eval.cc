@@ -23,6 +23,7 @@ StatusOr<std::vector<LabelledDescription>> ReadLabelledDescriptions(const std::s
     if (!tree.ok()) return Status(tree.status().code(), where + tree.status().message());
     items.push_back({line_number, label == "affordable", std::move(*tree)});
   }
+  if (items.empty()) return Corrupt(InFile(path, "no labelled descriptions (affordable|impossible TAB description)"));
   return items;
 }
 
