@@ -3,7 +3,10 @@
 #include <cstdlib>
 
 #include "repl/command.h"
+#include "lang/base/file.h"
+#include "repl/eval/afford_sets.h"
 #include "vision/dataset.h"
+#include "world/generator.h"
 
 namespace els {
 namespace {
@@ -75,6 +78,35 @@ Status Generate(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
+Status AffordSet(Session& session, const Args& args, Reply& reply) {
+  const std::string& path = args.positional()[0];
+  AffordSetOptions o;
+  ELS_ASSIGN_OR_RETURN(count, args.Int("--count", 60, 2, 100000));
+  o.count = static_cast<int>(count);
+  ELS_ASSIGN_OR_RETURN(objects, args.Text("--objects", "5-8"));
+  const size_t dash = objects.find('-');
+  const std::optional<long long> lo = ParseInt(std::string_view(objects).substr(0, dash));
+  const std::optional<long long> hi =
+      dash == std::string::npos ? lo : ParseInt(std::string_view(objects).substr(dash + 1));
+  if (!lo || !hi || *lo < 3 || *hi > kMaxObjects || *lo > *hi)
+    return args.Error(Format("--objects expects MIN-MAX from 3 to %d, got \"%s\"", kMaxObjects, objects.c_str()));
+  o.min_objects = static_cast<int>(*lo);
+  o.max_objects = static_cast<int>(*hi);
+  ELS_ASSIGN_OR_RETURN(per_object, args.Int("--per-object", 2, 1, 9));
+  o.per_object = static_cast<int>(per_object);
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  o.seed = seed;
+  ELS_ASSIGN_OR_RETURN(lines, MakeAffordSet(o));
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  ELS_RETURN_IF_ERROR(WriteFile(path, text));
+  reply.Line(Format("wrote %zu labelled descriptions of %d to %d objects to %s (half affordable)", lines.size(),
+                    o.min_objects, o.max_objects, path.c_str()));
+  reply.data()["path"] = path;
+  reply.data()["count"] = lines.size();
+  return Status::Ok();
+}
+
 }  // namespace
 
 void AddDatasetCommands(std::vector<Command>& t) {
@@ -91,6 +123,13 @@ void AddDatasetCommands(std::vector<Command>& t) {
                 {"--shard", "", "K/N", "make only scenes s with s % N == K (default 0/1)"},
                 {"--resume", "", "", "DIR holds this dataset (same options): keep its complete scenes, write the rest"}},
                "write rendered scenes and true descriptions to train and test on", Generate});
+  t.push_back({"dataset afford", "FILE", 1, 1,
+               {{"--count", "", "N", "how many descriptions, half affordable (default 60)"},
+                {"--objects", "", "MIN-MAX", "objects per description, 3 to 10 (default 5-8)"},
+                {"--per-object", "", "K", "relations each object states to objects named before it (default 2)"},
+                {"--seed", "", "S", "random seed (default: the session's)"}},
+               "write labelled descriptions of generated scenes for \"eval afford\": true relations, or a cycle",
+               AffordSet});
 }
 
 }  // namespace els

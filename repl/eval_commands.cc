@@ -29,6 +29,8 @@ Status EvalAfford(Session& session, const Args& args, Reply& reply) {
   options.seed = seed;
   ELS_ASSIGN_OR_RETURN(tries, args.Int("--tries", options.max_tries, 1, 100000));
   options.max_tries = static_cast<int>(tries);
+  ELS_ASSIGN_OR_RETURN(min_probability, args.Number("--min-probability", options.min_probability, 0.5, 0.99));
+  options.min_probability = min_probability;
   std::vector<Space> spaces{Space::k3d, Space::k2d};
   if (args.Has("--space")) {
     ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
@@ -213,6 +215,7 @@ constexpr FlagSpec kRgbFlag{"--rgb", "", "", "lift each view from its colour ima
 void AddEvalCommands(std::vector<Command>& t) {
   t.push_back({"eval afford", "FILE", 1, 1,
                {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
+                {"--min-probability", "", "P", "how sure D_S must be that a stated relation holds, 0.5 to 0.99 (default 0.5)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
                "affordability accuracy on \"label<TAB>description\" lines (affordable|impossible), 3D and 2D",

@@ -283,6 +283,8 @@ Status AffordCommand(Session& session, const Args& args, Reply& reply) {
   options.seed = seed;
   ELS_ASSIGN_OR_RETURN(tries, args.Int("--tries", options.max_tries, 1, 100000));
   options.max_tries = static_cast<int>(tries);
+  ELS_ASSIGN_OR_RETURN(min_probability, args.Number("--min-probability", options.min_probability, 0.5, 0.99));
+  options.min_probability = min_probability;
   ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
   StatusOr<DependencyTree> tree = ReadTree(JoinedPositional(args));
   if (!tree.ok()) return Status(tree.status().code(), "afford: " + tree.status().message());
@@ -331,6 +333,7 @@ bool IsIncompleteUtterance(std::string_view text) {
 void AddLangCommands(std::vector<Command>& t) {
   t.push_back({"afford", "TEXT", 1, 1000,
                {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
+                {"--min-probability", "", "P", "how sure D_S must be that a stated relation holds, 0.5 to 0.99 (default 0.5)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
                "judge whether a description can hold (the where classifier checks each relation); name the relations that conflict",

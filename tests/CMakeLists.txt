@@ -44,7 +44,7 @@ els_test(control_tests control/ik_test.cc control/ilqr_test.cc control/instructi
   control/learned_dynamics_test.cc control/table_perception_test.cc control/tool_control_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
 target_link_libraries(control_tests PRIVATE els_control "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 
-els_test(eval_tests repl/eval/afford_eval_test.cc repl/eval/clevr_eval_test.cc repl/eval/grounding_eval_test.cc
+els_test(eval_tests repl/eval/afford_eval_test.cc repl/eval/afford_sets_test.cc repl/eval/clevr_eval_test.cc repl/eval/grounding_eval_test.cc
   repl/eval/proposal_eval_test.cc repl/eval/table3_test.cc)
 target_link_libraries(eval_tests PRIVATE els_eval "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 

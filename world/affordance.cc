@@ -80,9 +80,10 @@ StatusOr<Search> Sample(const DependencyTree& tree, const std::vector<int>& rela
 
 CanvasSpace Space3d(const WhereModel& where, const SizeModel& sizes, double min_probability) {
   CanvasSpace space;
-  space.draw = [&where, &sizes](const DependencyTree& tree, uint64_t seed) -> StatusOr<Scene> {
+  space.draw = [&where, &sizes, min_probability](const DependencyTree& tree, uint64_t seed) -> StatusOr<Scene> {
     ImagineOptions options;
     options.seed = seed;
+    options.min_probability = min_probability;
     ELS_ASSIGN_OR_RETURN(canvas, Imagine(tree, where, sizes, options));
     return std::move(canvas.scene);
   };

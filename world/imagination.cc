@@ -97,8 +97,20 @@ StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& wher
     Object o = DrawObject(tree.objects[k].attributes, sizes, rng);
     o.box.yaw_rad = rng.Uniform(0, 6.283185307179586);
     const Anchor anchor = FindAnchor(tree, k, drawn);
+    // The stated relations between k and drawn objects that D_S can judge,
+    // besides the anchor's: each draw is kept only if it satisfies them too
+    // (rejection sampling from the product of their densities), else the
+    // draw that satisfies most of them.
+    std::vector<const Relation*> others;
+    for (const Relation& r : tree.relations) {
+      const int a = SubjectOf(tree, r), b = ObjectOf(tree, r);
+      if (&r == anchor.relation || IsStacking(r.name) || !where.Knows(r.name)) continue;
+      if ((a == k && drawn[b]) || (b == k && drawn[a])) others.push_back(&r);
+    }
+    Box best_box = o.box;
+    int best = -1;  // relations the best clear draw satisfies; -1: none clear yet
     bool clear = false;
-    for (int attempt = 0; attempt < options.max_tries && !clear; ++attempt) {
+    for (int attempt = 0; attempt < options.max_tries && best < static_cast<int>(others.size()); ++attempt) {
       if (anchor.relation != nullptr && IsStacking(anchor.relation->name)) {
         o.box.center = Rest(o, objects[anchor.drawn], anchor.relation->name == "in", rng);
       } else {
@@ -116,8 +128,19 @@ StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& wher
       clear = true;
       for (int j : placed)
         if (!Contains(tree, j, k) && IouAbove(o.box, objects[j].box, options.max_iou)) clear = false;
+      if (!clear) continue;
+      int satisfied = 0;
+      for (const Relation* r : others) {
+        const int a = SubjectOf(tree, *r), b = ObjectOf(tree, *r);
+        const Box& subject = a == k ? o.box : objects[a].box;
+        const Box& object = b == k ? o.box : objects[b].box;
+        ELS_ASSIGN_OR_RETURN(p, where.Probability(r->name, subject, object));
+        satisfied += p > options.min_probability;
+      }
+      if (satisfied > best) best = satisfied, best_box = o.box;
     }
-    if (!clear) ++result.crowded;
+    if (best >= 0) o.box = best_box;
+    if (best < 0) ++result.crowded;
     objects[k] = o;
     drawn[k] = true;
     placed.push_back(k);

@@ -4,13 +4,14 @@
 // support or container goes before what rests on or in it. The first goes
 // near the origin; each next one at an offset sampled from the where
 // generator G_S for a stated relation to an object already placed (the
-// first such relation in the utterance); one related to nothing placed goes
-// anywhere in the canvas. "in" and "on" are not learned (CLEVR scenes have
+// first such relation in the utterance), drawn again until D_S also judges
+// its other stated relations to placed objects held (at most `max_tries`
+// draws; else the draw that satisfies most of them); one related to
+// nothing placed goes anywhere in the canvas. "in" and "on" are not learned (CLEVR scenes have
 // no bowls or stacks to learn from): an object in a bowl rests on its floor,
 // one on another on its top, each near the centre at a seeded offset.
-// Whenever a box overlaps a placed box by a 3D IoU above `max_iou` (exact,
-// CGAL; an object's own container excepted) the place is drawn again, up to
-// `max_tries` times. Shapes, size classes and sizes come from the learned
+// A draw whose box overlaps a placed box by a 3D IoU above `max_iou` (exact,
+// CGAL; an object's own container excepted) does not count. Shapes, size classes and sizes come from the learned
 // size model; colours and materials the description leaves open are drawn
 // uniformly.
 // Seeded and deterministic.
@@ -31,6 +32,7 @@ namespace els {
 struct ImagineOptions {
   int max_tries = 50;
   double max_iou = 0.1;
+  double min_probability = 0.5;  // D_S above which the other relations of a draw hold
   uint64_t seed = 0;
 };
 
