@@ -59,29 +59,35 @@ bool JpegExtent(std::string_view b, ImageExtent& extent, bool& truncated) {
 }
 
 // OpenEXR: magic, version, then attributes (name\0 type\0 size value) up to
-// an empty name; "dataWindow" is a box2i of xMin, yMin, xMax, yMax.
+// an empty name; "dataWindow" is a box2i of xMin, yMin, xMax, yMax. Every
+// attribute must fit in the bytes there are: OpenEXR allocates what one
+// declares before it reads it.
 bool ExrExtent(std::string_view b, ImageExtent& extent, bool& truncated) {
   if (b.substr(0, 4) != std::string_view("\x76\x2f\x31\x01", 4)) return false;
   truncated = true;
+  const auto* p = reinterpret_cast<const unsigned char*>(b.data());
+  ImageExtent found;
   size_t i = 8;
   while (i < b.size()) {
     const size_t name_end = b.find('\0', i);
-    if (name_end == std::string_view::npos || name_end == i) return true;
+    if (name_end == std::string_view::npos) return true;
+    if (name_end == i) {  // the end of the header
+      extent = found;
+      truncated = !found.known();
+      return true;
+    }
     const size_t type_end = b.find('\0', name_end + 1);
     if (type_end == std::string_view::npos || type_end + 5 > b.size()) return true;
-    const auto* p = reinterpret_cast<const unsigned char*>(b.data());
     const uint32_t size = LittleEndian32(p + type_end + 1);
     const size_t value = type_end + 5;
-    if (b.substr(i, name_end - i) == "dataWindow" && size == 16 && value + 16 <= b.size()) {
+    if (size > b.size() - value) return true;
+    if (b.substr(i, name_end - i) == "dataWindow" && size == 16) {
       const auto corner = [&](size_t k) { return static_cast<int32_t>(LittleEndian32(p + value + 4 * k)); };
       const long long w = static_cast<long long>(corner(2)) - corner(0) + 1;
       const long long h = static_cast<long long>(corner(3)) - corner(1) + 1;
-      extent = {static_cast<int>(std::clamp(w, 0LL, static_cast<long long>(INT32_MAX))),
-                static_cast<int>(std::clamp(h, 0LL, static_cast<long long>(INT32_MAX)))};
-      truncated = false;
-      return true;
+      found = {static_cast<int>(std::clamp(w, 0LL, static_cast<long long>(INT32_MAX))),
+               static_cast<int>(std::clamp(h, 0LL, static_cast<long long>(INT32_MAX)))};
     }
-    if (size > b.size()) return true;
     i = value + size;
   }
   return true;

@@ -1,12 +1,15 @@
 // The image loader (header check, then OpenCV's PNG, JPEG and EXR decoders)
 // on a file of the fuzzer's bytes: no crash, leak or hang, and nothing past
-// the pixel cap is decoded.
+// the pixel cap is decoded. Headers of more than 256 x 256 pixels are only
+// checked, not decoded: decoding millions of pixels a run would leave the
+// fuzzer a few runs a second.
 #include <unistd.h>
 
 #include <cstdio>
 #include <string>
 
 #include "tests/fuzz/fuzz.h"
+#include "vision/image_header.h"
 #include "vision/image_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -15,6 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return std::string(mkdtemp(name));
   }();
   const std::string_view bytes = els::fuzz::Text(data, size);
+  els::StatusOr<els::ImageExtent> extent = els::CheckImageHeader(bytes, "f");
+  if (extent.ok() && static_cast<long long>(extent->width) * extent->height > 256 * 256) return 0;
   for (const char* name : {"/f.png", "/f.exr"}) {
     const std::string path = dir + name;
     std::FILE* f = std::fopen(path.c_str(), "wb");  // not WriteFile: no fsync per input

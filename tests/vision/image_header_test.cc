@@ -49,6 +49,18 @@ TEST(ImageHeaderTest, RefusesHugeOrUnexpectedExtentsBeforeDecoding) {
   EXPECT_TRUE(CheckImageHeader(PngHeader(160, 120), "a.png", {160, 120}, "cam.json").ok());
 }
 
+// The fuzzer's find: an attribute after dataWindow that declares 1.6 GB,
+// which OpenEXR allocates and clears before reading it.
+TEST(ImageHeaderTest, AnExrAttributePastTheEndOfTheFileIsRefused) {
+  const std::string path = std::string(ELS_SOURCE_DIR) + "/tests/fuzz/corpus/image/exr_huge_attribute.exr";
+  EXPECT_EQ(CheckImageHeader(ReadFile(path).value(), "f.exr").status().message(),
+            "f.exr: a corrupt EXR image: no readable size in its header");
+  ASSERT_TRUE(WriteDepthExr(ImageDepth(9, 4, 1), Temp("whole.exr")).ok());
+  const std::string whole = ReadFile(Temp("whole.exr")).value();
+  EXPECT_TRUE(CheckImageHeader(whole, "a.exr").ok());
+  EXPECT_FALSE(CheckImageHeader(whole.substr(0, 200), "a.exr").ok()) << "a header cut short";
+}
+
 TEST(ImageHeaderTest, NamesEmptyForeignAndCutShortFiles) {
   EXPECT_EQ(CheckImageHeader("", "e.png").status().message(), "e.png: empty file (0 bytes), not an image");
   EXPECT_EQ(CheckImageHeader("GIF89a....", "g.png").status().message(), "g.png: not a PNG, JPEG or EXR image");
