@@ -215,7 +215,7 @@ constexpr FlagSpec kRgbFlag{"--rgb", "", "", "lift each view from its colour ima
 void AddEvalCommands(std::vector<Command>& t) {
   t.push_back({"eval afford", "FILE", 1, 1,
                {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
-                {"--min-probability", "", "P", "how sure D_S must be that a stated relation holds, 0.5 to 0.99 (default 0.5)"},
+                {"--min-probability", "", "P", "how sure D_S must be that a stated direction holds, 0.5 to 0.99 (default 0.7)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
                "affordability accuracy on \"label<TAB>description\" lines (affordable|impossible), 3D and 2D",

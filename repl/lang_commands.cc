@@ -333,7 +333,7 @@ bool IsIncompleteUtterance(std::string_view text) {
 void AddLangCommands(std::vector<Command>& t) {
   t.push_back({"afford", "TEXT", 1, 1000,
                {{"--tries", "", "N", "canvases to draw before judging impossible (default 200)"},
-                {"--min-probability", "", "P", "how sure D_S must be that a stated relation holds, 0.5 to 0.99 (default 0.5)"},
+                {"--min-probability", "", "P", "how sure D_S must be that a stated direction holds, 0.5 to 0.99 (default 0.7)"},
                 {"--seed", "", "S", "random seed (default: the session's)"},
                 kSpaceFlag},
                "judge whether a description can hold (the where classifier checks each relation); name the relations that conflict",

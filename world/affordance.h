@@ -2,7 +2,7 @@
 //
 // A canvas is imagined (world/imagination.h): each object placed by its first
 // relation to an object already placed. Every stated direction is then
-// checked with the where classifier D_S (probability above 0.5), "in" and
+// checked with the where classifier D_S (probability above min_probability), "in" and
 // "on" with the relation rule (world/relations.h), and no two boxes may
 // overlap by a 3D IoU above 0.1 (an object in a bowl excepted). A canvas
 // with "in" or "on" that passes is then simulated for 2 s with Bullet and
@@ -27,7 +27,10 @@ namespace els {
 
 struct AffordOptions {
   int max_tries = 200;   // canvases per judgement
-  double min_probability = 0.5;
+  // A direction holds when D_S gives it more than this: at 0.5, enough
+  // canvases find one where D_S gives 0.50 and 0.51 to "a left of b" and to
+  // "b left of a", and the verdict turns as --tries grows.
+  double min_probability = 0.7;
   uint64_t seed = 0;
 };
 
