@@ -49,10 +49,16 @@ Status EvalAfford(Session& session, const Args& args, Reply& reply) {
       reply.Line(Format("%s:%d: %s judged %s, labelled %s", path.c_str(), line, name,
                         label ? "impossible" : "affordable", label ? "affordable" : "impossible"));
     }
-    reply.Line(Format("%s affordability: %d of %d right (%.1f%%) on %s", name, result.right, result.total,
-                      result.total ? 100.0 * result.right / result.total : 0.0, path.c_str()));
-    reply.data()[space == Space::k2d ? "2d" : "3d"] = {
-        {"right", result.right}, {"total", result.total}, {"wrong_lines", result.wrong_lines}};
+    const double canvases =
+        result.judged_affordable ? static_cast<double>(result.canvases_to_affordable) / result.judged_affordable : 0;
+    reply.Line(Format("%s affordability: %d of %d right (%.1f%%) on %s; %.1f canvases per affordable verdict, "
+                      "%d per impossible one",
+                      name, result.right, result.total, result.total ? 100.0 * result.right / result.total : 0.0,
+                      path.c_str(), canvases, options.max_tries));
+    reply.data()[space == Space::k2d ? "2d" : "3d"] = {{"right", result.right},
+                                                       {"total", result.total},
+                                                       {"wrong_lines", result.wrong_lines},
+                                                       {"canvases_per_affordable", canvases}};
   }
   return Status::Ok();
 }

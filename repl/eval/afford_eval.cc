@@ -34,6 +34,10 @@ StatusOr<AffordEval> EvaluateAffordability(const std::vector<LabelledDescription
     if (hooks.Interrupted()) return Interrupted();
     ELS_ASSIGN_OR_RETURN(judged, Afford(item.tree, space, options));
     ++out.total;
+    if (judged.affordable) {
+      ++out.judged_affordable;
+      out.canvases_to_affordable += judged.tries;
+    }
     if (judged.affordable == item.affordable) {
       ++out.right;
     } else {

@@ -22,6 +22,8 @@ StatusOr<std::vector<LabelledDescription>> ReadLabelledDescriptions(const std::s
 
 struct AffordEval {
   int right = 0, total = 0;
+  int judged_affordable = 0;
+  long long canvases_to_affordable = 0;  // summed over those: how many canvases each verdict took
   std::vector<int> wrong_lines;  // judged against their label
 };
 
