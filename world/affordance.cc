@@ -29,7 +29,7 @@ StatusOr<int> Satisfied(const DependencyTree& tree, const std::vector<int>& rela
       satisfied += Holds(rel.name, subject, object);
       continue;
     }
-    ELS_ASSIGN_OR_RETURN(p, where.Probability(rel.name, subject.box, object.box));
+    ELS_ASSIGN_OR_RETURN(p, where.TrustedProbability(rel.name, subject.box, object.box));
     satisfied += p > min_probability;
   }
   return satisfied;

@@ -8,10 +8,6 @@
 namespace els {
 namespace {
 
-// The largest offset along x or y between two objects of a CLEVR scene (its
-// table is 6 m across): the pairs D_S learned from.
-constexpr double kTrustedOffsetM = 6.0;
-
 int SubjectOf(const DependencyTree& t, const Relation& r) { return t.mentions[r.subject].object; }
 int ObjectOf(const DependencyTree& t, const Relation& r) { return t.mentions[r.object].object; }
 
@@ -138,9 +134,7 @@ StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& wher
         const int a = SubjectOf(tree, *r), b = ObjectOf(tree, *r);
         const Box& subject = a == k ? o.box : objects[a].box;
         const Box& object = b == k ? o.box : objects[b].box;
-        // Past the offsets D_S was trained on it extrapolates: not a place to trust it.
-        if ((subject.center - object.center).head<2>().cwiseAbs().maxCoeff() > kTrustedOffsetM) continue;
-        ELS_ASSIGN_OR_RETURN(p, where.Probability(r->name, subject, object));
+        ELS_ASSIGN_OR_RETURN(p, where.TrustedProbability(r->name, subject, object));
         satisfied += p > options.min_probability;
       }
       if (satisfied > best) best = satisfied, best_box = o.box;

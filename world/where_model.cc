@@ -154,6 +154,16 @@ StatusOr<double> WhereModel::Probability(std::string_view relation, const Box& s
   return Sigmoid(l->classifier.w2.dot(h) + l->classifier.b2);
 }
 
+StatusOr<double> WhereModel::TrustedProbability(std::string_view relation, const Box& subject,
+                                                const Box& object) const {
+  if ((subject.center - object.center).head<2>().cwiseAbs().maxCoeff() <= kTrustedOffsetM)
+    return Probability(relation, subject, object);
+  Object a, b;
+  a.box = subject;
+  b.box = object;
+  return Holds(relation, a, b) ? 1.0 : 0.0;
+}
+
 StatusOr<Eigen::Vector3d> WhereModel::SampleOffset(std::string_view relation, Rng& rng) const {
   const Learned* l = Find(relation);
   if (l == nullptr) return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");

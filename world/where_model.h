@@ -54,6 +54,13 @@ class WhereModel {
   /// G_S: an offset subject.center - object.center drawn for `relation`.
   StatusOr<Eigen::Vector3d> SampleOffset(std::string_view relation, Rng& rng) const;
 
+  /// D_S where it learned: within kTrustedOffsetM along x and y (the
+  /// largest offset of two objects on CLEVR's table). Beyond, where the
+  /// networks extrapolate, the relation rule's 1 or 0 (world/relations.h):
+  /// at such distances a direction is plain to see.
+  StatusOr<double> TrustedProbability(std::string_view relation, const Box& subject, const Box& object) const;
+  static constexpr double kTrustedOffsetM = 6.0;
+
   std::string ToJson() const;
   static StatusOr<WhereModel> FromJson(std::string_view text, const std::string& source);
 

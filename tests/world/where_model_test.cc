@@ -67,6 +67,20 @@ TEST_F(WhereModelTest, GeneratorSamplesOffsetsWhereTheRelationHolds) {
   }
 }
 
+// Within the offsets of CLEVR's table D_S answers; beyond them the rule.
+TEST_F(WhereModelTest, TrustedProbabilityIsTheRuleWhereDsNeverLearned) {
+  const Box a{{0, 0, 0.35}, {0.35, 0.35, 0.35}, 0};
+  Box near = a, far = a, far_front_right = a;
+  near.center.x() = 2;
+  far.center.x() = 9;
+  far_front_right.center = {2, -11, 0.35};
+  EXPECT_EQ(model_->TrustedProbability("left", a, near).value(), model_->Probability("left", a, near).value());
+  EXPECT_EQ(model_->TrustedProbability("left", a, far).value(), 1.0);
+  EXPECT_EQ(model_->TrustedProbability("right", a, far).value(), 0.0);
+  EXPECT_EQ(model_->TrustedProbability("left-front", far_front_right, a).value(), 0.0) << "right, not left";
+  EXPECT_EQ(model_->TrustedProbability("right-front", far_front_right, a).value(), 1.0);
+}
+
 TEST_F(WhereModelTest, JsonRoundTripKeepsEveryProbability) {
   StatusOr<WhereModel> back = WhereModel::FromJson(model_->ToJson(), "where.json");
   ASSERT_TRUE(back.ok()) << back.status().message();
