@@ -28,7 +28,12 @@ StatusOr<std::string> ReadFile(const std::string& path, size_t max_bytes) {
     return err == ENOENT ? NotFound(reason) : IoError(reason);
   }
   struct stat info;
-  if (::fstat(fd, &info) != 0 || S_ISDIR(info.st_mode) || S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)) {
+  if (::fstat(fd, &info) != 0) {
+    const int err = errno;
+    ::close(fd);
+    return IoError(InFile(path, std::string("cannot read: ") + std::strerror(err)));
+  }
+  if (S_ISDIR(info.st_mode) || S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)) {
     const bool folder = S_ISDIR(info.st_mode);
     ::close(fd);
     return InvalidArgument(InFile(path, folder ? "is a folder, not a file" : "is a device, not a file"));
