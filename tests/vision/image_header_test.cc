@@ -34,7 +34,7 @@ TEST(ImageHeaderTest, ReadsAJpegsStartOfFrameAfterOtherSegments) {
   const std::string jpeg("\xFF\xD8"
                          "\xFF\xE0\x00\x06JFIF"  // APP0, 4 bytes of payload
                          "\xFF\xC0\x00\x11\x08\x01\x2C\x02\x80\x03",  // SOF0: 8 bits, 300 high, 640 wide
-                         23);
+                         20);
   StatusOr<ImageExtent> extent = CheckImageHeader(jpeg, "a.jpg");
   ASSERT_TRUE(extent.ok()) << extent.status().message();
   EXPECT_EQ(*extent, (ImageExtent{640, 300}));
