@@ -1,49 +1,10 @@
 #include "repl/history_file.h"
 
-#include <cerrno>
-#include <cstring>
-
-#include <fcntl.h>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include "lang/base/file.h"
 #include "lang/base/lines.h"
 
 namespace els {
 namespace {
-
-// An open descriptor holding an exclusive lock on `path`, closed (and so
-// unlocked) when it goes.
-class LockedFile {
- public:
-  LockedFile(const std::string& path, int flags) : fd_(::open(path.c_str(), flags | O_CLOEXEC, 0600)) {
-    if (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
-      ::close(fd_);
-      fd_ = -1;
-    }
-  }
-  ~LockedFile() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  LockedFile(const LockedFile&) = delete;
-  LockedFile& operator=(const LockedFile&) = delete;
-  int fd() const { return fd_; }
-
- private:
-  int fd_;
-};
-
-Status WriteAll(int fd, std::string_view bytes, const std::string& path) {
-  while (!bytes.empty()) {
-    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return IoError(InFile(path, std::string("cannot write: ") + std::strerror(n < 0 ? errno : ENOSPC)));
-    bytes.remove_prefix(static_cast<size_t>(n));
-  }
-  return Status::Ok();
-}
 
 // A line as libedit writes it: spaces and other bytes as octal "\\040".
 std::string Unvis(std::string_view line) {
@@ -93,15 +54,10 @@ StatusOr<HistoryFile> HistoryFile::Open(const std::string& path) {
                                             kHistoryHeader + "\"); it is left as it is"));
   const size_t first = lines.size() > kHistoryLines + 1 ? lines.size() - kHistoryLines : 1;
   for (size_t i = first; i < lines.size(); ++i) history.lines_.emplace_back(lines[i]);
-  if (lines.size() > 2 * kHistoryLines + 1) {
-    // Drop the oldest lines, holding the lock so no session's append is lost.
-    LockedFile lock(path, O_RDONLY);
-    StatusOr<std::string> now = ReadFile(path, size_t{64} << 20);
-    if (lock.fd() >= 0 && now.ok() && *now == *text) {
-      std::string kept = std::string(kHistoryHeader) + "\n";
-      for (const std::string& line : history.lines_) kept += line + "\n";
-      (void)WriteFile(path, kept);
-    }
+  if (lines.size() > 2 * kHistoryLines + 1) {  // drop the oldest, unless a session appended meanwhile
+    std::string kept = std::string(kHistoryHeader) + "\n";
+    for (const std::string& line : history.lines_) kept += line + "\n";
+    (void)ReplaceFileIf(path, *text, kept);
   }
   return history;
 }
@@ -110,18 +66,7 @@ Status HistoryFile::Append(std::string_view line) {
   std::string entry(line);
   for (char& c : entry)
     if (c == '\n' || c == '\r') c = ' ';
-  for (int attempt = 0;; ++attempt) {
-    LockedFile file(path_, O_WRONLY | O_APPEND | O_CREAT);
-    if (file.fd() < 0) return IoError(InFile(path_, std::string("cannot append: ") + std::strerror(errno)));
-    // Another session may have replaced the file (Open's trimming) while
-    // this one waited for the lock: then append to the new one.
-    struct stat held, named;
-    if (::fstat(file.fd(), &held) != 0) return IoError(InFile(path_, std::string("cannot append: ") + std::strerror(errno)));
-    if (attempt < 3 && (::stat(path_.c_str(), &named) != 0 || named.st_ino != held.st_ino)) continue;
-    if (held.st_size == 0) ELS_RETURN_IF_ERROR(WriteAll(file.fd(), std::string(kHistoryHeader) + "\n", path_));
-    ELS_RETURN_IF_ERROR(WriteAll(file.fd(), entry + "\n", path_));
-    break;
-  }
+  ELS_RETURN_IF_ERROR(AppendFile(path_, entry + "\n", std::string(kHistoryHeader) + "\n"));
   lines_.push_back(std::move(entry));
   if (lines_.size() > kHistoryLines) lines_.erase(lines_.begin());
   return Status::Ok();

@@ -27,9 +27,9 @@ namespace els {
 
 struct AffordOptions {
   int max_tries = 200;   // canvases per judgement
-  // A direction holds when D_S gives it more than this: at 0.5, enough
-  // canvases find one where D_S gives 0.50 and 0.51 to "a left of b" and to
-  // "b left of a", and the verdict turns as --tries grows.
+  // A direction holds when D_S gives it more than this: a margin above 0.5,
+  // so that "a left of b" and "b left of a" cannot both hold where D_S is
+  // unsure, however many canvases are drawn.
   double min_probability = 0.7;
   uint64_t seed = 0;
 };

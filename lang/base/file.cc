@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -90,12 +92,59 @@ Status WriteAll(int fd, const std::string& path, std::string_view contents, bool
   return Status::Ok();
 }
 
+// An open descriptor holding an exclusive lock on its file, closed (and so
+// unlocked) when it goes.
+class LockedFile {
+ public:
+  LockedFile(const std::string& path, int flags) : fd_(::open(path.c_str(), flags | O_CLOEXEC, 0600)) {
+    if (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~LockedFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  LockedFile(const LockedFile&) = delete;
+  LockedFile& operator=(const LockedFile&) = delete;
+  int fd() const { return fd_; }
+  /// The descriptor, which WriteAll closes if it fails.
+  int release() { return std::exchange(fd_, -1); }
+
+ private:
+  int fd_;
+};
+
 std::string FolderOf(const std::string& path) {
   const size_t slash = path.rfind('/');
   return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
 }
 
 }  // namespace
+
+Status AppendFile(const std::string& path, std::string_view contents, std::string_view header) {
+  for (int attempt = 0;; ++attempt) {
+    LockedFile file(path, O_WRONLY | O_APPEND | O_CREAT);
+    if (file.fd() < 0) return CannotWrite(path, errno);
+    // Renamed over while this waited for the lock: append to the new file.
+    struct stat held, named;
+    if (::fstat(file.fd(), &held) != 0) return CannotWrite(path, errno);
+    if (attempt < 3 && (::stat(path.c_str(), &named) != 0 || named.st_ino != held.st_ino)) continue;
+    std::string bytes = held.st_size == 0 ? std::string(header) : std::string();
+    bytes.append(contents);
+    const int fd = file.release();
+    ELS_RETURN_IF_ERROR(WriteAll(fd, path, bytes, /*sync=*/false));
+    return ::close(fd) == 0 ? Status::Ok() : CannotWrite(path, errno);
+  }
+}
+
+Status ReplaceFileIf(const std::string& path, std::string_view expected, std::string_view contents) {
+  LockedFile lock(path, O_RDONLY);
+  if (lock.fd() < 0) return CannotWrite(path, errno);
+  StatusOr<std::string> now = ReadFile(path);
+  if (!now.ok() || *now != expected) return Status::Ok();
+  return WriteFile(path, contents);
+}
 
 Status CheckWritable(const std::string& path) {
   struct stat info;

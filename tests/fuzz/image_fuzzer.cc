@@ -1,8 +1,7 @@
 // The image loader (header check, then OpenCV's PNG, JPEG and EXR decoders)
 // on a file of the fuzzer's bytes: no crash, leak or hang, and nothing past
 // the pixel cap is decoded. Headers of more than 256 x 256 pixels are only
-// checked, not decoded: decoding millions of pixels a run would leave the
-// fuzzer a few runs a second.
+// checked, not decoded, so that each run stays short.
 #include <unistd.h>
 
 #include <cstdio>

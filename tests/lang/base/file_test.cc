@@ -71,6 +71,17 @@ TEST(FileTest, FoldersDevicesAndOversizedFilesAreRefusedNotRead) {
   EXPECT_TRUE(ReadFile(path, 3 << 20).ok());
 }
 
+TEST(FileTest, ReplaceFileIfLeavesAFileThatChangedMeanwhile) {
+  const std::string path = TempPath("replace_if");
+  ASSERT_TRUE(WriteFile(path, "a\n").ok());
+  ASSERT_TRUE(AppendFile(path, "b\n", "header\n").ok());
+  EXPECT_EQ(ReadFile(path).value(), "a\nb\n") << "the header goes only into a new file";
+  ASSERT_TRUE(ReplaceFileIf(path, "a\n", "x\n").ok());
+  EXPECT_EQ(ReadFile(path).value(), "a\nb\n");
+  ASSERT_TRUE(ReplaceFileIf(path, "a\nb\n", "x\n").ok());
+  EXPECT_EQ(ReadFile(path).value(), "x\n");
+}
+
 // errno is read where the write failed: a full device says so.
 TEST(FileTest, AFullDiskIsNamedAsOne) {
   const Status s = WriteFile("/dev/full", "x");
