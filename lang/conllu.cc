@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "lang/lexicon.h"
+#include "lang/noun_phrase.h"
 #include "lang/parser.h"
 #include "lang/base/quote.h"
 
@@ -43,11 +44,14 @@ class Builder {
       tree_.words.push_back(w);
       if (rows_[i].head >= 0) children_[rows_[i].head].push_back(i);
     }
-    // Noun phrases: each noun with its det and amod children.
+    // Noun phrases: each noun (or pronoun) with its det, amod and nummod
+    // children, an ordinal's "one of the" and "from the left".
     for (int i = 0; i < n; ++i) {
       std::optional<Lexeme> lexeme = LookUp(rows_[i].form);
       if (!lexeme) return Error(i, "unknown word " + Quote(rows_[i].form));
-      if (lexeme->word_class == WordClass::kNoun) ELS_RETURN_IF_ERROR(NounPhrase(i));
+      const bool one = rows_[i].form == "one" && rows_[i].deprel != "fixed" && rows_[i].deprel != "nummod";
+      if (lexeme->word_class == WordClass::kNoun || lexeme->word_class == WordClass::kPronoun || one)
+        ELS_RETURN_IF_ERROR(NounPhrase(i));
     }
     if (tree_.mentions.empty()) return Error(0, "no noun in the sentence");
     int root = -1;
@@ -59,14 +63,25 @@ class Builder {
     } else {
       ELS_RETURN_IF_ERROR(Clauses(root));
     }
-    // Modifiers: nouns whose deprel is nmod, under the noun they modify.
+    // Modifiers: nouns whose deprel is nmod or acl:relcl, under the noun
+    // they modify; a conj of a modifier's noun is another modifier of the
+    // same phrase.
     for (size_t m = 0; m < tree_.mentions.size(); ++m) {
       const int noun = tree_.mentions[m].noun;
-      if (rows_[noun].deprel != "nmod") continue;
-      const int head = mention_of_.count(rows_[noun].head) ? mention_of_[rows_[noun].head] : -1;
-      if (head < 0) return Error(noun, "nmod must depend on a noun");
-      ELS_ASSIGN_OR_RETURN(r, Relate(head, static_cast<int>(m), RelationRole::kModifier));
-      (void)r;
+      const std::string& d = rows_[noun].deprel;
+      const int head = rows_[noun].head >= 0 && mention_of_.count(rows_[noun].head) ? mention_of_[rows_[noun].head] : -1;
+      if (d == "nmod" || d == "acl:relcl") {
+        if (head < 0) return Error(noun, d + " must depend on a noun");
+        ELS_ASSIGN_OR_RETURN(r, Relate(head, static_cast<int>(m), RelationRole::kModifier));
+        (void)r;
+      } else if (d == "conj" && head >= 0) {
+        int before = -1;
+        for (size_t r = 0; r < tree_.relations.size(); ++r)
+          if (tree_.relations[r].object == head && tree_.relations[r].role == RelationRole::kModifier) before = static_cast<int>(r);
+        if (before < 0) continue;  // a predicate or a clause: Clauses() took it
+        ELS_ASSIGN_OR_RETURN(r, Relate(tree_.relations[before].subject, static_cast<int>(m), RelationRole::kModifier));
+        tree_.relations[r].conjunct = true;
+      }
     }
     // Each phrase's modifiers in word order.
     for (size_t r = 0; r < tree_.relations.size(); ++r)
@@ -75,11 +90,15 @@ class Builder {
     if (tree_.kind != UtteranceKind::kInstruction) {
       bool copula = false;
       for (const Clause& c : tree_.clauses) copula = copula || c.copula >= 0;
-      tree_.kind = copula || !tree_.mentions[tree_.clauses[0].subject].definite ? UtteranceKind::kDescription
-                                                                                : UtteranceKind::kReferringExpression;
+      const bool indefinite = !tree_.mentions[tree_.clauses[0].subject].definite && tree_.clauses[0].lead.empty();
+      tree_.kind = copula || indefinite ? UtteranceKind::kDescription : UtteranceKind::kReferringExpression;
+      for (const Clause& c : tree_.clauses)
+        if (!c.lead.empty() && rows_[c.lead[0]].form == "there") tree_.kind = UtteranceKind::kDescription;
       if (tree_.kind == UtteranceKind::kReferringExpression) {
-        if (tree_.clauses.size() > 1) return Error(root, "a referring expression names one object");
-        tree_.target = tree_.clauses[0].subject;
+        for (size_t c = 0; c + 1 < tree_.clauses.size(); ++c)
+          if (tree_.clauses[c].lead.empty())
+            return Error(root, "a referring expression names one object (a topic before it has \"find\" or \"look at\")");
+        tree_.target = tree_.clauses.back().subject;
       }
     }
     ELS_RETURN_IF_ERROR(Connected());
@@ -95,25 +114,34 @@ class Builder {
   }
 
   Status NounPhrase(int noun) {
-    Mention m;
-    m.noun = noun;
+    std::vector<int> words = {noun};
     for (int c : children_[noun]) {
-      if (rows_[c].deprel != "det" && rows_[c].deprel != "amod") continue;
-      m.words.push_back(c);
-      const Lexeme lexeme = *LookUp(rows_[c].form);
-      switch (lexeme.word_class) {
-        case WordClass::kDeterminer: m.definite = lexeme.meaning == "the"; break;
-        case WordClass::kColor: m.attributes.color = lexeme.meaning; break;
-        case WordClass::kSize: m.attributes.size = lexeme.meaning; break;
-        case WordClass::kMaterial: m.attributes.material = lexeme.meaning; break;
-        default: return Error(c, Quote(rows_[c].form) + " cannot be a " + rows_[c].deprel);
+      const std::string& d = rows_[c].deprel;
+      if (d == "det" || d == "amod" || d == "nummod") {
+        words.push_back(c);
+        for (int f : children_[c])
+          if (rows_[f].deprel == "fixed") words.push_back(f);
+      } else if (d == "nmod" && !OrdinalSide(rows_[c].form).empty()) {
+        words.push_back(c);
+        for (int f : children_[c])
+          if (rows_[f].deprel == "case" || rows_[f].deprel == "det") words.push_back(f);
       }
     }
-    if (m.words.empty() || LookUp(rows_[m.words[0]].form)->word_class != WordClass::kDeterminer)
-      return Error(noun, "the noun " + Quote(rows_[noun].form) + " has no determiner (det) before its adjectives");
-    const std::string_view shape = LookUp(rows_[noun].form)->meaning;
-    m.attributes.shape = shape == "object" ? "" : std::string(shape);
-    m.words.push_back(noun);
+    std::sort(words.begin(), words.end());
+    std::vector<std::string> forms;
+    for (int w : words) forms.push_back(rows_[w].form);
+    Mention m;
+    const NounPhraseRead read = ReadNounPhrase(forms, 0, m);
+    if (!read.error.empty() || read.taken != forms.size()) {
+      const size_t at = std::min(read.error.empty() ? read.taken : read.error_at, forms.size() - 1);
+      return Error(words[at], "the noun phrase of " + Quote(rows_[noun].form) + ": " +
+                                  (read.error.empty() ? "unexpected " + Quote(forms[at])
+                                   : read.expected    ? "expected " + read.error
+                                                      : read.error));
+    }
+    for (int& w : m.words) w = words[w];
+    m.noun = words[m.noun];
+    if (m.noun != noun) return Error(noun, Quote(rows_[noun].form) + " heads a noun phrase but is not its noun");
     mention_of_[noun] = static_cast<int>(tree_.mentions.size());
     tree_.mentions.push_back(std::move(m));
     return Status::Ok();
@@ -123,34 +151,63 @@ class Builder {
   StatusOr<int> Relate(int subject, int object, RelationRole role) {
     const int noun = tree_.mentions[object].noun;
     int marker = -1;
-    for (int c : children_[noun])
-      if (rows_[c].deprel == "case") marker = c;
-    if (marker < 0) return Error(noun, Quote(rows_[noun].form) + " has no relation phrase (case)");
     Relation r;
+    for (int c : children_[noun]) {
+      const std::string& d = rows_[c].deprel;
+      if (d == "case") marker = c;
+      if (d == "nsubj" && rows_[noun].deprel != "root" && role == RelationRole::kModifier) r.clause_words.push_back(c);
+      if ((d == "cop" && role == RelationRole::kModifier) || d == "cc:preconj") r.clause_words.push_back(c);
+      if (d == "cc" && rows_[c].form == "or") r.alternative = true;
+    }
+    std::sort(r.clause_words.begin(), r.clause_words.end());
     r.subject = subject;
     r.object = object;
     r.role = role;
+    const std::string& d = rows_[noun].deprel;
+    if (marker < 0) {
+      if (role != RelationRole::kModifier || (d != "acl:relcl" && d != "conj"))
+        return Error(noun, Quote(rows_[noun].form) + " has no relation phrase (case)");
+      r.name = "is";
+      tree_.relations.push_back(std::move(r));
+      return static_cast<int>(tree_.relations.size()) - 1;
+    }
     r.words.push_back(marker);
     for (int c : children_[marker])
       if (rows_[c].deprel == "fixed") r.words.push_back(c);
+    std::sort(r.words.begin() + 1, r.words.end());
     std::vector<std::string> forms;
     for (int w : r.words) {
       for (const std::string& part : Split(rows_[w].form, '-')) forms.push_back(part);
     }
-    std::optional<std::pair<std::string_view, size_t>> match = MatchRelation(forms);
     std::string joined = rows_[marker].form;
     for (size_t k = 1; k < r.words.size(); ++k) joined += "-" + rows_[r.words[k]].form;
     bool canonical = false;
-    for (const std::string& name : RelationNames()) canonical = canonical || name == joined;
+    for (const std::string& name : TreeRelationNames()) canonical = canonical || name == joined;
     if (canonical) {
       r.name = joined;
-    } else if (match && match->second == forms.size()) {
-      r.name = match->first;
+    } else if (auto name = PhraseName(forms)) {
+      r.name = *name;
     } else {
       return Error(marker, "not a relation: " + Quote(joined));
     }
+    if (role != RelationRole::kModifier && !LearnedRelation(r.name))
+      return Error(marker, Quote(joined) + " is not a place: only a modifier can say it");
     tree_.relations.push_back(std::move(r));
     return static_cast<int>(tree_.relations.size()) - 1;
+  }
+
+  // The relation that `forms` say in full: one phrase, or two directions
+  // joined by "and" ("behind and to the left of").
+  static std::optional<std::string> PhraseName(const std::vector<std::string>& forms) {
+    std::optional<std::pair<std::string_view, size_t>> match = MatchRelation(forms);
+    if (match && match->second == forms.size()) return std::string(match->first);
+    if (!match || match->second >= forms.size() || forms[match->second] != "and") return std::nullopt;
+    const std::span<const std::string> rest = std::span<const std::string>(forms).subspan(match->second + 1);
+    std::optional<std::pair<std::string_view, size_t>> second = MatchRelation(rest);
+    if (!second || second->second != rest.size()) return std::nullopt;
+    const std::string_view diagonal = Diagonal(match->first, second->first);
+    if (diagonal.empty()) return std::nullopt;
+    return std::string(diagonal);
   }
 
   int Child(int word, const char* deprel) const {
@@ -169,6 +226,8 @@ class Builder {
     for (int head : heads) {
       if (!mention_of_.count(head)) return Error(head, "a clause is headed by a noun");
       Clause clause;
+      for (int c : children_[head])
+        if (rows_[c].deprel == "mark") clause.lead.push_back(c);
       const int subject = Child(head, "nsubj");
       if (subject < 0) {
         clause.subject = mention_of_[head];
@@ -244,6 +303,7 @@ class Builder {
       tree_.mentions[i].object = id;
       ObjectEntry& o = tree_.objects[id];
       o.mentions.push_back(static_cast<int>(i));
+      tree_.mentions[i].outside = tree_.mentions[i].pronoun && o.mentions.size() == 1;
       if (auto conflict = o.attributes.Absorb(tree_.mentions[i].attributes))
         return Error(tree_.mentions[i].noun, "object " + std::to_string(id + 1) + " is " + conflict->first +
                                                  " in one mention and " + conflict->second + " in another");

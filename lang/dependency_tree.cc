@@ -1,5 +1,9 @@
 #include "lang/dependency_tree.h"
 
+#include <algorithm>
+
+#include "lang/lexicon.h"
+
 namespace els {
 
 std::string_view Name(UtteranceKind kind) {
@@ -46,17 +50,53 @@ void AssignDependencies(DependencyTree& t) {
   for (Word& w : t.words) w.head = kUnset;
   auto noun = [&](int mention) { return t.mentions[mention].noun; };
   for (const Mention& m : t.mentions) {
+    const int side = m.from.empty() ? -1 : m.words.back();
+    int ordinal = -1;
+    bool tail = false;  // within "one of the" after the ordinal
     for (int w : m.words) {
       if (w == m.noun) continue;
-      const bool det = w == m.words[0];
-      Set(t, w, m.noun, det ? "det" : "amod", det ? "DET" : "ADJ");
+      const std::optional<Lexeme> l = LookUp(t.words[w].form);
+      const WordClass c = l ? l->word_class : WordClass::kDeterminer;
+      const std::string& form = t.words[w].form;
+      if (w > m.noun) {
+        if (w == side) Set(t, w, m.noun, "nmod", "NOUN");
+        else Set(t, w, side, form == "from" ? "case" : "det", form == "from" ? "ADP" : "DET");
+      } else if (c == WordClass::kOrdinal) {
+        Set(t, w, m.noun, "amod", "ADJ");
+        ordinal = w, tail = true;
+      } else if (tail && (form == "one" || form == "of" || form == "the")) {
+        Set(t, w, ordinal, "fixed", form == "one" ? "NUM" : form == "of" ? "ADP" : "DET");
+      } else {
+        tail = false;
+        if (c == WordClass::kNumber) Set(t, w, m.noun, "nummod", "NUM");
+        else if (c == WordClass::kDeterminer || c == WordClass::kRelative) Set(t, w, m.noun, "det", "DET");
+        else Set(t, w, m.noun, "amod", "ADJ");
+      }
     }
-    t.words[m.noun].upos = "NOUN";
+    t.words[m.noun].upos = m.pronoun ? "PRON" : "NOUN";
   }
-  for (const Relation& r : t.relations) {
-    Set(t, r.words[0], noun(r.object), "case", "ADP");
-    for (size_t k = 1; k < r.words.size(); ++k) Set(t, r.words[k], r.words[0], "fixed", "ADP");
-    if (r.role == RelationRole::kModifier) Set(t, noun(r.object), noun(r.subject), "nmod", "NOUN");
+  for (size_t ri = 0; ri < t.relations.size(); ++ri) {
+    const Relation& r = t.relations[ri];
+    if (!r.words.empty()) {
+      Set(t, r.words[0], noun(r.object), "case", "ADP");
+      for (size_t k = 1; k < r.words.size(); ++k) Set(t, r.words[k], r.words[0], "fixed", "ADP");
+    }
+    for (int w : r.clause_words) {
+      const WordClass c = LookUp(t.words[w].form)->word_class;
+      if (c == WordClass::kRelative) Set(t, w, noun(r.object), "nsubj", "PRON");
+      else if (c == WordClass::kCopula) Set(t, w, noun(r.object), "cop", "AUX");
+      else Set(t, w, noun(r.object), "cc:preconj", "CCONJ");
+    }
+    if (r.role != RelationRole::kModifier) continue;
+    const std::vector<int>& mods = t.mentions[r.subject].modifiers;
+    const auto at = std::find(mods.begin(), mods.end(), static_cast<int>(ri));
+    if (r.conjunct && at != mods.begin() && at != mods.end()) {
+      Set(t, noun(r.object), noun(t.relations[*(at - 1)].object), "conj", "NOUN");
+    } else {
+      const bool clause = r.name == "is" || !r.clause_words.empty();
+      Set(t, noun(r.object), noun(r.subject), clause ? "acl:relcl" : "nmod", "NOUN");
+    }
+    t.words[noun(r.object)].upos = t.mentions[r.object].pronoun ? "PRON" : "NOUN";
   }
   int root = -1;
   if (t.kind == UtteranceKind::kInstruction) {
@@ -67,24 +107,30 @@ void AssignDependencies(DependencyTree& t) {
       }
     if (root >= 0) {
       Set(t, root, -1, "root", "VERB");
-      Set(t, noun(t.target), root, "obj", "NOUN");
+      Set(t, noun(t.target), root, "obj", t.mentions[t.target].pronoun ? "PRON" : "NOUN");
       Set(t, noun(t.relations[t.goal].object), root, "obl", "NOUN");
     }
   } else {
     for (const Clause& c : t.clauses) {
       int head = noun(c.subject);
+      const char* upos = t.mentions[c.subject].pronoun ? "PRON" : "NOUN";
       if (c.copula >= 0 && !c.predicates.empty()) {
         head = noun(t.relations[c.predicates[0]].object);
-        Set(t, noun(c.subject), head, "nsubj", "NOUN");
+        Set(t, noun(c.subject), head, "nsubj", upos);
         Set(t, c.copula, head, "cop", "AUX");
         for (size_t k = 1; k < c.predicates.size(); ++k)
           Set(t, noun(t.relations[c.predicates[k]].object), head, "conj", "NOUN");
+        upos = "NOUN";
+      }
+      for (int w : c.lead) {
+        const WordClass wc = LookUp(t.words[w].form)->word_class;
+        Set(t, w, head, "mark", wc == WordClass::kCopula ? "AUX" : wc == WordClass::kThere ? "PRON" : t.words[w].form == "at" ? "ADP" : "VERB");
       }
       if (root < 0) {
         root = head;
-        Set(t, head, -1, "root", "NOUN");
+        Set(t, head, -1, "root", upos);
       } else {
-        Set(t, head, root, "conj", "NOUN");
+        Set(t, head, root, "conj", upos);
       }
     }
   }
@@ -94,12 +140,12 @@ void AssignDependencies(DependencyTree& t) {
     int head = root;
     for (size_t n = w + 1; n < t.words.size(); ++n) {
       const std::string& d = t.words[n].deprel;
-      if (t.words[n].head != kUnset && (d == "conj" || d == "nmod" || d == "obl")) {
+      if (t.words[n].head != kUnset && (d == "conj" || d == "nmod" || d == "obl" || d == "acl:relcl")) {
         head = static_cast<int>(n);
         break;
       }
     }
-    const bool cc = t.words[w].form == "and";
+    const bool cc = t.words[w].form == "and" || t.words[w].form == "or";
     Set(t, static_cast<int>(w), head, cc ? "cc" : "punct", cc ? "CCONJ" : "PUNCT");
   }
 }

@@ -39,21 +39,33 @@ struct Attributes {
 };
 
 struct Word {
-  std::string form;     // as typed, lower-cased
+  std::string form;     // as typed, lower-cased ("thing(s)" stays so)
   int column = 0;       // 1-based character column in the input, 0 if made up
   int head = -1;        // index of the head word, -1 for the root
-  std::string deprel;   // UD relation: root, det, amod, nsubj, cop, case, fixed, nmod, obj, obl, conj, cc, punct
-  std::string upos;     // UD part of speech: DET, ADJ, NOUN, AUX, VERB, ADP, CCONJ, PUNCT
+  std::string deprel;   // UD relation: root, det, amod, nummod, nsubj, cop, case, fixed, nmod, acl:relcl, obj, obl, conj, cc, cc:preconj, mark, punct
+  std::string upos;     // UD part of speech: DET, ADJ, NUM, NOUN, PRON, AUX, VERB, ADP, CCONJ, SCONJ, PUNCT
   bool operator==(const Word&) const = default;
 };
 
+/// A noun phrase. Its words are [determiner] [other] [ordinal [one of
+/// the]] [number] adjectives* noun [from [the] DIRECTION], or a pronoun
+/// ("it", "them", "that one"). It denotes a set: the candidates its
+/// attributes fit and its modifiers allow; an ordinal then picks one of
+/// them, counted from `from` ("the second cube from the left").
 struct Mention {
   int object = -1;          // index into objects
-  bool definite = false;    // "the" (true) or "a"/"an" (false)
+  bool definite = false;    // "the", "both", "any", a bare noun or a pronoun (true); "a", "an" (false)
   Attributes attributes;
-  std::vector<int> words;   // determiner, adjectives, noun
-  int noun = -1;            // the noun's word index (the phrase's head)
+  std::vector<int> words;   // the phrase's own words, in order
+  int noun = -1;            // the noun's (or pronoun's) word index: the phrase's head
   std::vector<int> modifiers;  // relations that modify this phrase, in order
+  bool plural = false;      // "cubes", "thing(s)", "both", "them"
+  int count = 0;            // "two cubes": 2; "both": 2; 0 when unsaid
+  int ordinal = 0;          // "the second ...": 2; 0 when none
+  std::string from;         // the ordinal's side: left, right, front, behind; "" unsaid
+  bool other = false;       // "any other", "the other": not what was named before
+  bool pronoun = false;     // "it", "them", "that one": `object` is its antecedent's
+  bool outside = false;     // a pronoun whose antecedent is before the utterance (the discourse's)
   bool operator==(const Mention&) const = default;
 };
 
@@ -64,7 +76,12 @@ struct Relation {
   int subject = -1;         // mention that is `name` of ...
   int object = -1;          // ... this mention
   RelationRole role = RelationRole::kModifier;
-  std::vector<int> words;   // the words of the relation phrase
+  std::vector<int> words;   // the words of the relation phrase; none for "is"
+  /// A relative clause's words before the relation phrase: "that", "are",
+  /// "both", "either" (the first relation of a clause has them).
+  std::vector<int> clause_words;
+  bool alternative = false;  // joined to the modifier before it by "or": the two are a union
+  bool conjunct = false;     // joined by "and" / "or" to the relative clause before it
   bool operator==(const Relation&) const = default;
 };
 
@@ -74,6 +91,9 @@ struct Clause {
   int subject = -1;         // mention
   int copula = -1;          // the word "is" / "are", or -1
   std::vector<int> predicates;  // relations, in order
+  /// Words before the subject: "there is", "find", "look at". In a referring
+  /// expression every clause but the last names a topic for a later "it".
+  std::vector<int> lead;
   bool operator==(const Clause&) const = default;
 };
 
@@ -89,7 +109,7 @@ struct DependencyTree {
   std::vector<Mention> mentions;
   std::vector<Relation> relations;
   std::vector<ObjectEntry> objects;
-  std::vector<Clause> clauses;  // description: its clauses; refexp: one, copula-free
+  std::vector<Clause> clauses;  // description: its clauses; refexp: topics, then the referent's, copula-free
   std::string verb;             // instruction: put, place, move or set
   int target = -1;              // instruction: the mention to move; refexp: the referent
   int goal = -1;                // instruction: the goal relation

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "lang/lexicon.h"
+#include "lang/noun_phrase.h"
 #include "lang/base/quote.h"
 #include "lang/base/suggest.h"
 
@@ -74,21 +75,23 @@ class Parser {
       const auto c = static_cast<unsigned char>(text_[i]);
       if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
         ++i;
-      } else if (c == ',' || c == '.') {
+      } else if (c == ',' || c == '.' || c == ';') {
         Add(std::string(1, static_cast<char>(c)), i);
         ++i;
       } else if (IsWordByte(c)) {
         size_t j = i;
         while (j < text_.size() && (IsWordByte(static_cast<unsigned char>(text_[j])) || text_[j] == '-')) ++j;
+        // CLEVR-Ref+'s "thing(s)" is one word.
+        const bool marked = text_.substr(j, 3) == "(s)" && text_[j - 1] != '-';
         // "left-behind" is "left behind".
         size_t start = i;
         for (size_t k = i; k <= j; ++k) {
           if (k == j || text_[k] == '-') {
-            if (k > start) ELS_RETURN_IF_ERROR(AddWord(start, k));
+            if (k > start) ELS_RETURN_IF_ERROR(AddWord(start, k == j && marked ? k + 3 : k));
             start = k + 1;
           }
         }
-        i = j;
+        i = marked ? j + 3 : j;
       } else {
         return Error(columns_.At(i), "unexpected character " + Quote(text_.substr(i, 1)));
       }
@@ -121,17 +124,32 @@ class Parser {
   bool At(WordClass c, size_t ahead = 0) const {
     return pos_ + ahead < tokens_.size() && tokens_[pos_ + ahead].lexeme.word_class == c;
   }
+  bool AtWord(std::string_view form, size_t ahead = 0) const {
+    return pos_ + ahead < tokens_.size() && tokens_[pos_ + ahead].form == form;
+  }
+  std::span<const std::string> Rest(size_t at) const {
+    return at >= forms_.size() ? std::span<const std::string>() : std::span<const std::string>(forms_).subspan(at);
+  }
   std::optional<std::pair<std::string_view, size_t>> RelationAt(size_t at) const {
     if (at >= tokens_.size()) return std::nullopt;
-    return MatchRelation(std::span<const std::string>(forms_).subspan(at, std::min<size_t>(5, forms_.size() - at)));
+    return MatchRelation(Rest(at).first(std::min<size_t>(8, forms_.size() - at)));
   }
-  // How many words join a next relation to the previous one: "and", ",",
-  // ", and" before a relation phrase; 0 when no relation follows that way.
-  size_t Joiner() const {
+  // A relative clause starts here: "that is", "which are", "that have".
+  bool AtRelativeClause() const { return At(WordClass::kRelative) && At(WordClass::kCopula, 1); }
+  // "and", "or", ",", ", and", ", or" before a next modifier; its length and
+  // whether it was "or", or 0 when no modifier follows that way.
+  std::pair<size_t, bool> Joiner(bool identity) const {
     size_t n = 0;
     if (At(WordClass::kComma)) ++n;
-    if (At(WordClass::kAnd, n)) ++n;
-    return n > 0 && RelationAt(pos_ + n) ? n : 0;
+    bool alternative = false;
+    if (At(WordClass::kAnd, n) || At(WordClass::kOr, n)) alternative = At(WordClass::kOr, n), ++n;
+    if (n == 0) return {0, false};
+    size_t next = pos_ + n;
+    if (next < tokens_.size() && (forms_[next] == "both" || forms_[next] == "either") && RelationAt(next + 1)) ++next;
+    if (RelationAt(next)) return {n, alternative};
+    // "A or B" after "that are A": another identity.
+    if (identity && n > 0 && StartsNounPhrase(Rest(next)) && !At(WordClass::kComma)) return {n, alternative};
+    return {0, false};
   }
 
   int Column() const { return AtEnd() ? ColumnOf(text_, text_.size()) : tokens_[pos_].column; }
@@ -150,46 +168,56 @@ class Parser {
   }
 
   // --- grammar ------------------------------------------------------------
-  // NP := determiner (colour | size | material)* noun
+  // NP: lang/noun_phrase.h.
   StatusOr<int> NounPhrase() {
     if (static_cast<int>(tree_.mentions.size()) >= kMaxMentions)
       return Error(Column(), "too many noun phrases: at most " + std::to_string(kMaxMentions));
-    if (!At(WordClass::kDeterminer)) return Expected("a noun phrase such as \"a red cube\"");
+    if (!StartsNounPhrase(Rest(pos_))) return Expected("a noun phrase such as \"a red cube\"");
     Mention m;
-    m.definite = tokens_[pos_].lexeme.meaning == "the";
-    m.words.push_back(static_cast<int>(pos_++));
-    while (At(WordClass::kColor) || At(WordClass::kSize) || At(WordClass::kMaterial)) {
-      const Token& t = tokens_[pos_];
-      std::string& slot = t.lexeme.word_class == WordClass::kColor  ? m.attributes.color
-                          : t.lexeme.word_class == WordClass::kSize ? m.attributes.size
-                                                                    : m.attributes.material;
-      if (!slot.empty() && slot != t.lexeme.meaning)
-        return Error(t.column, "a second " + std::string(t.lexeme.word_class == WordClass::kColor  ? "colour"
-                                                          : t.lexeme.word_class == WordClass::kSize ? "size"
-                                                                                                    : "material") +
-                                   " " + Quote(t.form) + " in one noun phrase (already " + Quote(slot) + ")");
-      slot = t.lexeme.meaning;
-      m.words.push_back(static_cast<int>(pos_++));
+    const NounPhraseRead read = ReadNounPhrase(Rest(pos_), static_cast<int>(pos_), m);
+    if (!read.error.empty()) {
+      pos_ += read.error_at;
+      if (read.expected) return Expected(read.error);
+      return Error(Column(), read.error);
     }
-    if (!At(WordClass::kNoun)) return Expected("a noun (cube, sphere, cylinder, bowl or object)");
-    const std::string_view shape = tokens_[pos_].lexeme.meaning;
-    m.attributes.shape = shape == "object" ? "" : std::string(shape);
-    m.noun = static_cast<int>(pos_);
-    m.words.push_back(static_cast<int>(pos_++));
+    pos_ += read.taken;
     tree_.mentions.push_back(std::move(m));
     return static_cast<int>(tree_.mentions.size()) - 1;
   }
 
-  // A relation phrase and its noun phrase (with that phrase's own modifiers),
-  // related to `subject`. Returns the relation's index.
-  StatusOr<int> RelatedPhrase(int subject, RelationRole role, int depth) {
-    std::optional<std::pair<std::string_view, size_t>> rel = RelationAt(pos_);
-    if (!rel) return Expected("a relation such as \"left of\", \"behind\" or \"in\"");
+  // A relation phrase, or two directions joined by "and" before one noun
+  // phrase ("behind and to the left of": a diagonal).
+  std::optional<std::pair<std::string, size_t>> RelationPhraseAt(size_t at) const {
+    const auto rel = RelationAt(at);
+    if (!rel) return std::nullopt;
+    const size_t after = at + rel->second;
+    if (after < tokens_.size() && tokens_[after].lexeme.word_class == WordClass::kAnd) {
+      if (const auto second = RelationAt(after + 1)) {
+        const std::string_view diagonal = Diagonal(rel->first, second->first);
+        if (!diagonal.empty()) return std::pair<std::string, size_t>(diagonal, rel->second + 1 + second->second);
+      }
+    }
+    return std::pair<std::string, size_t>(rel->first, rel->second);
+  }
+
+  // A relation phrase (none for identity) and its noun phrase (with that
+  // phrase's own modifiers), related to `subject`. Returns the relation's index.
+  StatusOr<int> RelatedPhrase(int subject, RelationRole role, int depth, bool identity, std::vector<int> clause_words,
+                              bool alternative, bool conjunct) {
     Relation r;
-    r.name = rel->first;
+    if (identity) {
+      r.name = "is";
+    } else {
+      const auto rel = RelationPhraseAt(pos_);
+      if (!rel) return Expected("a relation such as \"left of\", \"behind\" or \"in\"");
+      r.name = rel->first;
+      for (size_t k = 0; k < rel->second; ++k) r.words.push_back(static_cast<int>(pos_++));
+    }
     r.subject = subject;
     r.role = role;
-    for (size_t k = 0; k < rel->second; ++k) r.words.push_back(static_cast<int>(pos_++));
+    r.clause_words = std::move(clause_words);
+    r.alternative = alternative;
+    r.conjunct = conjunct;
     ELS_ASSIGN_OR_RETURN(object, NounPhrase());
     r.object = object;
     tree_.relations.push_back(std::move(r));
@@ -198,31 +226,65 @@ class Parser {
     return index;
   }
 
-  // Relation phrases that modify `mention`: the nearest noun phrase takes a
-  // relation; "and" or a comma before one goes back to the previous head.
+  // Relation phrases and relative clauses that modify `mention`, nearest
+  // attachment: "and" / "or" / "," before one goes back to the previous.
   Status Modifiers(int mention, int depth) {
     if (depth > kMaxMentions) return Error(Column(), "relations nest too deeply");
+    bool in_clause = false, identity = false;
     while (true) {
-      const size_t joiner = tree_.mentions[mention].modifiers.empty() ? 0 : Joiner();
-      if (joiner == 0 && !RelationAt(pos_)) return Status::Ok();
-      pos_ += joiner;
-      ELS_ASSIGN_OR_RETURN(r, RelatedPhrase(mention, RelationRole::kModifier, depth));
+      const std::vector<int>& mods = tree_.mentions[mention].modifiers;
+      std::vector<int> clause_words;
+      bool alternative = false, conjunct = false, is_identity = false;
+      if (const auto [joiner, alt] = mods.empty() ? std::pair<size_t, bool>{0, false} : Joiner(identity); joiner > 0) {
+        pos_ += joiner;
+        alternative = alt;
+        conjunct = in_clause;
+        if (AtWord("both") || AtWord("either")) clause_words.push_back(static_cast<int>(pos_++));
+        is_identity = !RelationAt(pos_);
+      } else if (AtRelativeClause()) {
+        const bool have = tokens_[pos_ + 1].lexeme.meaning == "have";
+        clause_words = {static_cast<int>(pos_), static_cast<int>(pos_ + 1)};
+        pos_ += 2;
+        if (AtWord("either") || (AtWord("both") && RelationAt(pos_ + 1))) clause_words.push_back(static_cast<int>(pos_++));
+        is_identity = !RelationAt(pos_);
+        if (is_identity && (have || !StartsNounPhrase(Rest(pos_))))
+          return Expected(have ? "\"the same color as\", \"the same size as\", ..."
+                               : "a relation such as \"left of\" or a noun phrase");
+        in_clause = true;
+      } else if (!RelationAt(pos_)) {
+        return Status::Ok();
+      }
+      identity = is_identity;
+      ELS_ASSIGN_OR_RETURN(r, RelatedPhrase(mention, RelationRole::kModifier, depth, is_identity,
+                                            std::move(clause_words), alternative, conjunct));
       tree_.mentions[mention].modifiers.push_back(r);
     }
   }
 
-  // Clause := NP modifiers [copula relation NP ((and | ,) relation NP)*]
+  // Clause := [find | look at | there is] NP modifiers [copula relation NP ((and | ,) relation NP)*]
   Status ClauseAt(Clause& clause) {
+    if (AtWord("find")) {
+      clause.lead.push_back(static_cast<int>(pos_++));
+    } else if (AtWord("look") && AtWord("at", 1)) {
+      clause.lead = {static_cast<int>(pos_), static_cast<int>(pos_ + 1)};
+      pos_ += 2;
+    } else if (At(WordClass::kThere) && At(WordClass::kCopula, 1)) {
+      clause.lead = {static_cast<int>(pos_), static_cast<int>(pos_ + 1)};
+      pos_ += 2;
+    }
     ELS_ASSIGN_OR_RETURN(subject, NounPhrase());
     clause.subject = subject;
     ELS_RETURN_IF_ERROR(Modifiers(subject, 0));
-    if (!At(WordClass::kCopula)) return Status::Ok();
+    if (!At(WordClass::kCopula) || !clause.lead.empty()) return Status::Ok();
     clause.copula = static_cast<int>(pos_++);
     while (true) {
-      ELS_ASSIGN_OR_RETURN(r, RelatedPhrase(subject, RelationRole::kPredicate, 0));
+      std::vector<int> clause_words;
+      if (AtWord("both") && RelationAt(pos_ + 1)) clause_words.push_back(static_cast<int>(pos_++));
+      ELS_ASSIGN_OR_RETURN(r, RelatedPhrase(subject, RelationRole::kPredicate, 0, false, std::move(clause_words),
+                                            false, false));
       clause.predicates.push_back(r);
-      const size_t joiner = Joiner();
-      if (joiner == 0) return Status::Ok();
+      const size_t joiner = Joiner(false).first;
+      if (joiner == 0 || At(WordClass::kOr, joiner - 1)) return Status::Ok();
       pos_ += joiner;
     }
   }
@@ -233,9 +295,9 @@ class Parser {
       ELS_RETURN_IF_ERROR(ClauseAt(clause));
       tree_.clauses.push_back(std::move(clause));
       if (AtEnd()) break;
-      // Between clauses: ",", "and", ", and" or "."; a full stop may end it all.
+      // Between clauses: ",", "and", ", and", ";" or "."; a full stop may end it all.
       const size_t before = pos_;
-      if (At(WordClass::kPeriod)) {
+      if (At(WordClass::kPeriod) || At(WordClass::kSemicolon)) {
         ++pos_;
       } else {
         if (At(WordClass::kComma)) ++pos_;
@@ -248,21 +310,24 @@ class Parser {
       }
       if (!separated) return Expected("\",\", \"and\" or \".\" between clauses");
     }
-    bool copula = false;
-    for (const Clause& c : tree_.clauses) copula = copula || c.copula >= 0;
-    const bool indefinite = !tree_.mentions[tree_.clauses[0].subject].definite;
-    if (copula || indefinite) {
+    bool described = false;
+    for (const Clause& c : tree_.clauses)
+      described = described || c.copula >= 0 || (!c.lead.empty() && tree_.words[c.lead[0]].form == "there");
+    const Clause& last = tree_.clauses.back();
+    const bool indefinite = !tree_.mentions[tree_.clauses[0].subject].definite && tree_.clauses[0].lead.empty();
+    if (described || indefinite) {
       tree_.kind = UtteranceKind::kDescription;
       return Status::Ok();
     }
     tree_.kind = UtteranceKind::kReferringExpression;
-    if (tree_.clauses.size() > 1) {
-      const int second = tree_.mentions[tree_.clauses[1].subject].words[0];
+    for (size_t c = 0; c + 1 < tree_.clauses.size(); ++c) {
+      if (!tree_.clauses[c].lead.empty()) continue;
+      const int second = tree_.mentions[tree_.clauses[c + 1].subject].words[0];
       return Error(tree_.words[second].column,
                    "a referring expression names one object; this starts another (a description "
-                   "introduces its objects with \"a\")");
+                   "introduces its objects with \"a\"; \"find X; the Y behind it\" names a topic first)");
     }
-    tree_.target = tree_.clauses[0].subject;
+    tree_.target = last.subject;
     return Status::Ok();
   }
 
@@ -273,18 +338,20 @@ class Parser {
     ELS_ASSIGN_OR_RETURN(target, NounPhrase());
     ELS_RETURN_IF_ERROR(Modifiers(target, 0));
     Mention& m = tree_.mentions[target];
-    if (m.modifiers.empty()) return Expected("where to " + tree_.verb + " it: a relation such as \"left of\"");
+    if (m.modifiers.empty() || !LearnedRelation(tree_.relations[m.modifiers.back()].name))
+      return Expected("where to " + tree_.verb + " it: a relation such as \"left of\"");
     tree_.target = target;
     tree_.goal = m.modifiers.back();
     m.modifiers.pop_back();
-    tree_.relations[tree_.goal].role = RelationRole::kGoal;
+    Relation& goal = tree_.relations[tree_.goal];
+    goal.role = RelationRole::kGoal;
+    goal.alternative = goal.conjunct = false;
     if (At(WordClass::kPeriod)) ++pos_;
     if (!AtEnd()) return Error(Column(), "unexpected " + Quote(tokens_[pos_].form) + " after the instruction");
     return Status::Ok();
   }
 
   Status Resolve() { return ResolveObjects(tree_, tree_.kind == UtteranceKind::kDescription, text_); }
-
   std::string_view text_;
   Columns columns_;
   std::vector<Token> tokens_;
@@ -313,10 +380,22 @@ std::string PhraseOf(const DependencyTree& t, const Mention& m) {
 
 Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view text) {
   tree.objects.clear();
+  // The clause each mention is in: clauses start at their subjects.
+  auto clause_of = [&](int mention) {
+    int c = -1;
+    for (size_t k = 0; k < tree.clauses.size(); ++k)
+      if (tree.clauses[k].subject <= mention) c = static_cast<int>(k);
+    return c;
+  };
   for (size_t i = 0; i < tree.mentions.size(); ++i) {
     Mention& m = tree.mentions[i];
     int object = -1;
-    if (refer_back && m.definite) {
+    if (m.pronoun) {
+      // A pronoun is the subject of the clause before its own.
+      const int c = clause_of(static_cast<int>(i));
+      m.outside = c <= 0;
+      if (!m.outside) object = tree.mentions[tree.clauses[c - 1].subject].object;
+    } else if (refer_back && m.definite) {
       std::vector<int> exact, loose;
       for (size_t o = 0; o < tree.objects.size(); ++o) {
         if (Fits(tree.objects[o].attributes, m.attributes, true)) exact.push_back(static_cast<int>(o));
@@ -324,16 +403,18 @@ Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view te
       }
       const std::vector<int>& found = exact.empty() ? loose : exact;
       const int column = tree.words[m.words[0]].column;
-      const std::string phrase = Quote(PhraseOf(tree, m));
-      if (found.empty())
-        return InvalidArgument(PointAt(text, column, phrase + " refers back to no earlier object; introduce it with \"a\" (" +
-                                                         Quote("a" + PhraseOf(tree, m).substr(3)) + ")"));
+      const std::string phrase = PhraseOf(tree, m);
+      // "the ball that is behind a cylinder" describes its object: a new one.
+      if (found.empty() && m.modifiers.empty()) {
+        const std::string hint = phrase.starts_with("the ") ? " (" + Quote("a " + phrase.substr(4)) + ")" : "";
+        return InvalidArgument(PointAt(text, column, Quote(phrase) + " refers back to no earlier object; introduce it with \"a\"" + hint));
+      }
       if (found.size() > 1)
-        return InvalidArgument(PointAt(text, column, phrase + " is ambiguous: it could be object " + std::to_string(found[0] + 1) +
+        return InvalidArgument(PointAt(text, column, Quote(phrase) + " is ambiguous: it could be object " + std::to_string(found[0] + 1) +
                                " (" + tree.objects[found[0]].attributes.Describe() + ") or object " +
                                std::to_string(found[1] + 1) + " (" + tree.objects[found[1]].attributes.Describe() +
                                "); say which"));
-      object = found[0];
+      if (!found.empty()) object = found[0];
     }
     if (object < 0) {
       tree.objects.emplace_back();

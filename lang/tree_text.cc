@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "lang/lexicon.h"
+#include "lang/noun_phrase.h"
 #include "lang/parser.h"
 #include "lang/base/quote.h"
 #include "lang/base/suggest.h"
@@ -10,17 +11,25 @@
 namespace els {
 namespace {
 
+void WriteNp(const DependencyTree& t, int mention, std::string& out);
+
+void WriteRelation(const DependencyTree& t, int relation, std::string& out) {
+  const Relation& r = t.relations[relation];
+  out += std::string(" (") + (r.alternative ? "or " : "") + r.name + " ";
+  WriteNp(t, r.object, out);
+  out += ")";
+}
+
 void WriteNp(const DependencyTree& t, int mention, std::string& out) {
   const Mention& m = t.mentions[mention];
   out += "(np " + std::to_string(m.object + 1);
   for (int w : m.words) out += " " + t.words[w].form;
-  for (int r : m.modifiers) {
-    out += " (" + t.relations[r].name + " ";
-    WriteNp(t, t.relations[r].object, out);
-    out += ")";
-  }
+  for (int r : m.modifiers) WriteRelation(t, r, out);
   out += ")";
 }
+
+// A clause's lead as canonical text writes it: "there", "find", "look".
+std::string LeadOf(const DependencyTree& t, const Clause& c) { return c.lead.empty() ? "" : t.words[c.lead[0]].form; }
 
 // Reads the canonical form into a tree, words in surface order.
 class Reader {
@@ -35,9 +44,14 @@ class Reader {
       while (Peek() == '(') {
         const size_t save = pos_;
         ELS_RETURN_IF_ERROR(Open());
-        ELS_ASSIGN_OR_RETURN(head, Atom("\"is\" or \"np\""));
+        ELS_ASSIGN_OR_RETURN(head, Atom("\"is\", \"there\" or \"np\""));
         Clause clause;
-        if (head == "is") {
+        if (head == "there") {
+          clause.lead = {Emit("there", column_of_last_), Emit("is", column_of_last_)};
+          ELS_ASSIGN_OR_RETURN(subject, Np());
+          clause.subject = subject;
+          ELS_RETURN_IF_ERROR(Close());
+        } else if (head == "is") {
           ELS_ASSIGN_OR_RETURN(subject, Np());
           clause.subject = subject;
           clause.copula = Emit("is", column_of_last_);
@@ -52,16 +66,37 @@ class Reader {
           ELS_ASSIGN_OR_RETURN(subject, Np());
           clause.subject = subject;
         } else {
-          return AtomError("expected \"is\" or \"np\", got " + Quote(head));
+          return AtomError("expected \"is\", \"there\" or \"np\", got " + Quote(head));
         }
         tree_.clauses.push_back(clause);
       }
       if (tree_.clauses.empty()) return Error("a description needs a clause");
     } else if (kind == "refexp") {
       tree_.kind = UtteranceKind::kReferringExpression;
-      ELS_ASSIGN_OR_RETURN(target, Np());
-      tree_.target = target;
-      tree_.clauses.push_back(Clause{target, -1, {}});
+      // Topics: (find NP) or (look NP), then the referent's NP.
+      while (true) {
+        const size_t save = pos_;
+        ELS_RETURN_IF_ERROR(Open());
+        ELS_ASSIGN_OR_RETURN(head, Atom("\"np\", \"find\" or \"look\""));
+        Clause clause;
+        if (head == "find" || head == "look") {
+          clause.lead.push_back(Emit(head, column_of_last_));
+          if (head == "look") clause.lead.push_back(Emit("at", column_of_last_));
+          ELS_ASSIGN_OR_RETURN(topic, Np());
+          clause.subject = topic;
+          ELS_RETURN_IF_ERROR(Close());
+          Emit(";", column_of_last_);
+          tree_.clauses.push_back(clause);
+          continue;
+        }
+        if (head != "np") return AtomError("expected \"np\", \"find\" or \"look\", got " + Quote(head));
+        pos_ = save;
+        ELS_ASSIGN_OR_RETURN(target, Np());
+        tree_.target = target;
+        clause.subject = target;
+        tree_.clauses.push_back(clause);
+        break;
+      }
     } else if (kind == "instruction") {
       tree_.kind = UtteranceKind::kInstruction;
       ELS_ASSIGN_OR_RETURN(verb, Atom("a verb: put, place, move or set"));
@@ -114,9 +149,9 @@ class Reader {
   StatusOr<std::string> Atom(std::string_view what) {
     SkipSpace();
     const size_t start = pos_;
-    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_])) && text_[pos_] != '(' &&
-           text_[pos_] != ')')
-      ++pos_;
+    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_])) && text_[pos_] != ')' &&
+           (text_[pos_] != '(' || (pos_ > start && text_.substr(pos_, 3) == "(s)")))
+      pos_ += text_[pos_] == '(' ? 3 : 1;
     if (pos_ == start) return Error("expected " + std::string(what));
     column_of_last_ = static_cast<int>(start) + 1;
     return std::string(text_.substr(start, pos_ - start));
@@ -144,35 +179,30 @@ class Reader {
       return AtomError("objects are numbered in order of first mention: expected at most " +
                    std::to_string(tree_.objects.size() + 1) + ", got " + std::to_string(id));
     Mention m;
+    std::vector<std::string> forms;
+    std::vector<int> columns;
     while (Peek() != '(' && Peek() != ')' && Peek() != '\0') {
       ELS_ASSIGN_OR_RETURN(word, Atom("a word"));
-      std::optional<Lexeme> lexeme = LookUp(word);
-      if (!lexeme) return AtomError("unknown word " + Quote(word) + DidYouMean(word, KnownWords()));
-      const WordClass c = lexeme->word_class;
-      const bool first = m.words.empty();
-      if (first != (c == WordClass::kDeterminer)) return AtomError("a noun phrase starts with its determiner, once");
-      if (m.noun >= 0) return AtomError("the noun ends the noun phrase, got " + Quote(word) + " after it");
-      std::string* slot = c == WordClass::kColor ? &m.attributes.color : c == WordClass::kSize ? &m.attributes.size
-                         : c == WordClass::kMaterial ? &m.attributes.material : nullptr;
-      const int w = Emit(word, column_of_last_);
-      m.words.push_back(w);
-      if (c == WordClass::kDeterminer) {
-        m.definite = lexeme->meaning == "the";
-      } else if (slot != nullptr) {
-        *slot = lexeme->meaning;
-      } else if (c == WordClass::kNoun) {
-        m.noun = w;
-        m.attributes.shape = lexeme->meaning == "object" ? "" : std::string(lexeme->meaning);
-      } else {
-        return AtomError("expected a determiner, adjective or noun, got " + Quote(word));
-      }
+      if (!LookUp(word)) return AtomError("unknown word " + Quote(word) + DidYouMean(word, KnownWords()));
+      forms.push_back(word);
+      columns.push_back(column_of_last_);
     }
-    if (m.noun < 0) return Error("expected a noun to end the noun phrase");
+    if (forms.empty()) return Error("expected the noun phrase's words");
+    const int first = static_cast<int>(tree_.words.size());
+    const NounPhraseRead read = ReadNounPhrase(forms, first, m);
+    if (!read.error.empty() || read.taken != forms.size()) {
+      const size_t at = std::min(read.error.empty() ? read.taken : read.error_at, forms.size() - 1);
+      const std::string message = read.error.empty() ? "the noun phrase ends before " + Quote(forms[at])
+                                  : read.expected ? "expected " + read.error : read.error;
+      return InvalidArgument(PointAt(text_, columns[at], message));
+    }
+    for (size_t k = 0; k < forms.size(); ++k) Emit(forms[k], columns[k]);
     m.object = id - 1;
     if (m.object == static_cast<int>(tree_.objects.size())) tree_.objects.emplace_back();
     tree_.mentions.push_back(std::move(m));
     const int mention = static_cast<int>(tree_.mentions.size()) - 1;
     tree_.objects[id - 1].mentions.push_back(mention);
+    tree_.mentions[mention].outside = tree_.mentions[mention].pronoun && tree_.objects[id - 1].mentions.size() == 1;
     while (Peek() == '(') {
       ELS_ASSIGN_OR_RETURN(r, Related(mention, RelationRole::kModifier));
       tree_.mentions[mention].modifiers.push_back(r);
@@ -184,15 +214,32 @@ class Reader {
   // (RELATION np)
   StatusOr<int> Related(int subject, RelationRole role) {
     ELS_RETURN_IF_ERROR(Open());
-    ELS_ASSIGN_OR_RETURN(name, Atom("a relation"));
-    bool known = false;
-    for (const std::string& n : RelationNames()) known = known || n == name;
-    if (!known) return AtomError("unknown relation " + Quote(name) + DidYouMean(name, RelationNames()));
+    ELS_ASSIGN_OR_RETURN(first, Atom("a relation"));
     Relation r;
+    std::string name = first;
+    if (first == "or" && role == RelationRole::kModifier) {
+      r.alternative = true;
+      Emit("or", column_of_last_);
+      ELS_ASSIGN_OR_RETURN(after, Atom("a relation"));
+      name = after;
+    }
+    bool known = false;
+    for (const std::string& n : TreeRelationNames()) known = known || n == name;
+    if (!known) return AtomError("unknown relation " + Quote(name) + DidYouMean(name, TreeRelationNames()));
+    if (role != RelationRole::kModifier && !LearnedRelation(name))
+      return AtomError(Quote(name) + " is not a place: only a modifier can say it");
     r.name = name;
     r.subject = subject;
     r.role = role;
-    r.words.push_back(Emit(name, column_of_last_));
+    if (name != "is") {
+      // The words els writes for it, so that CoNLL-U can say them.
+      std::string_view phrase = RelationPhrase(name);
+      while (!phrase.empty()) {
+        const size_t space = phrase.find(' ');
+        r.words.push_back(Emit(std::string(phrase.substr(0, space)), column_of_last_));
+        phrase = space == std::string_view::npos ? "" : phrase.substr(space + 1);
+      }
+    }
     ELS_ASSIGN_OR_RETURN(object, Np());
     r.object = object;
     ELS_RETURN_IF_ERROR(Close());
@@ -231,29 +278,33 @@ std::string TreeToText(const DependencyTree& t) {
       for (const Clause& c : t.clauses) {
         out += "\n  ";
         if (c.copula < 0) {
+          const bool there = LeadOf(t, c) == "there";
+          if (there) out += "(there ";
           WriteNp(t, c.subject, out);
+          if (there) out += ")";
           continue;
         }
         out += "(is ";
         WriteNp(t, c.subject, out);
-        for (int r : c.predicates) {
-          out += " (" + t.relations[r].name + " ";
-          WriteNp(t, t.relations[r].object, out);
-          out += ")";
-        }
+        for (int r : c.predicates) WriteRelation(t, r, out);
         out += ")";
       }
       return out + ")";
     case UtteranceKind::kReferringExpression:
       out = "(refexp ";
+      for (const Clause& c : t.clauses) {
+        if (c.subject == t.target) continue;
+        out.append("(").append(LeadOf(t, c)).append(" ");
+        WriteNp(t, c.subject, out);
+        out += ") ";
+      }
       WriteNp(t, t.target, out);
       return out + ")";
     case UtteranceKind::kInstruction:
       out = "(instruction " + t.verb + " ";
       WriteNp(t, t.target, out);
-      out += " (" + t.relations[t.goal].name + " ";
-      WriteNp(t, t.relations[t.goal].object, out);
-      return out + "))";
+      WriteRelation(t, t.goal, out);
+      return out + ")";
   }
   return out;
 }

@@ -1,0 +1,127 @@
+#include "lang/noun_phrase.h"
+
+#include "lang/base/quote.h"
+#include "lang/lexicon.h"
+
+namespace els {
+namespace {
+
+bool Is(std::span<const std::string> forms, size_t i, WordClass c) {
+  if (i >= forms.size()) return false;
+  const std::optional<Lexeme> l = LookUp(forms[i]);
+  return l && l->word_class == c;
+}
+
+bool IsWord(std::span<const std::string> forms, size_t i, std::string_view word) {
+  return i < forms.size() && forms[i] == word;
+}
+
+}  // namespace
+
+std::string_view OrdinalSide(std::string_view word) {
+  if (word == "left" || word == "right" || word == "front" || word == "behind") return word;
+  if (word == "back") return "behind";
+  return "";
+}
+
+bool StartsNounPhrase(std::span<const std::string> forms) {
+  if (forms.empty()) return false;
+  const std::optional<Lexeme> l = LookUp(forms[0]);
+  if (!l) return false;
+  switch (l->word_class) {
+    case WordClass::kDeterminer: case WordClass::kOther: case WordClass::kOrdinal: case WordClass::kNumber:
+    case WordClass::kPronoun: case WordClass::kColor: case WordClass::kSize: case WordClass::kMaterial:
+    case WordClass::kNoun:
+      return true;
+    case WordClass::kRelative:
+      return IsWord(forms, 1, "one");  // "that one"
+    default:
+      return false;
+  }
+}
+
+NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Mention& m) {
+  NounPhraseRead out;
+  size_t i = 0;
+  auto take = [&] { m.words.push_back(first + static_cast<int>(i++)); };
+  auto fail = [&](std::string message) {
+    out.error_at = i;
+    out.error = std::move(message);
+    return out;
+  };
+  // Pronouns.
+  if (Is(forms, 0, WordClass::kPronoun) || (IsWord(forms, 0, "that") && IsWord(forms, 1, "one"))) {
+    m.pronoun = m.definite = true;
+    if (forms[0] == "that") take();
+    m.plural = LookUp(forms[i])->plural;
+    m.noun = first + static_cast<int>(i);
+    take();
+    out.taken = i;
+    return out;
+  }
+  bool determined = false;
+  if (Is(forms, i, WordClass::kDeterminer)) {
+    const std::string_view d = LookUp(forms[i])->meaning;
+    determined = true;
+    m.definite = d == "the" || d == "both" || d == "any";
+    if (d == "both") m.plural = true, m.count = 2;
+    if (d == "any") m.plural = true;
+    take();
+  }
+  if (Is(forms, i, WordClass::kOther)) {
+    m.other = true;
+    take();
+  }
+  if (Is(forms, i, WordClass::kOrdinal)) {
+    m.ordinal = std::stoi(std::string(LookUp(forms[i])->meaning));
+    take();
+    if (IsWord(forms, i, "one") && IsWord(forms, i + 1, "of")) take();
+    if (IsWord(forms, i, "of")) {
+      take();
+      if (IsWord(forms, i, "the")) take();
+    }
+  }
+  if (Is(forms, i, WordClass::kNumber) && !(m.ordinal && IsWord(forms, i, "one"))) {
+    if (m.count > 0) return fail("a second number " + Quote(forms[i]) + " in one noun phrase");
+    m.count = std::stoi(std::string(LookUp(forms[i])->meaning));
+    if (m.count > 1) m.plural = true;
+    take();
+  }
+  if (!determined) m.definite = m.count == 0;
+  while (Is(forms, i, WordClass::kColor) || Is(forms, i, WordClass::kSize) || Is(forms, i, WordClass::kMaterial)) {
+    const Lexeme l = *LookUp(forms[i]);
+    const char* what = l.word_class == WordClass::kColor ? "colour" : l.word_class == WordClass::kSize ? "size" : "material";
+    std::string& slot = l.word_class == WordClass::kColor  ? m.attributes.color
+                        : l.word_class == WordClass::kSize ? m.attributes.size
+                                                           : m.attributes.material;
+    if (!slot.empty() && slot != l.meaning)
+      return fail("a second " + std::string(what) + " " + Quote(forms[i]) + " in one noun phrase (already " +
+                  Quote(slot) + ")");
+    slot = l.meaning;
+    take();
+  }
+  if (m.ordinal && IsWord(forms, i, "one")) {
+    m.noun = first + static_cast<int>(i);  // "the second one from the left": any object
+    take();
+  } else if (Is(forms, i, WordClass::kNoun)) {
+    const Lexeme l = *LookUp(forms[i]);
+    m.attributes.shape = l.meaning == "object" ? "" : std::string(l.meaning);
+    m.plural = m.plural || l.plural;
+    m.noun = first + static_cast<int>(i);
+    take();
+  } else {
+    out.expected = true;
+    return fail("a noun (cube, sphere, cylinder, bowl, object or thing)");
+  }
+  if (IsWord(forms, i, "from")) {
+    const size_t side = IsWord(forms, i + 1, "the") ? i + 2 : i + 1;
+    if (side < forms.size() && !OrdinalSide(forms[side]).empty()) {
+      m.from = OrdinalSide(forms[side]);
+      while (i <= side) take();
+    }
+  }
+  out.taken = i;
+  return out;
+}
+
+}  // namespace els
