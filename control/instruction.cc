@@ -41,10 +41,8 @@ StatusOr<Grounded> Perceive(ArmWorld& world, Renderer& renderer, const Dependenc
   const Eigen::Isometry3d X_WT = world.ToolPose();
   ELS_ASSIGN_OR_RETURN(sight, SeeTable(map, InScene(world, X_WT.translation()), ToolYaw(X_WT),
                                        kGripOpening / world.setup().scale_m));
-  // Ground the two phrases jointly, without the goal (it does not hold yet).
+  // Ground the two phrases, without the goal (it does not hold yet).
   DependencyTree refexp = tree;
-  refexp.kind = UtteranceKind::kReferringExpression;
-  refexp.relations.erase(refexp.relations.begin() + tree.goal);
   std::vector<Box> candidates{sight.held};
   for (const Proposal& p : sight.proposals) candidates.push_back(p.box);
   GroundingOptions grounding_options;

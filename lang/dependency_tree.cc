@@ -35,6 +35,12 @@ std::optional<std::pair<std::string, std::string>> Attributes::Absorb(const Attr
   return conflict;
 }
 
+std::string PhraseText(const DependencyTree& t, int mention) {
+  std::string s;
+  for (int w : t.mentions[mention].words) s += (s.empty() ? "" : " ") + t.words[w].form;
+  return s;
+}
+
 namespace {
 
 void Set(DependencyTree& t, int word, int head, const char* deprel, const char* upos) {

@@ -117,6 +117,9 @@ struct DependencyTree {
   bool operator==(const DependencyTree&) const = default;
 };
 
+/// A mention's own words, space-separated ("the second one of the cube(s) from left").
+std::string PhraseText(const DependencyTree& tree, int mention);
+
 /// Fills every word's head, deprel and upos from the tree's phrases: det and
 /// amod under the noun; a relation phrase's first word is the case marker of
 /// its noun, the others "fixed" on it; a modifying phrase's noun is nmod of

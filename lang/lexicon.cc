@@ -211,7 +211,8 @@ std::optional<Lexeme> LookUp(std::string_view word) {
 std::span<const std::string> KnownWords() {
   static const std::vector<std::string> words = [] {
     std::vector<std::string> w;
-    for (const Entry& e : kEntries) w.emplace_back(e.word);
+    for (const Entry& e : kEntries)
+      if (e.word[0] < '0' || e.word[0] > '9') w.emplace_back(e.word);  // digits are no suggestion
     return w;
   }();
   return words;

@@ -370,12 +370,6 @@ bool Fits(const Attributes& object, const Attributes& mention, bool exact) {
          fits(object.material, mention.material);
 }
 
-std::string PhraseOf(const DependencyTree& t, const Mention& m) {
-  std::string s;
-  for (int w : m.words) s += (s.empty() ? "" : " ") + t.words[w].form;
-  return s;
-}
-
 }  // namespace
 
 Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view text) {
@@ -403,7 +397,7 @@ Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view te
       }
       const std::vector<int>& found = exact.empty() ? loose : exact;
       const int column = tree.words[m.words[0]].column;
-      const std::string phrase = PhraseOf(tree, m);
+      const std::string phrase = PhraseText(tree, static_cast<int>(i));
       // "the ball that is behind a cylinder" describes its object: a new one.
       if (found.empty() && m.modifiers.empty()) {
         const std::string hint = phrase.starts_with("the ") ? " (" + Quote("a " + phrase.substr(4)) + ")" : "";

@@ -192,7 +192,7 @@ class Reader {
     const NounPhraseRead read = ReadNounPhrase(forms, first, m);
     if (!read.error.empty() || read.taken != forms.size()) {
       const size_t at = std::min(read.error.empty() ? read.taken : read.error_at, forms.size() - 1);
-      const std::string message = read.error.empty() ? "the noun phrase ends before " + Quote(forms[at])
+      const std::string message = read.error.empty() ? "the noun ends the noun phrase, got " + Quote(forms[at]) + " after it"
                                   : read.expected ? "expected " + read.error : read.error;
       return InvalidArgument(PointAt(text_, columns[at], message));
     }

@@ -150,10 +150,17 @@ Status EvalClevr(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(what, session.what_model(Space::k3d, sensing));
   ELS_ASSIGN_OR_RETURN(where, session.where_model());
   const std::string& dir = args.positional()[0];
-  ELS_ASSIGN_OR_RETURN(result, EvaluateClevr(dir, sensing, *what, *where, Hooks(session)));
+  ELS_ASSIGN_OR_RETURN(expressions, args.Text("--expressions", "refexps.tsv"));
+  ELS_ASSIGN_OR_RETURN(result, EvaluateClevr(dir, expressions, sensing, *what, *where, Hooks(session)));
   for (const std::string& line : result.wrong) reply.Line(line);
-  reply.Line(Format("grounding on %s: %d of %d right (%.1f%%), from proposals%s, words as seen from each camera",
-                    dir.c_str(), result.right, result.total, result.total ? 100.0 * result.right / result.total : 0.0,
+  auto percent = [](int right, int total) { return total ? 100.0 * right / total : 0.0; };
+  for (size_t f = 0; f < result.families.size(); ++f) {
+    const auto [right, total] = result.family_counts[f];
+    reply.Line(Format("  %-12s %3d of %3d (%.1f%%)", result.families[f].c_str(), right, total, percent(right, total)));
+    reply.data()["families"][result.families[f]] = {{"right", right}, {"total", total}};
+  }
+  reply.Line(Format("grounding %s in %s: %d of %d right (%.1f%%), from proposals%s, words as seen from each camera",
+                    expressions.c_str(), dir.c_str(), result.right, result.total, percent(result.right, result.total),
                     sensing == Sensing::kRgb ? " of the colour images lifted by the ground plane" : ""));
   reply.data()["right"] = result.right;
   reply.data()["total"] = result.total;
@@ -236,8 +243,9 @@ void AddEvalCommands(std::vector<Command>& t) {
                 kViewsFlag, kScenesFlag, kRgbFlag, kSpaceFlag},
                "referential detection F1 on expressions made from each view of a dataset split; view invariance",
                EvalGround});
-  t.push_back({"eval clevr", "DIR", 1, 1, {kRgbFlag},
-               "grounding accuracy on official CLEVR renders (scenes.json, refexps.tsv, images and cameras)",
+  t.push_back({"eval clevr", "DIR", 1, 1,
+               {kRgbFlag, {"--expressions", "", "FILE", "the expressions, in DIR or a path (default refexps.tsv; CLEVR-Ref+'s: refplus.tsv)"}},
+               "grounding accuracy on official CLEVR renders (scenes.json, expressions, images and cameras), per family",
                EvalClevr});
   t.push_back({"eval robot", "", 0, 0,
                {{"--trials", "", "N", "seeded tables per relation (default 5; seeds S..S+N-1)"},

@@ -1,6 +1,8 @@
 // ground, what, compare
+#include <algorithm>
 #include <cmath>
 
+#include "lang/lexicon.h"
 #include "lang/parser.h"
 #include "repl/command.h"
 #include "vision/compare.h"
@@ -47,6 +49,21 @@ Status Compare(Session& session, const Args&, Reply& reply) {
 
 std::string Phrase(const DependencyTree& tree, int object) { return tree.objects[object].attributes.Describe(); }
 
+// The candidates nearest (on the ground, within 0.5 m) to the discourse's boxes.
+std::vector<int> DiscourseCandidates(const Session& session, const std::vector<Box>& candidates) {
+  std::vector<int> out;
+  for (const Box& b : session.discourse().boxes) {
+    int nearest = -1;
+    double best = 0.5;
+    for (size_t j = 0; j < candidates.size(); ++j) {
+      const double d = (candidates[j].center - b.center).head<2>().norm();
+      if (d <= best) best = d, nearest = static_cast<int>(j);
+    }
+    if (nearest >= 0 && std::find(out.begin(), out.end(), nearest) == out.end()) out.push_back(nearest);
+  }
+  return out;
+}
+
 Status GroundTree(Session& session, const DependencyTree& tree, Candidates from, Space space, Reply& reply) {
   const bool gt_boxes = from == Candidates::kTrueBoxes, flat = space == Space::k2d;
   if (tree.kind != UtteranceKind::kReferringExpression)
@@ -66,66 +83,115 @@ Status GroundTree(Session& session, const DependencyTree& tree, Candidates from,
   if (session.camera_frame()) {
     options.view = session.last_view()->camera;  // a non-empty map has one
   }
+  options.discourse = DiscourseCandidates(session, candidates);
+  bool outside = false;
+  for (const Mention& m : tree.mentions) outside = outside || m.outside;
+  if (outside && options.discourse.empty())
+    return InvalidArgument(session.discourse().boxes.empty()
+                               ? "\"it\" refers to nothing: nothing has been grounded yet (ground a phrase first)"
+                               : "\"it\" (" + session.discourse().phrase + ") is not among the " +
+                                     (gt_boxes ? "scene's boxes" : "map's proposals") + " any more");
   std::vector<Box> rects;
   StatusOr<Grounding> found =
       flat ? GroundInImage(tree, candidates, session.last_view()->camera, session.last_view()->rgb, *what, *where,
-                           rects)
+                           rects, options.discourse)
            : Ground(tree, candidates, map, *what, *where, options);
   ELS_RETURN_IF_ERROR(found.status());
   const Grounding& grounding = *found;
   const char* kind = gt_boxes ? "scene object" : "proposal";
   const int referent = grounding.referent;
+  const std::string said = PhraseText(tree, tree.target);
+  reply.data()["boxes"] = nlohmann::json::array();
   if (grounding.ranked.empty()) {
-    reply.Line(Format("nothing in the map fits: no %s is \"%s\" by D_A (0.4 or more) with every stated relation "
-                      "holding by D_S (0.5 or more)", kind, Phrase(tree, referent).c_str()));
+    if (!grounding.problem.empty()) {
+      reply.Line("nothing fits: " + grounding.problem);
+      reply.data()["problem"] = grounding.problem;
+    } else {
+      reply.Line(Format("nothing in the map fits: no %s is \"%s\" by D_A (%.1f or more) with every stated relation "
+                        "holding by D_S (0.5 or more)", kind, said.c_str(), grounding.plural ? 0.5 : 0.4));
+    }
     reply.data()["found"] = false;
     return Status::Ok();
   }
   const Assignment& best = grounding.ranked[0];
   auto describe = [&](const Assignment& a) {
-    for (size_t o = 0; o < tree.objects.size(); ++o)
+    for (size_t o = 0; o < tree.objects.size(); ++o) {
+      if (a.boxes[o] < 0) continue;
       reply.Line(Format("  \"%s\" -> %s %d: D_A %.3f", Phrase(tree, static_cast<int>(o)).c_str(), kind, a.boxes[o] + 1,
                         a.unary[o]));
+    }
     for (size_t r = 0; r < tree.relations.size(); ++r) {
       const Relation& rel = tree.relations[r];
-      reply.Line(Format("  %s %s %s: D_S %.3f", Phrase(tree, tree.mentions[rel.subject].object).c_str(), rel.name.c_str(),
-                        Phrase(tree, tree.mentions[rel.object].object).c_str(), a.pairwise[r]));
+      if (a.pairwise[r] <= 0) continue;
+      reply.Line(Format("  %s %s %s: %s %.3f", Phrase(tree, tree.mentions[rel.subject].object).c_str(), rel.name.c_str(),
+                        Phrase(tree, tree.mentions[rel.object].object).c_str(),
+                        SameAttribute(rel.name).empty() ? "D_S" : "D_A alike", a.pairwise[r]));
     }
   };
   if (grounding.ambiguous) {
     const Assignment& second = grounding.ranked[1];
     reply.Line(Format("\"%s\" is ambiguous: %s %d (score %.3f) or %s %d (score %.3f); which one is meant?",
-                      Phrase(tree, referent).c_str(), kind, best.boxes[referent] + 1, best.score, kind,
+                      said.c_str(), kind, best.boxes[referent] + 1, best.score, kind,
                       second.boxes[referent] + 1, second.score));
     reply.data()["ambiguous"] = true;
     reply.data()["candidates"] = {best.boxes[referent] + 1, second.boxes[referent] + 1};
     return Status::Ok();
   }
-  const Box& box = candidates[best.boxes[referent]];
-  reply.Line(Format("\"%s\" is %s %d, score %.3f%s", Phrase(tree, referent).c_str(), kind, best.boxes[referent] + 1,
-                    best.score, flat ? " (2D baseline)" : ""));
-  if (flat) {
-    const Box& rect = rects[best.boxes[referent]];
-    reply.Line(Format("  rectangle: centre %.1f %.1f, size %.1f %.1f (pixels of the last loaded view)", rect.center.x(),
-                      rect.center.y(), 2 * rect.half_extents.x(), 2 * rect.half_extents.y()));
-    reply.data()["rect"] = {{"center", {rect.center.x(), rect.center.y()}},
-                            {"size", {2 * rect.half_extents.x(), 2 * rect.half_extents.y()}}};
-  } else {
+  const std::vector<int> chosen = grounding.plural ? grounding.members : std::vector<int>{best.boxes[referent]};
+  auto box_line = [&](int j) {
+    if (flat) {
+      const Box& rect = rects[j];
+      reply.Line(Format("  rectangle: centre %.1f %.1f, size %.1f %.1f (pixels of the last loaded view)",
+                        rect.center.x(), rect.center.y(), 2 * rect.half_extents.x(), 2 * rect.half_extents.y()));
+      return;
+    }
+    const Box& box = candidates[j];
     reply.Line(Format("  box: centre %.3f %.3f %.3f, size %.3f %.3f %.3f, yaw %.1f (world frame)", box.center.x(),
                       box.center.y(), box.center.z(), 2 * box.half_extents.x(), 2 * box.half_extents.y(),
                       2 * box.half_extents.z(), box.yaw_rad * 180 / M_PI));
+  };
+  if (grounding.plural) {
+    std::string list;
+    for (int j : chosen) list += (list.empty() ? "" : ", ") + std::to_string(j + 1);
+    reply.Line(Format("\"%s\" are %zu %s%s: %s%s", said.c_str(), chosen.size(), kind, chosen.size() == 1 ? "" : "s",
+                      list.c_str(), flat ? " (2D baseline)" : ""));
+    for (size_t i = 0; i < chosen.size(); ++i) {
+      reply.Line(Format("  %s %d, score %.3f", kind, chosen[i] + 1, i < grounding.ranked.size() ? grounding.ranked[i].score : 0.0));
+      box_line(chosen[i]);
+    }
+    describe(best);
+  } else {
+    reply.Line(Format("\"%s\" is %s %d, score %.3f%s", said.c_str(), kind, best.boxes[referent] + 1, best.score,
+                      flat ? " (2D baseline)" : ""));
+    box_line(best.boxes[referent]);
+    describe(best);
+    if (grounding.ranked.size() > 1)
+      reply.Line(Format("  next best: %s %d, score %.3f", kind, grounding.ranked[1].boxes[referent] + 1,
+                        grounding.ranked[1].score));
   }
-  describe(best);
-  if (grounding.ranked.size() > 1)
-    reply.Line(Format("  next best: %s %d, score %.3f", kind, grounding.ranked[1].boxes[referent] + 1,
-                      grounding.ranked[1].score));
-  if (!flat) {
-    session.set_referent(box);
-    reply.data()["box"] = BoxJson(box);
+  Session::Discourse discourse{{}, said};
+  nlohmann::json indices = nlohmann::json::array();
+  for (int j : chosen) {
+    indices.push_back(j + 1);
+    if (flat) {
+      const Box& rect = rects[j];
+      reply.data()["boxes"].push_back({{"center", {rect.center.x(), rect.center.y()}},
+                                       {"size", {2 * rect.half_extents.x(), 2 * rect.half_extents.y()}}});
+    } else {
+      reply.data()["boxes"].push_back(BoxJson(candidates[j]));
+    }
+    discourse.boxes.push_back(candidates[j]);
   }
+  if (chosen.size() == 1) {
+    if (flat) reply.data()["rect"] = reply.data()["boxes"][0];
+    else reply.data()["box"] = reply.data()["boxes"][0];
+  }
+  if (!flat) session.set_referent(candidates[chosen[0]]);
+  session.set_discourse(std::move(discourse));
   reply.data()["found"] = true;
   reply.data()["score"] = best.score;
   reply.data()["index"] = best.boxes[referent] + 1;
+  reply.data()["indices"] = std::move(indices);
   return Status::Ok();
 }
 

@@ -146,6 +146,7 @@ void Session::clear_map() {
   map_.reset();
   last_view_.reset();
   referent_.reset();
+  discourse_ = {};
 }
 
 StatusOr<Renderer*> Session::renderer() {

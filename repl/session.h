@@ -124,6 +124,15 @@ class Session {
   /// The box the last "ground" found, drawn by "snapshot"; cleared with the map.
   const std::optional<Box>& referent() const { return referent_; }
   void set_referent(std::optional<Box> box) { referent_ = box; }
+  /// What a later "it" or "them" names (SHRDLU's discourse history): the
+  /// boxes, world frame, that the last "ground" found and the phrase that
+  /// named them. Cleared with the map.
+  struct Discourse {
+    std::vector<Box> boxes;
+    std::string phrase;
+  };
+  const Discourse& discourse() const { return discourse_; }
+  void set_discourse(Discourse discourse) { discourse_ = std::move(discourse); }
   /// The learned models, each read on first call from $ELS_MODELS (by
   /// default the models/ folder of the home): where.json and
   /// size.json for 3D, where2d.json and size2d.json for the 2D baseline.
@@ -182,6 +191,7 @@ class Session {
   std::unique_ptr<FeatureMap> map_;
   std::optional<LastView> last_view_;
   std::optional<Box> referent_;
+  Discourse discourse_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
   std::unique_ptr<WhatModel> what_models_[3];  // RGB-D, colour alone, 2D

@@ -2,7 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <map>
 #include <numbers>
+#include <span>
+
+#include "lang/base/format.h"
+#include "lang/lexicon.h"
 
 #include "vision/detection_eval.h"
 #include "vision/flat_space.h"
@@ -20,7 +26,7 @@ Box AsSeenFrom(const Box& box, const Camera& camera) {
 
 StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<Box>& candidates, const Camera& camera,
                                   const ImageRgb8& rgb, const WhatModel& what, const WhereModel& where,
-                                  std::vector<Box>& rects) {
+                                  std::vector<Box>& rects, std::vector<int> discourse) {
   if (rgb.width != camera.width || rgb.height != camera.height)
     return InvalidArgument("the image does not match the camera");
   rects.clear();
@@ -31,7 +37,9 @@ StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<
     flat.push_back(FlatFromPixels(rects.back(), camera));
     features.push_back(ImageCropFeatures(rgb, rects.back()));
   }
-  return Ground(tree, flat, features, what, where, GroundingOptions{});
+  GroundingOptions options;
+  options.discourse = std::move(discourse);
+  return Ground(tree, flat, features, what, where, options);
 }
 
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates, const FeatureMap& map,
@@ -41,69 +49,297 @@ StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& c
   return Ground(tree, candidates, features, what, where, options);
 }
 
+namespace {
+
+constexpr std::array<std::string_view, 8> kColors = {"gray", "red", "blue", "green", "brown", "purple", "cyan", "yellow"};
+constexpr std::array<std::string_view, 4> kShapes = {"cube", "sphere", "cylinder", "bowl"};
+constexpr std::array<std::string_view, 2> kSizes = {"large", "small"};
+constexpr std::array<std::string_view, 2> kMaterials = {"rubber", "metal"};
+
+std::span<const std::string_view> Values(std::string_view attribute) {
+  if (attribute == "color") return kColors;
+  if (attribute == "shape") return kShapes;
+  if (attribute == "size") return kSizes;
+  return kMaterials;
+}
+
+// The denotations of a tree's noun phrases over the candidates, bottom up.
+class Evaluator {
+ public:
+  Evaluator(const DependencyTree& tree, const std::vector<Box>& candidates, const std::vector<Eigen::VectorXf>& features,
+            const WhatModel& what, const WhereModel& where, const GroundingOptions& options)
+      : t_(tree), candidates_(candidates), features_(features), what_(what), where_(where), options_(options),
+        n_(static_cast<int>(candidates.size())), score_(tree.mentions.size()), unary_(tree.mentions.size()),
+        anchor_(tree.relations.size()), pairwise_(tree.relations.size()), state_(tree.mentions.size(), 0) {
+    seen_ = candidates;
+    if (options.view)
+      for (Box& b : seen_) b = AsSeenFrom(b, *options.view);
+  }
+
+  // Scores of mention m per candidate; 0: not a member.
+  StatusOr<const std::vector<double>*> Den(int m) {
+    if (state_[m] == 2) return &score_[m];
+    if (state_[m] == 1) return InvalidArgument("a noun phrase refers to itself");
+    state_[m] = 1;
+    const Mention& mention = t_.mentions[m];
+    std::vector<double>& score = score_[m];
+    std::vector<double>& unary = unary_[m];
+    score.assign(n_, 0.0);
+    unary.assign(n_, 0.0);
+    if (mention.pronoun) {
+      if (mention.outside) {
+        if (options_.discourse.empty())
+          return InvalidArgument("\"" + t_.words[mention.noun].form +
+                                 "\" refers to nothing: nothing has been named before it (ground a phrase first)");
+        for (int j : options_.discourse) score[j] = unary[j] = 1;
+      } else {
+        const int defining = t_.objects[mention.object].mentions[0];
+        ELS_ASSIGN_OR_RETURN(den, Den(defining));
+        score = *den;
+        unary = *den;
+      }
+    } else {
+      const bool set = mention.plural || mention.ordinal > 0 || mention.count > 0;
+      const double threshold = set ? options_.min_member : options_.min_unary;
+      for (int j = 0; j < n_; ++j) {
+        ELS_ASSIGN_OR_RETURN(p, what_.Score(mention.attributes, features_[j]));
+        unary[j] = p;
+        score[j] = p >= threshold ? p : 0;
+      }
+      if (mention.other) {
+        for (int j : options_.discourse) score[j] = 0;
+        for (int earlier = 0; earlier < m; ++earlier)
+          if (state_[earlier] == 2 && t_.mentions[earlier].object != mention.object) {
+            const int best = Best(earlier);
+            if (best >= 0) score[best] = 0;
+          }
+      }
+      // Modifiers: "or" joins a relation to the one before it; groups intersect.
+      std::vector<double> group;
+      auto close = [&] {
+        for (int j = 0; j < n_; ++j) score[j] *= group[j];
+        group.clear();
+      };
+      for (int r : mention.modifiers) {
+        const Relation& rel = t_.relations[r];
+        if (rel.role != RelationRole::kModifier) continue;
+        if (!rel.alternative && !group.empty()) close();
+        if (group.empty()) group.assign(n_, 0.0);
+        ELS_RETURN_IF_ERROR(Relate(r));
+        for (int j = 0; j < n_; ++j) group[j] = std::max(group[j], pairwise_[r][j] * Anchor(r, j));
+      }
+      if (!group.empty()) close();
+      if (mention.ordinal > 0) ELS_RETURN_IF_ERROR(PickOrdinal(m));
+    }
+    state_[m] = 2;
+    return &score_[m];
+  }
+
+  // The best member of mention m, or -1.
+  int Best(int m) const {
+    int best = -1;
+    for (int j = 0; j < n_; ++j)
+      if (score_[m][j] > 0 && (best < 0 || score_[m][j] > score_[m][best])) best = j;
+    return best;
+  }
+
+  // Relation r's best anchor for subject candidate j, and its pairwise score.
+  int AnchorOf(int r, int j) const { return anchor_[r][j]; }
+  double PairwiseOf(int r, int j) const { return pairwise_[r][j]; }
+  double UnaryOf(int m, int j) const { return unary_[m][j]; }
+  const std::vector<double>& ScoreOf(int m) const { return score_[m]; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  double Anchor(int r, int j) const {
+    const int k = anchor_[r][j];
+    return k < 0 ? 0 : score_[t_.relations[r].object][k];
+  }
+
+  // For each subject candidate, the anchor member that makes relation r hold best.
+  Status Relate(int r) {
+    const Relation& rel = t_.relations[r];
+    ELS_ASSIGN_OR_RETURN(den, Den(rel.object));
+    const std::vector<double> object = *den;  // Den may grow score_; copy
+    anchor_[r].assign(n_, -1);
+    pairwise_[r].assign(n_, 0.0);
+    const std::string_view same = SameAttribute(rel.name);
+    const std::optional<std::pair<std::string_view, bool>> learned = LearnedRelation(rel.name);
+    if (!same.empty()) ELS_RETURN_IF_ERROR(ReadAttribute(same));
+    for (int j = 0; j < n_; ++j) {
+      double best = 0;
+      for (int k = 0; k < n_; ++k) {
+        if (object[k] <= 0 || (k == j) != (rel.name == "is")) continue;
+        double p = 1;
+        if (!same.empty()) {
+          // Both read as the same value: the likeliest such value.
+          p = 0;
+          const std::vector<double>& a = reading_[std::string(same)][j];
+          const std::vector<double>& b = reading_[std::string(same)][k];
+          for (size_t v = 0; v < a.size(); ++v) p = std::max(p, a[v] * b[v]);
+        } else if (learned) {
+          const Box& subject = learned->second ? seen_[k] : seen_[j];
+          const Box& anchor = learned->second ? seen_[j] : seen_[k];
+          ELS_ASSIGN_OR_RETURN(d, where_.Probability(learned->first, subject, anchor));
+          p = d;
+        }
+        if (p < options_.min_pairwise) continue;
+        if (p * object[k] > best) best = p * object[k], anchor_[r][j] = k, pairwise_[r][j] = p;
+      }
+    }
+    return Status::Ok();
+  }
+
+  // D_A's probability of each value of `attribute` for every candidate (one
+  // detector per word: they need not sum to one).
+  Status ReadAttribute(std::string_view attribute) {
+    std::vector<std::vector<double>>& reading = reading_[std::string(attribute)];
+    if (!reading.empty()) return Status::Ok();
+    for (int j = 0; j < n_; ++j) {
+      std::vector<double> p;
+      for (std::string_view value : Values(attribute)) {
+        ELS_ASSIGN_OR_RETURN(w, what_.WordProbability(value, features_[j]));
+        p.push_back(w);
+      }
+      reading.push_back(std::move(p));
+    }
+    return Status::Ok();
+  }
+
+  // Keeps only the member at the ordinal's place along its side.
+  Status PickOrdinal(int m) {
+    const Mention& mention = t_.mentions[m];
+    const std::string side = mention.from.empty() ? "left" : mention.from;
+    std::vector<std::pair<double, int>> order;
+    for (int j = 0; j < n_; ++j) {
+      if (score_[m][j] <= 0) continue;
+      double across, depth;
+      if (options_.view) {
+        const Eigen::Vector3d p = options_.view->Project(candidates_[j].center);
+        across = p.x(), depth = p.z();
+      } else {
+        across = seen_[j].center.x(), depth = seen_[j].center.y();
+      }
+      const double key = side == "left" ? across : side == "right" ? -across : side == "front" ? depth : -depth;
+      order.emplace_back(key, j);
+    }
+    std::stable_sort(order.begin(), order.end());
+    std::vector<double> kept(n_, 0.0);
+    if (mention.ordinal <= static_cast<int>(order.size())) {
+      const int j = order[mention.ordinal - 1].second;
+      kept[j] = score_[m][j];
+    } else if (problem_.empty()) {
+      problem_ = Format("\"%s\": %zu fit, so there is no %s from the %s", PhraseText(t_, m).c_str(), order.size(),
+                        std::string(OrdinalWord(mention.ordinal)).c_str(), side.c_str());
+    }
+    score_[m] = std::move(kept);
+    return Status::Ok();
+  }
+
+  const DependencyTree& t_;
+  const std::vector<Box>& candidates_;
+  const std::vector<Eigen::VectorXf>& features_;
+  const WhatModel& what_;
+  const WhereModel& where_;
+  const GroundingOptions& options_;
+  const int n_;
+  std::vector<Box> seen_;
+  std::vector<std::vector<double>> score_, unary_;     // per mention, per candidate
+  std::vector<std::vector<int>> anchor_;               // per relation, per subject candidate
+  std::vector<std::vector<double>> pairwise_;          // per relation, per subject candidate
+  std::vector<int> state_;                             // per mention: 0 new, 1 in progress, 2 done
+  std::map<std::string, std::vector<std::vector<double>>> reading_;
+  std::string problem_;
+};
+
+// The reading that puts mention m in candidate j, its anchors followed down.
+void Walk(const DependencyTree& t, const Evaluator& e, int m, int j, Assignment& a) {
+  const Mention& mention = t.mentions[m];
+  if (a.boxes[mention.object] < 0) {
+    a.boxes[mention.object] = j;
+    a.unary[mention.object] = e.UnaryOf(m, j);
+  }
+  if (mention.pronoun && !mention.outside) {
+    const int defining = t.objects[mention.object].mentions[0];
+    if (defining != m && e.ScoreOf(defining)[j] > 0) Walk(t, e, defining, j, a);
+    return;
+  }
+  // In each group of "or" alternatives, the one that scored.
+  const std::vector<int>& mods = mention.modifiers;
+  for (size_t i = 0; i < mods.size();) {
+    size_t end = i + 1;
+    while (end < mods.size() && t.relations[mods[end]].alternative) ++end;
+    int chosen = -1;
+    double best = 0;
+    for (size_t g = i; g < end; ++g) {
+      const int r = mods[g], k = e.AnchorOf(r, j);
+      if (k < 0) continue;
+      const double v = e.PairwiseOf(r, j) * e.ScoreOf(t.relations[r].object)[k];
+      if (v > best) best = v, chosen = r;
+    }
+    if (chosen >= 0) {
+      a.pairwise[chosen] = e.PairwiseOf(chosen, j);
+      const int k = e.AnchorOf(chosen, j);
+      if (a.boxes[t.mentions[t.relations[chosen].object].object] < 0) Walk(t, e, t.relations[chosen].object, k, a);
+    }
+    i = end;
+  }
+}
+
+}  // namespace
+
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates,
                            const std::vector<Eigen::VectorXf>& features, const WhatModel& what, const WhereModel& where,
                            const GroundingOptions& options) {
   if (features.size() != candidates.size()) return InvalidArgument("one feature vector per candidate");
-  if (tree.kind != UtteranceKind::kReferringExpression)
-    return InvalidArgument("only a referring expression can be grounded");
-  const int k = static_cast<int>(tree.objects.size()), n = static_cast<int>(candidates.size());
+  if (tree.kind == UtteranceKind::kDescription) return InvalidArgument("only a referring expression can be grounded");
+  for (int j : options.discourse)
+    if (j < 0 || j >= static_cast<int>(candidates.size())) return InvalidArgument("a discourse candidate out of range");
+  Evaluator e(tree, candidates, features, what, where, options);
+  for (size_t m = 0; m < tree.mentions.size(); ++m) ELS_RETURN_IF_ERROR(e.Den(static_cast<int>(m)).status());
+  const Mention& target = tree.mentions[tree.target];
   Grounding result;
-  result.referent = tree.mentions[tree.target].object;
-  // Unary scores, objects x candidates.
-  std::vector<std::vector<double>> unary(static_cast<size_t>(k), std::vector<double>(static_cast<size_t>(n)));
-  for (int j = 0; j < n; ++j) {
-    for (int o = 0; o < k; ++o) {
-      ELS_ASSIGN_OR_RETURN(p, what.Score(tree.objects[o].attributes, features[j]));
-      unary[o][j] = p;
-    }
-  }
-  std::vector<Box> seen = candidates;
-  if (options.view)
-    for (Box& b : seen) b = AsSeenFrom(b, *options.view);
-  // Depth-first over injective assignments, objects in order.
-  std::vector<Assignment> all;
-  Assignment current;
-  current.boxes.assign(static_cast<size_t>(k), -1);
-  std::vector<bool> used(static_cast<size_t>(n), false);
-  std::function<Status(int)> search = [&](int o) -> Status {
-    if (o == k) {
-      Assignment a = current;
-      a.score = 1;
-      for (int i = 0; i < k; ++i) {
-        a.unary.push_back(unary[i][a.boxes[i]]);
-        a.score *= a.unary.back();
-      }
-      for (const Relation& r : tree.relations) {
-        ELS_ASSIGN_OR_RETURN(p, where.Probability(r.name, seen[a.boxes[tree.mentions[r.subject].object]],
-                                                  seen[a.boxes[tree.mentions[r.object].object]]));
-        a.pairwise.push_back(p);
-        a.score *= p;
-        if (p < options.min_pairwise) return Status::Ok();
-      }
-      all.push_back(std::move(a));
-      return Status::Ok();
-    }
-    for (int j = 0; j < n; ++j) {
-      if (used[j] || unary[o][j] < options.min_unary) continue;
-      used[j] = true;
-      current.boxes[o] = j;
-      ELS_RETURN_IF_ERROR(search(o + 1));
-      used[j] = false;
-    }
-    return Status::Ok();
-  };
-  ELS_RETURN_IF_ERROR(search(0));
-  std::stable_sort(all.begin(), all.end(), [](const Assignment& a, const Assignment& b) { return a.score > b.score; });
-  // The best assignment for each distinct referent box, best first.
-  for (const Assignment& a : all) {
-    const bool seen_referent = std::any_of(result.ranked.begin(), result.ranked.end(), [&](const Assignment& r) {
-      return r.boxes[result.referent] == a.boxes[result.referent];
-    });
-    if (!seen_referent) result.ranked.push_back(a);
+  result.referent = target.object;
+  result.plural = target.plural && target.ordinal == 0;
+  const std::vector<double>& score = e.ScoreOf(tree.target);
+  for (size_t j = 0; j < candidates.size(); ++j)
+    if (score[j] > 0) result.members.push_back(static_cast<int>(j));
+  std::stable_sort(result.members.begin(), result.members.end(), [&](int a, int b) { return score[a] > score[b]; });
+  // Phrases the referent's reading does not reach: topics, an instruction's goal.
+  std::vector<int> roots;
+  for (const Clause& c : tree.clauses) roots.push_back(c.subject);
+  if (tree.goal >= 0) roots.push_back(tree.relations[tree.goal].object);
+  const int k = static_cast<int>(tree.objects.size());
+  for (int j : result.members) {
     if (result.ranked.size() == 5) break;
+    Assignment a;
+    a.boxes.assign(k, -1);
+    a.unary.assign(k, 0.0);
+    a.pairwise.assign(tree.relations.size(), 0.0);
+    a.score = score[j];
+    Walk(tree, e, tree.target, j, a);
+    for (int root : roots) {
+      if (a.boxes[tree.mentions[root].object] >= 0) continue;
+      int best = -1;  // the root's best member, a box not yet used if there is one
+      for (int pass = 0; pass < 2 && best < 0; ++pass)
+        for (size_t c = 0; c < candidates.size(); ++c) {
+          const double s = e.ScoreOf(root)[c];
+          const bool used = std::find(a.boxes.begin(), a.boxes.end(), static_cast<int>(c)) != a.boxes.end();
+          if (s > 0 && (pass == 1 || !used) && (best < 0 || s > e.ScoreOf(root)[best])) best = static_cast<int>(c);
+        }
+      if (best >= 0) Walk(tree, e, root, best, a);
+    }
+    result.ranked.push_back(std::move(a));
   }
-  result.ambiguous = result.ranked.size() > 1 && result.ranked[1].score >= options.tie_ratio * result.ranked[0].score;
+  if (target.count > 0 && static_cast<int>(result.members.size()) != target.count) {
+    result.problem = Format("%zu fit \"%s\", not %d", result.members.size(), PhraseText(tree, tree.target).c_str(),
+                            target.count);
+    result.members.clear();
+    result.ranked.clear();
+  }
+  if (result.members.empty() && result.problem.empty()) result.problem = e.problem();
+  result.ambiguous = !result.plural && target.ordinal == 0 && result.ranked.size() > 1 &&
+                     result.ranked[1].score >= options.tie_ratio * result.ranked[0].score;
   return result;
 }
 

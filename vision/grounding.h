@@ -1,16 +1,24 @@
 // Referential grounding: which boxes a referring expression's noun phrases
 // denote (the paper's 3D referential detection).
 //
-// Every noun phrase gets a unary score per candidate box from the what
-// detector D_A; scores under `min_unary` rule the pair out. Every stated
-// relation gets a pairwise score from the where classifier D_S; one under
-// `min_pairwise` (the relation does not hold) rules the assignment out. All
-// assignments of phrases to distinct boxes are searched; the best product of
-// unary and pairwise scores wins. When the runner-up puts the referent in
-// another box with a score within `tie_ratio` of the best, the grounding is
-// ambiguous and says so instead of guessing. Spatial words are read in the
-// world's reference frame, or as seen from `view` (directions projected on
-// the ground) when one is given. Deterministic; thread-safe.
+// A noun phrase denotes a set of candidate boxes, each with a score. The
+// what detector D_A gives every candidate a unary score for the phrase's
+// attributes; under `min_unary` (`min_member` for a plural, a number or an
+// ordinal: a set's members must be more likely than not) it is not a
+// member. Each modifier then keeps the members that it relates to some
+// member of its own phrase: a spatial relation by the where classifier D_S
+// (at least `min_pairwise`), "is" by being that member, "of the same colour
+// as" by the probability that D_A reads the same colour for both. Modifiers
+// joined by "or" are a union, others an intersection; a member's score is its
+// unary score times, for each modifier, the best product of D_S and the
+// anchor's score. An ordinal then picks one member, counted along the reading
+// frame: across the view (left, right) or by depth (front, behind) from the
+// camera `view`, else along the world's x and y. A pronoun denotes what its
+// antecedent does, or `discourse` when the antecedent came before the
+// utterance. A singular referent is the best member, ambiguous when the
+// runner-up's score is within `tie_ratio` of it; a plural one is every
+// member. Spatial words are read in the world's reference frame, or as seen
+// from `view` (directions projected on the ground). Deterministic; thread-safe.
 #pragma once
 
 #include <functional>
@@ -34,15 +42,17 @@ enum class Candidates { kProposals, kTrueBoxes };
 
 struct GroundingOptions {
   double min_unary = 0.4;
+  double min_member = 0.5;
   double min_pairwise = 0.5;
   double tie_ratio = 0.9;
-  std::optional<Camera> view;  // read spatial words as seen from this camera
+  std::optional<Camera> view;   // read spatial words (and count ordinals) as seen from this camera
+  std::vector<int> discourse;   // the candidates an "it" from before the utterance names
 };
 
 struct Assignment {
-  std::vector<int> boxes;        // per tree object, a candidate index
-  std::vector<double> unary;     // per tree object
-  std::vector<double> pairwise;  // per tree relation
+  std::vector<int> boxes;        // per tree object, a candidate index; -1 when the reading does not use it
+  std::vector<double> unary;     // per tree object (0 when unused)
+  std::vector<double> pairwise;  // per tree relation (0 when unused: the goal, an "or" not taken)
   double score = 0;
 };
 
@@ -51,13 +61,19 @@ struct Grounding {
   /// The best assignment for each box the referent could be, best first
   /// (at most 5); empty if nothing fits.
   std::vector<Assignment> ranked;
-  bool ambiguous = false;           // ranked[1] puts the referent elsewhere, nearly as well
+  bool ambiguous = false;           // singular, and ranked[1] puts the referent elsewhere, nearly as well
+  bool plural = false;              // the referent phrase asks for a set: `members` is the answer
+  std::vector<int> members;         // every candidate the referent denotes, best first
+  /// Why nothing fits when the reason is not a low score: "there are 3 cube(s)
+  /// from the left, not a ninth", "2 fit \"both cubes\"".
+  std::string problem;
 };
 
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates, const FeatureMap& map,
                            const WhatModel& what, const WhereModel& where, const GroundingOptions& options);
 
-/// The same with the candidates' D_A features given: the 2D baseline grounds
+/// The same with the candidates' D_A features given (the tree may also be an
+/// instruction: its target is the referent, its goal is not grounded): the 2D baseline grounds
 /// image rectangles (their image-crop features, a 2D D_S over them).
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates,
                            const std::vector<Eigen::VectorXf>& features, const WhatModel& what, const WhereModel& where,
@@ -69,7 +85,7 @@ StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& c
 /// boxes' units (vision/flat_space.h).
 StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<Box>& candidates, const Camera& camera,
                                   const ImageRgb8& rgb, const WhatModel& what, const WhereModel& where,
-                                  std::vector<Box>& rects);
+                                  std::vector<Box>& rects, std::vector<int> discourse = {});
 
 /// The boxes turned about z so that `camera`'s view direction, projected on
 /// the ground, becomes +y (the reference viewer's): words "as seen".

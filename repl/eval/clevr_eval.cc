@@ -1,5 +1,6 @@
 #include "repl/eval/clevr_eval.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -46,12 +47,13 @@ StatusOr<Camera> LoadImage(const std::string& dir, long long image, Sensing sens
 
 }  // namespace
 
-StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const WhatModel& what,
-                                  const WhereModel& where, const EvalHooks& hooks) {
+StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& expressions, Sensing sensing,
+                                  const WhatModel& what, const WhereModel& where, const EvalHooks& hooks) {
   ELS_ASSIGN_OR_RETURN(scenes_text, ReadFile(dir + "/scenes.json"));
   const nlohmann::json scenes = nlohmann::json::parse(scenes_text, nullptr, false);
   if (scenes.is_discarded() || !scenes.contains("scenes")) return Corrupt(InFile(dir + "/scenes.json", "not a CLEVR scenes file"));
-  ELS_ASSIGN_OR_RETURN(lines, ReadFile(dir + "/refexps.tsv"));
+  const std::string file = expressions.find('/') == std::string::npos ? dir + "/" + expressions : expressions;
+  ELS_ASSIGN_OR_RETURN(lines, ReadFile(file));
   ClevrEval out;
   FeatureMap map;
   long long loaded = -1;
@@ -64,8 +66,8 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const
     const std::string line(rows[i]);
     if (line.empty()) continue;
     const std::vector<std::string> fields = Fields(line);
-    const std::string where_text = dir + "/refexps.tsv:" + std::to_string(line_number);
-    if (fields.size() != 4) return Corrupt(where_text + ": expected image TAB target TAB kind TAB expression");
+    const std::string where_text = file + ":" + std::to_string(line_number);
+    if (fields.size() != 4) return Corrupt(where_text + ": expected image TAB target TAB family TAB expression");
     const std::optional<long long> image = ParseInt(fields[0]), target = ParseInt(fields[1]);
     if (!image || !target || *image < 0 || *image >= static_cast<long long>(scenes["scenes"].size()))
       return Corrupt(where_text + ": bad image or target index");
@@ -83,9 +85,13 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const
     GroundingOptions options;
     options.view = camera;
     ELS_ASSIGN_OR_RETURN(grounding, Ground(*tree, candidates, map, what, where, options));
+    // Right when it names one box, the target's.
+    int named = -1;
+    if (grounding.plural ? grounding.members.size() == 1 : !grounding.ranked.empty() && !grounding.ambiguous)
+      named = grounding.plural ? grounding.members[0] : grounding.ranked[0].boxes[grounding.referent];
     bool ok = false;
-    if (!grounding.ranked.empty() && !grounding.ambiguous) {
-      const Box& box = candidates[grounding.ranked[0].boxes[grounding.referent]];
+    if (named >= 0) {
+      const Box& box = candidates[named];
       double nearest = 1e9;
       int index = -1;
       for (size_t i = 0; i < objects.size(); ++i) {
@@ -97,6 +103,11 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, Sensing sensing, const
     }
     ++out.total;
     out.right += ok;
+    const auto family = std::find(out.families.begin(), out.families.end(), fields[2]);
+    const size_t f = static_cast<size_t>(family - out.families.begin());
+    if (family == out.families.end()) out.families.push_back(fields[2]), out.family_counts.emplace_back(0, 0);
+    out.family_counts[f].first += ok;
+    ++out.family_counts[f].second;
     if (!ok) out.wrong.push_back(where_text + ": wrong: " + fields[3]);
   }
   return out;

@@ -148,7 +148,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "column 40: expected a noun phrase such as \"a red cube\" after \"and\"\n"
                   "  a red cube is left of a blue sphere and\n                                         ^",
                   StatusCode::kIncomplete},
-        ErrorCase{"a red", "column 6: expected a noun (cube, sphere, cylinder, bowl or object) after \"red\"\n  a red\n       ^",
+        ErrorCase{"a red", "column 6: expected a noun (cube, sphere, cylinder, bowl, object or thing) after \"red\"\n  a red\n       ^",
                   StatusCode::kIncomplete},
         ErrorCase{"", "column 1: empty utterance: expected a noun phrase such as \"a red cube\"\n  \n  ^",
                   StatusCode::kIncomplete},
@@ -169,7 +169,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"the cube! ", "column 9: unexpected character \"!\"\n  the cube! \n          ^",
                   StatusCode::kInvalidArgument},
         ErrorCase{"the cube, the ball", "column 11: a referring expression names one object; this starts another "
-                                        "(a description introduces its objects with \"a\")\n"
+                                        "(a description introduces its objects with \"a\"; \"find X; the Y behind it\" names a topic first)\n"
                                         "  the cube, the ball\n            ^",
                   StatusCode::kInvalidArgument},
         ErrorCase{"put the cube", "column 13: expected where to put it: a relation such as \"left of\" after \"cube\"\n"

@@ -21,7 +21,7 @@ TEST(TreeTextTest, ObjectIdsCarryCoReference) {
   ASSERT_TRUE(t.ok()) << t.status().message();
   ASSERT_EQ(t->objects.size(), 2u);
   EXPECT_EQ(t->objects[1].mentions, (std::vector<int>{1, 2}));
-  EXPECT_EQ(t->words.size(), 12u);  // a cube is left a ball, the ball is behind the cube
+  EXPECT_EQ(t->words.size(), 13u);  // a cube is left of a ball, the ball is behind the cube
 }
 
 TEST(TreeTextTest, ErrorsPointIntoTheText) {
@@ -39,7 +39,8 @@ TEST(TreeTextTest, ErrorsPointIntoTheText) {
   EXPECT_EQ(first_line("(description (is (np 1 a red cube) (left (np 1 the blue cube))))"),
             "column 48: object 1 is red in one mention and blue in another");
   EXPECT_EQ(first_line("(poem (np 1 a cube))"), "column 2: expected description, refexp or instruction, got \"poem\"");
-  EXPECT_EQ(first_line("(refexp (np 1 cube the))"), "column 15: a noun phrase starts with its determiner, once");
+  EXPECT_EQ(first_line("(refexp (np 1 cube the))"), "column 20: the noun ends the noun phrase, got \"the\" after it");
+  EXPECT_EQ(first_line("(refexp (np 1 the red))"), "column 19: expected a noun (cube, sphere, cylinder, bowl, object or thing)");
 }
 
 TEST(TreeTextTest, HugeObjectNumbersAreAnErrorNotAnOverflow) {  // found by the fuzzer

@@ -24,7 +24,7 @@ TEST(ClevrEvalTest, GroundsEveryLineOfThePublicRenders) {
   if (!fs::exists(kPublic)) GTEST_SKIP() << kPublic << " is not here";
   const std::string lines = ReadFile(kPublic + "/refexps.tsv").value();
   const int expected = static_cast<int>(std::count(lines.begin(), lines.end(), '\n'));
-  StatusOr<ClevrEval> result = EvaluateClevr(kPublic, Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
+  StatusOr<ClevrEval> result = EvaluateClevr(kPublic, "refexps.tsv", Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
   ASSERT_TRUE(result.ok()) << result.status().message();
   EXPECT_EQ(result->total, expected);
   EXPECT_EQ(result->right + static_cast<int>(result->wrong.size()), result->total);
@@ -37,18 +37,18 @@ TEST(ClevrEvalTest, AMalformedLineNamesItsLine) {
   fs::create_directories(dir);
   fs::copy_file(kPublic + "/scenes.json", dir / "scenes.json", fs::copy_options::overwrite_existing);
   ASSERT_TRUE(WriteFile((dir / "refexps.tsv").string(), "0\t3\trelation\n").ok());
-  StatusOr<ClevrEval> result = EvaluateClevr(dir.string(), Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
+  StatusOr<ClevrEval> result = EvaluateClevr(dir.string(), "refexps.tsv", Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.status().message(),
-            (dir / "refexps.tsv").string() + ":1: expected image TAB target TAB kind TAB expression");
+            (dir / "refexps.tsv").string() + ":1: expected image TAB target TAB family TAB expression");
   ASSERT_TRUE(WriteFile((dir / "refexps.tsv").string(), "\n99\t0\tattributes\tthe cube\n").ok());
-  result = EvaluateClevr(dir.string(), Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
+  result = EvaluateClevr(dir.string(), "refexps.tsv", Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
   EXPECT_EQ(result.status().message(), (dir / "refexps.tsv").string() + ":2: bad image or target index");
 }
 
 TEST(ClevrEvalTest, AFolderWithoutScenesIsAnError) {
   StatusOr<ClevrEval> result =
-      EvaluateClevr(TempPath("no_such_clevr").string(), Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
+      EvaluateClevr(TempPath("no_such_clevr").string(), "refexps.tsv", Sensing::kRgbd, ShippedWhat(), ShippedWhere(), EvalHooks{});
   EXPECT_EQ(result.status().code(), StatusCode::kNotFound);
 }
 
