@@ -35,6 +35,28 @@ std::optional<std::pair<std::string, std::string>> Attributes::Absorb(const Attr
   return conflict;
 }
 
+StatusOr<DependencyTree> StatedScene(const DependencyTree& tree) {
+  DependencyTree scene = tree;
+  for (size_t m = 0; m < tree.mentions.size(); ++m) {
+    const Mention& mention = tree.mentions[m];
+    const std::string phrase = "\"" + PhraseText(tree, static_cast<int>(m)) + "\"";
+    if (mention.count > 1 || (mention.plural && !mention.pronoun))
+      return InvalidArgument(phrase + ": a set is not drawn yet; name each object (\"a red cube ..., a red cube ...\")");
+    if (mention.ordinal > 0) return InvalidArgument(phrase + ": an ordinal picks from a scene; it does not state one");
+    if (mention.outside) return InvalidArgument(phrase + " refers to nothing before it in the description");
+  }
+  for (Relation& r : scene.relations) {
+    const std::optional<std::pair<std::string_view, bool>> learned = LearnedRelation(r.name);
+    if (!learned)
+      return InvalidArgument("\"" + std::string(RelationPhrase(r.name)) + "\" compares objects; a description draws only " +
+                             "where they are");
+    if (r.alternative) return InvalidArgument("\"or\": a description draws one scene, not alternatives");
+    r.name = learned->first;
+    if (learned->second) std::swap(r.subject, r.object);
+  }
+  return scene;
+}
+
 std::string PhraseText(const DependencyTree& t, int mention) {
   std::string s;
   for (int w : t.mentions[mention].words) s += (s.empty() ? "" : " ") + t.words[w].form;

@@ -17,6 +17,8 @@
 #include <string_view>
 #include <vector>
 
+#include "lang/base/status.h"
+
 namespace els {
 
 enum class UtteranceKind { kDescription, kReferringExpression, kInstruction };
@@ -116,6 +118,12 @@ struct DependencyTree {
 
   bool operator==(const DependencyTree&) const = default;
 };
+
+/// The scene a description states, in the relations the where modules
+/// learn: "X under Y" becomes "Y on X". An error for what one scene cannot
+/// be drawn from: a number, an ordinal, "the same colour as", "is", or an
+/// "it" from before the utterance.
+StatusOr<DependencyTree> StatedScene(const DependencyTree& tree);
 
 /// A mention's own words, space-separated ("the second one of the cube(s) from left").
 std::string PhraseText(const DependencyTree& tree, int mention);

@@ -370,6 +370,19 @@ bool Fits(const Attributes& object, const Attributes& mention, bool exact) {
          fits(object.material, mention.material);
 }
 
+// Whether mention m is (through relations) a modifier of mention k.
+bool Modifies(const DependencyTree& t, int m, int k) {
+  for (int depth = 0; depth <= kMaxMentions; ++depth) {
+    int subject = -1;
+    for (const Relation& r : t.relations)
+      if (r.object == m) subject = r.subject;
+    if (subject < 0) return false;
+    if (subject == k) return true;
+    m = subject;
+  }
+  return false;
+}
+
 }  // namespace
 
 Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view text) {
@@ -385,10 +398,14 @@ Status ResolveObjects(DependencyTree& tree, bool refer_back, std::string_view te
     Mention& m = tree.mentions[i];
     int object = -1;
     if (m.pronoun) {
-      // A pronoun is the subject of the clause before its own.
+      // A pronoun is the subject of the clause before its own; in the first
+      // clause, the nearest phrase before it that it does not modify.
       const int c = clause_of(static_cast<int>(i));
-      m.outside = c <= 0;
-      if (!m.outside) object = tree.mentions[tree.clauses[c - 1].subject].object;
+      int antecedent = c > 0 ? tree.clauses[c - 1].subject : -1;
+      for (int k = static_cast<int>(i) - 1; k >= 0 && antecedent < 0; --k)
+        if (!tree.mentions[k].pronoun && !Modifies(tree, static_cast<int>(i), k)) antecedent = k;
+      m.outside = antecedent < 0;
+      if (!m.outside) object = tree.mentions[antecedent].object;
     } else if (refer_back && m.definite) {
       std::vector<int> exact, loose;
       for (size_t o = 0; o < tree.objects.size(); ++o) {

@@ -47,7 +47,10 @@ Status Compare(Session& session, const Args&, Reply& reply) {
   return Status::Ok();
 }
 
-std::string Phrase(const DependencyTree& tree, int object) { return tree.objects[object].attributes.Describe(); }
+std::string Phrase(const DependencyTree& tree, int object) {
+  const Mention& first = tree.mentions[tree.objects[object].mentions[0]];
+  return first.pronoun ? tree.words[first.noun].form : tree.objects[object].attributes.Describe();
+}
 
 // The candidates nearest (on the ground, within 0.5 m) to the discourse's boxes.
 std::vector<int> DiscourseCandidates(const Session& session, const std::vector<Box>& candidates) {

@@ -42,19 +42,34 @@ nlohmann::json Json(const Attributes& a) {
   return j;
 }
 
-// The tree as text lines and JSON: canonical form, objects, relations.
-void Show(const DependencyTree& t, Reply& reply) {
+// The tree as text lines and JSON: canonical form, objects, relations; an
+// "it" from before the utterance is what the session last grounded.
+void Show(const DependencyTree& t, const Session& session, Reply& reply) {
   const std::string text = TreeToText(t);
   Lines(text, reply);
   std::string objects = std::to_string(t.objects.size()) + (t.objects.size() == 1 ? " object:" : " objects:");
   nlohmann::json jobjects = nlohmann::json::array();
   for (size_t o = 0; o < t.objects.size(); ++o) {
     const ObjectEntry& e = t.objects[o];
-    objects += (o ? ", " : " ") + std::to_string(o + 1) + " " + e.attributes.Describe();
+    const Mention& first = t.mentions[e.mentions[0]];
+    objects += (o ? ", " : " ") + std::to_string(o + 1) + " ";
+    nlohmann::json jobject = {{"id", o + 1}, {"attributes", Json(e.attributes)}};
+    if (first.outside) {
+      const std::string& before = session.discourse().phrase;
+      objects += "\"" + t.words[first.noun].form + "\" = " + (before.empty() ? "nothing yet" : "\"" + before + "\"");
+      jobject["refers_to"] = before.empty() ? nlohmann::json(nullptr) : nlohmann::json(before);
+    } else {
+      objects += first.plural && first.ordinal == 0 ? "set of " + e.attributes.Describe() : e.attributes.Describe();
+      if (first.ordinal > 0)
+        objects += Format(" (the %s from the %s)", std::string(OrdinalWord(first.ordinal)).c_str(),
+                          first.from.empty() ? "left" : first.from.c_str());
+      if (first.count > 0) objects += Format(" (%d)", first.count);
+    }
     if (e.mentions.size() > 1) objects += " (" + std::to_string(e.mentions.size()) + " mentions)";
     nlohmann::json mentions = nlohmann::json::array();
     for (int m : e.mentions) mentions.push_back(m + 1);
-    jobjects.push_back({{"id", o + 1}, {"attributes", Json(e.attributes)}, {"mentions", mentions}});
+    jobject["mentions"] = std::move(mentions);
+    jobjects.push_back(std::move(jobject));
   }
   reply.Line(objects);
   std::string relations = std::to_string(t.relations.size()) + (t.relations.size() == 1 ? " relation:" : " relations:");
@@ -63,8 +78,9 @@ void Show(const DependencyTree& t, Reply& reply) {
   for (size_t r = 0; r < t.relations.size(); ++r) {
     const Relation& rel = t.relations[r];
     const int a = t.mentions[rel.subject].object + 1, b = t.mentions[rel.object].object + 1;
-    relations += (r ? ", " : " ") + std::to_string(a) + " " + rel.name + " " + std::to_string(b);
-    jrelations.push_back({{"name", rel.name}, {"subject", a}, {"object", b}, {"role", kRoles[static_cast<int>(rel.role)]}});
+    relations += (r ? rel.alternative ? " or " : ", " : " ") + std::to_string(a) + " " + rel.name + " " + std::to_string(b);
+    jrelations.push_back({{"name", rel.name}, {"subject", a}, {"object", b}, {"role", kRoles[static_cast<int>(rel.role)]},
+                          {"alternative", rel.alternative}});
   }
   if (!t.relations.empty()) reply.Line(relations);
   nlohmann::json nodes = nlohmann::json::array();
@@ -73,8 +89,14 @@ void Show(const DependencyTree& t, Reply& reply) {
     nodes.push_back({{"id", w + 1}, {"word", word.form}, {"role", word.deprel}, {"head", word.head + 1}, {"upos", word.upos}});
   }
   nlohmann::json mentions = nlohmann::json::array();
-  for (const Mention& m : t.mentions)
-    mentions.push_back({{"object", m.object + 1}, {"definite", m.definite}, {"head", m.noun + 1}});
+  for (const Mention& m : t.mentions) {
+    nlohmann::json j = {{"object", m.object + 1}, {"definite", m.definite}, {"head", m.noun + 1}, {"plural", m.plural}};
+    if (m.count > 0) j["count"] = m.count;
+    if (m.ordinal > 0) j["ordinal"] = {{"rank", m.ordinal}, {"from", m.from.empty() ? "left" : m.from}};
+    if (m.other) j["other"] = true;
+    if (m.pronoun) j["pronoun"] = m.outside ? "before the utterance" : "in the utterance";
+    mentions.push_back(std::move(j));
+  }
   nlohmann::json& d = reply.data();
   d["kind"] = Name(t.kind);
   d["tree"] = text;
@@ -106,12 +128,12 @@ Status Parse(Session& session, const Args& args, Reply& reply) {
     // The text shows CoNLL-U only; the JSON keeps the whole tree as well.
     const std::string conllu = TreeToConllu(*tree, text);
     Reply tree_reply;
-    Show(*tree, tree_reply);
+    Show(*tree, session, tree_reply);
     Lines(conllu, reply);
     reply.data() = tree_reply.data();
     reply.data()["conllu"] = conllu;
   } else {
-    Show(*tree, reply);
+    Show(*tree, session, reply);
   }
   if (args.Has("--attachments")) {
     const std::vector<DependencyTree> readings = AlternativeReadings(*tree);

@@ -282,6 +282,23 @@ Status Session::RunLine(std::string_view line, std::string_view where) {
     ReportError("", commands.status(), where);
     return commands.status();
   }
+  // "Find the cube; the balls behind it": a part after ';' that starts with
+  // no command goes on the text before it, if that takes text.
+  for (size_t i = 1; i < commands->size();) {
+    CommandLine& before = (*commands)[i - 1];
+    const CommandLine& part = (*commands)[i];
+    StatusOr<std::pair<const Command*, size_t>> found = Find(before.words);
+    const bool text = found.ok() ? std::string_view(found->first->positional).find("TEXT") != std::string_view::npos
+                                 : IsUtteranceStart(before.words[0]);
+    if (!text || Find(part.words).ok()) {
+      ++i;
+      continue;
+    }
+    before.text += "; " + part.text;
+    before.words.back() += ";";
+    before.words.insert(before.words.end(), part.words.begin(), part.words.end());
+    commands->erase(commands->begin() + static_cast<long>(i));
+  }
   for (const CommandLine& command : *commands) {
     // A Ctrl-C during a command that does not poll stops what follows it.
     if (interrupted()) {

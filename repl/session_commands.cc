@@ -19,7 +19,7 @@ Status Help(Session& session, const Args& args, Reply& reply) {
                         static_cast<int>(c.summary.size()), c.summary.data()));
       list.push_back({{"name", c.name}, {"topic", c.topic}, {"usage", Usage(c)}, {"summary", c.summary}});
     }
-    reply.Line("Type \"help COMMAND\" for its arguments, \"help TOPIC\" for a topic's; a line may hold several commands split by ';'.");
+    reply.Line("Type \"help COMMAND\" for its arguments, \"help TOPIC\" for a topic's; a line may hold several commands split by ';' (a part that starts with no command goes on the text before it).");
     reply.Line("A line that starts with no command is an utterance (\"a red cube is left of a ball\"); see \"help parse\".");
     reply.data()["commands"] = std::move(list);
     return Status::Ok();

@@ -101,9 +101,10 @@ CanvasSpace Space3d(const WhereModel& where, const SizeModel& sizes, double min_
   return space;
 }
 
-StatusOr<Affordance> Afford(const DependencyTree& tree, const CanvasSpace& space, const AffordOptions& options) {
-  if (tree.kind != UtteranceKind::kDescription)
+StatusOr<Affordance> Afford(const DependencyTree& said, const CanvasSpace& space, const AffordOptions& options) {
+  if (said.kind != UtteranceKind::kDescription)
     return InvalidArgument("only a description can be judged affordable");
+  ELS_ASSIGN_OR_RETURN(tree, StatedScene(said));
   std::vector<int> all(tree.relations.size());
   for (size_t r = 0; r < all.size(); ++r) all[r] = static_cast<int>(r);
   ELS_ASSIGN_OR_RETURN(search, Sample(tree, all, space, options));

@@ -82,12 +82,13 @@ bool Contains(const DependencyTree& tree, int container, int k) {
   return false;
 }
 
-StatusOr<Imagination> Imagine(const DependencyTree& tree, const WhereModel& where, const SizeModel& sizes,
+StatusOr<Imagination> Imagine(const DependencyTree& said, const WhereModel& where, const SizeModel& sizes,
                               const ImagineOptions& options) {
-  if (tree.kind != UtteranceKind::kDescription)
-    return InvalidArgument("only a description can be imagined; this is " + std::string(Name(tree.kind) == "refexp"
+  if (said.kind != UtteranceKind::kDescription)
+    return InvalidArgument("only a description can be imagined; this is " + std::string(Name(said.kind) == "refexp"
                                                                                              ? "a referring expression"
                                                                                              : "an instruction"));
+  ELS_ASSIGN_OR_RETURN(tree, StatedScene(said));
   Rng rng(options.seed);
   Imagination result;
   std::vector<Object> objects(tree.objects.size());

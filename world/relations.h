@@ -6,7 +6,8 @@
 // diagonals need both of their directions. "a in b" holds when b is a bowl, a
 // is not, a's footprint fits inside b's rim and a's bottom is below b's rim.
 // "a on b" holds when a rests on b's top (bottoms and tops within 2 cm) and
-// their footprints overlap. Names are lang's canonical relation names.
+// their footprints overlap; "a under b" is "b on a". Names are lang's
+// canonical relation names.
 // Pure functions; thread-safe.
 #pragma once
 

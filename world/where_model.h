@@ -9,7 +9,7 @@
 //    (diagonal covariances, fitted by EM) over the offsets seen in training:
 //    it samples the distribution of the data, not a hand-made rule.
 // Relations without enough examples of both kinds are not learned (Knows()
-// says so). Training is seeded and deterministic. Thread-safe for reads.
+// says so). "under" is answered as the converse of "on". Training is seeded and deterministic. Thread-safe for reads.
 #pragma once
 
 #include <Eigen/Core>
