@@ -276,6 +276,16 @@ Status Session::Run(std::string_view line, std::string_view where) {
   return RunLine(line, where);
 }
 
+std::string Session::UtteranceOf(const CommandLine& line) const {
+  StatusOr<std::pair<const Command*, size_t>> found = Find(line.words);
+  if (!found.ok()) return IsUtteranceStart(line.words[0]) ? line.text : "";
+  const Command& command = *found->first;
+  if (std::string_view(command.positional).find("TEXT") == std::string_view::npos) return "";
+  const std::vector<std::string> rest(line.words.begin() + static_cast<long>(found->second), line.words.end());
+  StatusOr<Args> args = Args::Parse(command.name, rest, command.flags);
+  return args.ok() ? JoinedPositional(*args) : "";
+}
+
 Status Session::RunLine(std::string_view line, std::string_view where) {
   StatusOr<std::vector<CommandLine>> commands = SplitCommands(line);
   if (!commands.ok()) {
@@ -283,14 +293,11 @@ Status Session::RunLine(std::string_view line, std::string_view where) {
     return commands.status();
   }
   // "Find the cube; the balls behind it": a part after ';' that starts with
-  // no command goes on the text before it, if that takes text.
+  // no command goes on the text before it when the two parse as one.
   for (size_t i = 1; i < commands->size();) {
     CommandLine& before = (*commands)[i - 1];
     const CommandLine& part = (*commands)[i];
-    StatusOr<std::pair<const Command*, size_t>> found = Find(before.words);
-    const bool text = found.ok() ? std::string_view(found->first->positional).find("TEXT") != std::string_view::npos
-                                 : IsUtteranceStart(before.words[0]);
-    if (!text || Find(part.words).ok()) {
+    if (Find(part.words).ok() || !IsUtterance(UtteranceOf(before) + "; " + part.text)) {
       ++i;
       continue;
     }

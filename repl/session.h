@@ -174,6 +174,9 @@ class Session {
 
  private:
   // Run without clearing a pending Ctrl-C, for scripts.
+  // The utterance a command line carries ("ground --boxes gt the cube":
+  // "the cube"), or "" when it takes no text.
+  std::string UtteranceOf(const CommandLine& line) const;
   Status RunLine(std::string_view line, std::string_view where);
   Status RunCommand(const CommandLine& line, std::string_view where);
   void ReportError(std::string_view command, const Status& status, std::string_view where);
