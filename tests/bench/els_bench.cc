@@ -12,15 +12,18 @@
 #include "repl/session.h"
 #include "vision/feature_map.h"
 #include "vision/ground_lifting.h"
+#include "vision/grounding.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
 #include "vision/renderer.h"
+#include "vision/what_model.h"
 #include "world/generator.h"
 #include "tests/world/test_models.h"
 #include "world/affordance.h"
 #include "world/imagination.h"
 #include "world/intersection.h"
 #include "world/random.h"
+#include "world/where_model.h"
 #include "tests/temp_path.h"
 
 namespace els {
@@ -233,6 +236,38 @@ void BM_Parse30Words(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(ParseUtterance(text));
 }
 BENCHMARK(BM_Parse30Words)->Unit(benchmark::kMicrosecond);
+
+// Three hops, ordinals and relative clauses, as CLEVR-Ref+ writes them.
+constexpr char kThreeHop[] =
+    "The first one of the cube(s) from left that are behind the small thing that is left of the red sphere that is "
+    "in front of the second one of the metal object(s) from right";
+
+void BM_ParseThreeHop(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(ParseUtterance(kThreeHop));
+}
+BENCHMARK(BM_ParseThreeHop)->Unit(benchmark::kMicrosecond);
+
+// Grounding the three-hop expression over ten boxes of a fused view: their
+// D_A crops, D_S for every pair of each relation, the ordinals (shipped models).
+void BM_GroundThreeHop(benchmark::State& state) {
+  const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 10}, 3).value();
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  Frame frame;
+  const Camera camera = CameraForView({0, 40}, Eigen::Vector3d::Zero(), 12, 320, 240);
+  (void)renderer->Render(scene, camera, frame);
+  FeatureMap map;
+  (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
+  std::vector<Box> boxes;
+  for (const Object& o : scene.objects()) boxes.push_back(o.box);
+  const std::string models = std::string(ELS_SOURCE_DIR) + "/models/";
+  const WhatModel what = WhatModel::FromJson(ReadFile(models + "what.json").value(), "what.json").value();
+  const WhereModel where = WhereModel::FromJson(ReadFile(models + "where.json").value(), "where.json").value();
+  const DependencyTree tree = ParseUtterance(kThreeHop).value();
+  GroundingOptions options;
+  options.view = camera;
+  for (auto _ : state) benchmark::DoNotOptimize(Ground(tree, boxes, map, what, where, options));
+}
+BENCHMARK(BM_GroundThreeHop)->Unit(benchmark::kMillisecond);
 
 void BM_SessionParseCommand(benchmark::State& state) {
   Session session(InSourceTree());

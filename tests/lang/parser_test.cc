@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lang/conllu.h"
 #include "lang/lexicon.h"
 #include "lang/tree_text.h"
 
@@ -84,6 +85,54 @@ INSTANTIATE_TEST_SUITE_P(
              "(instruction set (np 1 the ball) (on (np 2 the cube (left (np 3 the bowl)))))"},
         Case{"put the cube behind the ball into the bowl",
              "(instruction put (np 1 the cube) (behind (np 2 the ball (in (np 3 the bowl)))))"},
+        // Relative clauses, chained to any depth, attach to the nearest phrase.
+        Case{"the red cube that is left of the ball", "(refexp (np 1 the red cube (left (np 2 the ball))))"},
+        Case{"the cube left of a ball which is left of a cylinder",
+             "(refexp (np 1 the cube (left (np 2 a ball (left (np 3 a cylinder))))))"},
+        Case{"The first one of the cylinder(s) from right that are in front of the thing that is behind the brown "
+             "cylinder that is behind the second one of the tiny object(s) from front",
+             "(refexp (np 1 the first one of the cylinder(s) from right (front (np 2 the thing (behind (np 3 the "
+             "brown cylinder (behind (np 4 the second one of the tiny object(s) from front))))))))"},
+        // Ordinals, numbers, "both", "other", pronouns.
+        Case{"the second cube from the left", "(refexp (np 1 the second cube from the left))"},
+        Case{"both cubes", "(refexp (np 1 both cubes))"},
+        Case{"two red cubes are left of a ball", "(description\n  (is (np 1 two red cubes) (left (np 2 a ball))))"},
+        Case{"the other cube", "(refexp (np 1 the other cube))"},
+        Case{"a cube is left of a ball and it is behind a cylinder",
+             "(description\n  (is (np 1 a cube) (left (np 2 a ball)))\n  (is (np 1 it) (behind (np 3 a cylinder))))"},
+        Case{"the cubes that are both left of the ball and behind it",
+             "(refexp (np 1 the cubes (left (np 2 the ball)) (behind (np 2 it))))"},
+        Case{"put it left of the bowl", "(instruction put (np 1 it) (left (np 2 the bowl)))"},
+        Case{"put the second cube from the left in the bowl",
+             "(instruction put (np 1 the second cube from the left) (in (np 2 the bowl)))"},
+        // Topics, "there is", same-as, either/or, diagonals, above and under.
+        Case{"Find the fifth one of the metal thing(s) from front; The second one of the ball(s) from right that are "
+             "on the left side of it",
+             "(refexp (find (np 1 the fifth one of the metal thing(s) from front)) (np 2 the second one of the ball(s) "
+             "from right (left (np 1 it))))"},
+        Case{"Look at small thing that is behind the ball; the cube(s) that are in front of it",
+             "(refexp (look (np 1 small thing (behind (np 2 the ball)))) (np 3 the cube(s) (front (np 1 it))))"},
+        Case{"there is a red cube left of a ball", "(description\n  (there (np 1 a red cube (left (np 2 a ball)))))"},
+        Case{"Any other cyan cylinder(s) that have the same size as the second one of the rubber object(s) from left",
+             "(refexp (np 1 any other cyan cylinder(s) (same-size (np 2 the second one of the rubber object(s) from "
+             "left))))"},
+        Case{"Any other things of the same color as the seventh one of the object(s) from left",
+             "(refexp (np 1 any other things (same-color (np 2 the seventh one of the object(s) from left))))"},
+        Case{"the spheres made of the same material as the big cylinder",
+             "(refexp (np 1 the spheres (same-material (np 2 the big cylinder))))"},
+        Case{"The green objects that are either the fourth one of the thing(s) from front or metal cylinder(s)",
+             "(refexp (np 1 the green objects (is (np 2 the fourth one of the thing(s) from front)) (or is (np 3 metal "
+             "cylinder(s)))))"},
+        Case{"The things that are either the first one of the shiny thing(s) from left that are left of the cube or "
+             "the ball",
+             "(refexp (np 1 the things (is (np 2 the first one of the shiny thing(s) from left (left (np 3 the cube)))) "
+             "(or is (np 4 the ball))))"},
+        Case{"The sphere(s) that are both in front of the cube and right of the metal cylinder(s)",
+             "(refexp (np 1 the sphere(s) (front (np 2 the cube)) (right (np 3 the metal cylinder(s)))))"},
+        Case{"a cube is behind and to the left of a ball", "(description\n  (is (np 1 a cube) (left-behind (np 2 a ball))))"},
+        Case{"a cube is on the left side of a ball", "(description\n  (is (np 1 a cube) (left (np 2 a ball))))"},
+        Case{"a cube is above a ball", "(description\n  (is (np 1 a cube) (on (np 2 a ball))))"},
+        Case{"a ball is beneath a cube", "(description\n  (is (np 1 a ball) (under (np 2 a cube))))"},
         // Eight objects in one description.
         Case{"a cube is left of a ball, a bowl is behind the ball, a cylinder is right of the bowl, a red cube is in "
              "front of the cylinder, a blue ball is left of the red cube, a green bowl is behind the blue ball, "
@@ -121,6 +170,50 @@ TEST(ParserTest, DependenciesFollowUniversalDependencies) {
   EXPECT_EQ(got, (std::vector<std::string>{"put/0/root", "the/4/det", "red/4/amod", "cube/1/obj", "to/11/case",
                                            "the/5/fixed", "left/5/fixed", "of/5/fixed", "the/11/det", "green/11/amod",
                                            "bowl/1/obl"}));
+}
+
+TEST(ParserTest, NewFormsRoundTripThroughCanonicalTextAndConllu) {
+  for (const char* text : {"The second one of the ball(s) from right that are on the left side of it",
+                           "Find the cube; the balls that are either red things or the second one of the cube(s) from left",
+                           "any other things that have the same shape as the cube",
+                           "the cubes that are both left of the ball and behind it", "put that one left of the ball",
+                           "a cube is left of the ball that is behind a cylinder and it is in front of a bowl"}) {
+    StatusOr<DependencyTree> tree = ParseUtterance(text);
+    ASSERT_TRUE(tree.ok()) << text << ": " << tree.status().message();
+    const std::string canonical = TreeToText(*tree);
+    StatusOr<DependencyTree> conllu = TreeFromConllu(TreeToConllu(*tree, text));
+    ASSERT_TRUE(conllu.ok()) << text << ": " << conllu.status().message();
+    EXPECT_EQ(TreeToText(*conllu), canonical);
+    StatusOr<DependencyTree> back = TreeFromText(canonical);
+    ASSERT_TRUE(back.ok()) << back.status().message();
+    StatusOr<DependencyTree> again = TreeFromConllu(TreeToConllu(*back, text));
+    ASSERT_TRUE(again.ok()) << again.status().message();
+    EXPECT_EQ(TreeToText(*again), canonical);
+  }
+}
+
+TEST(ParserTest, NounPhrasesCarryTheirSetFeatures) {
+  StatusOr<DependencyTree> t = ParseUtterance("Find the cube; the second one of any other red ball(s) from the back behind it");
+  ASSERT_FALSE(t.ok());  // "any" comes first
+  t = ParseUtterance("Find the cube; any other red ball(s) behind it");
+  ASSERT_TRUE(t.ok()) << t.status().message();
+  const Mention& balls = t->mentions[1];
+  EXPECT_TRUE(balls.plural && balls.other && balls.definite);
+  EXPECT_EQ(balls.attributes.Describe(), "red sphere");
+  const Mention& it = t->mentions[2];
+  EXPECT_TRUE(it.pronoun);
+  EXPECT_FALSE(it.outside);
+  EXPECT_EQ(it.object, t->mentions[0].object);
+  t = ParseUtterance("the third cube from the back");
+  ASSERT_TRUE(t.ok());
+  EXPECT_EQ(t->mentions[0].ordinal, 3);
+  EXPECT_EQ(t->mentions[0].from, "behind");
+  t = ParseUtterance("the cube behind it");
+  ASSERT_TRUE(t.ok());
+  EXPECT_TRUE(t->mentions[1].outside);
+  t = ParseUtterance("both red cubes");
+  ASSERT_TRUE(t.ok());
+  EXPECT_EQ(t->mentions[0].count, 2);
 }
 
 struct ErrorCase {
