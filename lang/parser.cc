@@ -472,8 +472,16 @@ std::vector<DependencyTree> AlternativeReadings(const DependencyTree& tree, size
   // Relations in word order; predicates and goals are fixed.
   std::vector<int> order(tree.relations.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return tree.relations[a].words[0] < tree.relations[b].words[0]; });
+  auto start = [&](int r) {  // the relation's first word ("is" has none: its noun's)
+    const Relation& rel = tree.relations[r];
+    return !rel.clause_words.empty() ? rel.clause_words[0] : !rel.words.empty() ? rel.words[0]
+                                                                                : tree.mentions[rel.object].noun;
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return start(a) < start(b); });
+  // A relative clause's relations (and "or", "is", "same as") say what they modify.
+  auto fixed = [&](const Relation& r) {
+    return !r.clause_words.empty() || r.alternative || r.conjunct || !LearnedRelation(r.name);
+  };
   std::vector<int> subject(tree.relations.size());
   auto emit = [&] {
     DependencyTree t = tree;
@@ -492,6 +500,14 @@ std::vector<DependencyTree> AlternativeReadings(const DependencyTree& tree, size
     if (readings.size() >= limit) return;
     if (k == order.size()) return emit();
     const Relation& r = tree.relations[order[k]];
+    if (r.role == RelationRole::kModifier && fixed(r)) {
+      subject[order[k]] = r.subject;
+      const auto at = std::find(open.begin(), open.end(), r.subject);
+      std::vector<int> next(open.begin(), at == open.end() ? open.begin() : at + 1);
+      if (at == open.end()) next.push_back(r.subject);
+      next.push_back(r.object);
+      return self(self, k + 1, next);
+    }
     if (r.role != RelationRole::kModifier || std::find(open.begin(), open.end(), r.subject) == open.end()) {
       // A predicate, a goal or a new chain: only its object stays open (and
       // a new chain's subject).

@@ -7,6 +7,7 @@
 #include "repl/eval/table3.h"
 #include "world/arm_world.h"
 #include "vision/grounding.h"
+#include "vision/refexps.h"
 
 namespace els {
 namespace {
@@ -119,6 +120,14 @@ Status EvalGround(Session& session, const Args& args, Reply& reply) {
     reply.Line(Format("  %-10s F1 %.3f (precision %.3f, recall %.3f) over %d expressions", name, t.F1(),
                       t.Precision(), t.Recall(), t.total));
     reply.data()[name] = {{"f1", t.F1()}, {"precision", t.Precision()}, {"recall", t.Recall()}, {"expressions", t.total}};
+  }
+  for (size_t f = 0; f < result.families.size(); ++f) {
+    const GroundingTally& t = result.families[f];
+    const std::string& name = RefexpFamilies()[f];
+    reply.Line(Format("  %-12s F1 %.3f (precision %.3f, recall %.3f) over %d expressions", name.c_str(), t.F1(),
+                      t.Precision(), t.Recall(), t.total));
+    reply.data()["families"][name] = {{"f1", t.F1()}, {"precision", t.Precision()}, {"recall", t.Recall()},
+                                      {"expressions", t.total}};
   }
   reply.Line(Format("  withheld   %d ambiguous, %d with nothing that fits", result.ambiguous, result.nothing_fits));
   reply.data()["withheld"] = {{"ambiguous", result.ambiguous}, {"nothing_fits", result.nothing_fits}};

@@ -1,6 +1,12 @@
 #include "vision/refexps.h"
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
 #include "lang/lexicon.h"
+#include "lang/parser.h"
+#include "world/random.h"
 #include "world/relations.h"
 
 namespace els {
@@ -42,7 +48,7 @@ std::vector<Refexp> MakeRefexps(const Scene& scene, const std::vector<int>& visi
   std::vector<Refexp> refexps;
   for (int t : visible) {
     const Object& target = scene.object(t);
-    if (const int subset = Unique(scene, t)) refexps.push_back({Phrase(target, subset), t, false, -1});
+    if (const int subset = Unique(scene, t)) refexps.push_back({Phrase(target, subset), t, false, -1, "attributes"});
     // A relational one: the target's shape (and colour) phrase, a visible
     // anchor that is described uniquely, a directional relation that only
     // the target, of those fitting the phrase, has to the anchor.
@@ -64,7 +70,7 @@ std::vector<Refexp> MakeRefexps(const Scene& scene, const std::vector<int>& visi
           if (holding != 1) continue;
           refexps.push_back({Phrase(target, head) + " " + std::string(RelationPhrase(relation)) + " " +
                                  Phrase(scene.object(a), anchor),
-                             t, true, a});
+                             t, true, a, "relations"});
           done = true;
           break;
         }
@@ -73,6 +79,321 @@ std::vector<Refexp> MakeRefexps(const Scene& scene, const std::vector<int>& visi
     }
   }
   return refexps;
+}
+
+
+namespace {
+
+bool FitsPhrase(const Attributes& a, const Object& o) {
+  return (a.shape.empty() || a.shape == Name(o.shape)) && (a.color.empty() || a.color == Name(o.color)) &&
+         (a.size.empty() || a.size == Name(o.size)) && (a.material.empty() || a.material == Name(o.material));
+}
+
+std::string_view AttributeOf(const Object& o, std::string_view attribute) {
+  if (attribute == "color") return Name(o.color);
+  if (attribute == "size") return Name(o.size);
+  if (attribute == "shape") return Name(o.shape);
+  return Name(o.material);
+}
+
+// A position along an ordinal's side: smaller comes first.
+double SideKey(const Object& o, std::string_view side) {
+  const Eigen::Vector3d& c = o.box.center;
+  return side == "left" ? c.x() : side == "right" ? -c.x() : side == "front" ? c.y() : -c.y();
+}
+
+// TrueReferents, and the smallest gap along its side between an ordinal's
+// pick and its neighbours (infinity without ordinals).
+class Truth {
+ public:
+  Truth(const DependencyTree& t, const Scene& scene, const std::vector<int>& domain)
+      : t_(t), scene_(scene), domain_(domain), den_(t.mentions.size()), done_(t.mentions.size(), false) {}
+
+  const std::vector<int>& Den(int m) {
+    if (done_[m]) return den_[m];
+    done_[m] = true;  // a cycle denotes nothing
+    const Mention& mention = t_.mentions[m];
+    std::vector<int> set;
+    if (mention.pronoun) {
+      if (!mention.outside) set = Den(t_.objects[mention.object].mentions[0]);
+      return den_[m] = set;
+    }
+    for (int j : domain_)
+      if (FitsPhrase(mention.attributes, scene_.object(j))) set.push_back(j);
+    std::vector<int> group;
+    bool open = false;
+    auto close = [&] {
+      std::vector<int> kept;
+      for (int j : set)
+        if (std::find(group.begin(), group.end(), j) != group.end()) kept.push_back(j);
+      set = std::move(kept);
+      group.clear();
+      open = false;
+    };
+    for (int r : mention.modifiers) {
+      const Relation& rel = t_.relations[r];
+      if (!rel.alternative && open) close();
+      open = true;
+      const std::vector<int> anchors = Den(rel.object);
+      const std::string_view same = SameAttribute(rel.name);
+      for (int j : set) {
+        bool holds = false;
+        for (int k : anchors) {
+          if ((k == j) != (rel.name == "is")) continue;
+          holds = rel.name == "is" ||
+                  (!same.empty() ? AttributeOf(scene_.object(j), same) == AttributeOf(scene_.object(k), same)
+                                 : Holds(rel.name, scene_.object(j), scene_.object(k)));
+          if (holds) break;
+        }
+        if (holds && std::find(group.begin(), group.end(), j) == group.end()) group.push_back(j);
+      }
+    }
+    if (open) close();
+    if (mention.ordinal > 0) {
+      const std::string side = mention.from.empty() ? "left" : mention.from;
+      std::sort(set.begin(), set.end(), [&](int a, int b) {
+        return SideKey(scene_.object(a), side) < SideKey(scene_.object(b), side);
+      });
+      const size_t n = static_cast<size_t>(mention.ordinal);
+      if (n > set.size()) {
+        set.clear();
+      } else {
+        const double key = SideKey(scene_.object(set[n - 1]), side);
+        if (n > 1) gap_ = std::min(gap_, key - SideKey(scene_.object(set[n - 2]), side));
+        if (n < set.size()) gap_ = std::min(gap_, SideKey(scene_.object(set[n]), side) - key);
+        set = {set[n - 1]};
+      }
+    }
+    return den_[m] = set;
+  }
+  double gap() const { return gap_; }
+
+ private:
+  const DependencyTree& t_;
+  const Scene& scene_;
+  const std::vector<int>& domain_;
+  std::vector<std::vector<int>> den_;
+  std::vector<bool> done_;
+  double gap_ = INFINITY;
+};
+
+// --- the words of the family generator ----------------------------------
+
+constexpr const char* kSides[] = {"left", "right", "front", "behind"};
+
+std::string RelationWords(std::string_view relation, Rng& rng) {
+  static const std::vector<std::vector<const char*>> kWords = {
+      {"left of", "to the left of", "on the left side of"},
+      {"right of", "to the right of", "on the right side of"},
+      {"in front of"},
+      {"behind"},
+      {"behind and to the left of", "left behind"},
+      {"behind and to the right of", "right behind"},
+      {"in front of and to the left of", "left in front of"},
+      {"in front of and to the right of", "right in front of"}};
+  for (size_t r = 0; r < kWords.size(); ++r)
+    if (RelationNames()[r] == relation) return kWords[r][rng.Index(static_cast<int>(kWords[r].size()))];
+  return std::string(relation);
+}
+
+// The adjectives and noun of a phrase for o saying `subset` (kShape etc.).
+std::string Words(const Object& o, int subset, bool plural, Rng& rng) {
+  std::string p;
+  auto add = [&p](std::string_view word) { p.append(p.empty() ? "" : " ").append(word); };
+  if (subset & kSize) add(Name(o.size));
+  if (subset & kColor) add(Name(o.color));
+  if (subset & kMaterial) add(Name(o.material));
+  std::string noun = subset & kShape ? std::string(Name(o.shape)) : rng.Index(2) ? "thing" : "object";
+  add(noun + (plural ? (rng.Index(3) ? "(s)" : "s") : ""));
+  return p;
+}
+
+int RandomSubset(Rng& rng) {
+  static constexpr int kAll[] = {0, kShape, kColor, kShape | kColor, kSize, kMaterial, kShape | kSize,
+                                 kColor | kMaterial, kShape | kMaterial, kShape | kColor | kSize};
+  return kAll[rng.Index(static_cast<int>(std::size(kAll)))];
+}
+
+class FamilyMaker {
+ public:
+  FamilyMaker(const Scene& scene, const std::vector<int>& visible, uint64_t seed)
+      : scene_(scene), visible_(visible), rng_(seed) {}
+
+  // A phrase that names o alone among the visible objects: its attributes,
+  // or an ordinal; "" if the tries find none.
+  std::string Name1(int o, int depth) {
+    for (int tries = 0; tries < 12; ++tries) {
+      std::string text;
+      if (depth > 0 && rng_.Index(2)) {
+        const std::string_view rel = RandomRelation();
+        const int a = RandomOther(o);
+        if (a < 0 || !Holds(rel, scene_.object(o), scene_.object(a))) continue;
+        const std::string anchor = Name1(a, depth - 1);
+        if (anchor.empty()) continue;
+        text = "the " + Words(scene_.object(o), RandomSubset(rng_), false, rng_) + (rng_.Index(2) ? " that is " : " which is ") +
+               RelationWords(rel, rng_) + " " + anchor;
+      } else if (rng_.Index(3) == 0) {
+        text = Ordinal(o, RandomSubset(rng_));
+      } else {
+        text = "the " + Words(scene_.object(o), RandomSubset(rng_), false, rng_);
+      }
+      if (!text.empty() && Names(text, o)) return text;
+    }
+    return "";
+  }
+
+  // "the second one of the cube(s) from left", if o is one of several.
+  std::string Ordinal(int o, int subset) {
+    const char* side = kSides[rng_.Index(4)];
+    std::vector<int> set;
+    for (int j : visible_)
+      if (Fits(scene_.object(j), scene_.object(o), subset)) set.push_back(j);
+    if (set.size() < 2) return "";
+    std::sort(set.begin(), set.end(), [&](int a, int b) { return SideKey(scene_.object(a), side) < SideKey(scene_.object(b), side); });
+    const int rank = static_cast<int>(std::find(set.begin(), set.end(), o) - set.begin()) + 1;
+    if (rank > 10) return "";
+    // "from left", "from the left"; behind is "from behind" or "from the back".
+    const bool behind = std::string_view(side) == "behind", article = rng_.Index(2);
+    const std::string from = " from " + std::string(behind ? (article ? "the back" : "behind") : (article ? "the " : "")) +
+                             (behind ? "" : side);
+    if (rng_.Index(2))
+      return "the " + std::string(OrdinalWord(rank)) + " one of the " + Words(scene_.object(o), subset, true, rng_) + from;
+    return "the " + std::string(OrdinalWord(rank)) + " " + Words(scene_.object(o), subset, false, rng_) + from;
+  }
+
+  std::string_view RandomRelation() { return RelationNames()[rng_.Index(rng_.Index(4) == 0 ? 8 : 4)]; }
+  int RandomOther(int o) {
+    if (visible_.size() < 2) return -1;
+    int a = o;
+    while (a == o) a = visible_[rng_.Index(static_cast<int>(visible_.size()))];
+    return a;
+  }
+
+  // A head for t: plural with "that are", or singular with "that is".
+  std::string Head(int t, bool& plural) {
+    plural = rng_.Index(2);
+    return Words(scene_.object(t), RandomSubset(rng_), plural, rng_);
+  }
+  std::string Copula(bool plural) { return plural ? " that are " : rng_.Index(2) ? " that is " : " which is "; }
+
+  // One expression of `family` for t, or "".
+  std::string Make(const std::string& family, int t) {
+    bool plural = false;
+    if (family == "zero_hop") return Ordinal(t, RandomSubset(rng_));
+    if (family == "one_hop" || family == "two_hop" || family == "three_hop") {
+      const int depth = family == "one_hop" ? 0 : family == "two_hop" ? 1 : 2;
+      const int a = RandomOther(t);
+      const std::string_view rel = RandomRelation();
+      if (a < 0 || !Holds(rel, scene_.object(t), scene_.object(a))) return "";
+      const std::string anchor = Chain(a, depth);
+      if (anchor.empty()) return "";
+      const std::string head = Head(t, plural);
+      switch (rng_.Index(4)) {
+        case 0: return "Find " + anchor + "; the " + head + Copula(plural) + RelationWords(rel, rng_) + " it";
+        case 1: return "Look at " + anchor + "; the " + head + Copula(plural) + RelationWords(rel, rng_) + " it";
+        case 2: return "the " + head + " " + RelationWords(rel, rng_) + " " + anchor;
+        default: return "the " + head + Copula(plural) + RelationWords(rel, rng_) + " " + anchor;
+      }
+    }
+    if (family == "same_relate") {
+      static constexpr const char* kAttributes[] = {"color", "size", "shape", "material"};
+      const char* attribute = kAttributes[rng_.Index(4)];
+      const int a = RandomOther(t);
+      if (a < 0 || AttributeOf(scene_.object(t), attribute) != AttributeOf(scene_.object(a), attribute)) return "";
+      const std::string anchor = Name1(a, 0);
+      if (anchor.empty()) return "";
+      const std::string head = Words(scene_.object(t), RandomSubset(rng_), true, rng_);
+      static constexpr const char* kLinks[] = {" of the same ", " that have the same ", " that are the same "};
+      const std::string link = std::string(attribute) == "material" && rng_.Index(3) == 0 ? " made of the same "
+                                                                                            : kLinks[rng_.Index(3)];
+      return "any other " + head + link + attribute + " as " + anchor;
+    }
+    if (family == "single_and") {
+      const int a = RandomOther(t), b = RandomOther(t);
+      const std::string_view r1 = RandomRelation(), r2 = RandomRelation();
+      if (a < 0 || a == b || !Holds(r1, scene_.object(t), scene_.object(a)) || !Holds(r2, scene_.object(t), scene_.object(b)))
+        return "";
+      const std::string first = Name1(a, 0), second = Name1(b, 0);
+      if (first.empty() || second.empty()) return "";
+      const std::string head = Head(t, plural);
+      return "the " + head + (plural ? " that are " : " that is ") + (rng_.Index(2) ? "both " : "") +
+             RelationWords(r1, rng_) + " " + first + " and " + RelationWords(r2, rng_) + " " + second;
+    }
+    if (family == "single_or") {
+      const int b = RandomOther(t);
+      if (b < 0) return "";
+      const std::string one = Name1(t, 0), other = Name1(b, 0);
+      if (one.empty() || other.empty()) return "";
+      const bool first = rng_.Index(2);
+      const std::string head = Words(scene_.object(t), rng_.Index(2) ? kShape : kColor, true, rng_);
+      return "the " + head + " that are " + (rng_.Index(2) ? "either " : "") + (first ? one : other) + " or " +
+             (first ? other : one);
+    }
+    return "";
+  }
+
+  // A phrase naming o with `depth` more relations after it.
+  std::string Chain(int o, int depth) {
+    if (depth == 0) return Name1(o, 0);
+    for (int tries = 0; tries < 8; ++tries) {
+      const int a = RandomOther(o);
+      const std::string_view rel = RandomRelation();
+      if (a < 0 || !Holds(rel, scene_.object(o), scene_.object(a))) continue;
+      const std::string anchor = Chain(a, depth - 1);
+      if (anchor.empty()) continue;
+      const std::string text = "the " + Words(scene_.object(o), RandomSubset(rng_), false, rng_) + Copula(false) +
+                               RelationWords(rel, rng_) + " " + anchor;
+      if (Names(text, o)) return text;
+    }
+    return "";
+  }
+
+  // Whether `text` parses and names exactly o, its ordinals clear.
+  bool Names(const std::string& text, int o) {
+    StatusOr<DependencyTree> tree = ParseUtterance(text);
+    if (!tree.ok() || tree->kind != UtteranceKind::kReferringExpression) return false;
+    Truth truth(*tree, scene_, visible_);
+    const std::vector<int>& den = truth.Den(tree->target);
+    return den.size() == 1 && den[0] == o && truth.gap() >= kOrdinalGapM;
+  }
+
+  Rng& rng() { return rng_; }
+
+ private:
+  const Scene& scene_;
+  const std::vector<int>& visible_;
+  Rng rng_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& RefexpFamilies() {
+  static const std::vector<std::string> families = {"zero_hop",    "one_hop",    "two_hop",  "three_hop",
+                                                    "same_relate", "single_and", "single_or"};
+  return families;
+}
+
+std::vector<int> TrueReferents(const DependencyTree& tree, const Scene& scene, const std::vector<int>& domain) {
+  Truth truth(tree, scene, domain);
+  return truth.Den(tree.target);
+}
+
+std::vector<Refexp> MakeFamilyRefexps(const Scene& scene, const std::vector<int>& visible, uint64_t seed,
+                                      int per_family) {
+  std::vector<Refexp> out;
+  FamilyMaker maker(scene, visible, seed);
+  for (const std::string& family : RefexpFamilies()) {
+    int made = 0;
+    for (int attempt = 0; attempt < 60 * per_family && made < per_family && !visible.empty(); ++attempt) {
+      const int t = visible[maker.rng().Index(static_cast<int>(visible.size()))];
+      const std::string text = maker.Make(family, t);
+      if (text.empty() || !maker.Names(text, t)) continue;
+      if (std::any_of(out.begin(), out.end(), [&](const Refexp& r) { return r.text == text; })) continue;
+      out.push_back({text, t, family != "zero_hop", -1, family});
+      ++made;
+    }
+  }
+  return out;
 }
 
 }  // namespace els

@@ -1,6 +1,7 @@
 #include "repl/eval/grounding_eval.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,6 +32,7 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
                                           const WhatModel& what, const WhereModel& where, const EvalHooks& hooks) {
   const bool flat = options.space == Space::k2d;
   GroundingEval out;
+  out.families.resize(RefexpFamilies().size());
   const GroundingOptions thresholds;
   ELS_RETURN_IF_ERROR(FuseEachView(views, options.sensing, "eval ground", hooks,
                                    [&](const LoadedView& view, const FeatureMap& map) {
@@ -88,6 +90,31 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
       }
       ++t.answered;
       t.right += overlap(static_cast<size_t>(grounding.ranked[0].boxes[grounding.referent]), refexp.target) >= 0.5;
+    }
+    // The families: seeded by the scene and the camera (FNV-1a of them), so
+    // that each view has its own wherever the dataset lies.
+    uint64_t seed = 1469598103934665603ull;
+    auto mix = [&seed](double v) { seed = (seed ^ static_cast<uint64_t>(std::llround(v * 1e4))) * 1099511628211ull; };
+    for (const Object& o : view.scene.objects()) mix(o.box.center.x()), mix(o.box.center.y());
+    for (int k = 0; k < 3; ++k) mix(view.camera.camera.X_WC.translation()[k]);
+    for (const Refexp& refexp : MakeFamilyRefexps(view.scene, view.Visible(), seed)) {
+      ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(refexp.text));
+      std::vector<Box> rects;
+      StatusOr<Grounding> found = flat ? GroundInImage(tree, candidates, view.camera.camera, view.rgb, what, where, rects)
+                                       : Ground(tree, candidates, map, what, where, thresholds);
+      ELS_RETURN_IF_ERROR(found.status());
+      const Grounding& g = *found;
+      const size_t f = static_cast<size_t>(
+          std::find(RefexpFamilies().begin(), RefexpFamilies().end(), refexp.family) - RefexpFamilies().begin());
+      GroundingTally& t = out.families[f];
+      ++t.total;
+      int named = -1;
+      if (g.plural ? g.members.size() == 1 : !g.ranked.empty() && !g.ambiguous)
+        named = g.plural ? g.members[0] : g.ranked[0].boxes[g.referent];
+      if (named < 0) continue;
+      ++t.answered;
+      const Box& truth = view.scene.object(refexp.target).box;
+      t.right += (flat ? Iou2d(rects[named], ImageRect(truth, view.camera.camera)) : Iou3d(candidates[named], truth)) >= 0.5;
     }
     return Status::Ok();
   }));

@@ -1,7 +1,8 @@
 // Referential detection on a dataset split: referring expressions made from
-// each view's true scene (vision/refexps.h), grounded in that view alone;
-// right when the box has an IoU of 0.5 or more with the target's (3D, or 2D
-// in the baseline). Ambiguous or empty answers count as none given.
+// each view's true scene (vision/refexps.h: the paper's two kinds, and two
+// of each CLEVR-Ref+ family per view), grounded in that view alone; right
+// when the box has an IoU of 0.5 or more with the target's (3D, or 2D in the
+// baseline). Ambiguous or empty answers count as none given.
 #pragma once
 
 #include <array>
@@ -40,7 +41,10 @@ enum class Unfitted {
 };
 
 struct GroundingEval {
-  GroundingTally attributes, relations;  // expressions without and with a relation
+  GroundingTally attributes, relations;  // the paper's kinds: expressions without and with a relation
+  /// CLEVR-Ref+'s families made in els's words (MakeFamilyRefexps), in
+  /// RefexpFamilies() order; right when the answer names one box, the target's.
+  std::vector<GroundingTally> families;
   int ambiguous = 0, nothing_fits = 0;    // answers withheld
   std::array<int, 5> why{};               // nothing_fits by Unfitted
   int views = 0;

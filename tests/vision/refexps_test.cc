@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <map>
 #include <numbers>
 
+#include "lang/lexicon.h"
 #include "lang/parser.h"
 #include "world/generator.h"
 #include "world/relations.h"
@@ -53,6 +55,54 @@ TEST(RefexpsTest, EachNamesExactlyItsTarget) {
     }
   }
   EXPECT_GT(relational, total / 4);
+}
+
+TEST(RefexpsTest, TrueReferentsFollowTheRuleAndTheAttributes) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, -2.5, 0, 0));
+  scene.Add(MakeObject(Shape::kCube, Color::kBlue, SizeClass::kLarge, Material::kMetal, 0, 0, 0));
+  scene.Add(MakeObject(Shape::kSphere, Color::kRed, SizeClass::kSmall, Material::kMetal, 2.5, 0, 0));
+  scene.Add(MakeObject(Shape::kCylinder, Color::kYellow, SizeClass::kLarge, Material::kRubber, -1.25, 2.5, 0));
+  const std::vector<int> all = {0, 1, 2, 3};
+  auto referents = [&](const char* text) { return TrueReferents(ParseUtterance(text).value(), scene, all); };
+  EXPECT_EQ(referents("the cubes"), (std::vector<int>{0, 1}));
+  EXPECT_EQ(referents("the second cube from the left"), (std::vector<int>{1}));
+  EXPECT_EQ(referents("the first one of the thing(s) from behind"), (std::vector<int>{3}));
+  EXPECT_EQ(referents("the fifth thing from the left"), (std::vector<int>{}));
+  EXPECT_EQ(referents("any other things of the same color as the red cube"), (std::vector<int>{2}));
+  EXPECT_EQ(referents("the things that are either the sphere or yellow things"), (std::vector<int>{2, 3}));
+  EXPECT_EQ(referents("the things that are both right of the red cube and left of the sphere"), (std::vector<int>{1, 3}));
+  EXPECT_EQ(referents("Find the yellow cylinder; the things that are in front of it"), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(referents("the cube behind it"), (std::vector<int>{}));
+  EXPECT_EQ(TrueReferents(ParseUtterance("the cubes").value(), scene, {1, 2}), (std::vector<int>{1}));
+}
+
+TEST(RefexpsTest, EveryFamilyIsMadeInItsOwnShape) {
+  std::map<std::string, int> made;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 8}, 500 + seed).value();
+    std::vector<int> all;
+    for (size_t i = 0; i < scene.size(); ++i) all.push_back(static_cast<int>(i));
+    const std::vector<Refexp> refexps = MakeFamilyRefexps(scene, all, seed, 2);
+    EXPECT_EQ(refexps, MakeFamilyRefexps(scene, all, seed, 2));  // deterministic
+    for (const Refexp& r : refexps) {
+      const DependencyTree tree = ParseUtterance(r.text).value();
+      ASSERT_EQ(tree.kind, UtteranceKind::kReferringExpression) << r.text;
+      ++made[r.family];
+      int ordinals = 0, same = 0, alternatives = 0;
+      for (const Mention& m : tree.mentions) ordinals += m.ordinal > 0;
+      for (const Relation& rel : tree.relations) same += !SameAttribute(rel.name).empty(), alternatives += rel.alternative;
+      const size_t spatial = tree.relations.size() - static_cast<size_t>(same);
+      if (r.family == "zero_hop") EXPECT_TRUE(ordinals == 1 && tree.relations.empty()) << r.text;
+      if (r.family == "one_hop") EXPECT_GE(spatial, 1u) << r.text;
+      if (r.family == "two_hop") EXPECT_GE(spatial, 2u) << r.text;
+      if (r.family == "three_hop") EXPECT_GE(spatial, 3u) << r.text;
+      if (r.family == "same_relate") EXPECT_TRUE(same == 1 && tree.mentions[tree.target].other) << r.text;
+      if (r.family == "single_and") EXPECT_GE(tree.mentions[tree.target].modifiers.size(), 2u) << r.text;
+      if (r.family == "single_or") EXPECT_EQ(alternatives, 1) << r.text;
+    }
+  }
+  for (const std::string& family : RefexpFamilies()) EXPECT_GE(made[family], 10) << family;
 }
 
 }  // namespace
