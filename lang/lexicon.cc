@@ -79,6 +79,8 @@ constexpr Entry kEntries[] = {
     {"under", W::kRelation, "under"}, {"below", W::kRelation, "below"},
     {"beneath", W::kRelation, "beneath"}, {"underneath", W::kRelation, "underneath"},
     {"side", W::kRelation, "side"},
+    {"near", W::kRelation, "near"},   {"next", W::kRelation, "next"},
+    {"beside", W::kRelation, "beside"}, {"close", W::kRelation, "close"},
     {"same", W::kRelation, "same"},   {"as", W::kRelation, "as"},
     {"made", W::kRelation, "made"},
     {"color", W::kRelation, "color"}, {"colour", W::kRelation, "color"},
@@ -135,6 +137,11 @@ constexpr Pattern kPatterns[] = {
     {"underneath", "under"},
     {"below", "under"},
     {"beneath", "under"},
+    {"near", "near"},
+    {"near to", "near"},
+    {"next to", "near"},
+    {"beside", "near"},
+    {"close to", "near"},
     {"same color as", "same-color"},
     {"the same color as", "same-color"},
     {"of the same color as", "same-color"},
@@ -150,14 +157,14 @@ constexpr Pattern kPatterns[] = {
     {"made of the same material as", "same-material"},
 };
 
-const std::array<std::string, 10> kRelationNames = {
-    "left", "right", "front", "behind", "left-behind", "right-behind", "left-front", "right-front", "in", "on"};
-const std::array<std::string, 16> kTreeRelationNames = {
-    "left", "right", "front", "behind", "left-behind", "right-behind", "left-front", "right-front", "in", "on",
+const std::array<std::string, 11> kRelationNames = {
+    "left", "right", "front", "behind", "left-behind", "right-behind", "left-front", "right-front", "in", "on", "near"};
+const std::array<std::string, 17> kTreeRelationNames = {
+    "left", "right", "front", "behind", "left-behind", "right-behind", "left-front", "right-front", "in", "on", "near",
     "under", "is", "same-color", "same-size", "same-shape", "same-material"};
-const std::array<const char*, 16> kRelationPhrases = {
+const std::array<const char*, 17> kRelationPhrases = {
     "left of", "right of", "in front of", "behind", "left behind", "right behind", "left in front of",
-    "right in front of", "in", "on", "under", "is", "of the same color as", "of the same size as",
+    "right in front of", "in", "on", "near", "under", "is", "of the same color as", "of the same size as",
     "of the same shape as", "of the same material as"};
 
 const std::map<std::string_view, Lexeme>& Table() {

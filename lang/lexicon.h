@@ -56,7 +56,8 @@ std::optional<Lexeme> LookUp(std::string_view word);
 std::span<const std::string> KnownWords();
 
 /// The relations the where modules learn, in a fixed order: left, right,
-/// front, behind, left-behind, right-behind, left-front, right-front, in, on.
+/// front, behind, left-behind, right-behind, left-front, right-front, in, on,
+/// near.
 std::span<const std::string> RelationNames();
 
 /// Every relation a tree can carry: RelationNames(), then "under" (the

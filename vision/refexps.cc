@@ -62,7 +62,8 @@ std::vector<Refexp> MakeRefexps(const Scene& scene, const std::vector<int>& visi
         const int anchor = Unique(scene, a);
         if (anchor == 0) continue;
         for (const std::string& relation : RelationNames()) {
-          if (relation == "in" || relation == "on" || !Holds(relation, target, scene.object(a))) continue;
+          if (relation == "in" || relation == "on" || relation == "near" || !Holds(relation, target, scene.object(a)))
+            continue;
           int holding = 0;
           for (size_t o = 0; o < scene.size(); ++o)
             holding += static_cast<int>(o) != a && Fits(scene.object(o), target, head) &&

@@ -45,6 +45,10 @@ bool Holds(std::string_view relation, const Object& a, const Object& b, double m
   if (relation == "on") {
     return std::abs(Bottom(a) - Top(b)) < 0.02 && gap < InnerRadius(a) + InnerRadius(b);
   }
+  if (relation == "near") {
+    return gap - InnerRadius(a) - InnerRadius(b) <= kNearGapM && !Holds("in", a, b) && !Holds("in", b, a) &&
+           !Holds("on", a, b) && !Holds("on", b, a);
+  }
   return false;
 }
 

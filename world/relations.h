@@ -6,8 +6,11 @@
 // diagonals need both of their directions. "a in b" holds when b is a bowl, a
 // is not, a's footprint fits inside b's rim and a's bottom is below b's rim.
 // "a on b" holds when a rests on b's top (bottoms and tops within 2 cm) and
-// their footprints overlap; "a under b" is "b on a". Names are lang's
-// canonical relation names.
+// their footprints overlap; "a under b" is "b on a". "a near b" (near, next
+// to, beside, close to) holds when the gap between their footprints (the
+// centres' distance on the ground less both inner radii) is at most
+// kNearGapM, about a small object's width, and neither is in or on the
+// other. Names are lang's canonical relation names.
 // Pure functions; thread-safe.
 #pragma once
 
@@ -20,6 +23,7 @@
 namespace els {
 
 inline constexpr double kRelationMargin = 0.2;  // metres, as CLEVR's
+inline constexpr double kNearGapM = 0.7;
 
 /// Whether `relation` holds for a (subject) and b (object). False for names
 /// that are not relations.
