@@ -233,7 +233,7 @@ TEST(SessionTest, CompletesCommandNamesWordByWord) {
   EXPECT_EQ(c.session.Complete("scene s"), (std::vector<std::string>{"scene save", "scene settle", "scene show"}));
   EXPECT_EQ(c.session.Complete("sn"), (std::vector<std::string>{"snapshot"}));
   EXPECT_EQ(c.session.Complete("a red cy"), (std::vector<std::string>{"a red cyan", "a red cylinder", "a red cylinders"}));
-  EXPECT_EQ(c.session.Complete("parse the cube be"), (std::vector<std::string>{"parse the cube behind", "parse the cube below", "parse the cube beneath"}));
+  EXPECT_EQ(c.session.Complete("parse the cube be"), (std::vector<std::string>{"parse the cube behind", "parse the cube below", "parse the cube beneath", "parse the cube beside"}));
   EXPECT_TRUE(c.session.Complete("scene load t").empty()) << "file names are not words";
 }
 
