@@ -47,6 +47,12 @@ StatusOr<Grounded> Perceive(ArmWorld& world, Renderer& renderer, const Dependenc
   for (const Proposal& p : sight.proposals) candidates.push_back(p.box);
   GroundingOptions grounding_options;
   if (options.camera_frame) grounding_options.view = camera;
+  grounding_options.discourse = NearestCandidates(options.discourse, candidates);
+  for (const Mention& m : tree.mentions)
+    if (m.outside && grounding_options.discourse.empty())
+      return FailedPrecondition("\"" + tree.words[m.noun].form + "\" names nothing on the table (" +
+                                (options.discourse.empty() ? "nothing was named before" : "what was named is not there") +
+                                ")");
   std::vector<Eigen::VectorXf> features{sight.held_features};
   for (const Proposal& p : sight.proposals) features.push_back(CropFeatures(map, p.box));
   ELS_ASSIGN_OR_RETURN(grounding, Ground(refexp, candidates, features, *models.what, *models.where, grounding_options));
@@ -128,7 +134,8 @@ Status FollowInstruction(ArmWorld& world, const KinematicChain& chain, Renderer&
   report.placement = placed;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   report.check = CheckPlacement(world, object, grounded.anchor_truth, relation);
-  report.final_position = world.CurrentScene().object(object).box.center;
+  report.placed = world.CurrentScene().object(object).box;
+  report.final_position = report.placed.center;
   report.final_position_m = world.ObjectPosition(object);
   return Status::Ok();
 }

@@ -47,6 +47,7 @@ struct InstructionOptions {
   std::function<void(const std::string&)> say;  // each step's line as it happens; may be empty
   std::function<bool()> interrupted;            // may be empty
   std::function<Status()> after_step;           // after every control step (frames); may be empty
+  std::vector<Box> discourse;  // what an "it" from before the instruction names (scene units)
 };
 
 /// What was done, filled as it happens: after a failure it holds the steps
@@ -61,6 +62,7 @@ struct InstructionReport {
   PlacementReport placement;
   PlacementCheck check;   // the simulator's verdict
   Eigen::Vector3d final_position = Eigen::Vector3d::Zero();    // the object's, scene units
+  Box placed;                                                  // the object's box at the end, scene units
   Eigen::Vector3d final_position_m = Eigen::Vector3d::Zero();  // the table frame, metres
   double seconds = 0;     // wall time of it all
 };

@@ -52,21 +52,6 @@ std::string Phrase(const DependencyTree& tree, int object) {
   return first.pronoun ? tree.words[first.noun].form : tree.objects[object].attributes.Describe();
 }
 
-// The candidates nearest (on the ground, within 0.5 m) to the discourse's boxes.
-std::vector<int> DiscourseCandidates(const Session& session, const std::vector<Box>& candidates) {
-  std::vector<int> out;
-  for (const Box& b : session.discourse().boxes) {
-    int nearest = -1;
-    double best = 0.5;
-    for (size_t j = 0; j < candidates.size(); ++j) {
-      const double d = (candidates[j].center - b.center).head<2>().norm();
-      if (d <= best) best = d, nearest = static_cast<int>(j);
-    }
-    if (nearest >= 0 && std::find(out.begin(), out.end(), nearest) == out.end()) out.push_back(nearest);
-  }
-  return out;
-}
-
 Status GroundTree(Session& session, const DependencyTree& tree, Candidates from, Space space, Reply& reply) {
   const bool gt_boxes = from == Candidates::kTrueBoxes, flat = space == Space::k2d;
   if (tree.kind != UtteranceKind::kReferringExpression)
@@ -86,7 +71,7 @@ Status GroundTree(Session& session, const DependencyTree& tree, Candidates from,
   if (session.camera_frame()) {
     options.view = session.last_view()->camera;  // a non-empty map has one
   }
-  options.discourse = DiscourseCandidates(session, candidates);
+  options.discourse = NearestCandidates(session.discourse().boxes, candidates);
   bool outside = false;
   for (const Mention& m : tree.mentions) outside = outside || m.outside;
   if (outside && options.discourse.empty())

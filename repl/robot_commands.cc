@@ -78,6 +78,7 @@ Status Reset(Session& session, const Args& args, Reply& reply) {
   world->Step(24);
   session.ReplaceScene(world->CurrentScene(), "robot reset");
   session.set_referent(std::nullopt);
+  session.set_discourse({});  // a new table: nothing on it was named
   reply.Line(Format("the %s at a table with a small red cube held over a large green bowl and %s (seed %llu)",
                     robot->name.c_str(), Count(static_cast<size_t>(distractors), "distractor").c_str(),
                     static_cast<unsigned long long>(seed)));
@@ -147,6 +148,8 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, const DoO
   follow.seed = session.seed();
   follow.camera_frame = session.camera_frame();
   follow.interrupted = [] { return Session::interrupted(); };
+  follow.discourse = session.discourse().boxes;
+  const std::string before = session.discourse().phrase;
   if (!options.quiet) follow.say = [&session](const std::string& line) { session.Say(line); };
   int frame = 0;
   const Camera camera = RobotCamera();
@@ -168,6 +171,8 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, const DoO
     session.set_scene(world->CurrentScene());
   }
   ELS_RETURN_IF_ERROR(followed);
+  // A next "it" is what was moved.
+  session.set_discourse({{report.placed}, tree.mentions[tree.target].pronoun ? before : PhraseText(tree, tree.target)});
   const bool flat = options.space == Space::k2d;
   reply.data()["perceived"] = report.perceived;
   reply.data()["steps"] = report.steps;

@@ -24,6 +24,20 @@ Box AsSeenFrom(const Box& box, const Camera& camera) {
   return turned;
 }
 
+std::vector<int> NearestCandidates(const std::vector<Box>& boxes, const std::vector<Box>& candidates, double within_m) {
+  std::vector<int> out;
+  for (const Box& b : boxes) {
+    int nearest = -1;
+    double best = within_m;
+    for (size_t j = 0; j < candidates.size(); ++j) {
+      const double d = (candidates[j].center - b.center).head<2>().norm();
+      if (d <= best) best = d, nearest = static_cast<int>(j);
+    }
+    if (nearest >= 0 && std::find(out.begin(), out.end(), nearest) == out.end()) out.push_back(nearest);
+  }
+  return out;
+}
+
 StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<Box>& candidates, const Camera& camera,
                                   const ImageRgb8& rgb, const WhatModel& what, const WhereModel& where,
                                   std::vector<Box>& rects, std::vector<int> discourse) {

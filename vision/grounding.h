@@ -87,6 +87,11 @@ StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<
                                   const ImageRgb8& rgb, const WhatModel& what, const WhereModel& where,
                                   std::vector<Box>& rects, std::vector<int> discourse = {});
 
+/// For each of `boxes`, the candidate whose centre is nearest on the ground
+/// within `within_m`, each once: what the discourse's boxes are now.
+std::vector<int> NearestCandidates(const std::vector<Box>& boxes, const std::vector<Box>& candidates,
+                                   double within_m = 0.5);
+
 /// The boxes turned about z so that `camera`'s view direction, projected on
 /// the ground, becomes +y (the reference viewer's): words "as seen".
 Box AsSeenFrom(const Box& box, const Camera& camera);
