@@ -78,7 +78,7 @@ void AssignDependencies(DependencyTree& t) {
   for (Word& w : t.words) w.head = kUnset;
   auto noun = [&](int mention) { return t.mentions[mention].noun; };
   for (const Mention& m : t.mentions) {
-    const int side = m.from.empty() ? -1 : m.words.back();
+    const int side = m.words.back() > m.noun ? m.words.back() : -1;  // "from the left"
     int ordinal = -1;
     bool tail = false;  // within "one of the" after the ordinal
     for (int w : m.words) {
@@ -88,7 +88,7 @@ void AssignDependencies(DependencyTree& t) {
       const std::string& form = t.words[w].form;
       if (w > m.noun) {
         if (w == side) Set(t, w, m.noun, "nmod", "NOUN");
-        else Set(t, w, side, form == "from" ? "case" : "det", form == "from" ? "ADP" : "DET");
+        else Set(t, w, side, form == "the" ? "det" : "case", form == "the" ? "DET" : "ADP");
       } else if (c == WordClass::kOrdinal) {
         Set(t, w, m.noun, "amod", "ADJ");
         ordinal = w, tail = true;

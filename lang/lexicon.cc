@@ -54,6 +54,14 @@ constexpr Entry kEntries[] = {
     {"seventh", W::kOrdinal, "7"},    {"eighth", W::kOrdinal, "8"},
     {"ninth", W::kOrdinal, "9"},      {"nineth", W::kOrdinal, "9"},
     {"tenth", W::kOrdinal, "10"},
+    {"1st", W::kOrdinal, "1"},        {"2nd", W::kOrdinal, "2"},
+    {"3rd", W::kOrdinal, "3"},        {"4th", W::kOrdinal, "4"},
+    {"5th", W::kOrdinal, "5"},        {"6th", W::kOrdinal, "6"},
+    {"7th", W::kOrdinal, "7"},        {"8th", W::kOrdinal, "8"},
+    {"9th", W::kOrdinal, "9"},        {"10th", W::kOrdinal, "10"},
+    {"last", W::kOrdinal, "last"},
+    {"leftmost", W::kOrdinal, "1 left"}, {"rightmost", W::kOrdinal, "1 right"},
+    {"frontmost", W::kOrdinal, "1 front"}, {"backmost", W::kOrdinal, "1 behind"},
     {"other", W::kOther, "other"},
     {"it", W::kPronoun, "it"},        {"them", W::kPronoun, "them", true},
     {"they", W::kPronoun, "them", true},
@@ -219,7 +227,7 @@ std::span<const std::string> KnownWords() {
   static const std::vector<std::string> words = [] {
     std::vector<std::string> w;
     for (const Entry& e : kEntries)
-      if (e.word[0] < '0' || e.word[0] > '9') w.emplace_back(e.word);  // digits are no suggestion
+      if (e.word[0] < '0' || e.word[0] > '9') w.emplace_back(e.word);  // numbers in digits are no suggestion
     return w;
   }();
   return words;

@@ -23,7 +23,8 @@ enum class WordClass {
   kSize,
   kMaterial,
   kNoun,        // cube, ..., object/thing ("object": any shape)
-  kOrdinal,     // first ... tenth (meaning "1" ... "10")
+  kOrdinal,     // first ... tenth, 1st ... 10th (meaning "1" ... "10"); last ("last");
+                // leftmost, rightmost, frontmost, backmost ("1 left", ...)
   kNumber,      // one ... ten, 1 ... 10 (meaning "1" ... "10")
   kOther,       // other
   kPronoun,     // it, them, they (meaning "it" or "them")

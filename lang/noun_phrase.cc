@@ -16,6 +16,13 @@ bool IsWord(std::span<const std::string> forms, size_t i, std::string_view word)
   return i < forms.size() && forms[i] == word;
 }
 
+// The index of the phrase's ordinal word.
+size_t FirstOrdinal(std::span<const std::string> forms) {
+  for (size_t i = 0; i < forms.size(); ++i)
+    if (Is(forms, i, WordClass::kOrdinal)) return i;
+  return 0;
+}
+
 }  // namespace
 
 std::string_view OrdinalSide(std::string_view word) {
@@ -72,8 +79,13 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
     m.other = true;
     take();
   }
+  bool last = false;  // "the last cube from the left" is the first from the right
+  std::string_view most;  // "the leftmost cube"
   if (Is(forms, i, WordClass::kOrdinal)) {
-    m.ordinal = std::stoi(std::string(LookUp(forms[i])->meaning));
+    const std::string_view meaning = LookUp(forms[i])->meaning;
+    last = meaning == "last";
+    if (meaning.size() > 2 && meaning[1] == ' ') most = meaning.substr(2);
+    m.ordinal = last ? 1 : std::stoi(std::string(meaning.substr(0, meaning.find(' '))));
     take();
     if (IsWord(forms, i, "one") && IsWord(forms, i + 1, "of")) take();
     if (IsWord(forms, i, "of")) {
@@ -113,12 +125,27 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
     out.expected = true;
     return fail("a noun (cube, sphere, cylinder, bowl, object or thing)");
   }
-  if (IsWord(forms, i, "from")) {
+  // "from [the] left"; "on the left" after an ordinal (not "on the left of").
+  const bool on = m.ordinal > 0 && IsWord(forms, i, "on") && IsWord(forms, i + 1, "the") &&
+                  !IsWord(forms, i + 3, "of") && !IsWord(forms, i + 3, "side");
+  if (IsWord(forms, i, "from") || on) {
     const size_t side = IsWord(forms, i + 1, "the") ? i + 2 : i + 1;
     if (side < forms.size() && !OrdinalSide(forms[side]).empty()) {
       m.from = OrdinalSide(forms[side]);
       while (i <= side) take();
     }
+  }
+  if (!most.empty()) {
+    if (!m.from.empty() && m.from != most)
+      return fail(Quote(forms[FirstOrdinal(forms)]) + " and \"from the " + m.from + "\" say two sides");
+    m.from = most;
+  }
+  if (last) {
+    static constexpr std::pair<std::string_view, std::string_view> kOpposite[] = {
+        {"left", "right"}, {"right", "left"}, {"front", "behind"}, {"behind", "front"}};
+    const std::string_view side = m.from.empty() ? "left" : std::string_view(m.from);
+    for (const auto& [a, b] : kOpposite)
+      if (a == side) m.from = b;
   }
   out.taken = i;
   return out;

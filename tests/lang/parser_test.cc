@@ -96,6 +96,10 @@ INSTANTIATE_TEST_SUITE_P(
         // Ordinals, numbers, "both", "other", pronouns.
         Case{"the second cube from the left", "(refexp (np 1 the second cube from the left))"},
         Case{"both cubes", "(refexp (np 1 both cubes))"},
+        Case{"the leftmost cube that's behind the ball",
+             "(refexp (np 1 the leftmost cube (behind (np 2 the ball))))"},
+        Case{"the 2nd sphere on the left", "(refexp (np 1 the 2nd sphere on the left))"},
+        Case{"the last cube from the right", "(refexp (np 1 the last cube from the right))"},
         Case{"two red cubes are left of a ball", "(description\n  (is (np 1 two red cubes) (left (np 2 a ball))))"},
         Case{"the other cube", "(refexp (np 1 the other cube))"},
         Case{"a cube is left of a ball and it is behind a cylinder",
@@ -211,6 +215,11 @@ TEST(ParserTest, NounPhrasesCarryTheirSetFeatures) {
   t = ParseUtterance("the cube behind it");
   ASSERT_TRUE(t.ok());
   EXPECT_TRUE(t->mentions[1].outside);
+  t = ParseUtterance("the last cube from the right");
+  ASSERT_TRUE(t.ok());
+  EXPECT_EQ(t->mentions[0].ordinal, 1);
+  EXPECT_EQ(t->mentions[0].from, "left");
+  EXPECT_FALSE(ParseUtterance("the leftmost cube from the right").ok());
   t = ParseUtterance("both red cubes");
   ASSERT_TRUE(t.ok());
   EXPECT_EQ(t->mentions[0].count, 2);

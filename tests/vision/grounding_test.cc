@@ -142,6 +142,10 @@ TEST_F(SetGroundingTest, OrdinalsCountAlongTheReadingFrame) {
   EXPECT_EQ(One("the first one of the thing(s) from right"), 2);
   EXPECT_EQ(One("the first object from the back"), 3);
   EXPECT_EQ(One("the second object from the left that is in front of the cylinder"), 1);
+  EXPECT_EQ(One("the last cube from the right"), 0);
+  EXPECT_EQ(One("the last thing"), 2);
+  EXPECT_EQ(One("the rightmost cube"), 1);
+  EXPECT_EQ(One("the 2nd object on the left"), 3);
   const Grounding ninth = Ground("the ninth cube from the left");
   EXPECT_TRUE(ninth.ranked.empty());
   EXPECT_EQ(ninth.problem, "\"the ninth cube from the left\": 2 fit, so there is no ninth from the left");
