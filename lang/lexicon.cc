@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <unordered_map>
 
 namespace els {
 namespace {
@@ -175,9 +176,9 @@ const std::array<const char*, 17> kRelationPhrases = {
     "right in front of", "in", "on", "near", "under", "is", "of the same color as", "of the same size as",
     "of the same shape as", "of the same material as"};
 
-const std::map<std::string_view, Lexeme>& Table() {
-  static const std::map<std::string_view, Lexeme> table = [] {
-    std::map<std::string_view, Lexeme> t;
+const std::unordered_map<std::string_view, Lexeme>& Table() {
+  static const std::unordered_map<std::string_view, Lexeme> table = [] {
+    std::unordered_map<std::string_view, Lexeme> t;
     for (const Entry& e : kEntries) t.emplace(e.word, Lexeme{e.word_class, e.meaning, e.plural});
     return t;
   }();
@@ -250,6 +251,10 @@ std::string_view SameAttribute(std::string_view name) {
 
 std::optional<std::pair<std::string_view, size_t>> MatchRelation(std::span<const std::string> words) {
   std::optional<std::pair<std::string_view, size_t>> best;
+  if (words.empty()) return best;
+  // Most words start no relation phrase: only a lexicon's relation word can.
+  const std::optional<Lexeme> first = LookUp(words[0]);
+  if (!first || (first->word_class != W::kRelation && first->word_class != W::kDeterminer)) return best;
   for (const SplitPattern& p : Patterns()) {
     const size_t n = p.words.size();
     if (n > words.size() || (best && best->second >= n)) continue;

@@ -1,10 +1,35 @@
 #include "lang/noun_phrase.h"
 
+#include <array>
+#include <optional>
+
 #include "lang/base/quote.h"
 #include "lang/lexicon.h"
 
 namespace els {
 namespace {
+
+// The word classes of a phrase's first words, looked up once.
+class Classes {
+ public:
+  explicit Classes(std::span<const std::string> forms) : forms_(forms) {}
+  std::optional<WordClass> At(size_t i) {
+    if (i >= forms_.size()) return std::nullopt;
+    if (i >= kCached) return Of(forms_[i]);
+    if (!known_[i]) known_[i] = true, classes_[i] = Of(forms_[i]);
+    return classes_[i];
+  }
+
+ private:
+  static std::optional<WordClass> Of(const std::string& form) {
+    const std::optional<Lexeme> l = LookUp(form);
+    return l ? std::optional<WordClass>(l->word_class) : std::nullopt;
+  }
+  static constexpr size_t kCached = 24;
+  std::span<const std::string> forms_;
+  std::array<std::optional<WordClass>, kCached> classes_{};
+  std::array<bool, kCached> known_{};
+};
 
 bool Is(std::span<const std::string> forms, size_t i, WordClass c) {
   if (i >= forms.size()) return false;
@@ -49,6 +74,8 @@ bool StartsNounPhrase(std::span<const std::string> forms) {
 
 NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Mention& m) {
   NounPhraseRead out;
+  Classes cls(forms);
+  auto is = [&cls](size_t i, WordClass c) { return cls.At(i) == c; };
   size_t i = 0;
   auto take = [&] { m.words.push_back(first + static_cast<int>(i++)); };
   auto fail = [&](std::string message) {
@@ -57,7 +84,7 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
     return out;
   };
   // Pronouns.
-  if (Is(forms, 0, WordClass::kPronoun) || (IsWord(forms, 0, "that") && IsWord(forms, 1, "one"))) {
+  if (is(0, WordClass::kPronoun) || (IsWord(forms, 0, "that") && IsWord(forms, 1, "one"))) {
     m.pronoun = m.definite = true;
     if (forms[0] == "that") take();
     m.plural = LookUp(forms[i])->plural;
@@ -67,7 +94,7 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
     return out;
   }
   bool determined = false;
-  if (Is(forms, i, WordClass::kDeterminer)) {
+  if (is(i, WordClass::kDeterminer)) {
     const std::string_view d = LookUp(forms[i])->meaning;
     determined = true;
     m.definite = d == "the" || d == "both" || d == "any";
@@ -75,13 +102,13 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
     if (d == "any") m.plural = true;
     take();
   }
-  if (Is(forms, i, WordClass::kOther)) {
+  if (is(i, WordClass::kOther)) {
     m.other = true;
     take();
   }
   bool last = false;  // "the last cube from the left" is the first from the right
   std::string_view most;  // "the leftmost cube"
-  if (Is(forms, i, WordClass::kOrdinal)) {
+  if (is(i, WordClass::kOrdinal)) {
     const std::string_view meaning = LookUp(forms[i])->meaning;
     last = meaning == "last";
     if (meaning.size() > 2 && meaning[1] == ' ') most = meaning.substr(2);
@@ -93,14 +120,14 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
       if (IsWord(forms, i, "the")) take();
     }
   }
-  if (Is(forms, i, WordClass::kNumber) && !(m.ordinal && IsWord(forms, i, "one"))) {
+  if (is(i, WordClass::kNumber) && !(m.ordinal && IsWord(forms, i, "one"))) {
     if (m.count > 0) return fail("a second number " + Quote(forms[i]) + " in one noun phrase");
     m.count = std::stoi(std::string(LookUp(forms[i])->meaning));
     if (m.count > 1) m.plural = true;
     take();
   }
   if (!determined) m.definite = m.count == 0;
-  while (Is(forms, i, WordClass::kColor) || Is(forms, i, WordClass::kSize) || Is(forms, i, WordClass::kMaterial)) {
+  while (is(i, WordClass::kColor) || is(i, WordClass::kSize) || is(i, WordClass::kMaterial)) {
     const Lexeme l = *LookUp(forms[i]);
     const char* what = l.word_class == WordClass::kColor ? "colour" : l.word_class == WordClass::kSize ? "size" : "material";
     std::string& slot = l.word_class == WordClass::kColor  ? m.attributes.color
@@ -115,7 +142,7 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
   if (m.ordinal && IsWord(forms, i, "one")) {
     m.noun = first + static_cast<int>(i);  // "the second one from the left": any object
     take();
-  } else if (Is(forms, i, WordClass::kNoun)) {
+  } else if (is(i, WordClass::kNoun)) {
     const Lexeme l = *LookUp(forms[i]);
     m.attributes.shape = l.meaning == "object" ? "" : std::string(l.meaning);
     m.plural = m.plural || l.plural;
