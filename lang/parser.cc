@@ -159,7 +159,7 @@ class Parser {
     if (next < tokens_.size() && (forms_[next] == "both" || forms_[next] == "either") && RelationAt(next + 1)) ++next;
     if (RelationAt(next)) return {n, alternative};
     // "A or B" after "that are A": another identity.
-    if (identity && n > 0 && StartsNounPhrase(Rest(next)) && !At(WordClass::kComma)) return {n, alternative};
+    if (identity && StartsNounPhrase(Rest(next)) && !At(WordClass::kComma)) return {n, alternative};
     return {0, false};
   }
 
