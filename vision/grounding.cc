@@ -1,8 +1,8 @@
 #include "vision/grounding.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <map>
 #include <numbers>
 #include <span>

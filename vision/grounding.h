@@ -21,7 +21,6 @@
 // from `view` (directions projected on the ground). Deterministic; thread-safe.
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
