@@ -174,22 +174,26 @@ class Evaluator {
   Status Relate(int r) {
     const Relation& rel = t_.relations[r];
     ELS_ASSIGN_OR_RETURN(den, Den(rel.object));
-    const std::vector<double> object = *den;  // Den may grow score_; copy
+    const std::vector<double>& object = *den;
     anchor_[r].assign(n_, -1);
     pairwise_[r].assign(n_, 0.0);
     const std::string_view same = SameAttribute(rel.name);
     const std::optional<std::pair<std::string_view, bool>> learned = LearnedRelation(rel.name);
-    if (!same.empty()) ELS_RETURN_IF_ERROR(ReadAttribute(same));
+    const std::vector<std::vector<double>>* reading = nullptr;
+    if (!same.empty()) {
+      ELS_RETURN_IF_ERROR(ReadAttribute(same));
+      reading = &reading_[std::string(same)];
+    }
     for (int j = 0; j < n_; ++j) {
       double best = 0;
       for (int k = 0; k < n_; ++k) {
         if (object[k] <= 0 || (k == j) != (rel.name == "is")) continue;
         double p = 1;
-        if (!same.empty()) {
+        if (reading != nullptr) {
           // Both read as the same value: the likeliest such value.
           p = 0;
-          const std::vector<double>& a = reading_[std::string(same)][j];
-          const std::vector<double>& b = reading_[std::string(same)][k];
+          const std::vector<double>& a = (*reading)[j];
+          const std::vector<double>& b = (*reading)[k];
           for (size_t v = 0; v < a.size(); ++v) p = std::max(p, a[v] * b[v]);
         } else if (learned) {
           const Box& subject = learned->second ? seen_[k] : seen_[j];
