@@ -120,13 +120,21 @@ class Evaluator {
         unary[j] = p;
         score[j] = p >= threshold ? p : 0;
       }
-      if (mention.other) {
-        for (int j : options_.discourse) score[j] = 0;
+      // "any other X of the same colour as Y" leaves Y out by its relation;
+      // "the other X" leaves out what was named before it, in the utterance
+      // or else in the discourse.
+      bool compares = false;
+      for (int r : mention.modifiers) compares = compares || !SameAttribute(t_.relations[r].name).empty();
+      if (mention.other && !compares) {
+        bool named = false;
         for (int earlier = 0; earlier < m; ++earlier)
           if (state_[earlier] == 2 && t_.mentions[earlier].object != mention.object) {
+            named = true;
             const int best = Best(earlier);
             if (best >= 0) score[best] = 0;
           }
+        if (!named)
+          for (int j : options_.discourse) score[j] = 0;
       }
       // Modifiers: "or" joins a relation to the one before it; groups intersect.
       std::vector<double> group;

@@ -173,6 +173,9 @@ TEST_F(SetGroundingTest, ItFromBeforeTheUtteranceIsTheDiscourse) {
   EXPECT_EQ(One("the cube left of it", options), 0);
   EXPECT_EQ(One("the other cube", options), 0);
   EXPECT_EQ(Set("the things right of it", options), (std::vector<int>{2}));
+  // "any other ... of the same colour as" leaves out its anchor, not the discourse.
+  options.discourse = {2};
+  EXPECT_EQ(Set("any other things of the same color as the red cube", options), (std::vector<int>{2}));
   const StatusOr<Grounding> nothing =
       els::Ground(ParseUtterance("the cube left of it").value(), boxes_, map_, TestWhatModel(), TestWhereModel(), {});
   ASSERT_FALSE(nothing.ok());
