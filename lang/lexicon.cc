@@ -90,6 +90,8 @@ constexpr Entry kEntries[] = {
     {"side", W::kRelation, "side"},
     {"near", W::kRelation, "near"},   {"next", W::kRelation, "next"},
     {"beside", W::kRelation, "beside"}, {"close", W::kRelation, "close"},
+    {"closest", W::kRelation, "closest"}, {"nearest", W::kRelation, "nearest"},
+    {"farthest", W::kRelation, "farthest"}, {"furthest", W::kRelation, "furthest"},
     {"same", W::kRelation, "same"},   {"as", W::kRelation, "as"},
     {"made", W::kRelation, "made"},
     {"color", W::kRelation, "color"}, {"colour", W::kRelation, "color"},
@@ -151,6 +153,11 @@ constexpr Pattern kPatterns[] = {
     {"next to", "near"},
     {"beside", "near"},
     {"close to", "near"},
+    {"closest to", "closest"},
+    {"nearest to", "closest"},
+    {"nearest", "closest"},
+    {"farthest from", "farthest"},
+    {"furthest from", "farthest"},
     {"same color as", "same-color"},
     {"the same color as", "same-color"},
     {"of the same color as", "same-color"},
@@ -168,13 +175,13 @@ constexpr Pattern kPatterns[] = {
 
 const std::array<std::string, 11> kRelationNames = {
     "left", "right", "front", "behind", "left-behind", "right-behind", "left-front", "right-front", "in", "on", "near"};
-const std::array<std::string, 17> kTreeRelationNames = {
+const std::array<std::string, 19> kTreeRelationNames = {
     "left", "right", "front", "behind", "left-behind", "right-behind", "left-front", "right-front", "in", "on", "near",
-    "under", "is", "same-color", "same-size", "same-shape", "same-material"};
-const std::array<const char*, 17> kRelationPhrases = {
+    "under", "is", "same-color", "same-size", "same-shape", "same-material", "closest", "farthest"};
+const std::array<const char*, 19> kRelationPhrases = {
     "left of", "right of", "in front of", "behind", "left behind", "right behind", "left in front of",
     "right in front of", "in", "on", "near", "under", "is", "of the same color as", "of the same size as",
-    "of the same shape as", "of the same material as"};
+    "of the same shape as", "of the same material as", "closest to", "farthest from"};
 
 const std::unordered_map<std::string_view, Lexeme>& Table() {
   static const std::unordered_map<std::string_view, Lexeme> table = [] {
@@ -248,6 +255,8 @@ std::optional<std::pair<std::string_view, bool>> LearnedRelation(std::string_vie
 std::string_view SameAttribute(std::string_view name) {
   return name.starts_with("same-") ? name.substr(5) : std::string_view();
 }
+
+bool IsSuperlative(std::string_view name) { return name == "closest" || name == "farthest"; }
 
 std::optional<std::pair<std::string_view, size_t>> MatchRelation(std::span<const std::string> words) {
   std::optional<std::pair<std::string_view, size_t>> best;

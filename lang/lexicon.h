@@ -62,9 +62,10 @@ std::span<const std::string> KnownWords();
 std::span<const std::string> RelationNames();
 
 /// Every relation a tree can carry: RelationNames(), then "under" (the
-/// converse of "on"), "is" (the same object: "the balls that are A or B")
-/// and same-color, same-size, same-shape, same-material ("of the same
-/// colour as").
+/// converse of "on"), "is" (the same object: "the balls that are A or B"),
+/// same-color, same-size, same-shape, same-material ("of the same colour
+/// as"), and the superlatives "closest" and "farthest" ("closest to",
+/// "farthest from": the one member nearest to, or furthest from, the anchor).
 std::span<const std::string> TreeRelationNames();
 
 /// The learned relation `name` stands for and whether its two sides swap:
@@ -74,6 +75,9 @@ std::optional<std::pair<std::string_view, bool>> LearnedRelation(std::string_vie
 
 /// For "same-color" etc. the attribute compared ("color"), else "".
 std::string_view SameAttribute(std::string_view name);
+
+/// Whether `name` is a superlative: "closest" or "farthest".
+bool IsSuperlative(std::string_view name);
 
 /// The longest relation phrase starting at `words[0]`: its canonical name and
 /// how many words it takes ("to the left of" -> {"left", 4}), or nullopt.

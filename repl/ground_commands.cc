@@ -111,6 +111,13 @@ Status GroundTree(Session& session, const DependencyTree& tree, Candidates from,
     for (size_t r = 0; r < tree.relations.size(); ++r) {
       const Relation& rel = tree.relations[r];
       if (a.pairwise[r] <= 0) continue;
+      const int s = a.boxes[tree.mentions[rel.subject].object], o = a.boxes[tree.mentions[rel.object].object];
+      if (IsSuperlative(rel.name) && s >= 0 && o >= 0) {
+        reply.Line(Format("  %s %s %s: %.2f apart on the ground", Phrase(tree, tree.mentions[rel.subject].object).c_str(),
+                          rel.name.c_str(), Phrase(tree, tree.mentions[rel.object].object).c_str(),
+                          (candidates[s].center - candidates[o].center).head<2>().norm()));
+        continue;
+      }
       reply.Line(Format("  %s %s %s: %s %.3f", Phrase(tree, tree.mentions[rel.subject].object).c_str(), rel.name.c_str(),
                         Phrase(tree, tree.mentions[rel.object].object).c_str(),
                         SameAttribute(rel.name).empty() ? "D_S" : "D_A alike", a.pairwise[r]));

@@ -144,13 +144,15 @@ class Evaluator {
       };
       for (int r : mention.modifiers) {
         const Relation& rel = t_.relations[r];
-        if (rel.role != RelationRole::kModifier) continue;
+        if (rel.role != RelationRole::kModifier || IsSuperlative(rel.name)) continue;
         if (!rel.alternative && !group.empty()) close();
         if (group.empty()) group.assign(n_, 0.0);
         ELS_RETURN_IF_ERROR(Relate(r));
         for (int j = 0; j < n_; ++j) group[j] = std::max(group[j], pairwise_[r][j] * Anchor(r, j));
       }
       if (!group.empty()) close();
+      for (int r : mention.modifiers)
+        if (IsSuperlative(t_.relations[r].name)) ELS_RETURN_IF_ERROR(PickSuperlative(m, r));
       if (mention.ordinal > 0) ELS_RETURN_IF_ERROR(PickOrdinal(m));
     }
     state_[m] = 2;
@@ -228,6 +230,31 @@ class Evaluator {
         p.push_back(w);
       }
       reading.push_back(std::move(p));
+    }
+    return Status::Ok();
+  }
+
+  // Keeps only the member nearest to (or furthest from) the anchor's best
+  // member, on the ground.
+  Status PickSuperlative(int m, int r) {
+    const Relation& rel = t_.relations[r];
+    ELS_RETURN_IF_ERROR(Den(rel.object).status());
+    anchor_[r].assign(n_, -1);
+    pairwise_[r].assign(n_, 0.0);
+    const int k = Best(rel.object);
+    int pick = -1;
+    double best = 0;
+    for (int j = 0; j < n_ && k >= 0; ++j) {
+      if (score_[m][j] <= 0 || j == k) continue;
+      const double d = (candidates_[j].center - candidates_[k].center).head<2>().norm();
+      const double v = rel.name == "closest" ? -d : d;
+      if (pick < 0 || v > best) pick = j, best = v;
+    }
+    for (int j = 0; j < n_; ++j)
+      if (j != pick) score_[m][j] = 0;
+    if (pick >= 0) {
+      anchor_[r][pick] = k, pairwise_[r][pick] = 1;
+      score_[m][pick] *= score_[rel.object][k];
     }
     return Status::Ok();
   }

@@ -133,6 +133,7 @@ class Truth {
     };
     for (int r : mention.modifiers) {
       const Relation& rel = t_.relations[r];
+      if (IsSuperlative(rel.name)) continue;
       if (!rel.alternative && open) close();
       open = true;
       const std::vector<int> anchors = Den(rel.object);
@@ -150,6 +151,21 @@ class Truth {
       }
     }
     if (open) close();
+    // A superlative needs one anchor: the member nearest to (furthest from) it.
+    for (int r : mention.modifiers) {
+      const Relation& rel = t_.relations[r];
+      if (!IsSuperlative(rel.name)) continue;
+      const std::vector<int> anchors = Den(rel.object);
+      std::vector<std::pair<double, int>> by;
+      for (int j : set) {
+        if (anchors.size() != 1 || j == anchors[0]) continue;
+        const double d = (scene_.object(j).box.center - scene_.object(anchors[0]).box.center).head<2>().norm();
+        by.emplace_back(rel.name == "closest" ? d : -d, j);
+      }
+      std::sort(by.begin(), by.end());
+      set.clear();
+      if (!by.empty()) set = {by[0].second};
+    }
     if (mention.ordinal > 0) {
       const std::string side = mention.from.empty() ? "left" : mention.from;
       std::sort(set.begin(), set.end(), [&](int a, int b) {

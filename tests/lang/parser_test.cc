@@ -136,6 +136,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"a cube is behind and to the left of a ball", "(description\n  (is (np 1 a cube) (left-behind (np 2 a ball))))"},
         Case{"a cube is on the left side of a ball", "(description\n  (is (np 1 a cube) (left (np 2 a ball))))"},
         Case{"a cube is above a ball", "(description\n  (is (np 1 a cube) (on (np 2 a ball))))"},
+        Case{"the cube closest to the ball", "(refexp (np 1 the cube (closest (np 2 the ball))))"},
+        Case{"the sphere that is farthest from the red cube",
+             "(refexp (np 1 the sphere (farthest (np 2 the red cube))))"},
         Case{"a ball is beneath a cube", "(description\n  (is (np 1 a ball) (under (np 2 a cube))))"},
         // Eight objects in one description.
         Case{"a cube is left of a ball, a bowl is behind the ball, a cylinder is right of the bowl, a red cube is in "

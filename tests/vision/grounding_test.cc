@@ -164,6 +164,9 @@ TEST_F(SetGroundingTest, SameAsOtherAndOrAndIs) {
   EXPECT_EQ(Set("the red things that are the first one of the object(s) from left or cylinders"), (std::vector<int>{0}));
   EXPECT_EQ(Set("the things that are both right of the red cube and left of the red sphere"), (std::vector<int>{1, 3}));
   EXPECT_EQ(One("Find the yellow cylinder; the sphere that is in front of it"), 2);
+  EXPECT_EQ(One("the thing closest to the red sphere"), 1);
+  EXPECT_EQ(One("the thing that is farthest from the red sphere"), 0);
+  EXPECT_EQ(One("the cube nearest the cylinder that is behind the red cube"), 0);
   EXPECT_EQ(Set("Look at the blue cube; the thing(s) that are left of it"), (std::vector<int>{0, 3}));
 }
 

@@ -74,6 +74,9 @@ TEST(RefexpsTest, TrueReferentsFollowTheRuleAndTheAttributes) {
   EXPECT_EQ(referents("the things that are both right of the red cube and left of the sphere"), (std::vector<int>{1, 3}));
   EXPECT_EQ(referents("Find the yellow cylinder; the things that are in front of it"), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(referents("the cube behind it"), (std::vector<int>{}));
+  EXPECT_EQ(referents("the thing closest to the sphere"), (std::vector<int>{1}));
+  EXPECT_EQ(referents("the things farthest from the sphere"), (std::vector<int>{0}));
+  EXPECT_EQ(referents("the thing closest to the cubes"), (std::vector<int>{}));  // which cube?
   EXPECT_EQ(TrueReferents(ParseUtterance("the cubes").value(), scene, {1, 2}), (std::vector<int>{1}));
 }
 
