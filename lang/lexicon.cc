@@ -261,7 +261,7 @@ bool IsSuperlative(std::string_view name) { return name == "closest" || name == 
 std::optional<std::pair<std::string_view, size_t>> MatchRelation(std::span<const std::string> words) {
   std::optional<std::pair<std::string_view, size_t>> best;
   if (words.empty()) return best;
-  // Most words start no relation phrase: only a lexicon's relation word can.
+  // Most words start no relation phrase: only a relation word or "the" ("the same color as") can.
   const std::optional<Lexeme> first = LookUp(words[0]);
   if (!first || (first->word_class != W::kRelation && first->word_class != W::kDeterminer)) return best;
   for (const SplitPattern& p : Patterns()) {

@@ -1,35 +1,10 @@
 #include "lang/noun_phrase.h"
 
-#include <array>
-#include <optional>
-
 #include "lang/base/quote.h"
 #include "lang/lexicon.h"
 
 namespace els {
 namespace {
-
-// The word classes of a phrase's first words, looked up once.
-class Classes {
- public:
-  explicit Classes(std::span<const std::string> forms) : forms_(forms) {}
-  std::optional<WordClass> At(size_t i) {
-    if (i >= forms_.size()) return std::nullopt;
-    if (i >= kCached) return Of(forms_[i]);
-    if (!known_[i]) known_[i] = true, classes_[i] = Of(forms_[i]);
-    return classes_[i];
-  }
-
- private:
-  static std::optional<WordClass> Of(const std::string& form) {
-    const std::optional<Lexeme> l = LookUp(form);
-    return l ? std::optional<WordClass>(l->word_class) : std::nullopt;
-  }
-  static constexpr size_t kCached = 24;
-  std::span<const std::string> forms_;
-  std::array<std::optional<WordClass>, kCached> classes_{};
-  std::array<bool, kCached> known_{};
-};
 
 bool Is(std::span<const std::string> forms, size_t i, WordClass c) {
   if (i >= forms.size()) return false;
@@ -39,13 +14,6 @@ bool Is(std::span<const std::string> forms, size_t i, WordClass c) {
 
 bool IsWord(std::span<const std::string> forms, size_t i, std::string_view word) {
   return i < forms.size() && forms[i] == word;
-}
-
-// The index of the phrase's ordinal word.
-size_t FirstOrdinal(std::span<const std::string> forms) {
-  for (size_t i = 0; i < forms.size(); ++i)
-    if (Is(forms, i, WordClass::kOrdinal)) return i;
-  return 0;
 }
 
 }  // namespace
@@ -74,8 +42,7 @@ bool StartsNounPhrase(std::span<const std::string> forms) {
 
 NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Mention& m) {
   NounPhraseRead out;
-  Classes cls(forms);
-  auto is = [&cls](size_t i, WordClass c) { return cls.At(i) == c; };
+  auto is = [&forms](size_t i, WordClass c) { return Is(forms, i, c); };
   size_t i = 0;
   auto take = [&] { m.words.push_back(first + static_cast<int>(i++)); };
   auto fail = [&](std::string message) {
@@ -108,7 +75,9 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
   }
   bool last = false;  // "the last cube from the left" is the first from the right
   std::string_view most;  // "the leftmost cube"
+  size_t ordinal_at = 0;
   if (is(i, WordClass::kOrdinal)) {
+    ordinal_at = i;
     const std::string_view meaning = LookUp(forms[i])->meaning;
     last = meaning == "last";
     if (meaning.size() > 2 && meaning[1] == ' ') most = meaning.substr(2);
@@ -164,15 +133,12 @@ NounPhraseRead ReadNounPhrase(std::span<const std::string> forms, int first, Men
   }
   if (!most.empty()) {
     if (!m.from.empty() && m.from != most)
-      return fail(Quote(forms[FirstOrdinal(forms)]) + " and \"from the " + m.from + "\" say two sides");
+      return fail(Quote(forms[ordinal_at]) + " and \"from the " + m.from + "\" say two sides");
     m.from = most;
   }
   if (last) {
-    static constexpr std::pair<std::string_view, std::string_view> kOpposite[] = {
-        {"left", "right"}, {"right", "left"}, {"front", "behind"}, {"behind", "front"}};
-    const std::string_view side = m.from.empty() ? "left" : std::string_view(m.from);
-    for (const auto& [a, b] : kOpposite)
-      if (a == side) m.from = b;
+    const std::string side = m.from.empty() ? "left" : m.from;
+    m.from = side == "left" ? "right" : side == "right" ? "left" : side == "front" ? "behind" : "front";
   }
   out.taken = i;
   return out;

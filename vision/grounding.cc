@@ -1,7 +1,6 @@
 #include "vision/grounding.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -12,6 +11,7 @@
 
 #include "vision/detection_eval.h"
 #include "vision/flat_space.h"
+#include "world/attributes.h"
 
 namespace els {
 
@@ -38,43 +38,53 @@ std::vector<int> NearestCandidates(const std::vector<Box>& boxes, const std::vec
   return out;
 }
 
+int NamedCandidate(const Grounding& g) {
+  if (g.plural) return g.members.size() == 1 ? g.members[0] : -1;
+  return g.ranked.empty() || g.ambiguous ? -1 : g.ranked[0].boxes[g.referent];
+}
+
+CandidateReadings ReadInMap(const std::vector<Box>& candidates, const FeatureMap& map) {
+  CandidateReadings r;
+  r.boxes = candidates;
+  for (const Box& box : candidates) r.features.push_back(CropFeatures(map, box));
+  return r;
+}
+
+StatusOr<CandidateReadings> ReadInImage(const std::vector<Box>& candidates, const Camera& camera, const ImageRgb8& rgb) {
+  if (rgb.width != camera.width || rgb.height != camera.height)
+    return InvalidArgument("the image does not match the camera");
+  CandidateReadings r;
+  for (const Box& box : candidates) {
+    r.rects.push_back(ImageRect(box, camera));
+    r.boxes.push_back(FlatFromPixels(r.rects.back(), camera));
+    r.features.push_back(ImageCropFeatures(rgb, r.rects.back()));
+  }
+  return r;
+}
+
 StatusOr<Grounding> GroundInImage(const DependencyTree& tree, const std::vector<Box>& candidates, const Camera& camera,
                                   const ImageRgb8& rgb, const WhatModel& what, const WhereModel& where,
                                   std::vector<Box>& rects, std::vector<int> discourse) {
-  if (rgb.width != camera.width || rgb.height != camera.height)
-    return InvalidArgument("the image does not match the camera");
-  rects.clear();
-  std::vector<Box> flat;
-  std::vector<Eigen::VectorXf> features;
-  for (const Box& box : candidates) {
-    rects.push_back(ImageRect(box, camera));
-    flat.push_back(FlatFromPixels(rects.back(), camera));
-    features.push_back(ImageCropFeatures(rgb, rects.back()));
-  }
+  ELS_ASSIGN_OR_RETURN(read, ReadInImage(candidates, camera, rgb));
+  rects = read.rects;
   GroundingOptions options;
   options.discourse = std::move(discourse);
-  return Ground(tree, flat, features, what, where, options);
+  return Ground(tree, read.boxes, read.features, what, where, options);
 }
 
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates, const FeatureMap& map,
                            const WhatModel& what, const WhereModel& where, const GroundingOptions& options) {
-  std::vector<Eigen::VectorXf> features;
-  for (const Box& box : candidates) features.push_back(CropFeatures(map, box));
-  return Ground(tree, candidates, features, what, where, options);
+  const CandidateReadings read = ReadInMap(candidates, map);
+  return Ground(tree, candidates, read.features, what, where, options);
 }
 
 namespace {
 
-constexpr std::array<std::string_view, 8> kColors = {"gray", "red", "blue", "green", "brown", "purple", "cyan", "yellow"};
-constexpr std::array<std::string_view, 4> kShapes = {"cube", "sphere", "cylinder", "bowl"};
-constexpr std::array<std::string_view, 2> kSizes = {"large", "small"};
-constexpr std::array<std::string_view, 2> kMaterials = {"rubber", "metal"};
-
-std::span<const std::string_view> Values(std::string_view attribute) {
-  if (attribute == "color") return kColors;
-  if (attribute == "shape") return kShapes;
-  if (attribute == "size") return kSizes;
-  return kMaterials;
+std::span<const std::string> Values(std::string_view attribute) {
+  if (attribute == "color") return ColorNames();
+  if (attribute == "shape") return ShapeNames();
+  if (attribute == "size") return SizeNames();
+  return MaterialNames();
 }
 
 // The denotations of a tree's noun phrases over the candidates, bottom up.
@@ -225,7 +235,7 @@ class Evaluator {
     if (!reading.empty()) return Status::Ok();
     for (int j = 0; j < n_; ++j) {
       std::vector<double> p;
-      for (std::string_view value : Values(attribute)) {
+      for (const std::string& value : Values(attribute)) {
         ELS_ASSIGN_OR_RETURN(w, what_.WordProbability(value, features_[j]));
         p.push_back(w);
       }

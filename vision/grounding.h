@@ -68,6 +68,21 @@ struct Grounding {
   std::string problem;
 };
 
+/// The one candidate a grounding names: a singular referent's best when it
+/// is not ambiguous, a plural one's only member; -1 otherwise.
+int NamedCandidate(const Grounding& grounding);
+
+/// What grounding reads of each candidate: the box D_S compares and the D_A
+/// features. In 3D the box itself and its crop of the map; for the 2D
+/// baseline its rectangle in the image (`rects`, pixels) as a flat box
+/// (vision/flat_space.h) and the image crop's features.
+struct CandidateReadings {
+  std::vector<Box> boxes, rects;
+  std::vector<Eigen::VectorXf> features;
+};
+CandidateReadings ReadInMap(const std::vector<Box>& candidates, const FeatureMap& map);
+StatusOr<CandidateReadings> ReadInImage(const std::vector<Box>& candidates, const Camera& camera, const ImageRgb8& rgb);
+
 StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& candidates, const FeatureMap& map,
                            const WhatModel& what, const WhereModel& where, const GroundingOptions& options);
 

@@ -23,7 +23,8 @@ double InnerRadius(const Object& o) { return o.box.half_extents.head<2>().minCoe
 }  // namespace
 
 bool Holds(std::string_view relation, const Object& a, const Object& b, double margin) {
-  if (relation == "under") return Holds("on", b, a, margin);
+  if (const auto learned = LearnedRelation(relation); learned && learned->second)
+    return Holds(learned->first, b, a, margin);
   const bool left = Along(a, b, -1, 0, margin), right = Along(a, b, 1, 0, margin);
   const bool front = Along(a, b, 0, -1, margin), behind = Along(a, b, 0, 1, margin);
   if (relation == "left") return left;

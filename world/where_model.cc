@@ -145,10 +145,14 @@ const WhereModel::Learned* WhereModel::Find(std::string_view relation) const {
   return &*relations_[r];
 }
 
-bool WhereModel::Knows(std::string_view relation) const { return Find(relation == "under" ? "on" : relation) != nullptr; }
+bool WhereModel::Knows(std::string_view relation) const {
+  const auto learned = LearnedRelation(relation);
+  return learned && Find(learned->first) != nullptr;
+}
 
 StatusOr<double> WhereModel::Probability(std::string_view relation, const Box& subject, const Box& object) const {
-  if (relation == "under") return Probability("on", object, subject);
+  if (const auto learned = LearnedRelation(relation); learned && learned->second)
+    return Probability(learned->first, object, subject);
   const Learned* l = Find(relation);
   if (l == nullptr) return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");
   const Eigen::Matrix<double, kHidden, 1> h = (l->classifier.w1 * Features(subject, object) + l->classifier.b1).array().tanh();
@@ -166,9 +170,9 @@ StatusOr<double> WhereModel::TrustedProbability(std::string_view relation, const
 }
 
 StatusOr<Eigen::Vector3d> WhereModel::SampleOffset(std::string_view relation, Rng& rng) const {
-  if (relation == "under") {
-    ELS_ASSIGN_OR_RETURN(on, SampleOffset("on", rng));
-    return Eigen::Vector3d(-on);
+  if (const auto learned = LearnedRelation(relation); learned && learned->second) {
+    ELS_ASSIGN_OR_RETURN(offset, SampleOffset(learned->first, rng));
+    return Eigen::Vector3d(-offset);
   }
   const Learned* l = Find(relation);
   if (l == nullptr) return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");

@@ -9,7 +9,9 @@
 //    (diagonal covariances, fitted by EM) over the offsets seen in training:
 //    it samples the distribution of the data, not a hand-made rule.
 // Relations without enough examples of both kinds are not learned (Knows()
-// says so). "under" is answered as the converse of "on". Training is seeded and deterministic. Thread-safe for reads.
+// says so). A converse ("under", lang/lexicon.h's LearnedRelation) is
+// answered by the relation it turns round. Training is seeded and
+// deterministic. Thread-safe for reads.
 #pragma once
 
 #include <Eigen/Core>

@@ -59,6 +59,7 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& exp
   long long loaded = -1;
   Camera camera;
   std::vector<Box> candidates;  // the loaded image's proposals
+  CandidateReadings read;       // and what grounding reads of them
   const std::vector<std::string_view> rows = SplitLines(lines);
   for (size_t i = 0; i < rows.size(); ++i) {
     if (hooks.Interrupted()) return Interrupted();
@@ -79,16 +80,15 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& exp
       loaded = *image;
       candidates.clear();
       for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
+      read = ReadInMap(candidates, map);
     }
     StatusOr<DependencyTree> tree = ParseUtterance(fields[3]);
     if (!tree.ok()) return Status(tree.status().code(), where_text + ": " + tree.status().message());
     GroundingOptions options;
     options.view = camera;
-    ELS_ASSIGN_OR_RETURN(grounding, Ground(*tree, candidates, map, what, where, options));
+    ELS_ASSIGN_OR_RETURN(grounding, Ground(*tree, candidates, read.features, what, where, options));
     // Right when it names one box, the target's.
-    int named = -1;
-    if (grounding.plural ? grounding.members.size() == 1 : !grounding.ranked.empty() && !grounding.ambiguous)
-      named = grounding.plural ? grounding.members[0] : grounding.ranked[0].boxes[grounding.referent];
+    const int named = NamedCandidate(grounding);
     bool ok = false;
     if (named >= 0) {
       const Box& box = candidates[named];

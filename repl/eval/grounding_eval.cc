@@ -43,24 +43,30 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
     } else {
       for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
     }
+    // What grounding reads of the candidates, once for all of the view's expressions.
+    CandidateReadings read;
+    if (flat) {
+      ELS_ASSIGN_OR_RETURN(in_image, ReadInImage(candidates, view.camera.camera, view.rgb));
+      read = std::move(in_image);
+    } else {
+      read = ReadInMap(candidates, map);
+    }
+    const std::vector<Box>& rects = read.rects;
+    auto ground = [&](const DependencyTree& tree) { return Ground(tree, read.boxes, read.features, what, where, thresholds); };
+    // A candidate's overlap with a scene object, in the space's own terms.
+    auto overlap = [&](size_t j, int object) {
+      const Box& truth = view.scene.object(object).box;
+      return flat ? Iou2d(rects[j], ImageRect(truth, view.camera.camera)) : Iou3d(candidates[j], truth);
+    };
     for (const Refexp& refexp : MakeRefexps(view.scene, view.Visible())) {
       ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(refexp.text));
-      std::vector<Box> rects;
-      StatusOr<Grounding> found = flat ? GroundInImage(tree, candidates, view.camera.camera, view.rgb, what, where, rects)
-                                       : Ground(tree, candidates, map, what, where, thresholds);
-      ELS_RETURN_IF_ERROR(found.status());
-      const Grounding& grounding = *found;
+      ELS_ASSIGN_OR_RETURN(grounding, ground(tree));
       GroundingTally& t = refexp.relational ? out.relations : out.attributes;
       ++t.total;
       if (grounding.ambiguous) {
         ++out.ambiguous;
         continue;
       }
-      // A candidate's overlap with a scene object, in the space's own terms.
-      auto overlap = [&](size_t j, int object) {
-        const Box& truth = view.scene.object(object).box;
-        return flat ? Iou2d(rects[j], ImageRect(truth, view.camera.camera)) : Iou3d(candidates[j], truth);
-      };
       if (grounding.ranked.empty()) {
         ++out.nothing_fits;
         auto covering = [&](int object) {  // the candidate that overlaps a scene object most, at 0.5 or more, or -1
@@ -71,8 +77,7 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
           return best;
         };
         auto phrase_score = [&](int tree_object, int j) {
-          const Eigen::VectorXf f = flat ? ImageCropFeatures(view.rgb, rects[j]) : CropFeatures(map, candidates[j]);
-          return what.Score(tree.objects[tree_object].attributes, f);
+          return what.Score(tree.objects[tree_object].attributes, read.features[static_cast<size_t>(j)]);
         };
         auto cause = [&]() -> StatusOr<Unfitted> {
           const int target = covering(refexp.target);
@@ -99,22 +104,15 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
     for (int k = 0; k < 3; ++k) mix(view.camera.camera.X_WC.translation()[k]);
     for (const Refexp& refexp : MakeFamilyRefexps(view.scene, view.Visible(), seed)) {
       ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(refexp.text));
-      std::vector<Box> rects;
-      StatusOr<Grounding> found = flat ? GroundInImage(tree, candidates, view.camera.camera, view.rgb, what, where, rects)
-                                       : Ground(tree, candidates, map, what, where, thresholds);
-      ELS_RETURN_IF_ERROR(found.status());
-      const Grounding& g = *found;
+      ELS_ASSIGN_OR_RETURN(grounding, ground(tree));
       const size_t f = static_cast<size_t>(
           std::find(RefexpFamilies().begin(), RefexpFamilies().end(), refexp.family) - RefexpFamilies().begin());
       GroundingTally& t = out.families[f];
       ++t.total;
-      int named = -1;
-      if (g.plural ? g.members.size() == 1 : !g.ranked.empty() && !g.ambiguous)
-        named = g.plural ? g.members[0] : g.ranked[0].boxes[g.referent];
+      const int named = NamedCandidate(grounding);
       if (named < 0) continue;
       ++t.answered;
-      const Box& truth = view.scene.object(refexp.target).box;
-      t.right += (flat ? Iou2d(rects[named], ImageRect(truth, view.camera.camera)) : Iou3d(candidates[named], truth)) >= 0.5;
+      t.right += overlap(static_cast<size_t>(named), refexp.target) >= 0.5;
     }
     return Status::Ok();
   }));
