@@ -57,6 +57,16 @@ StatusOr<DependencyTree> StatedScene(const DependencyTree& tree) {
   return scene;
 }
 
+bool NamesOne(const DependencyTree& tree, int mention) {
+  const Mention& m = tree.mentions[mention];
+  if (m.pronoun || m.count > 0 || (m.plural && m.ordinal == 0)) return false;
+  if (m.ordinal > 0) return true;
+  for (size_t c = 0; c + 1 < tree.clauses.size(); ++c)
+    if (tree.clauses[c].subject == mention) return true;
+  const std::optional<Lexeme> first = LookUp(tree.words[m.words[0]].form);
+  return m.definite && !(first && first->word_class == WordClass::kDeterminer && first->meaning == "any");
+}
+
 std::string PhraseText(const DependencyTree& t, int mention) {
   std::string s;
   for (int w : t.mentions[mention].words) s += (s.empty() ? "" : " ") + t.words[w].form;

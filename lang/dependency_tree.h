@@ -125,6 +125,12 @@ struct DependencyTree {
 /// "it" from before the utterance.
 StatusOr<DependencyTree> StatedScene(const DependencyTree& tree);
 
+/// Whether mention m names one object, as CLEVR's "unique" reads "the cube":
+/// a singular phrase with "the" (or none), an ordinal, or a topic's subject
+/// ("there is a cube; ..."). A pronoun names what its antecedent does, so
+/// not itself.
+bool NamesOne(const DependencyTree& tree, int mention);
+
 /// A mention's own words, space-separated ("the second one of the cube(s) from left").
 std::string PhraseText(const DependencyTree& tree, int mention);
 

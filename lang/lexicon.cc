@@ -101,6 +101,16 @@ constexpr Entry kEntries[] = {
     {"and", W::kAnd, "and"},          {"or", W::kOr, "or"},
     {",", W::kComma, ","},            {".", W::kPeriod, "."},
     {";", W::kSemicolon, ";"},
+    {"?", W::kQuestion, "?"},
+    {"how", W::kQuestion, "how"},     {"many", W::kQuestion, "many"},
+    {"what", W::kQuestion, "what"},   {"number", W::kQuestion, "number"},
+    {"does", W::kQuestion, "do"},     {"do", W::kQuestion, "do"},
+    {"visible", W::kQuestion, "visible"}, {"more", W::kQuestion, "more"},
+    {"fewer", W::kQuestion, "fewer"}, {"less", W::kQuestion, "fewer"},
+    {"greater", W::kQuestion, "more"}, {"than", W::kQuestion, "than"},
+    {"equal", W::kQuestion, "equal"}, {"its", W::kQuestion, "its"},
+    {"else", W::kQuestion, "else"},   {"anything", W::kQuestion, "anything"},
+    {"another", W::kQuestion, "another"},
 };
 
 struct Pattern {

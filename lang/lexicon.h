@@ -41,6 +41,8 @@ enum class WordClass {
   kComma,
   kPeriod,
   kSemicolon,
+  kQuestion,    // the words of questions' frames: how, many, what, number, do,
+                // more, fewer, than, its, ..., and "?" (lang/question.h)
 };
 
 struct Lexeme {

@@ -48,8 +48,32 @@ class Parser {
  public:
   explicit Parser(std::string_view text) : text_(text), columns_(text) {}
 
+  StatusOr<std::vector<TypedWord>> Words() {
+    ELS_RETURN_IF_ERROR(Tokenize());
+    std::vector<TypedWord> words;
+    for (const Token& t : tokens_) words.push_back({t.form, t.column});
+    return words;
+  }
+
+  // A question's part: one referring expression (topics first), `words` of `text`.
+  StatusOr<DependencyTree> ParsePart(std::span<const TypedWord> words) {
+    question_part_ = true;
+    for (const TypedWord& w : words) {
+      const std::optional<Lexeme> lexeme = LookUp(w.form);
+      if (!lexeme) return Error(w.column, "unknown word " + Quote(w.form));
+      forms_.push_back(w.form);
+      tokens_.push_back({w.form, w.column, *lexeme});
+    }
+    return Build();
+  }
+
   StatusOr<DependencyTree> Parse() {
     ELS_RETURN_IF_ERROR(Tokenize());
+    return Build();
+  }
+
+ private:
+  StatusOr<DependencyTree> Build() {
     if (tokens_.empty()) return Incomplete(1, "empty utterance: expected a noun phrase such as \"a red cube\"");
     for (const Token& t : tokens_) {
       Word w;
@@ -57,7 +81,7 @@ class Parser {
       w.column = t.column;
       tree_.words.push_back(std::move(w));
     }
-    if (At(WordClass::kVerb)) {
+    if (At(WordClass::kVerb) && !question_part_) {
       ELS_RETURN_IF_ERROR(Instruction());
     } else {
       ELS_RETURN_IF_ERROR(Clauses());
@@ -67,7 +91,6 @@ class Parser {
     return std::move(tree_);
   }
 
- private:
   // --- tokens -------------------------------------------------------------
   Status Tokenize() {
     size_t i = 0;
@@ -75,7 +98,7 @@ class Parser {
       const auto c = static_cast<unsigned char>(text_[i]);
       if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
         ++i;
-      } else if (c == ',' || c == '.' || c == ';') {
+      } else if (c == ',' || c == '.' || c == ';' || c == '?') {
         Add(std::string(1, static_cast<char>(c)), i);
         ++i;
       } else if (IsWordByte(c)) {
@@ -252,10 +275,12 @@ class Parser {
         conjunct = in_clause;
         if (AtWord("both") || AtWord("either")) clause_words.push_back(static_cast<int>(pos_++));
         is_identity = !RelationAt(pos_);
-      } else if (AtRelativeClause()) {
-        const bool have = tokens_[pos_ + 1].lexeme.meaning == "have";
-        clause_words = {static_cast<int>(pos_), static_cast<int>(pos_ + 1)};
-        pos_ += 2;
+      } else if (AtRelativeClause() || (question_part_ && depth == 0 && mods.empty() && At(WordClass::kCopula))) {
+        // In a question's part a copula after the subject opens the clause:
+        // "(how many) cubes are left of the ball" is "cubes that are left of the ball".
+        const size_t opener = At(WordClass::kCopula) ? 1 : 2;
+        const bool have = tokens_[pos_ + opener - 1].lexeme.meaning == "have";
+        for (size_t k = 0; k < opener; ++k) clause_words.push_back(static_cast<int>(pos_++));
         if (AtWord("either") || (AtWord("both") && RelationAt(pos_ + 1))) clause_words.push_back(static_cast<int>(pos_++));
         is_identity = !RelationAt(pos_);
         if (is_identity && (have || !StartsNounPhrase(Rest(pos_))))
@@ -326,7 +351,7 @@ class Parser {
       described = described || c.copula >= 0 || (!c.lead.empty() && tree_.words[c.lead[0]].form == "there");
     const Clause& last = tree_.clauses.back();
     const bool indefinite = !tree_.mentions[tree_.clauses[0].subject].definite && tree_.clauses[0].lead.empty();
-    if (described || indefinite) {
+    if ((described || indefinite) && !question_part_) {
       tree_.kind = UtteranceKind::kDescription;
       return Status::Ok();
     }
@@ -368,6 +393,7 @@ class Parser {
   std::vector<Token> tokens_;
   std::vector<std::string> forms_;  // the tokens' forms, for relation matching
   size_t pos_ = 0;
+  bool question_part_ = false;  // a question's part: a referring expression, "there is X;" a topic
   DependencyTree tree_;
 };
 
@@ -471,11 +497,27 @@ std::string PointAt(std::string_view text, int column, std::string_view message)
   return out;
 }
 
+namespace {
+Status CheckLength(std::string_view text) {
+  if (text.size() <= kMaxUtteranceBytes) return Status::Ok();
+  return InvalidArgument("utterance too long: " + std::to_string(text.size()) + " bytes, at most " +
+                         std::to_string(kMaxUtteranceBytes));
+}
+}  // namespace
+
 StatusOr<DependencyTree> ParseUtterance(std::string_view text) {
-  if (text.size() > kMaxUtteranceBytes)
-    return InvalidArgument("utterance too long: " + std::to_string(text.size()) + " bytes, at most " +
-                           std::to_string(kMaxUtteranceBytes));
+  ELS_RETURN_IF_ERROR(CheckLength(text));
   return Parser(text).Parse();
+}
+
+StatusOr<std::vector<TypedWord>> TokenizeUtterance(std::string_view text) {
+  ELS_RETURN_IF_ERROR(CheckLength(text));
+  return Parser(text).Words();
+}
+
+StatusOr<DependencyTree> ParseQuestionPart(std::string_view text, std::span<const TypedWord> words) {
+  ELS_RETURN_IF_ERROR(CheckLength(text));
+  return Parser(text).ParsePart(words);
 }
 
 std::vector<DependencyTree> AlternativeReadings(const DependencyTree& tree, size_t limit) {

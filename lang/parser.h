@@ -14,7 +14,10 @@
 // that a shell can ask for a continuation line. Thread-safe.
 #pragma once
 
+#include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "lang/dependency_tree.h"
 #include "lang/base/status.h"
@@ -25,6 +28,23 @@ inline constexpr int kMaxMentions = 64;   // noun phrases in one utterance
 inline constexpr size_t kMaxUtteranceBytes = 1 << 20;
 
 StatusOr<DependencyTree> ParseUtterance(std::string_view text);
+
+/// A typed word: its lower-case form and 1-based column in the text.
+struct TypedWord {
+  std::string form;
+  int column = 0;
+  bool operator==(const TypedWord&) const = default;
+};
+
+/// The words of `text` as the parser reads them ("that's" is "that is", "?"
+/// a word); an error at an unknown word or character.
+StatusOr<std::vector<TypedWord>> TokenizeUtterance(std::string_view text);
+
+/// `words` (of `text`, for errors) as one referring expression about a scene,
+/// the way a question's parts are: "there is X;" names a topic for a later
+/// "it", and a copula after the first noun phrase opens its relative clause
+/// ("cubes are left of the ball": "cubes that are left of the ball").
+StatusOr<DependencyTree> ParseQuestionPart(std::string_view text, std::span<const TypedWord> words);
 
 /// The readings of the tree's modifiers: each relation phrase may modify any
 /// noun phrase before it that is still open (keeping the tree projective).

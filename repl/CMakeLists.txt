@@ -1,6 +1,6 @@
 add_subdirectory(eval)
 add_library(els_repl STATIC
-  args.cc dataset_commands.cc eval_commands.cc ground_commands.cc history_file.cc lang_commands.cc line_editor.cc map_commands.cc render_commands.cc robot_commands.cc scene_commands.cc session.cc session_commands.cc where_commands.cc)
+  args.cc ask_commands.cc dataset_commands.cc eval_commands.cc ground_commands.cc history_file.cc lang_commands.cc line_editor.cc map_commands.cc render_commands.cc robot_commands.cc scene_commands.cc session.cc session_commands.cc where_commands.cc)
 els_includes(els_repl repl)
 target_link_libraries(els_repl
   PUBLIC els_eval els_control els_vision els_world els_lang

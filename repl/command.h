@@ -15,11 +15,13 @@
 #include "control/instruction.h"
 #include "lang/base/format.h"
 #include "lang/dependency_tree.h"
+#include "lang/question.h"
 #include "repl/args.h"
 #include "repl/session.h"
 #include "repl/eval/view_fusion.h"
 #include "vision/dataset.h"
 #include "vision/feature_map.h"
+#include "vision/grounding.h"
 #include "world/affordance.h"
 #include "world/box.h"
 
@@ -65,6 +67,7 @@ void AddLangCommands(std::vector<Command>& table);
 void AddMapCommands(std::vector<Command>& table);
 void AddSessionCommands(std::vector<Command>& table);
 void AddWhereCommands(std::vector<Command>& table);
+void AddAskCommands(std::vector<Command>& table);
 void AddSceneCommands(std::vector<Command>& table);
 void AddRenderCommands(std::vector<Command>& table);
 void AddRobotCommands(std::vector<Command>& table);
@@ -85,6 +88,24 @@ bool IsIncompleteUtterance(std::string_view text);
 
 /// An utterance, a written tree or CoNLL-U, parsed.
 StatusOr<DependencyTree> ReadTree(std::string_view text);
+/// What grounding and asking choose among: the candidates (the map's
+/// proposals or the scene's true boxes), what is read of them (crops of the
+/// map, or for the 2D baseline the last view's image rectangles), the
+/// models, and the options: words as seen from the last view after "set
+/// frame camera", the discourse's candidates for an "it" from before.
+struct Perceived {
+  std::vector<Box> candidates;
+  CandidateReadings read;
+  GroundingOptions options;
+  const WhatModel* what = nullptr;
+  const WhereModel* where = nullptr;
+};
+/// `needs_discourse`: an error when the discourse names none of the candidates.
+StatusOr<Perceived> Perceive(Session& session, Candidates from, Space space, bool needs_discourse);
+/// --boxes proposals|gt.
+StatusOr<Candidates> BoxesFlag(const Args& args);
+/// Answers a question typed at the prompt.
+Status AskUtterance(Session& session, const Question& question, Reply& reply);
 /// Grounds a referring expression typed at the prompt.
 Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& reply);
 /// How "do" reports as it goes.

@@ -52,38 +52,58 @@ std::string Phrase(const DependencyTree& tree, int object) {
   return first.pronoun ? tree.words[first.noun].form : tree.objects[object].attributes.Describe();
 }
 
-Status GroundTree(Session& session, const DependencyTree& tree, Candidates from, Space space, Reply& reply) {
-  const bool gt_boxes = from == Candidates::kTrueBoxes, flat = space == Space::k2d;
-  if (tree.kind != UtteranceKind::kReferringExpression)
-    return InvalidArgument("only a referring expression (\"the ... \") can be grounded");
+}  // namespace
+
+StatusOr<Perceived> Perceive(Session& session, Candidates from, Space space, bool needs_discourse) {
+  const bool gt_boxes = from == Candidates::kTrueBoxes;
   ELS_ASSIGN_OR_RETURN(loaded, LoadedMap(session));
   const FeatureMap& map = *loaded;
+  Perceived p;
   ELS_ASSIGN_OR_RETURN(what, session.what_model_for(map, space));
   ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
-  std::vector<Box> candidates;
+  p.what = what;
+  p.where = where;
   if (gt_boxes) {
-    for (const Object& o : session.scene().objects()) candidates.push_back(o.box);
-    if (candidates.empty()) return FailedPrecondition("--boxes gt needs a scene (\"scene load\", \"scene generate\")");
+    for (const Object& o : session.scene().objects()) p.candidates.push_back(o.box);
+    if (p.candidates.empty()) return FailedPrecondition("--boxes gt needs a scene (\"scene load\", \"scene generate\")");
   } else {
-    for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
+    for (const Proposal& proposal : ProposeBoxes(map)) p.candidates.push_back(proposal.box);
   }
-  GroundingOptions options;
-  if (session.camera_frame()) {
-    options.view = session.last_view()->camera;  // a non-empty map has one
+  if (space == Space::k2d) {
+    ELS_ASSIGN_OR_RETURN(read, ReadInImage(p.candidates, session.last_view()->camera, session.last_view()->rgb));
+    p.read = std::move(read);
+  } else {
+    p.read = ReadInMap(p.candidates, map);
+    if (session.camera_frame()) p.options.view = session.last_view()->camera;  // a non-empty map has one
   }
-  options.discourse = NearestCandidates(session.discourse().boxes, candidates);
-  bool outside = false;
-  for (const Mention& m : tree.mentions) outside = outside || m.outside;
-  if (outside && options.discourse.empty())
+  p.options.discourse = NearestCandidates(session.discourse().boxes, p.candidates);
+  if (needs_discourse && p.options.discourse.empty())
     return InvalidArgument(session.discourse().boxes.empty()
                                ? "\"it\" refers to nothing: nothing has been grounded yet (ground a phrase first)"
                                : "\"it\" (" + session.discourse().phrase + ") is not among the " +
                                      (gt_boxes ? "scene's boxes" : "map's proposals") + " any more");
-  std::vector<Box> rects;
-  StatusOr<Grounding> found =
-      flat ? GroundInImage(tree, candidates, session.last_view()->camera, session.last_view()->rgb, *what, *where,
-                           rects, options.discourse)
-           : Ground(tree, candidates, map, *what, *where, options);
+  return p;
+}
+
+StatusOr<Candidates> BoxesFlag(const Args& args) {
+  ELS_ASSIGN_OR_RETURN(boxes, args.Text("--boxes", "proposals"));
+  if (boxes != "proposals" && boxes != "gt") return args.Error("--boxes is \"proposals\" or \"gt\", got \"" + boxes + "\"");
+  return boxes == "gt" ? Candidates::kTrueBoxes : Candidates::kProposals;
+}
+
+namespace {
+
+Status GroundTree(Session& session, const DependencyTree& tree, Candidates from, Space space, Reply& reply) {
+  const bool gt_boxes = from == Candidates::kTrueBoxes, flat = space == Space::k2d;
+  if (tree.kind != UtteranceKind::kReferringExpression)
+    return InvalidArgument("only a referring expression (\"the ... \") can be grounded");
+  bool outside = false;
+  for (const Mention& m : tree.mentions) outside = outside || m.outside;
+  ELS_ASSIGN_OR_RETURN(perceived, Perceive(session, from, space, outside));
+  const std::vector<Box>& candidates = perceived.candidates;
+  const std::vector<Box>& rects = perceived.read.rects;
+  StatusOr<Grounding> found = Ground(tree, perceived.read.boxes, perceived.read.features, *perceived.what,
+                                     *perceived.where, perceived.options);
   ELS_RETURN_IF_ERROR(found.status());
   const Grounding& grounding = *found;
   const char* kind = gt_boxes ? "scene object" : "proposal";
@@ -211,12 +231,11 @@ Status What(Session& session, const Args& args, Reply& reply) {
 }
 
 Status GroundCommand(Session& session, const Args& args, Reply& reply) {
-  ELS_ASSIGN_OR_RETURN(boxes, args.Text("--boxes", "proposals"));
-  if (boxes != "proposals" && boxes != "gt") return args.Error("--boxes is \"proposals\" or \"gt\", got \"" + boxes + "\"");
+  ELS_ASSIGN_OR_RETURN(from, BoxesFlag(args));
   ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
   StatusOr<DependencyTree> tree = ParseUtterance(JoinedPositional(args));
   if (!tree.ok()) return Status(tree.status().code(), "ground: " + tree.status().message());
-  return GroundTree(session, *tree, boxes == "gt" ? Candidates::kTrueBoxes : Candidates::kProposals, space, reply);
+  return GroundTree(session, *tree, from, space, reply);
 }
 
 }  // namespace

@@ -315,6 +315,11 @@ Status AffordCommand(Session& session, const Args& args, Reply& reply) {
 
 Status Utterance(Session& session, const Args& args, Reply& reply) {
   const std::string& text = args.positional()[0];
+  if (LooksLikeQuestion(text)) {
+    StatusOr<Question> question = ParseQuestion(text);
+    if (question.ok()) return AskUtterance(session, *question, reply);
+    if (!ReadTree(text).ok()) return Status(question.status().code(), "ask: " + question.status().message());
+  }
   StatusOr<DependencyTree> tree = ReadTree(text);
   if (!tree.ok()) return Status(tree.status().code(), "utterance: " + tree.status().message());
   if (tree->kind == UtteranceKind::kDescription) {  // imagined and judged
@@ -346,9 +351,12 @@ const Command& UtteranceCommand() {
   return row;
 }
 
-bool IsUtterance(std::string_view text) { return ReadTree(text).ok(); }
+bool IsUtterance(std::string_view text) {
+  return LooksLikeQuestion(text) ? ParseQuestion(text).ok() || ReadTree(text).ok() : ReadTree(text).ok();
+}
 
 bool IsIncompleteUtterance(std::string_view text) {
+  if (LooksLikeQuestion(text) && ParseQuestion(text).status().code() == StatusCode::kIncomplete) return true;
   return ReadTree(text).status().code() == StatusCode::kIncomplete;
 }
 

@@ -38,6 +38,7 @@ std::span<const Command> Commands() {
     add("scene", AddRenderCommands);
     add("perception", AddMapCommands);
     add("perception", AddGroundCommands);
+    add("perception", AddAskCommands);
     add("robot", AddRobotCommands);
     add("training", AddDatasetCommands);
     add("training", AddWhereCommands);
@@ -297,7 +298,7 @@ Status Session::RunLine(std::string_view line, std::string_view where) {
   for (size_t i = 1; i < commands->size();) {
     CommandLine& before = (*commands)[i - 1];
     const CommandLine& part = (*commands)[i];
-    if (Find(part.words).ok() || !IsUtterance(UtteranceOf(before) + "; " + part.text)) {
+    if ((Find(part.words).ok() && !IsUtterance(part.text)) || !IsUtterance(UtteranceOf(before) + "; " + part.text)) {
       ++i;
       continue;
     }

@@ -80,13 +80,6 @@ StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& c
 
 namespace {
 
-std::span<const std::string> Values(std::string_view attribute) {
-  if (attribute == "color") return ColorNames();
-  if (attribute == "shape") return ShapeNames();
-  if (attribute == "size") return SizeNames();
-  return MaterialNames();
-}
-
 // The denotations of a tree's noun phrases over the candidates, bottom up.
 class Evaluator {
  public:
@@ -94,7 +87,8 @@ class Evaluator {
             const WhatModel& what, const WhereModel& where, const GroundingOptions& options)
       : t_(tree), candidates_(candidates), features_(features), what_(what), where_(where), options_(options),
         n_(static_cast<int>(candidates.size())), score_(tree.mentions.size()), unary_(tree.mentions.size()),
-        anchor_(tree.relations.size()), pairwise_(tree.relations.size()), state_(tree.mentions.size(), 0) {
+        anchor_(tree.relations.size()), pairwise_(tree.relations.size()), state_(tree.mentions.size(), 0),
+        unique_(tree.mentions.size()) {
     seen_ = candidates;
     if (options.view)
       for (Box& b : seen_) b = AsSeenFrom(b, *options.view);
@@ -123,50 +117,73 @@ class Evaluator {
         unary = *den;
       }
     } else {
-      const bool set = mention.plural || mention.ordinal > 0 || mention.count > 0;
-      const double threshold = set ? options_.min_member : options_.min_unary;
+      const bool set = mention.plural || mention.ordinal > 0 || mention.count > 0 ||
+                       (options_.referent_as_set && m == t_.target);
       for (int j = 0; j < n_; ++j) {
         ELS_ASSIGN_OR_RETURN(p, what_.Score(mention.attributes, features_[j]));
         unary[j] = p;
-        score[j] = p >= threshold ? p : 0;
       }
-      // "any other X of the same colour as Y" leaves Y out by its relation;
-      // "the other X" leaves out what was named before it, in the utterance
-      // or else in the discourse.
-      bool compares = false;
-      for (int r : mention.modifiers) compares = compares || !SameAttribute(t_.relations[r].name).empty();
-      if (mention.other && !compares) {
-        bool named = false;
-        for (int earlier = 0; earlier < m; ++earlier)
-          if (state_[earlier] == 2 && t_.mentions[earlier].object != mention.object) {
-            named = true;
-            const int best = Best(earlier);
-            if (best >= 0) score[best] = 0;
-          }
-        if (!named)
-          for (int j : options_.discourse) score[j] = 0;
+      ELS_RETURN_IF_ERROR(Members(m, set ? options_.min_member : options_.min_unary));
+      const bool one = options_.unique_anchors && NamesOne(t_, m) && !(options_.referent_as_set && m == t_.target);
+      bool presupposed = false;
+      if (one && Best(m) < 0 && options_.min_presupposed < options_.min_unary) {
+        ELS_RETURN_IF_ERROR(Members(m, options_.min_presupposed));
+        presupposed = Best(m) >= 0;
       }
-      // Modifiers: "or" joins a relation to the one before it; groups intersect.
-      std::vector<double> group;
-      auto close = [&] {
-        for (int j = 0; j < n_; ++j) score[j] *= group[j];
-        group.clear();
-      };
-      for (int r : mention.modifiers) {
-        const Relation& rel = t_.relations[r];
-        if (rel.role != RelationRole::kModifier || IsSuperlative(rel.name)) continue;
-        if (!rel.alternative && !group.empty()) close();
-        if (group.empty()) group.assign(n_, 0.0);
-        ELS_RETURN_IF_ERROR(Relate(r));
-        for (int j = 0; j < n_; ++j) group[j] = std::max(group[j], pairwise_[r][j] * Anchor(r, j));
+      if (one) {
+        const int best = Best(m);
+        if (m != t_.target)
+          for (int j = 0; j < n_; ++j)
+            if (j != best) score[j] = 0;
+        unique_[m] = {best, best < 0 ? 0.0 : score[best], presupposed};
       }
-      if (!group.empty()) close();
-      for (int r : mention.modifiers)
-        if (IsSuperlative(t_.relations[r].name)) ELS_RETURN_IF_ERROR(PickSuperlative(m, r));
-      if (mention.ordinal > 0) ELS_RETURN_IF_ERROR(PickOrdinal(m));
     }
     state_[m] = 2;
     return &score_[m];
+  }
+
+  // Mention m's members from its unary scores at `threshold`: what "other"
+  // leaves out, its modifiers, superlatives and ordinal applied.
+  Status Members(int m, double threshold) {
+    const Mention& mention = t_.mentions[m];
+    std::vector<double>& score = score_[m];
+    const std::vector<double>& unary = unary_[m];
+    for (int j = 0; j < n_; ++j) score[j] = unary[j] >= threshold ? unary[j] : 0;
+    // "any other X of the same colour as Y" leaves Y out by its relation;
+    // "the other X" leaves out what was named before it, in the utterance
+    // or else in the discourse.
+    bool compares = false;
+    for (int r : mention.modifiers) compares = compares || !SameAttribute(t_.relations[r].name).empty();
+    if (mention.other && !compares) {
+      bool named = false;
+      for (int earlier = 0; earlier < m; ++earlier)
+        if (state_[earlier] == 2 && t_.mentions[earlier].object != mention.object) {
+          named = true;
+          const int best = Best(earlier);
+          if (best >= 0) score[best] = 0;
+        }
+      if (!named)
+        for (int j : options_.discourse) score[j] = 0;
+    }
+    // Modifiers: "or" joins a relation to the one before it; groups intersect.
+    std::vector<double> group;
+    auto close = [&] {
+      for (int j = 0; j < n_; ++j) score[j] *= group[j];
+      group.clear();
+    };
+    for (int r : mention.modifiers) {
+      const Relation& rel = t_.relations[r];
+      if (rel.role != RelationRole::kModifier || IsSuperlative(rel.name)) continue;
+      if (!rel.alternative && !group.empty()) close();
+      if (group.empty()) group.assign(n_, 0.0);
+      ELS_RETURN_IF_ERROR(Relate(r));
+      for (int j = 0; j < n_; ++j) group[j] = std::max(group[j], pairwise_[r][j] * Anchor(r, j));
+    }
+    if (!group.empty()) close();
+    for (int r : mention.modifiers)
+      if (IsSuperlative(t_.relations[r].name)) ELS_RETURN_IF_ERROR(PickSuperlative(m, r));
+    if (mention.ordinal > 0) ELS_RETURN_IF_ERROR(PickOrdinal(m));
+    return Status::Ok();
   }
 
   // The best member of mention m, or -1.
@@ -183,6 +200,7 @@ class Evaluator {
   double UnaryOf(int m, int j) const { return unary_[m][j]; }
   const std::vector<double>& ScoreOf(int m) const { return score_[m]; }
   const std::string& problem() const { return problem_; }
+  const std::vector<Grounding::Kept>& unique() const { return unique_; }
 
  private:
   double Anchor(int r, int j) const {
@@ -235,7 +253,7 @@ class Evaluator {
     if (!reading.empty()) return Status::Ok();
     for (int j = 0; j < n_; ++j) {
       std::vector<double> p;
-      for (const std::string& value : Values(attribute)) {
+      for (const std::string& value : ValueNames(attribute)) {
         ELS_ASSIGN_OR_RETURN(w, what_.WordProbability(value, features_[j]));
         p.push_back(w);
       }
@@ -313,6 +331,7 @@ class Evaluator {
   std::vector<int> state_;                             // per mention: 0 new, 1 in progress, 2 done
   std::map<std::string, std::vector<std::vector<double>>> reading_;
   std::string problem_;
+  std::vector<Grounding::Kept> unique_;               // per mention
 };
 
 // The reading that puts mention m in candidate j, its anchors followed down.
@@ -401,6 +420,7 @@ StatusOr<Grounding> Ground(const DependencyTree& tree, const std::vector<Box>& c
     result.ranked.clear();
   }
   if (result.members.empty() && result.problem.empty()) result.problem = e.problem();
+  result.unique = e.unique();
   result.ambiguous = !result.plural && target.ordinal == 0 && result.ranked.size() > 1 &&
                      result.ranked[1].score >= options.tie_ratio * result.ranked[0].score;
   return result;

@@ -46,6 +46,15 @@ struct GroundingOptions {
   double tie_ratio = 0.9;
   std::optional<Camera> view;   // read spatial words (and count ordinals) as seen from this camera
   std::vector<int> discourse;   // the candidates an "it" from before the utterance names
+  /// A question's reading: every phrase but the referent that names one
+  /// object (NamesOne) keeps only its best member. Such a phrase (and a
+  /// referent that names one) is presupposed: when nothing fits it at D_A's
+  /// threshold, it is read again at `min_presupposed`.
+  bool unique_anchors = false;
+  double min_presupposed = 0.1;
+  /// The referent read as a set (members at `min_member`), as counting and
+  /// "is there" ask.
+  bool referent_as_set = false;
 };
 
 struct Assignment {
@@ -66,6 +75,16 @@ struct Grounding {
   /// Why nothing fits when the reason is not a low score: "there are 3 cube(s)
   /// from the left, not a ninth", "2 fit \"both cubes\"".
   std::string problem;
+  /// With unique_anchors, per mention: the one candidate a phrase that names
+  /// one object keeps (the referent's best), its score, and whether it was
+  /// found only below D_A's threshold; -1 when none fits (a false premise) or
+  /// the phrase is not such.
+  struct Kept {
+    int candidate = -1;
+    double score = 0;
+    bool presupposed = false;
+  };
+  std::vector<Kept> unique;
 };
 
 /// The one candidate a grounding names: a singular referent's best when it

@@ -6,6 +6,8 @@
 
 #include "lang/lexicon.h"
 #include "lang/parser.h"
+#include "lang/question.h"
+#include "world/attributes.h"
 #include "world/random.h"
 #include "world/relations.h"
 
@@ -375,6 +377,8 @@ class FamilyMaker {
   }
 
   Rng& rng() { return rng_; }
+  const Scene& scene() const { return scene_; }
+  const std::vector<int>& visible() const { return visible_; }
 
  private:
   const Scene& scene_;
@@ -407,6 +411,300 @@ std::vector<Refexp> MakeFamilyRefexps(const Scene& scene, const std::vector<int>
       if (text.empty() || !maker.Names(text, t)) continue;
       if (std::any_of(out.begin(), out.end(), [&](const Refexp& r) { return r.text == text; })) continue;
       out.push_back({text, t, family != "zero_hop", -1, family});
+      ++made;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+constexpr const char* kAttributeNames[] = {"color", "size", "shape", "material"};
+
+// "the red cube" -> "a red cube"; "" for a phrase that is not "the" and words.
+std::string Indefinite(const std::string& the_phrase) {
+  if (!the_phrase.starts_with("the ") || the_phrase.find(" from ") != std::string::npos ||
+      the_phrase.find(" one of ") != std::string::npos)
+    return "";
+  const std::string rest = the_phrase.substr(4);
+  const bool vowel = !rest.empty() && std::string_view("aeiou").find(rest[0]) != std::string_view::npos;
+  return (vowel ? "an " : "a ") + rest;
+}
+
+std::string Capitalized(std::string s) {
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+// Questions of CLEVR's nine families, in CLEVR's phrasings and people's.
+class QuestionMaker {
+ public:
+  explicit QuestionMaker(FamilyMaker& maker) : m_(maker), rng_(maker.rng()) {}
+
+  std::string Make(const std::string& family, int t) {
+    if (family == "zero_hop") return ZeroHop(t);
+    if (family == "one_hop" || family == "two_hop" || family == "three_hop")
+      return Hops(t, family == "one_hop" ? 0 : family == "two_hop" ? 1 : 2);
+    if (family == "single_and") return SingleAnd(t);
+    if (family == "single_or") return SingleOr(t);
+    if (family == "same_relate") return SameRelate(t);
+    if (family == "comparison") return Comparison(t);
+    if (family == "compare_integer") return CompareInteger(t);
+    return "";
+  }
+
+ private:
+  int Pick(int n) { return rng_.Index(n); }
+  const Object& O(int j) const { return m_.scene().object(j); }
+
+  // A set's words in the plural ("red cubes"); half the time of an object
+  // changed in one attribute, so that some sets are empty.
+  std::string Plural(int t) {
+    Object o = O(t);
+    if (Pick(3) == 0) o.color = static_cast<Color>(Pick(8));
+    return Words(o, RandomSubset(rng_), true, rng_);
+  }
+  std::string Singular(int t) {
+    Object o = O(t);
+    if (Pick(3) == 0) o.color = static_cast<Color>(Pick(8));
+    return Words(o, RandomSubset(rng_), false, rng_);
+  }
+
+  std::string Count(const std::string& set, bool there) {
+    const char* lead = Pick(2) ? "How many " : "What number of ";
+    return Capitalized(lead + set + (there ? " are there?" : "?"));
+  }
+
+  // Frames of a query about `phrase` ("the ... ").
+  std::string Query(const std::string& phrase) {
+    const std::string attribute = kAttributeNames[Pick(4)];
+    const std::string a = Indefinite(phrase);
+    switch (Pick(6)) {
+      case 0: return Capitalized("what " + attribute + " is " + phrase + "?");
+      case 1: return Capitalized("what is the " + attribute + " of " + phrase + "?");
+      case 2: return Capitalized(phrase + (Pick(2) ? " is what " : " has what ") + attribute + "?");
+      case 3:
+        if (attribute == "material") return Capitalized("what is " + phrase + " made of?");
+        if (attribute == "size") return Capitalized("how big is " + phrase + "?");
+        return Capitalized("what " + attribute + " is " + phrase + "?");
+      case 4:
+        if (!a.empty()) return "There is " + a + (Pick(2) ? "; what " + attribute + " is it?" : "; what is its " + attribute + "?");
+        [[fallthrough]];
+      default: return Capitalized("what " + (attribute == "color" && Pick(2) ? std::string("colour") : attribute) +
+                                  " is " + phrase + "?");
+    }
+  }
+
+  std::string ZeroHop(int t) {
+    switch (Pick(3)) {
+      case 0: return Count(Plural(t), true);
+      case 1: return Pick(2) ? "Are there any " + Plural(t) + "?" : "Is there a " + Singular(t) + "?";
+      default: {
+        const std::string phrase = m_.Name1(t, 0);
+        return phrase.empty() ? "" : Query(phrase);
+      }
+    }
+  }
+
+  // "X [that are] R ANCHOR" for a set about t, anchored `depth` hops deep.
+  std::string Related(int t, int depth, bool plural, std::string& anchor, std::string& rel) {
+    const int a = m_.RandomOther(t);
+    const std::string_view r = m_.RandomRelation();
+    if (a < 0) return "";
+    anchor = m_.Chain(a, depth);
+    if (anchor.empty()) return "";
+    rel = RelationWords(r, rng_);
+    const std::string head = plural ? Plural(t) : Singular(t);
+    const char* link = Pick(2) ? " " : plural ? " that are " : " that is ";
+    return head + link + rel + " " + anchor;
+  }
+
+  std::string Hops(int t, int depth) {
+    std::string anchor, rel;
+    switch (Pick(3)) {
+      case 0: {
+        const std::string set = Related(t, depth, true, anchor, rel);
+        if (set.empty()) return "";
+        const std::string a = Indefinite(anchor);
+        if (Pick(3) == 0 && !a.empty()) {
+          const std::string head = set.substr(0, set.find(rel) - 1);
+          const std::string plain = head.ends_with(" that are") ? head.substr(0, head.size() - 9) : head;
+          return "There is " + a + "; " + (Pick(2) ? "how many " : "what number of ") + plain + " are " + rel + " it?";
+        }
+        return Count(set, false);
+      }
+      case 1: {
+        if (Pick(2)) {
+          const std::string set = Related(t, depth, true, anchor, rel);
+          return set.empty() ? "" : "Are there any " + set + "?";
+        }
+        const std::string set = Related(t, depth, false, anchor, rel);
+        return set.empty() ? "" : "Is there a " + set + "?";
+      }
+      default: {
+        // The target itself, named by its relation.
+        const int a = m_.RandomOther(t);
+        const std::string_view r = m_.RandomRelation();
+        if (a < 0 || !Holds(r, O(t), O(a))) return "";
+        const std::string chain = m_.Chain(a, depth);
+        if (chain.empty()) return "";
+        return Query("the " + Words(O(t), RandomSubset(rng_), false, rng_) + (Pick(2) ? " that is " : " ") +
+                     RelationWords(r, rng_) + " " + chain);
+      }
+    }
+  }
+
+  std::string SingleAnd(int t) {
+    const int a = m_.RandomOther(t), b = m_.RandomOther(t);
+    if (a < 0 || a == b) return "";
+    const std::string first = m_.Name1(a, 0), second = m_.Name1(b, 0);
+    if (first.empty() || second.empty()) return "";
+    const std::string_view r1 = m_.RandomRelation(), r2 = m_.RandomRelation();
+    const std::string relations = std::string(Pick(2) ? "both " : "") + RelationWords(r1, rng_) + " " + first +
+                                  " and " + RelationWords(r2, rng_) + " " + second;
+    switch (Pick(3)) {
+      case 0: return Count(Plural(t) + " that are " + relations, false);
+      case 1: return "Is there a " + Singular(t) + " that is " + relations + "?";
+      default:
+        if (!Holds(r1, O(t), O(a)) || !Holds(r2, O(t), O(b))) return "";
+        return Query("the " + Words(O(t), RandomSubset(rng_), false, rng_) + " that is " + relations);
+    }
+  }
+
+  std::string SingleOr(int t) {
+    const int b = m_.RandomOther(t);
+    if (b < 0) return "";
+    std::string one = Plural(t), other = Plural(b);
+    if (Pick(2)) {
+      std::string anchor, rel;
+      one = Related(t, 0, true, anchor, rel);
+      if (one.empty()) return "";
+    }
+    const std::string head = Pick(2) ? (Pick(2) ? "things" : "objects") : Words(O(t), Pick(2) ? kShape : kColor, true, rng_);
+    return Count(head + " are " + (Pick(2) ? "either " : "") + one + " or " + other, false);
+  }
+
+  std::string SameRelate(int t) {
+    const int a = m_.RandomOther(t);
+    if (a < 0) return "";
+    const std::string anchor = m_.Name1(a, 0);
+    if (anchor.empty()) return "";
+    const std::string attribute = kAttributeNames[Pick(4)];
+    switch (Pick(3)) {
+      case 0: {
+        const std::string head = Pick(2) ? (Pick(2) ? "things" : "objects") : Plural(t);
+        const char* link = Pick(2) ? " are the same " : Pick(2) ? " have the same " : " are there of the same ";
+        return Count("other " + head + link + attribute + " as " + anchor, false);
+      }
+      case 1:
+        if (Pick(2)) return "Is there anything else " + std::string(Pick(2) ? "of" : "that has") + " the same " + attribute + " as " + anchor + "?";
+        return "Are there any other " + Plural(t) + " that have the same " + attribute + " as " + anchor + "?";
+      default: {
+        if (AttributeOf(O(t), attribute) != AttributeOf(O(a), attribute)) return "";
+        return Query("the other " + Words(O(t), RandomSubset(rng_), false, rng_) + " that is the same " + attribute +
+                     " as " + anchor);
+      }
+    }
+  }
+
+  std::string Comparison(int t) {
+    const int b = m_.RandomOther(t);
+    if (b < 0) return "";
+    const std::string x = m_.Name1(t, Pick(2)), y = m_.Name1(b, 0);
+    if (x.empty() || y.empty()) return "";
+    const std::string attribute = kAttributeNames[Pick(4)];
+    switch (Pick(5)) {
+      case 0: return Capitalized("is " + x + " the same " + attribute + " as " + y + "?");
+      case 1: return Capitalized("does " + x + " have the same " + attribute + " as " + y + "?");
+      case 2: return Capitalized("do " + x + " and " + y + " have the same " + attribute + "?");
+      case 3: return Capitalized("is the " + attribute + " of " + x + " the same as " + y + "?");
+      default: {
+        const std::string a = Indefinite(x);
+        if (a.empty()) return Capitalized("is " + x + " the same " + attribute + " as " + y + "?");
+        return "There is " + a + "; " + (Pick(2) ? "does it have the same " + attribute + " as " : "is it the same " + attribute + " as ") + y + "?";
+      }
+    }
+  }
+
+  std::string CompareInteger(int t) {
+    const int b = m_.RandomOther(t);
+    if (b < 0) return "";
+    std::string x = Plural(t), y = Plural(b);
+    if (Pick(3) == 0) {
+      std::string anchor, rel;
+      x = Related(t, 0, true, anchor, rel);
+      if (x.empty()) return "";
+    }
+    switch (Pick(5)) {
+      case 0: return "Are there more " + x + " than " + y + "?";
+      case 1: return "Are there fewer " + x + " than " + y + "?";
+      case 2: return "Is the number of " + x + (Pick(2) ? " greater" : " less") + " than the number of " + y + "?";
+      case 3: return "Are there the same number of " + x + " and " + y + "?";
+      default: return "Is the number of " + x + " the same as the number of " + y + "?";
+    }
+  }
+
+  FamilyMaker& m_;
+  Rng& rng_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& QuestionFamilies() {
+  static const std::vector<std::string> families = {"zero_hop",   "one_hop",    "two_hop",   "three_hop",
+                                                    "single_and", "single_or",  "same_relate", "comparison",
+                                                    "compare_integer"};
+  return families;
+}
+
+std::string TrueAnswer(const Question& question, const Scene& scene, const std::vector<int>& domain) {
+  std::vector<int> counts;
+  std::vector<std::string> values;
+  for (const DependencyTree& part : question.parts) {
+    Truth truth(part, scene, domain);
+    for (size_t m = 0; m < part.mentions.size(); ++m)
+      if (static_cast<int>(m) != part.target && NamesOne(part, static_cast<int>(m)) &&
+          truth.Den(static_cast<int>(m)).size() != 1)
+        return "";
+    const std::vector<int> den = truth.Den(part.target);
+    if (truth.gap() < kOrdinalGapM) return "";
+    counts.push_back(static_cast<int>(den.size()));
+    if (question.kind == QuestionKind::kQuery || question.kind == QuestionKind::kCompare) {
+      if (den.size() != 1) return "";
+      values.emplace_back(AttributeOf(scene.object(den[0]), question.attribute));
+    }
+  }
+  switch (question.kind) {
+    case QuestionKind::kExist: return counts[0] > 0 ? "yes" : "no";
+    case QuestionKind::kCount: return std::to_string(counts[0]);
+    case QuestionKind::kQuery: return values[0];
+    case QuestionKind::kCompare: return values[0] == values[1] ? "yes" : "no";
+    case QuestionKind::kCompareCount: {
+      const bool yes = question.comparison == "more" ? counts[0] > counts[1]
+                       : question.comparison == "fewer" ? counts[0] < counts[1] : counts[0] == counts[1];
+      return yes ? "yes" : "no";
+    }
+  }
+  return "";
+}
+
+std::vector<MadeQuestion> MakeQuestions(const Scene& scene, const std::vector<int>& visible, uint64_t seed,
+                                        int per_family) {
+  std::vector<MadeQuestion> out;
+  FamilyMaker maker(scene, visible, seed);
+  QuestionMaker questions(maker);
+  for (const std::string& family : QuestionFamilies()) {
+    int made = 0;
+    for (int attempt = 0; attempt < 40 * per_family && made < per_family && visible.size() > 1; ++attempt) {
+      const int t = visible[maker.rng().Index(static_cast<int>(visible.size()))];
+      const std::string text = questions.Make(family, t);
+      if (text.empty()) continue;
+      StatusOr<Question> q = ParseQuestion(text);
+      if (!q.ok()) continue;
+      const std::string answer = TrueAnswer(*q, scene, visible);
+      if (answer.empty()) continue;
+      if (std::any_of(out.begin(), out.end(), [&](const MadeQuestion& m) { return m.text == text; })) continue;
+      out.push_back({text, family, answer});
       ++made;
     }
   }

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "lang/dependency_tree.h"
+#include "lang/question.h"
 #include "world/scene.h"
 
 namespace els {
@@ -54,5 +55,26 @@ const std::vector<std::string>& RefexpFamilies();
 /// objects of `scene` by the relation rule and the true attributes (an
 /// "it" from before the utterance denotes nothing); world directions.
 std::vector<int> TrueReferents(const DependencyTree& tree, const Scene& scene, const std::vector<int>& domain);
+
+/// A question made from a true scene, with its true answer.
+struct MadeQuestion {
+  std::string text, family, answer;
+  bool operator==(const MadeQuestion&) const = default;
+};
+
+/// CLEVR's nine question families, in order: zero_hop, one_hop, two_hop,
+/// three_hop, single_and, single_or, same_relate, comparison, compare_integer.
+const std::vector<std::string>& QuestionFamilies();
+
+/// Up to `per_family` questions of each family about the `visible` objects,
+/// drawn by `seed`, phrased as CLEVR's generator and people write them; each
+/// kept only if it parses and TrueAnswer has an answer.
+std::vector<MadeQuestion> MakeQuestions(const Scene& scene, const std::vector<int>& visible, uint64_t seed,
+                                        int per_family = 3);
+
+/// The answer the scene gives among the `domain` objects, by TrueReferents;
+/// "" when a phrase that names one object (NamesOne) does not name exactly
+/// one, or an ordinal's neighbours are closer than kOrdinalGapM.
+std::string TrueAnswer(const Question& question, const Scene& scene, const std::vector<int>& domain);
 
 }  // namespace els

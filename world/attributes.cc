@@ -31,6 +31,14 @@ std::span<const std::string> ColorNames() { return kColors; }
 std::span<const std::string> SizeNames() { return kSizes; }
 std::span<const std::string> MaterialNames() { return kMaterials; }
 
+std::span<const std::string> ValueNames(std::string_view attribute) {
+  if (attribute == "color") return kColors;
+  if (attribute == "shape") return kShapes;
+  if (attribute == "size") return kSizes;
+  if (attribute == "material") return kMaterials;
+  return {};
+}
+
 std::optional<Shape> ParseShape(std::string_view n) { return Find<Shape>(kShapes, n); }
 std::optional<Color> ParseColor(std::string_view n) { return Find<Color>(kColors, n); }
 std::optional<SizeClass> ParseSize(std::string_view n) { return Find<SizeClass>(kSizes, n); }

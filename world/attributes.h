@@ -28,6 +28,10 @@ std::span<const std::string> ColorNames();
 std::span<const std::string> SizeNames();
 std::span<const std::string> MaterialNames();
 
+/// The names of the attribute called `attribute` ("color", "size", "shape",
+/// "material"); empty for another word.
+std::span<const std::string> ValueNames(std::string_view attribute);
+
 std::optional<Shape> ParseShape(std::string_view name);
 std::optional<Color> ParseColor(std::string_view name);
 std::optional<SizeClass> ParseSize(std::string_view name);

@@ -15,9 +15,8 @@
 #include "vision/proposals.h"
 
 namespace els {
-namespace {
 
-std::vector<std::string> Fields(const std::string& line) {
+std::vector<std::string> TabFields(const std::string& line) {
   std::vector<std::string> fields;
   size_t from = 0;
   for (size_t tab; (tab = line.find('\t', from)) != std::string::npos; from = tab + 1)
@@ -26,8 +25,7 @@ std::vector<std::string> Fields(const std::string& line) {
   return fields;
 }
 
-// Fuses image `image` of the folder into `map` (cleared first); its camera.
-StatusOr<Camera> LoadImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map) {
+StatusOr<Camera> LoadClevrImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map) {
   char stem[32];
   std::snprintf(stem, sizeof stem, "/%06lld", image);
   const std::string base = dir + stem;
@@ -44,8 +42,6 @@ StatusOr<Camera> LoadImage(const std::string& dir, long long image, Sensing sens
   ELS_RETURN_IF_ERROR(FuseView(rgb, depth, file.camera, sensing, map));
   return file.camera;
 }
-
-}  // namespace
 
 StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& expressions, Sensing sensing,
                                   const WhatModel& what, const WhereModel& where, const EvalHooks& hooks) {
@@ -66,7 +62,7 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& exp
     const int line_number = static_cast<int>(i) + 1;
     const std::string line(rows[i]);
     if (line.empty()) continue;
-    const std::vector<std::string> fields = Fields(line);
+    const std::vector<std::string> fields = TabFields(line);
     const std::string where_text = file + ":" + std::to_string(line_number);
     if (fields.size() != 4) return Corrupt(where_text + ": expected image TAB target TAB family TAB expression");
     const std::optional<long long> image = ParseInt(fields[0]), target = ParseInt(fields[1]);
@@ -75,7 +71,7 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& exp
     const nlohmann::json& objects = scenes["scenes"][*image]["objects"];
     if (*target < 0 || *target >= static_cast<long long>(objects.size())) return Corrupt(where_text + ": bad target");
     if (loaded != *image) {
-      ELS_ASSIGN_OR_RETURN(fused, LoadImage(dir, *image, sensing, map));
+      ELS_ASSIGN_OR_RETURN(fused, LoadClevrImage(dir, *image, sensing, map));
       camera = fused;
       loaded = *image;
       candidates.clear();

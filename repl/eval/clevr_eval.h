@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "repl/eval/view_fusion.h"
+#include "vision/camera.h"
 
 namespace els {
 
@@ -24,6 +25,13 @@ struct ClevrEval {
   std::vector<std::string> families;                    // in order of first line
   std::vector<std::pair<int, int>> family_counts;       // right, total; per family
 };
+
+/// Fuses image `image` (NNNNNN_rgb.png, _depth.png, _camera.json) of `dir`
+/// into `map` (cleared first); its camera, in els's pixel convention.
+StatusOr<Camera> LoadClevrImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map);
+
+/// A line's fields between tabs.
+std::vector<std::string> TabFields(const std::string& line);
 
 /// `expressions` is the file's name within `dir` (or a path with a "/").
 StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& expressions, Sensing sensing,
