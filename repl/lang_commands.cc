@@ -111,6 +111,32 @@ void Show(const DependencyTree& t, const Session& session, Reply& reply) {
   }
 }
 
+// A question: its kind and program, then each part's tree.
+Status ShowQuestion(const Question& q, Session& session, Reply& reply) {
+  std::string kind(Name(q.kind));
+  if (!q.attribute.empty()) kind += " " + q.attribute;
+  if (!q.comparison.empty()) kind += " " + q.comparison;
+  reply.Line("question: " + kind);
+  const std::vector<ProgramStep> program = QuestionProgram(q);
+  reply.Line("program: " + ProgramText(program));
+  nlohmann::json parts = nlohmann::json::array();
+  for (size_t i = 0; i < q.parts.size(); ++i) {
+    Reply part;
+    Show(q.parts[i], session, part);
+    for (const std::string& line : part.lines()) reply.Line((q.parts.size() > 1 ? Format("part %zu: ", i + 1) : "") + line);
+    parts.push_back(part.data());
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  for (const ProgramStep& step : program) steps.push_back({{"function", step.function}, {"inputs", step.inputs}});
+  reply.data()["kind"] = "question";
+  reply.data()["question"] = Name(q.kind);
+  if (!q.attribute.empty()) reply.data()["attribute"] = q.attribute;
+  if (!q.comparison.empty()) reply.data()["comparison"] = q.comparison;
+  reply.data()["program"] = std::move(steps);
+  reply.data()["parts"] = std::move(parts);
+  return Status::Ok();
+}
+
 Status Parse(Session& session, const Args& args, Reply& reply) {
   std::string text = JoinedPositional(args);
   ELS_ASSIGN_OR_RETURN(file, args.Text("--file", ""));
@@ -122,6 +148,11 @@ Status Parse(Session& session, const Args& args, Reply& reply) {
     text = contents;
   }
   if (text.empty()) return args.Error("needs an utterance, a tree, or --file FILE");
+  if (LooksLikeQuestion(text) && !args.Has("--conllu") && !args.Has("--attachments")) {
+    StatusOr<Question> question = ParseQuestion(text);
+    if (question.ok()) return ShowQuestion(*question, session, reply);
+    if (!ReadTree(text).ok()) return Status(question.status().code(), "parse: " + question.status().message());
+  }
   StatusOr<DependencyTree> tree = ReadTree(text);
   if (!tree.ok()) return Status(tree.status().code(), "parse: " + tree.status().message());
   if (args.Has("--conllu")) {

@@ -326,8 +326,9 @@ Status Session::RunCommand(const CommandLine& line, std::string_view where) {
   StatusOr<std::pair<const Command*, size_t>> found = Find(words);
   // "set" is a command and an instruction verb: a line that parses as an
   // utterance is one.
-  const bool utterance =
-      IsUtteranceStart(words[0]) && (!found.ok() || IsUtterance(line.text));
+  // A line that ends with "?" is a question ("what color are the cubes?": not "what N").
+  const bool utterance = IsUtteranceStart(words[0]) &&
+                         (!found.ok() || IsUtterance(line.text) || line.text.ends_with("?"));
   if (!found.ok() && !utterance) {
     ReportError(words[0], found.status(), where);
     return found.status();

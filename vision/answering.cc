@@ -54,7 +54,7 @@ class Answerer {
     std::string text;            // the answer, "" when none
     bool cannot_tell = false;
     std::string problem, doubt;
-    std::string presupposed;     // the phrases taken below D_A's threshold
+    std::string caveats;         // the phrases taken below D_A's threshold, or nearly tied
     double margin = 1;           // D_A's margin of the values the answer rests on
     std::vector<Grounding> groundings;
     std::vector<int> referents;  // per part, the candidate asked about (query, compare)
@@ -73,10 +73,16 @@ class Answerer {
         const Grounding::Kept& kept = g.unique[m];
         if (static_cast<int>(m) != part.target && NamesOne(part, static_cast<int>(m)) && kept.candidate < 0)
           w.problem = "nothing is " + Quote(PhraseText(part, static_cast<int>(m)));
+        if (kept.rival >= 0 && static_cast<int>(m) != part.target) {
+          w.margin *= 0.5;
+          w.caveats += Format("%s%s could be candidate %d or %d", w.caveats.empty() ? "" : "; ",
+                                  Quote(PhraseText(part, static_cast<int>(m))).c_str(), kept.candidate + 1,
+                                  kept.rival + 1);
+        }
         if (kept.presupposed) {
           w.margin *= 0.5;
-          w.presupposed += Format("%snothing fits %s at D_A's threshold; taking candidate %d (score %.2f)",
-                                  w.presupposed.empty() ? "" : "; ", Quote(PhraseText(part, static_cast<int>(m))).c_str(),
+          w.caveats += Format("%snothing fits %s at D_A's threshold; taking candidate %d (score %.2f)",
+                                  w.caveats.empty() ? "" : "; ", Quote(PhraseText(part, static_cast<int>(m))).c_str(),
                                   kept.candidate + 1, kept.score);
         }
       }
@@ -138,7 +144,7 @@ class Answerer {
         return Status::Ok();
       };
       for (size_t m = 0; m < part.mentions.size(); ++m)
-        if (g.unique[m].candidate >= 0)
+        if (g.unique[m].candidate >= 0 && static_cast<int>(m) != part.target)
           ELS_RETURN_IF_ERROR(add(g.unique[m].candidate, Quote(PhraseText(part, static_cast<int>(m))),
                                   g.unique[m].score, 0));
       if (q_.kind == QuestionKind::kQuery || q_.kind == QuestionKind::kCompare) {
@@ -201,14 +207,14 @@ StatusOr<Answer> AnswerQuestion(const Question& question, const std::vector<Box>
   auto says = [](const Answerer::Worked& w) { return !w.text.empty() ? w.text : w.cannot_tell ? "it cannot tell" : "nothing fits"; };
   const int agree = 1 + (stricter.text == a.text) + (looser.text == a.text);
   a.confidence = agree / 3.0 * nominal.margin;
-  if (!nominal.presupposed.empty()) a.doubt = nominal.presupposed;
-  const std::string presupposed = nominal.presupposed.empty() ? "" : nominal.presupposed + "; ";
+  if (!nominal.caveats.empty()) a.doubt = nominal.caveats;
+  const std::string caveats = nominal.caveats.empty() ? "" : nominal.caveats + "; ";
   if (stricter.text != a.text && looser.text != a.text)
-    a.doubt = presupposed + Format("a stricter reading says %s, a looser one %s", says(stricter).c_str(), says(looser).c_str());
+    a.doubt = caveats + Format("a stricter reading says %s, a looser one %s", says(stricter).c_str(), says(looser).c_str());
   else if (stricter.text != a.text)
-    a.doubt = presupposed + Format("a stricter reading says %s", says(stricter).c_str());
+    a.doubt = caveats + Format("a stricter reading says %s", says(stricter).c_str());
   else if (looser.text != a.text)
-    a.doubt = presupposed + Format("a looser reading says %s", says(looser).c_str());
+    a.doubt = caveats + Format("a looser reading says %s", says(looser).c_str());
   return a;
 }
 

@@ -132,10 +132,13 @@ class Evaluator {
       }
       if (one) {
         const int best = Best(m);
+        int rival = -1;
+        for (int j = 0; j < n_ && best >= 0; ++j)
+          if (j != best && score[j] >= options_.tie_ratio * score[best] && (rival < 0 || score[j] > score[rival])) rival = j;
+        unique_[m] = {best, best < 0 ? 0.0 : score[best], presupposed, rival};
         if (m != t_.target)
           for (int j = 0; j < n_; ++j)
             if (j != best) score[j] = 0;
-        unique_[m] = {best, best < 0 ? 0.0 : score[best], presupposed};
       }
     }
     state_[m] = 2;

@@ -76,13 +76,14 @@ struct Grounding {
   /// from the left, not a ninth", "2 fit \"both cubes\"".
   std::string problem;
   /// With unique_anchors, per mention: the one candidate a phrase that names
-  /// one object keeps (the referent's best), its score, and whether it was
-  /// found only below D_A's threshold; -1 when none fits (a false premise) or
-  /// the phrase is not such.
+  /// one object keeps (the referent's best), its score, whether it was found
+  /// only below D_A's threshold, and a rival nearly as good; -1 when none
+  /// fits (a false premise) or the phrase is not such.
   struct Kept {
     int candidate = -1;
     double score = 0;
     bool presupposed = false;
+    int rival = -1;  // another candidate within tie_ratio of its score, or -1
   };
   std::vector<Kept> unique;
 };

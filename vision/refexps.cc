@@ -441,7 +441,9 @@ class QuestionMaker {
  public:
   explicit QuestionMaker(FamilyMaker& maker) : m_(maker), rng_(maker.rng()) {}
 
-  std::string Make(const std::string& family, int t) {
+  // `slot` picks the kind (count, exist, query, ...) in turn.
+  std::string Make(const std::string& family, int t, int slot) {
+    slot_ = slot;
     if (family == "zero_hop") return ZeroHop(t);
     if (family == "one_hop" || family == "two_hop" || family == "three_hop")
       return Hops(t, family == "one_hop" ? 0 : family == "two_hop" ? 1 : 2);
@@ -496,7 +498,7 @@ class QuestionMaker {
   }
 
   std::string ZeroHop(int t) {
-    switch (Pick(3)) {
+    switch (slot_ % 3) {
       case 0: return Count(Plural(t), true);
       case 1: return Pick(2) ? "Are there any " + Plural(t) + "?" : "Is there a " + Singular(t) + "?";
       default: {
@@ -506,8 +508,9 @@ class QuestionMaker {
     }
   }
 
-  // "X [that are] R ANCHOR" for a set about t, anchored `depth` hops deep.
-  std::string Related(int t, int depth, bool plural, std::string& anchor, std::string& rel) {
+  // "X [that are] R ANCHOR" for a set about t, anchored `depth` hops deep;
+  // `link` goes between X and R ("" for " " or " that are").
+  std::string Related(int t, int depth, bool plural, std::string& anchor, std::string& rel, const char* link = "") {
     const int a = m_.RandomOther(t);
     const std::string_view r = m_.RandomRelation();
     if (a < 0) return "";
@@ -515,20 +518,20 @@ class QuestionMaker {
     if (anchor.empty()) return "";
     rel = RelationWords(r, rng_);
     const std::string head = plural ? Plural(t) : Singular(t);
-    const char* link = Pick(2) ? " " : plural ? " that are " : " that is ";
+    if (*link == 0) link = Pick(2) ? " " : plural ? " that are " : " that is ";
     return head + link + rel + " " + anchor;
   }
 
   std::string Hops(int t, int depth) {
     std::string anchor, rel;
-    switch (Pick(3)) {
+    switch (slot_ % 3) {
       case 0: {
-        const std::string set = Related(t, depth, true, anchor, rel);
+        const std::string set = Related(t, depth, true, anchor, rel, Pick(3) ? " are " : " that are ");
         if (set.empty()) return "";
         const std::string a = Indefinite(anchor);
         if (Pick(3) == 0 && !a.empty()) {
           const std::string head = set.substr(0, set.find(rel) - 1);
-          const std::string plain = head.ends_with(" that are") ? head.substr(0, head.size() - 9) : head;
+          const std::string plain = head.substr(0, head.rfind(head.ends_with(" that are") ? " that are" : " are"));
           return "There is " + a + "; " + (Pick(2) ? "how many " : "what number of ") + plain + " are " + rel + " it?";
         }
         return Count(set, false);
@@ -562,8 +565,8 @@ class QuestionMaker {
     const std::string_view r1 = m_.RandomRelation(), r2 = m_.RandomRelation();
     const std::string relations = std::string(Pick(2) ? "both " : "") + RelationWords(r1, rng_) + " " + first +
                                   " and " + RelationWords(r2, rng_) + " " + second;
-    switch (Pick(3)) {
-      case 0: return Count(Plural(t) + " that are " + relations, false);
+    switch (slot_ % 3) {
+      case 0: return Count(Plural(t) + (Pick(2) ? " are " : " that are ") + relations, false);
       case 1: return "Is there a " + Singular(t) + " that is " + relations + "?";
       default:
         if (!Holds(r1, O(t), O(a)) || !Holds(r2, O(t), O(b))) return "";
@@ -580,6 +583,7 @@ class QuestionMaker {
       one = Related(t, 0, true, anchor, rel);
       if (one.empty()) return "";
     }
+    if (slot_ % 2 && Pick(2)) std::swap(one, other);
     const std::string head = Pick(2) ? (Pick(2) ? "things" : "objects") : Words(O(t), Pick(2) ? kShape : kColor, true, rng_);
     return Count(head + " are " + (Pick(2) ? "either " : "") + one + " or " + other, false);
   }
@@ -590,7 +594,7 @@ class QuestionMaker {
     const std::string anchor = m_.Name1(a, 0);
     if (anchor.empty()) return "";
     const std::string attribute = kAttributeNames[Pick(4)];
-    switch (Pick(3)) {
+    switch (slot_ % 3) {
       case 0: {
         const std::string head = Pick(2) ? (Pick(2) ? "things" : "objects") : Plural(t);
         const char* link = Pick(2) ? " are the same " : Pick(2) ? " have the same " : " are there of the same ";
@@ -612,7 +616,7 @@ class QuestionMaker {
     if (b < 0) return "";
     const std::string x = m_.Name1(t, Pick(2)), y = m_.Name1(b, 0);
     if (x.empty() || y.empty()) return "";
-    const std::string attribute = kAttributeNames[Pick(4)];
+    const std::string attribute = kAttributeNames[slot_ % 4];
     switch (Pick(5)) {
       case 0: return Capitalized("is " + x + " the same " + attribute + " as " + y + "?");
       case 1: return Capitalized("does " + x + " have the same " + attribute + " as " + y + "?");
@@ -646,6 +650,7 @@ class QuestionMaker {
 
   FamilyMaker& m_;
   Rng& rng_;
+  int slot_ = 0;
 };
 
 }  // namespace
@@ -697,7 +702,7 @@ std::vector<MadeQuestion> MakeQuestions(const Scene& scene, const std::vector<in
     int made = 0;
     for (int attempt = 0; attempt < 40 * per_family && made < per_family && visible.size() > 1; ++attempt) {
       const int t = visible[maker.rng().Index(static_cast<int>(visible.size()))];
-      const std::string text = questions.Make(family, t);
+      const std::string text = questions.Make(family, t, made);
       if (text.empty()) continue;
       StatusOr<Question> q = ParseQuestion(text);
       if (!q.ok()) continue;
