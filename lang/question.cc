@@ -86,8 +86,11 @@ class Reader {
   // these words, or the topic alone for a lone "it".
   StatusOr<DependencyTree> Part(size_t a, size_t b) const {
     if (a >= b) return Incomplete(a, "a noun phrase such as \"the red cube\"");
-    std::vector<TypedWord> words = topic_;
-    if (!topic_.empty() && b == a + 1 && w_[a].form == "it") words.pop_back();  // the topic alone
+    // After a topic, words that say "it" follow it; a lone "it" is the topic.
+    const bool it = !topic_.empty() && std::any_of(w_.begin() + static_cast<long>(a), w_.begin() + static_cast<long>(b),
+                                [](const TypedWord& w) { return w.form == "it"; });
+    std::vector<TypedWord> words = it ? topic_ : std::vector<TypedWord>{};
+    if (it && b == a + 1) words.pop_back();
     else words.insert(words.end(), w_.begin() + static_cast<long>(a), w_.begin() + static_cast<long>(b));
     return ParseQuestionPart(text_, words);
   }
@@ -199,7 +202,8 @@ class Reader {
           if (attribute == "material" && Is(n - 2, {"made", "of"})) b -= 2;
           return Query(attribute, a + 3, b);
         }
-        if (F(a + 2) == "do" && F(n - 1) == "have") return Query(attribute, a + 3, n - 1);
+        if ((F(a + 2) == "do" || F(a + 2) == "does") && LookUp(F(n - 1)) && LookUp(F(n - 1))->meaning == "have")
+          return Query(attribute, a + 3, n - 1);
         return Error(Column(a + 2), "expected \"is\" (\"what " + attribute + " is the cube?\")");
       }
       if (IsCopula(F(a + 1))) {

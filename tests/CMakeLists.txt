@@ -19,7 +19,7 @@ endfunction()
 els_test(lang_tests
   lang/base/file_test.cc lang/base/format_test.cc lang/base/json_reader_test.cc lang/base/json_text_test.cc lang/base/lines_test.cc lang/base/quote_test.cc lang/base/status_test.cc
   lang/base/suggest_test.cc
-  lang/conllu_test.cc lang/parser_test.cc lang/tree_text_test.cc)
+  lang/conllu_test.cc lang/parser_test.cc lang/question_test.cc lang/tree_text_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)
 
 els_test(world_tests
@@ -30,7 +30,7 @@ els_test(world_tests
 target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
-  vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/compare_test.cc vision/dataset_test.cc vision/detection_eval_test.cc vision/feature_map_test.cc
+  vision/answering_test.cc vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/compare_test.cc vision/dataset_test.cc vision/detection_eval_test.cc vision/feature_map_test.cc
   vision/ground_lifting_test.cc vision/lifting/camouflage_test.cc vision/lifting/cuts_test.cc vision/lifting/ground_test.cc
   vision/lifting/joins_test.cc vision/lifting/regions_test.cc vision/lifting/shape_fit_test.cc vision/lifting/surface_test.cc
   vision/proposals_test.cc

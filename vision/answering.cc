@@ -17,6 +17,23 @@ struct ValueReading {
   double top = 0, second = 0;
 };
 
+// The words of mention m with its modifiers: "the cube behind the sphere".
+std::string WholePhrase(const DependencyTree& t, int m) {
+  int first = t.mentions[m].words.front(), last = t.mentions[m].words.back();
+  auto extend = [&](auto&& self, int k) -> void {
+    for (int w : t.mentions[k].words) first = std::min(first, w), last = std::max(last, w);
+    for (int r : t.mentions[k].modifiers) {
+      const Relation& rel = t.relations[r];
+      for (int w : rel.clause_words) first = std::min(first, w);
+      if (rel.object != k) self(self, rel.object);
+    }
+  };
+  extend(extend, m);
+  std::string out;
+  for (int w = first; w <= last; ++w) out += (out.empty() ? "" : " ") + t.words[w].form;
+  return out;
+}
+
 class Answerer {
  public:
   Answerer(const Question& q, const std::vector<Box>& candidates, const std::vector<Eigen::VectorXf>& features,
@@ -27,7 +44,9 @@ class Answerer {
     const auto key = std::make_pair(j, std::string(attribute));
     if (const auto it = values_.find(key); it != values_.end()) return it->second;
     ValueReading r;
+    const auto& words = what_.Words();
     for (const std::string& value : ValueNames(attribute)) {
+      if (std::find(words.begin(), words.end(), value) == words.end()) continue;  // a value it was not trained on
       ELS_ASSIGN_OR_RETURN(p, what_.WordProbability(value, features_[j]));
       if (p > r.top) {
         r.second = r.top, r.top = p, r.value = value;
@@ -91,7 +110,7 @@ class Answerer {
       const Grounding& found = w.groundings.back();
       if (q_.kind != QuestionKind::kQuery && q_.kind != QuestionKind::kCompare) continue;
       if (found.ranked.empty()) {
-        w.problem = "nothing is " + Quote(PhraseText(part, part.target)) +
+        w.problem = "nothing is " + Quote(WholePhrase(part, part.target)) +
                     (found.problem.empty() ? "" : " (" + found.problem + ")");
         return w;
       }

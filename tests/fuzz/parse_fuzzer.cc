@@ -1,13 +1,15 @@
-// libFuzzer target for the three readers of lang/: typed utterances, the
-// canonical tree text and CoNLL-U. Besides crashes, leaks and hangs it checks
-// the round trips: a parsed tree written as canonical text or CoNLL-U reads
-// back to the same canonical text.
+// libFuzzer target for the readers of lang/: typed utterances, questions,
+// the canonical tree text and CoNLL-U. Besides crashes, leaks and hangs it
+// checks the round trips (a parsed tree written as canonical text or
+// CoNLL-U reads back to the same canonical text) and that a question's
+// program reads only earlier steps.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
 #include "lang/conllu.h"
 #include "lang/parser.h"
+#include "lang/question.h"
 #include "lang/tree_text.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -21,6 +23,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!conllu.ok() || els::TreeToText(*conllu) != canonical) __builtin_trap();
     for (const els::DependencyTree& reading : els::AlternativeReadings(*tree, 4))
       if (els::TreeFromText(els::TreeToText(reading)).status().code() == els::StatusCode::kInternal) __builtin_trap();
+  }
+  els::StatusOr<els::Question> question = els::ParseQuestion(text);
+  if (question.ok()) {
+    const std::vector<els::ProgramStep> program = els::QuestionProgram(*question);
+    for (size_t i = 0; i < program.size(); ++i)
+      for (int input : program[i].inputs)
+        if (input < 0 || static_cast<size_t>(input) >= i) __builtin_trap();
+    for (const els::DependencyTree& part : question->parts)
+      if (part.target < 0 || part.target >= static_cast<int>(part.mentions.size())) __builtin_trap();
   }
   (void)els::TreeFromText(text);
   (void)els::TreeFromConllu(text);
