@@ -9,7 +9,9 @@
 #include "control/table_world.h"
 #include "lang/base/file.h"
 #include "lang/parser.h"
+#include "lang/question.h"
 #include "repl/session.h"
+#include "vision/answering.h"
 #include "vision/feature_map.h"
 #include "vision/ground_lifting.h"
 #include "vision/grounding.h"
@@ -268,6 +270,52 @@ void BM_GroundThreeHop(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(Ground(tree, boxes, map, what, where, options));
 }
 BENCHMARK(BM_GroundThreeHop)->Unit(benchmark::kMillisecond);
+
+// A three-hop question over the ten boxes of a fused view, as CLEVR's
+// generator writes it (its answer: gray): parsing, the crops' D_A features,
+// the answer read three times (nominal, stricter, looser), the evidence
+// (shipped models).
+constexpr char kThreeHopQuestion[] =
+    "What color is the large thing that is behind the blue sphere that is right of the purple cylinder that is left "
+    "of the yellow cylinder?";
+
+void BM_AskThreeHop(benchmark::State& state) {
+  const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 10}, 3).value();
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  Frame frame;
+  const Camera camera = CameraForView({0, 40}, Eigen::Vector3d::Zero(), 12, 320, 240);
+  (void)renderer->Render(scene, camera, frame);
+  FeatureMap map;
+  (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
+  std::vector<Box> boxes;
+  for (const Object& o : scene.objects()) boxes.push_back(o.box);
+  const std::string models = std::string(ELS_SOURCE_DIR) + "/models/";
+  const WhatModel what = WhatModel::FromJson(ReadFile(models + "what.json").value(), "what.json").value();
+  const WhereModel where = WhereModel::FromJson(ReadFile(models + "where.json").value(), "where.json").value();
+  GroundingOptions options;
+  options.view = camera;
+  for (auto _ : state) {
+    const Question question = ParseQuestion(kThreeHopQuestion).value();
+    const CandidateReadings read = ReadInMap(boxes, map);
+    benchmark::DoNotOptimize(AnswerQuestion(question, boxes, read.features, what, where, options));
+  }
+}
+BENCHMARK(BM_AskThreeHop)->Unit(benchmark::kMillisecond);
+
+// The same question typed at the shell over one loaded 320x240 view: the
+// proposals as well, and the reply.
+void BM_SessionAskThreeHop(benchmark::State& state) {
+  const std::string dir = TempPath("els_bench_ask");
+  std::filesystem::create_directories(dir);
+  Session session(InSourceTree());
+  for (const std::string& line : {std::string("scene generate --objects 10 --seed 3"),
+                                  "render --view 0,40 --size 320x240 -o " + dir + "/v",
+                                  "load rgbd " + dir + "/v_rgb.png " + dir + "/v_depth.png " + dir + "/v_camera.json"})
+    if (!session.Run(line).ok()) state.SkipWithError(("failed: " + line).c_str());
+  for (auto _ : state) benchmark::DoNotOptimize(session.Run(kThreeHopQuestion));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_SessionAskThreeHop)->Unit(benchmark::kMillisecond);
 
 void BM_SessionParseCommand(benchmark::State& state) {
   Session session(InSourceTree());

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include "lang/lexicon.h"
 #include "lang/parser.h"
@@ -106,6 +107,47 @@ TEST(RefexpsTest, EveryFamilyIsMadeInItsOwnShape) {
     }
   }
   for (const std::string& family : RefexpFamilies()) EXPECT_GE(made[family], 10) << family;
+}
+
+TEST(RefexpsTest, QuestionsOfEveryFamilyWithTheirTrueAnswers) {
+  std::map<std::string, int> made;
+  std::map<std::string, std::set<std::string>> answers;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 8}, 700 + seed).value();
+    std::vector<int> all;
+    for (size_t i = 0; i < scene.size(); ++i) all.push_back(static_cast<int>(i));
+    const std::vector<MadeQuestion> questions = MakeQuestions(scene, all, seed, 3);
+    EXPECT_EQ(questions, MakeQuestions(scene, all, seed, 3));  // deterministic
+    for (const MadeQuestion& q : questions) {
+      const Question parsed = ParseQuestion(q.text).value();
+      EXPECT_EQ(TrueAnswer(parsed, scene, all), q.answer) << q.text;
+      const bool compares = q.family == "comparison" || q.family == "compare_integer";
+      EXPECT_EQ(parsed.parts.size(), compares ? 2u : 1u) << q.text;
+      ++made[q.family];
+      answers[q.family].insert(q.answer);
+    }
+  }
+  for (const std::string& family : QuestionFamilies()) {
+    EXPECT_GE(made[family], 20) << family;
+    EXPECT_GE(answers[family].size(), 2u) << family;  // not one answer for all
+  }
+}
+
+TEST(RefexpsTest, TrueAnswersCountAndPresuppose) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, -1.5, 0, 0));
+  scene.Add(MakeObject(Shape::kCube, Color::kBlue, SizeClass::kSmall, Material::kMetal, 1.5, 0, 0));
+  scene.Add(MakeObject(Shape::kSphere, Color::kRed, SizeClass::kSmall, Material::kRubber, 0, 2, 0));
+  const std::vector<int> all = {0, 1, 2};
+  auto answer = [&](const char* text) { return TrueAnswer(ParseQuestion(text).value(), scene, all); };
+  EXPECT_EQ(answer("How many red things are there?"), "2");
+  EXPECT_EQ(answer("How many cubes are left of the sphere?"), "1");
+  EXPECT_EQ(answer("Is the red cube the same color as the sphere?"), "yes");
+  EXPECT_EQ(answer("What is the small cube made of?"), "metal");
+  EXPECT_EQ(answer("Are there fewer spheres than cubes?"), "yes");
+  EXPECT_EQ(answer("What color is the cube?"), "");                  // two cubes
+  EXPECT_EQ(answer("How many things are left of the cylinder?"), "");  // no cylinder
+  EXPECT_EQ(TrueAnswer(ParseQuestion("How many red things are there?").value(), scene, {0, 1}), "1");
 }
 
 }  // namespace
