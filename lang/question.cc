@@ -321,16 +321,17 @@ std::string_view Name(QuestionKind kind) {
 bool LooksLikeQuestion(std::string_view text) {
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
   if (text.ends_with("?")) return true;
+  // The first word of the text, or of its last part after ";" ("there is a ball; what color is it").
+  const size_t semicolon = text.rfind(';');
+  std::string_view rest = semicolon == std::string_view::npos ? text : text.substr(semicolon + 1);
+  while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.front()))) rest.remove_prefix(1);
   std::string first;
-  for (char c : text) {
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      if (first.empty()) continue;
-      break;
-    }
+  for (char c : rest) {
+    if (std::isspace(static_cast<unsigned char>(c))) break;
     first += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
   return first == "how" || first == "what" || first == "which" || first == "does" || first == "do" ||
-         ((first == "is" || first == "are") && text.size() > 3);
+         first == "is" || first == "are";
 }
 
 StatusOr<Question> ParseQuestion(std::string_view text) {

@@ -45,8 +45,9 @@ struct Question {
   std::vector<DependencyTree> parts;
 };
 
-/// Whether `text` is framed as a question: it ends with "?" or starts with a
-/// question's word ("how", "what", "is there", "are there", "does", ...).
+/// Whether `text` is framed as a question: it ends with "?", or it (or its
+/// part after the last ";") starts with a question's word: how, what, which,
+/// is, are, do, does.
 bool LooksLikeQuestion(std::string_view text);
 
 StatusOr<Question> ParseQuestion(std::string_view text);

@@ -166,6 +166,7 @@ class Answerer {
         if (g.unique[m].candidate >= 0 && static_cast<int>(m) != part.target)
           ELS_RETURN_IF_ERROR(add(g.unique[m].candidate, Quote(PhraseText(part, static_cast<int>(m))),
                                   g.unique[m].score, 0));
+      if (!w.problem.empty()) continue;  // nothing was counted or asked about
       if (q_.kind == QuestionKind::kQuery || q_.kind == QuestionKind::kCompare) {
         if (p >= w.referents.size()) continue;
         const int j = w.referents[p];

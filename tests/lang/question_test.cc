@@ -88,7 +88,9 @@ TEST(QuestionTest, LooksLikeQuestion) {
   EXPECT_TRUE(LooksLikeQuestion("the red cube?"));
   EXPECT_TRUE(LooksLikeQuestion("How many cubes"));
   EXPECT_TRUE(LooksLikeQuestion("is there a cube"));
+  EXPECT_TRUE(LooksLikeQuestion("there is a ball; what color is it"));
   EXPECT_FALSE(LooksLikeQuestion("the red cube"));
+  EXPECT_FALSE(LooksLikeQuestion("Find the cube; the balls behind it"));
   EXPECT_FALSE(LooksLikeQuestion("put the cube left of the ball"));
 }
 
