@@ -111,6 +111,11 @@ constexpr Entry kEntries[] = {
     {"equal", W::kQuestion, "equal"}, {"its", W::kQuestion, "its"},
     {"else", W::kQuestion, "else"},   {"anything", W::kQuestion, "anything"},
     {"another", W::kQuestion, "another"},
+    {"you", W::kQuestion, "you"},     {"see", W::kQuestion, "see"},
+    {"can", W::kQuestion, "can"},     {"total", W::kQuestion, "total"},
+    {"all", W::kQuestion, "all"},     {"bigger", W::kQuestion, "larger"},
+    {"larger", W::kQuestion, "larger"}, {"smaller", W::kQuestion, "smaller"},
+    {"something", W::kQuestion, "anything"},
 };
 
 struct Pattern {

@@ -104,11 +104,12 @@ class Parser {
       } else if (IsWordByte(c)) {
         size_t j = i;
         while (j < text_.size() && (IsWordByte(static_cast<unsigned char>(text_[j])) || text_[j] == '-')) ++j;
-        // "that's", "it's", "there's": the word and "is".
+        // "that's", "it's", "there's", "what's": the word and "is".
         if (j - i > 2 && text_.substr(j - 2, 2) == "'s") {
           std::string base(text_.substr(i, j - 2 - i));
           for (char& ch : base) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-          if (base == "that" || base == "which" || base == "it" || base == "there" || base == "who") {
+          if (base == "that" || base == "which" || base == "it" || base == "there" || base == "who" ||
+              base == "what") {
             ELS_RETURN_IF_ERROR(AddWord(i, j - 2));
             Add("is", j - 2);
             i = j;

@@ -22,6 +22,23 @@ std::string_view AttributeOf(std::string_view form) {
   return "";
 }
 
+// A colour, size or material word ("red", "tiny", "shiny"): the attribute it gives, else "".
+std::string_view AdjectiveOf(std::string_view form) {
+  const std::optional<Lexeme> l = LookUp(form);
+  if (!l) return "";
+  switch (l->word_class) {
+    case WordClass::kColor: return "color";
+    case WordClass::kSize: return "size";
+    case WordClass::kMaterial: return "material";
+    default: return "";
+  }
+}
+
+std::string_view MeaningOf(std::string_view form) {
+  const std::optional<Lexeme> l = LookUp(form);
+  return l ? l->meaning : "";
+}
+
 bool IsCopula(std::string_view form) {
   const std::optional<Lexeme> l = LookUp(form);
   return l && l->word_class == WordClass::kCopula && l->meaning == "is";
@@ -50,7 +67,7 @@ class Reader {
     }
     ELS_RETURN_IF_ERROR(Frame(from));
     for (const DependencyTree& part : q_.parts) {
-      if (q_.kind != QuestionKind::kQuery && q_.kind != QuestionKind::kCompare) break;
+      if (!AsksAboutOne(q_)) break;
       const Mention& target = part.mentions[part.target];
       if (target.plural && target.ordinal == 0)
         return Error(part.words[target.words[0]].column,
@@ -73,6 +90,12 @@ class Reader {
       ++i;
     }
     return true;
+  }
+  // Whether a relation phrase starts at word i ("left of", "behind").
+  bool RelationFrom(size_t i) const {
+    std::vector<std::string> forms;
+    for (size_t k = i; k < w_.size() && k < i + 8; ++k) forms.push_back(w_[k].form);
+    return !forms.empty() && MatchRelation(forms).has_value();
   }
   int Column(size_t i) const {
     return i < w_.size() ? w_[i].column : w_.empty() ? 1 : w_.back().column + static_cast<int>(w_.back().form.size());
@@ -129,17 +152,44 @@ class Reader {
 
   Status Count(size_t a) {
     q_.kind = QuestionKind::kCount;
-    // "... are there" at the end, or before "of the same ...": not the set's.
     size_t b = w_.size();
-    if (b >= a + 2 && IsCopula(F(b - 2)) && F(b - 1) == "there") b -= 2;
-    for (size_t i = a; i + 2 < b; ++i)
-      if (IsCopula(F(i)) && F(i + 1) == "there" && F(i + 2) == "of") {
+    // "... do you see", "... in total", "... visible": not the set's.
+    for (auto tail : {std::initializer_list<std::string_view>{"do", "you", "see"},
+                      std::initializer_list<std::string_view>{"can", "you", "see"},
+                      std::initializer_list<std::string_view>{"in", "total"},
+                      std::initializer_list<std::string_view>{"visible"}})
+      if (b >= a + tail.size() && Is(b - tail.size(), tail)) b -= tail.size();
+    // "are there" after the set ("how many cubes are there [left of the ball]").
+    for (size_t i = a + 1; i + 1 < b; ++i)
+      if (IsCopula(F(i)) && F(i + 1) == "there") {
         w_.erase(w_.begin() + static_cast<long>(i), w_.begin() + static_cast<long>(i) + 2);
         b -= 2;
         break;
       }
-    if (b > a && F(b - 1) == "visible") --b;
+    // "how many things are blue": "blue things".
+    size_t k = b;
+    while (k > a && !AdjectiveOf(F(k - 1)).empty()) --k;
+    if (k < b && k > a + 1 && IsCopula(F(k - 1))) {
+      std::vector<TypedWord> adjectives(w_.begin() + static_cast<long>(k), w_.begin() + static_cast<long>(b));
+      return OneOf(WithAdjectives(a, k - 1, adjectives));
+    }
     return One(a, b);
+  }
+
+  // Words [a, b) with `adjectives` put after their determiner, if any.
+  std::vector<TypedWord> WithAdjectives(size_t a, size_t b, const std::vector<TypedWord>& adjectives) const {
+    std::vector<TypedWord> out(w_.begin() + static_cast<long>(a), w_.begin() + static_cast<long>(b));
+    const std::optional<Lexeme> first = out.empty() ? std::nullopt : LookUp(out[0].form);
+    const size_t at = first && first->word_class == WordClass::kDeterminer ? 1 : 0;
+    out.insert(out.begin() + static_cast<long>(at), adjectives.begin(), adjectives.end());
+    return out;
+  }
+
+  Status OneOf(const std::vector<TypedWord>& words) {
+    if (words.empty()) return Incomplete(w_.size(), "a noun phrase such as \"the red cube\"");
+    ELS_ASSIGN_OR_RETURN(part, ParseQuestionPart(text_, words));
+    q_.parts = {std::move(part)};
+    return Status::Ok();
   }
 
   // "is the number of X greater than the number of Y", after "is the number of".
@@ -195,6 +245,17 @@ class Reader {
     if (Is(a, {"what", "number", "of"})) return Count(a + 3);
     if (Is(a, {"how", "big"}) && IsCopula(F(a + 2))) return Query("size", a + 3, n);
     if (F(a) == "what" || F(a) == "which") {
+      // "what is left of the cube": the shape of the thing left of it.
+      if (IsCopula(F(a + 1)) && RelationFrom(a + 2)) {
+        w_[a].form = "the";
+        w_[a + 1].form = "thing";
+        return Query("shape", a, n);
+      }
+      // "which object is left of the ball": its shape.
+      if (F(a) == "which" && AttributeOf(F(a + 1)).empty()) {
+        w_[a].form = "the";
+        return Query("shape", a, n);
+      }
       if (!AttributeOf(F(a + 1)).empty()) {
         const std::string attribute(AttributeOf(F(a + 1)));
         if (IsCopula(F(a + 2))) {
@@ -255,6 +316,19 @@ class Reader {
         q_.kind = QuestionKind::kExist;
         return One(a + 1, n - 1);
       }
+      // "are all cylinders rubber": as many cylinders as rubber cylinders.
+      if (F(a + 1) == "all") {
+        size_t k = n;
+        while (k > a + 2 && !AdjectiveOf(F(k - 1)).empty()) --k;
+        if (k == n || k <= a + 2) return Error(Column(n), "expected what they all are: \"are all cubes red?\"");
+        q_.kind = QuestionKind::kCompareCount;
+        q_.comparison = "same";
+        const std::vector<TypedWord> adjectives(w_.begin() + static_cast<long>(k), w_.end());
+        ELS_ASSIGN_OR_RETURN(all, Part(a + 2, k));
+        ELS_ASSIGN_OR_RETURN(such, ParseQuestionPart(text_, WithAdjectives(a + 2, k, adjectives)));
+        q_.parts = {std::move(all), std::move(such)};
+        return Status::Ok();
+      }
       // "are X and Y made of the same material", "are X and Y the same size"
       for (auto tail : {std::initializer_list<std::string_view>{"made", "of", "the", "same", kAttr},
                         std::initializer_list<std::string_view>{"of", "the", "same", kAttr},
@@ -264,7 +338,35 @@ class Reader {
         q_.attribute = AttributeOf(F(n - 1));
         return Pair(a + 1, n - tail.size());
       }
-      return SameAs(a + 1, {{"the", "same", kAttr, "as"}, {"made", "of", "the", "same", kAttr, "as"}});
+      // "is the cube bigger than the ball"
+      for (size_t k = a + 2; k + 1 < n; ++k) {
+        const std::string_view m = MeaningOf(F(k));
+        if ((m != "larger" && m != "smaller") || F(k + 1) != "than") continue;
+        q_.kind = QuestionKind::kCompare;
+        q_.attribute = "size";
+        q_.comparison = m;
+        return Split(a + 1, n, {{k, k + 2}}, "two things to compare");
+      }
+      if (!Cuts(a + 1, n, {"the", "same", kAttr, "as"}).empty() || !Cuts(a + 1, n, {"made", "of", "the", "same"}).empty())
+        return SameAs(a + 1, {{"the", "same", kAttr, "as"}, {"made", "of", "the", "same", kAttr, "as"}});
+      // "is the cube red", "is the ball made of metal", "is the thing a cube"
+      if (n >= a + 3) {
+        const std::string_view adjective = AdjectiveOf(F(n - 1));
+        const std::optional<Lexeme> last = LookUp(F(n - 1));
+        const bool shape = last && last->word_class == WordClass::kNoun && !last->plural && last->meaning != "object" &&
+                           (F(n - 2) == "a" || F(n - 2) == "an");
+        if (!adjective.empty() || shape) {
+          q_.kind = QuestionKind::kVerify;
+          q_.attribute = shape ? "shape" : std::string(adjective);
+          q_.value = last->meaning;
+          size_t b = n - (shape ? 2 : 1);
+          if (b >= a + 3 && Is(b - 2, {"made", "of"})) b -= 2;
+          return One(a + 1, b);
+        }
+      }
+      // "is anything behind the ball", "are cubes left of the ball"
+      q_.kind = QuestionKind::kExist;
+      return One(a + 1, n);
     }
     if (F(a) == "do" || F(a) == "does") {
       if (n >= a + 5 && Is(n - 4, {"have", "the", "same", kAttr})) {
@@ -312,6 +414,7 @@ std::string_view Name(QuestionKind kind) {
     case QuestionKind::kExist: return "exist";
     case QuestionKind::kCount: return "count";
     case QuestionKind::kQuery: return "query";
+    case QuestionKind::kVerify: return "verify";
     case QuestionKind::kCompare: return "compare";
     case QuestionKind::kCompareCount: return "compare-count";
   }
@@ -343,7 +446,7 @@ StatusOr<Question> ParseQuestion(std::string_view text) {
     if (w.form == "another") {
       words.push_back({"an", w.column});
       words.push_back({"other", w.column});
-    } else if (w.form == "anything") {
+    } else if (MeaningOf(w.form) == "anything") {  // "anything", "something"
       words.push_back({"any", w.column});
       if (i + 1 < typed.size() && typed[i + 1].form == "else") words.push_back({"other", typed[++i].column});
       words.push_back({"thing", w.column});
@@ -430,13 +533,39 @@ std::vector<ProgramStep> QuestionProgram(const Question& q) {
       case QuestionKind::kCount:
       case QuestionKind::kCompareCount: outs.push_back(w.Add("count", {s})); break;
       case QuestionKind::kQuery:
+      case QuestionKind::kVerify:
       case QuestionKind::kCompare: outs.push_back(w.Add("query_" + q.attribute, {w.Add("unique", {s})})); break;
     }
   }
-  if (q.kind == QuestionKind::kCompare) w.Add("equal_" + q.attribute, outs);
+  if (q.kind == QuestionKind::kVerify) w.Add("equal[" + q.value + "]", outs);
+  if (q.kind == QuestionKind::kCompare)
+    w.Add(q.comparison.empty() ? "equal_" + q.attribute : q.comparison + "_" + q.attribute, outs);
   if (q.kind == QuestionKind::kCompareCount)
     w.Add(q.comparison == "more" ? "greater_than" : q.comparison == "fewer" ? "less_than" : "equal_integer", outs);
   return steps;
+}
+
+bool AsksAboutOne(const Question& q) {
+  return q.kind == QuestionKind::kQuery || q.kind == QuestionKind::kVerify || q.kind == QuestionKind::kCompare;
+}
+
+std::string AnswerFrom(const Question& q, const std::vector<int>& counts, const std::vector<std::string>& values) {
+  auto yes = [](bool b) { return std::string(b ? "yes" : "no"); };
+  switch (q.kind) {
+    case QuestionKind::kExist: return yes(counts.at(0) > 0);
+    case QuestionKind::kCount: return std::to_string(counts.at(0));
+    case QuestionKind::kQuery: return values.at(0);
+    case QuestionKind::kVerify: return yes(values.at(0) == q.value);
+    case QuestionKind::kCompare:
+      if (q.comparison == "larger") return yes(values.at(0) == "large" && values.at(1) == "small");
+      if (q.comparison == "smaller") return yes(values.at(0) == "small" && values.at(1) == "large");
+      return yes(values.at(0) == values.at(1));
+    case QuestionKind::kCompareCount: {
+      const int a = counts.at(0), b = counts.at(1);
+      return yes(q.comparison == "more" ? a > b : q.comparison == "fewer" ? a < b : a == b);
+    }
+  }
+  return "";
 }
 
 std::string ProgramText(const std::vector<ProgramStep>& program) {

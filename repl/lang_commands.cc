@@ -115,6 +115,7 @@ void Show(const DependencyTree& t, const Session& session, Reply& reply) {
 Status ShowQuestion(const Question& q, Session& session, Reply& reply) {
   std::string kind(Name(q.kind));
   if (!q.attribute.empty()) kind += " " + q.attribute;
+  if (!q.value.empty()) kind += " " + q.value;
   if (!q.comparison.empty()) kind += " " + q.comparison;
   reply.Line("question: " + kind);
   const std::vector<ProgramStep> program = QuestionProgram(q);
@@ -131,6 +132,7 @@ Status ShowQuestion(const Question& q, Session& session, Reply& reply) {
   reply.data()["kind"] = "question";
   reply.data()["question"] = Name(q.kind);
   if (!q.attribute.empty()) reply.data()["attribute"] = q.attribute;
+  if (!q.value.empty()) reply.data()["value"] = q.value;
   if (!q.comparison.empty()) reply.data()["comparison"] = q.comparison;
   reply.data()["program"] = std::move(steps);
   reply.data()["parts"] = std::move(parts);
@@ -374,6 +376,7 @@ bool IsUtteranceStart(std::string_view first_word) {
   if (first_word.starts_with("(")) return true;
   std::string lower(first_word);
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.ends_with("'s")) lower.resize(lower.size() - 2);  // "what's", "there's"
   return LookUp(lower).has_value();
 }
 

@@ -83,8 +83,7 @@ class Answerer {
     Worked w;
     GroundingOptions options = base;
     options.unique_anchors = true;
-    options.referent_as_set = q_.kind == QuestionKind::kExist || q_.kind == QuestionKind::kCount ||
-                              q_.kind == QuestionKind::kCompareCount;
+    options.referent_as_set = !AsksAboutOne(q_);
     std::vector<std::string> values;
     for (const DependencyTree& part : q_.parts) {
       ELS_ASSIGN_OR_RETURN(g, Ground(part, candidates_, features_, what_, where_, options));
@@ -108,7 +107,7 @@ class Answerer {
       w.groundings.push_back(std::move(g));
       if (!w.problem.empty()) return w;
       const Grounding& found = w.groundings.back();
-      if (q_.kind != QuestionKind::kQuery && q_.kind != QuestionKind::kCompare) continue;
+      if (!AsksAboutOne(q_)) continue;
       if (found.ranked.empty()) {
         w.problem = "nothing is " + Quote(WholePhrase(part, part.target)) +
                     (found.problem.empty() ? "" : " (" + found.problem + ")");
@@ -137,19 +136,9 @@ class Answerer {
       values.push_back(r.value);
     }
     if (w.cannot_tell) return w;
-    auto count = [&](size_t part) { return static_cast<int>(w.groundings[part].members.size()); };
-    switch (q_.kind) {
-      case QuestionKind::kExist: w.text = count(0) > 0 ? "yes" : "no"; break;
-      case QuestionKind::kCount: w.text = std::to_string(count(0)); break;
-      case QuestionKind::kQuery: w.text = values[0]; break;
-      case QuestionKind::kCompare: w.text = values[0] == values[1] ? "yes" : "no"; break;
-      case QuestionKind::kCompareCount: {
-        const int a = count(0), b = count(1);
-        const bool yes = q_.comparison == "more" ? a > b : q_.comparison == "fewer" ? a < b : a == b;
-        w.text = yes ? "yes" : "no";
-        break;
-      }
-    }
+    std::vector<int> counts;
+    for (const Grounding& g : w.groundings) counts.push_back(static_cast<int>(g.members.size()));
+    w.text = AnswerFrom(q_, counts, values);
     return w;
   }
 
@@ -167,7 +156,7 @@ class Answerer {
           ELS_RETURN_IF_ERROR(add(g.unique[m].candidate, Quote(PhraseText(part, static_cast<int>(m))),
                                   g.unique[m].score, 0));
       if (!w.problem.empty()) continue;  // nothing was counted or asked about
-      if (q_.kind == QuestionKind::kQuery || q_.kind == QuestionKind::kCompare) {
+      if (AsksAboutOne(q_)) {
         if (p >= w.referents.size()) continue;
         const int j = w.referents[p];
         ELS_ASSIGN_OR_RETURN(r, Read(j, q_.attribute));

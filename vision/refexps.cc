@@ -674,23 +674,12 @@ std::string TrueAnswer(const Question& question, const Scene& scene, const std::
     const std::vector<int> den = truth.Den(part.target);
     if (truth.gap() < kOrdinalGapM) return "";
     counts.push_back(static_cast<int>(den.size()));
-    if (question.kind == QuestionKind::kQuery || question.kind == QuestionKind::kCompare) {
+    if (AsksAboutOne(question)) {
       if (den.size() != 1) return "";
       values.emplace_back(AttributeOf(scene.object(den[0]), question.attribute));
     }
   }
-  switch (question.kind) {
-    case QuestionKind::kExist: return counts[0] > 0 ? "yes" : "no";
-    case QuestionKind::kCount: return std::to_string(counts[0]);
-    case QuestionKind::kQuery: return values[0];
-    case QuestionKind::kCompare: return values[0] == values[1] ? "yes" : "no";
-    case QuestionKind::kCompareCount: {
-      const bool yes = question.comparison == "more" ? counts[0] > counts[1]
-                       : question.comparison == "fewer" ? counts[0] < counts[1] : counts[0] == counts[1];
-      return yes ? "yes" : "no";
-    }
-  }
-  return "";
+  return AnswerFrom(question, counts, values);
 }
 
 std::vector<MadeQuestion> MakeQuestions(const Scene& scene, const std::vector<int>& visible, uint64_t seed,

@@ -13,6 +13,7 @@ std::string Read(const char* text) {
   if (!q.ok()) return "error: " + q.status().message().substr(0, q.status().message().find('\n'));
   std::string out(Name(q->kind));
   if (!q->attribute.empty()) out += " " + q->attribute;
+  if (!q->value.empty()) out += " " + q->value;
   if (!q->comparison.empty()) out += " " + q->comparison;
   for (const DependencyTree& part : q->parts) {
     std::string tree = TreeToText(part);
@@ -72,6 +73,42 @@ TEST(QuestionTest, TopicsAndComparisons) {
             "exist | (refexp (np 1 an other cube (same-size (np 2 the ball))))");
   EXPECT_EQ(Read("How many other things are there of the same size as the ball?"),
             "count | (refexp (np 1 other things (same-size (np 2 the ball))))");
+}
+
+TEST(QuestionTest, WhatPeopleType) {
+  EXPECT_EQ(Read("how many balls do you see?"), "count | (refexp (np 1 balls))");
+  EXPECT_EQ(Read("how many objects in total?"), "count | (refexp (np 1 objects))");
+  EXPECT_EQ(Read("How many cubes are there left of the ball?"),
+            "count | (refexp (np 1 cubes (left (np 2 the ball))))");
+  EXPECT_EQ(Read("How many things are blue?"), "count | (refexp (np 1 blue things))");
+  EXPECT_EQ(Read("what's the color of the sphere?"), "query color | (refexp (np 1 the sphere))");
+  EXPECT_EQ(Read("is the small cube blue?"), "verify color blue | (refexp (np 1 the small cube))");
+  EXPECT_EQ(Read("Is the ball made of metal?"), "verify material metal | (refexp (np 1 the ball))");
+  EXPECT_EQ(Read("Is the red thing a cylinder?"), "verify shape cylinder | (refexp (np 1 the red thing))");
+  EXPECT_EQ(Read("which object is left of the ball?"),
+            "query shape | (refexp (np 1 the object (left (np 2 the ball))))");
+  EXPECT_EQ(Read("what is behind the cube?"), "query shape | (refexp (np 1 the thing (behind (np 2 the cube))))");
+  EXPECT_EQ(Read("Is anything behind the yellow sphere?"),
+            "exist | (refexp (np 1 any thing (behind (np 2 the yellow sphere))))");
+  EXPECT_EQ(Read("Is the large cube bigger than the ball?"),
+            "compare size larger | (refexp (np 1 the large cube)) | (refexp (np 1 the ball))");
+  EXPECT_EQ(Read("Are all the cylinders rubber?"),
+            "compare-count same | (refexp (np 1 the cylinders)) | (refexp (np 1 the rubber cylinders))");
+}
+
+TEST(QuestionTest, AnswersFromCountsAndValues) {
+  auto answer = [](const char* text, std::vector<int> counts, std::vector<std::string> values) {
+    return AnswerFrom(ParseQuestion(text).value(), counts, values);
+  };
+  EXPECT_EQ(answer("How many cubes are there?", {3}, {}), "3");
+  EXPECT_EQ(answer("Is there a cube?", {0}, {}), "no");
+  EXPECT_EQ(answer("What color is the cube?", {1}, {"red"}), "red");
+  EXPECT_EQ(answer("Is the cube red?", {1}, {"red"}), "yes");
+  EXPECT_EQ(answer("Is the cube the same size as the ball?", {1, 1}, {"large", "small"}), "no");
+  EXPECT_EQ(answer("Is the cube bigger than the ball?", {1, 1}, {"large", "small"}), "yes");
+  EXPECT_EQ(answer("Is the cube smaller than the ball?", {1, 1}, {"large", "small"}), "no");
+  EXPECT_EQ(answer("Are there fewer cubes than balls?", {1, 2}, {}), "yes");
+  EXPECT_EQ(answer("Are there as many cubes as balls?", {2, 2}, {}), "yes");
 }
 
 TEST(QuestionTest, ErrorsPointAtTheirColumn) {
