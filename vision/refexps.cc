@@ -481,7 +481,15 @@ class QuestionMaker {
   std::string Query(const std::string& phrase) {
     const std::string attribute = kAttributeNames[Pick(4)];
     const std::string a = Indefinite(phrase);
-    switch (Pick(6)) {
+    switch (Pick(7)) {
+      case 6: {  // people's yes-or-no check of a value
+        const auto values = ValueNames(attribute);
+        std::string value = values[Pick(static_cast<int>(values.size()))];
+        if (value == "bowl") value = "cube";
+        if (attribute == "shape") return Capitalized("is " + phrase + " a " + value + "?");
+        if (attribute == "material" && Pick(2)) return Capitalized("is " + phrase + " made of " + value + "?");
+        return Capitalized("is " + phrase + " " + value + "?");
+      }
       case 0: return Capitalized("what " + attribute + " is " + phrase + "?");
       case 1: return Capitalized("what is the " + attribute + " of " + phrase + "?");
       case 2: return Capitalized(phrase + (Pick(2) ? " is what " : " has what ") + attribute + "?");
@@ -499,7 +507,10 @@ class QuestionMaker {
 
   std::string ZeroHop(int t) {
     switch (slot_ % 3) {
-      case 0: return Count(Plural(t), true);
+      case 0:
+        if (Pick(4) == 0) return Capitalized(std::string(Pick(2) ? "how many things are " : "how many objects are ") +
+                                             std::string(Name(O(t).color)) + "?");
+        return Count(Plural(t), true);
       case 1: return Pick(2) ? "Are there any " + Plural(t) + "?" : "Is there a " + Singular(t) + "?";
       default: {
         const std::string phrase = m_.Name1(t, 0);
@@ -621,7 +632,10 @@ class QuestionMaker {
       case 0: return Capitalized("is " + x + " the same " + attribute + " as " + y + "?");
       case 1: return Capitalized("does " + x + " have the same " + attribute + " as " + y + "?");
       case 2: return Capitalized("do " + x + " and " + y + " have the same " + attribute + "?");
-      case 3: return Capitalized("is the " + attribute + " of " + x + " the same as " + y + "?");
+      case 3:
+        if (attribute == "size" && Pick(2))
+          return Capitalized("is " + x + (Pick(2) ? " bigger than " : " smaller than ") + y + "?");
+        return Capitalized("is the " + attribute + " of " + x + " the same as " + y + "?");
       default: {
         const std::string a = Indefinite(x);
         if (a.empty()) return Capitalized("is " + x + " the same " + attribute + " as " + y + "?");
