@@ -105,17 +105,21 @@ class Reader {
     return Status(StatusCode::kIncomplete, PointAt(text_, Column(at), "expected " + std::string(what)));
   }
 
-  // Words [a, b) as a part; after a topic the part is the topic's clause and
-  // these words, or the topic alone for a lone "it".
+  // Words [a, b) as a part.
   StatusOr<DependencyTree> Part(size_t a, size_t b) const {
     if (a >= b) return Incomplete(a, "a noun phrase such as \"the red cube\"");
-    // After a topic, words that say "it" follow it; a lone "it" is the topic.
-    const bool it = !topic_.empty() && std::any_of(w_.begin() + static_cast<long>(a), w_.begin() + static_cast<long>(b),
-                                [](const TypedWord& w) { return w.form == "it"; });
-    std::vector<TypedWord> words = it ? topic_ : std::vector<TypedWord>{};
-    if (it && b == a + 1) words.pop_back();
-    else words.insert(words.end(), w_.begin() + static_cast<long>(a), w_.begin() + static_cast<long>(b));
-    return ParseQuestionPart(text_, words);
+    return PartOf(std::vector<TypedWord>(w_.begin() + static_cast<long>(a), w_.begin() + static_cast<long>(b)));
+  }
+  // `words` as a part; when they say "it" after a topic, the topic's clause
+  // and these words, or the topic alone for a lone "it".
+  StatusOr<DependencyTree> PartOf(std::vector<TypedWord> words) const {
+    const bool it = !topic_.empty() &&
+                    std::any_of(words.begin(), words.end(), [](const TypedWord& w) { return w.form == "it"; });
+    if (!it) return ParseQuestionPart(text_, words);
+    std::vector<TypedWord> with = topic_;
+    if (words.size() == 1) with.pop_back();
+    else with.insert(with.end(), words.begin(), words.end());
+    return ParseQuestionPart(text_, with);
   }
 
   // Two parts split at one of `cuts` (each: where the first ends, where the
@@ -185,9 +189,8 @@ class Reader {
     return out;
   }
 
-  Status OneOf(const std::vector<TypedWord>& words) {
-    if (words.empty()) return Incomplete(w_.size(), "a noun phrase such as \"the red cube\"");
-    ELS_ASSIGN_OR_RETURN(part, ParseQuestionPart(text_, words));
+  Status OneOf(std::vector<TypedWord> words) {
+    ELS_ASSIGN_OR_RETURN(part, PartOf(std::move(words)));
     q_.parts = {std::move(part)};
     return Status::Ok();
   }
@@ -325,7 +328,7 @@ class Reader {
         q_.comparison = "same";
         const std::vector<TypedWord> adjectives(w_.begin() + static_cast<long>(k), w_.end());
         ELS_ASSIGN_OR_RETURN(all, Part(a + 2, k));
-        ELS_ASSIGN_OR_RETURN(such, ParseQuestionPart(text_, WithAdjectives(a + 2, k, adjectives)));
+        ELS_ASSIGN_OR_RETURN(such, PartOf(WithAdjectives(a + 2, k, adjectives)));
         q_.parts = {std::move(all), std::move(such)};
         return Status::Ok();
       }
