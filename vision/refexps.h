@@ -1,6 +1,7 @@
 // Referring expressions made from a true scene, for evaluating grounding:
 // each names exactly one object, by the relation rule (world/relations.h),
-// among the objects a view shows.
+// among the objects a view shows; and questions with their true answers,
+// for evaluating answering (MakeQuestions, TrueAnswer, at the end).
 //
 // MakeRefexps gives the paper's two kinds for each visible target: the
 // shortest attribute phrase that only it fits ("the red cube"), and a
