@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kClearance = 0.3;    // scene units between a goal (or the wrist) and what else is on the table
 constexpr double kCarryGap = 0.3;     // scene units of air under the carried object
-constexpr double kReleaseGap = 0.05;  // scene units above the support when it opens
 
 // The height of the surface under `xy` (scene units): a bowl's floor within
 // its rim, another box's top, else the table.

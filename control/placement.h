@@ -37,6 +37,8 @@
 
 namespace els {
 
+inline constexpr double kReleaseGap = 0.05;  // scene units above the support when the fingers open
+
 /// What perception found on the table, in scene units.
 struct TableView {
   Box object;               // the held object

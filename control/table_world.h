@@ -5,9 +5,8 @@
 // 4.9 cm wide).
 //
 // The arm's base stands at scene (0, 7.7) facing -y (towards the reference
-// viewer), so the workspace it reaches with the tool pointing down, 0.4 to
-// 0.68 m in front of it, is about the band |x| <= 3, |y| <= 2 of the table
-// (goals are kept within |x| <= 3.5, |y| <= 2.5 and checked by IK). The
+// viewer); goals are kept within |x| <= 3.5, |y| <= 2.5 and checked by IK
+// (`robot reach`, control/reach.h, maps what the tool reaches). The
 // bowl is drawn within |x| <= 1.5, |y| <= 0.7; distractors (neither red nor green, so the
 // default instruction stays unambiguous) anywhere in the workspace, 3 cm
 // clear of each other and of the bowl. Object 0 is the cube, 1 the bowl.

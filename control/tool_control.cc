@@ -23,17 +23,26 @@ Eigen::VectorXd ToolController::State() const {
   return x;
 }
 
-StatusOr<Eigen::VectorXd> ToolController::Reach(const Eigen::Vector4d& pose) const {
+Eigen::Isometry3d ToolDown(const Eigen::Vector4d& pose) {
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.linear() = (Eigen::AngleAxisd(pose[3], Eigen::Vector3d::UnitZ()) *
                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
                       .toRotationMatrix();
   X_WT.translation() = pose.head<3>();
+  return X_WT;
+}
+
+IkOptions ToolIkOptions() {
   IkOptions options;
   options.tolerance_m = 1e-3;
   options.tolerance_rad = 0.01;
   options.restarts = 2;
-  StatusOr<IkSolution> s = SolvePoseIk(*chain_, world_->setup().X_WB.inverse() * X_WT, q_command_, options);
+  return options;
+}
+
+StatusOr<Eigen::VectorXd> ToolController::Reach(const Eigen::Vector4d& pose) const {
+  StatusOr<IkSolution> s =
+      SolvePoseIk(*chain_, world_->setup().X_WB.inverse() * ToolDown(pose), q_command_, ToolIkOptions());
   if (!s.ok()) {
     char where[120];
     std::snprintf(where, sizeof where, "the arm cannot put its tool at (%.3f, %.3f, %.3f) m, yaw %.0f degrees: ",

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "control/ik.h"
 #include "control/kinematic_chain.h"
 #include "lang/base/status.h"
 #include "world/arm_world.h"
@@ -51,6 +52,12 @@ class ToolController {
   Eigen::Vector4d command_;
   Eigen::VectorXd q_command_;
 };
+
+/// The tool pointing down at `pose`: position in W (metres) and yaw.
+Eigen::Isometry3d ToolDown(const Eigen::Vector4d& pose);
+
+/// How the controller asks pose IK (1 mm, 0.01 rad, two restarts).
+IkOptions ToolIkOptions();
 
 /// The tool's yaw in W: the heading of its x axis.
 double ToolYaw(const Eigen::Isometry3d& X_WT);

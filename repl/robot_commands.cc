@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "control/instruction.h"
+#include "control/placement.h"
+#include "control/reach.h"
 #include "control/table_world.h"
 #include "repl/command.h"
 #include "vision/feature_map.h"
@@ -68,6 +70,49 @@ void ShowStatus(const ArmWorld& world, Reply& reply) {
   reply.data()["tool_m"] = {p.x(), p.y(), p.z()};
   reply.data()["held"] = world.held() + 1;
   ShowScene(scene, reply);
+}
+
+// The table the tool reaches pointing down, at the height it lets go of the
+// held object on the table (or --height), as a map and as areas.
+Status ReachCommand(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(world, Table(session));
+  const Scene scene = world->CurrentScene();
+  double release = 0.8;  // with nothing held: about a small cube's
+  if (world->held() >= 0) {
+    const Object& held = scene.object(world->held());
+    release = InScene(*world, world->ToolPose().translation()).z() - held.box.center.z() + held.box.half_extents.z() +
+              kReleaseGap;
+  }
+  ELS_ASSIGN_OR_RETURN(height, args.Number("--height", release, 0, 20));
+  ELS_ASSIGN_OR_RETURN(step, args.Number("--step", 0.25, 0.05, 2));
+  ELS_ASSIGN_OR_RETURN(map, MeasureReach(session.chain(), world->setup(), height, step, world->JointPositions()));
+  const ArmSetup& setup = world->setup();
+  const double table_m2 = (setup.table_hi - setup.table_lo).prod() * setup.scale_m * setup.scale_m;
+  const double covered = map.Covered(kWorkspaceLo, kWorkspaceHi);
+  reply.Line(Format("the tool reaches, pointing down at %.2f units (%.1f cm) over the table: %.3f m^2 of its %.3f m^2; "
+                    "%.0f%% of the goal workspace (x %.1f to %.1f, y %.1f to %.1f)",
+                    height, height * setup.scale_m * 100, map.AreaM2(), table_m2, 100 * covered, kWorkspaceLo.x(),
+                    kWorkspaceHi.x(), kWorkspaceLo.y(), kWorkspaceHi.y()));
+  reply.Line("  # reached, . not, in the goal workspace; + and ' ' outside it; +y (away from the viewer) up");
+  auto inside = [](const Eigen::Vector2d& p) {
+    return (p.array() >= kWorkspaceLo.array() - 1e-9).all() && (p.array() <= kWorkspaceHi.array() + 1e-9).all();
+  };
+  nlohmann::json rows = nlohmann::json::array();
+  for (int iy = map.ny - 1; iy >= 0; --iy) {
+    std::string row;
+    for (int ix = 0; ix < map.nx; ++ix) {
+      const bool in = inside(map.lo + step * Eigen::Vector2d(ix, iy));
+      row += map.At(ix, iy) ? (in ? '#' : '+') : (in ? '.' : ' ');
+    }
+    reply.Line(Format("  %6.2f |", map.lo.y() + step * iy) + row + "|");
+    rows.push_back(row);
+  }
+  reply.data()["height"] = height;
+  reply.data()["area_m2"] = map.AreaM2();
+  reply.data()["table_m2"] = table_m2;
+  reply.data()["workspace_covered"] = covered;
+  reply.data()["map"] = std::move(rows);
+  return Status::Ok();
 }
 
 Status Reset(Session& session, const Args& args, Reply& reply) {
@@ -220,6 +265,11 @@ void AddRobotCommands(std::vector<Command>& t) {
                "set up the KUKA iiwa's table: the red cube held over the green bowl; it becomes the scene", Reset});
   t.push_back({"robot status", "", 0, 0, {}, "the arm's joints, tool pose, grip and the objects on the table",
                StatusCommand});
+  t.push_back({"robot reach", "", 0, 0,
+               {{"--height", "", "Z", "the tool's height over the table, scene units (default: where it lets go of the held object)"},
+                {"--step", "", "S", "scene units between the points tried, 0.05 to 2 (default 0.25)"}},
+               "map the table the tool reaches pointing down (pose IK at each point), against the goal workspace",
+               ReachCommand});
   t.push_back({"robot snapshot", "FILE", 1, 1,
                {{"--view", "", "AZ,EL", "view the table from here (default: the robot's camera)"},
                 {"--size", "", "WxH", "image size (default 480x320)"}},
