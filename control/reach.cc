@@ -26,7 +26,7 @@ double ReachMap::Covered(const Eigen::Vector2d& a, const Eigen::Vector2d& b) con
 }
 
 StatusOr<ReachMap> MeasureReach(const KinematicChain& chain, const ArmSetup& setup, double z, double step,
-                                const Eigen::VectorXd& q_seed) {
+                                const Eigen::VectorXd& q_seed, const std::function<bool()>& interrupted) {
   if (!(step > 0)) return InvalidArgument("the grid step must be positive");
   ReachMap map;
   map.lo = setup.table_lo;
@@ -39,7 +39,8 @@ StatusOr<ReachMap> MeasureReach(const KinematicChain& chain, const ArmSetup& set
   map.reached.assign(static_cast<size_t>(map.nx) * map.ny, 0);
   const IkOptions options = ToolIkOptions();
   const Eigen::Isometry3d X_BW = setup.X_WB.inverse();
-  for (int iy = 0; iy < map.ny; ++iy)
+  for (int iy = 0; iy < map.ny; ++iy) {
+    if (interrupted && interrupted()) return Interrupted();
     for (int ix = 0; ix < map.nx; ++ix) {
       const Eigen::Vector2d p = (map.lo + step * Eigen::Vector2d(ix, iy)) * setup.scale_m;
       for (double yaw : {0.0, M_PI / 2}) {
@@ -50,6 +51,7 @@ StatusOr<ReachMap> MeasureReach(const KinematicChain& chain, const ArmSetup& set
         }
       }
     }
+  }
   return map;
 }
 

@@ -4,6 +4,7 @@
 // a point counts when either yaw is reachable. Deterministic.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,8 +30,9 @@ struct ReachMap {
 };
 
 /// Over the setup's table at tool height `z` (scene units above the table
-/// top), `step` apart; `q_seed` is the IK's first start.
+/// top), `step` apart; `q_seed` is the IK's first start. `interrupted` (may
+/// be empty) is polled once a row: Interrupted when it says so.
 StatusOr<ReachMap> MeasureReach(const KinematicChain& chain, const ArmSetup& setup, double z, double step,
-                                const Eigen::VectorXd& q_seed);
+                                const Eigen::VectorXd& q_seed, const std::function<bool()>& interrupted = {});
 
 }  // namespace els

@@ -67,6 +67,10 @@ bool NamesOne(const DependencyTree& tree, int mention) {
   return m.definite && !(first && first->word_class == WordClass::kDeterminer && first->meaning == "any");
 }
 
+bool SaysItFromBefore(const DependencyTree& tree) {
+  return std::any_of(tree.mentions.begin(), tree.mentions.end(), [](const Mention& m) { return m.outside; });
+}
+
 std::string PhraseText(const DependencyTree& t, int mention) {
   std::string s;
   for (int w : t.mentions[mention].words) s += (s.empty() ? "" : " ") + t.words[w].form;

@@ -131,6 +131,10 @@ StatusOr<DependencyTree> StatedScene(const DependencyTree& tree);
 /// not itself.
 bool NamesOne(const DependencyTree& tree, int mention);
 
+/// Whether a pronoun of the tree names something from before the utterance
+/// (Mention::outside): the discourse's.
+bool SaysItFromBefore(const DependencyTree& tree);
+
 /// A mention's own words, space-separated ("the second one of the cube(s) from left").
 std::string PhraseText(const DependencyTree& tree, int mention);
 

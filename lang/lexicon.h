@@ -4,8 +4,9 @@
 // it: determiners and quantifiers, attribute adjectives (with synonyms),
 // nouns (with plurals), ordinals and numbers, pronouns, relative pronouns,
 // copulas, instruction verbs, the words of relation phrases, conjunctions,
-// the words of questions' frames and punctuation. Meanings are canonical names ("grey" -> colour "gray",
-// "balls" -> shape "sphere", "nineth" -> ordinal "9") shared by all of els.
+// the words of questions' frames and punctuation. Meanings are canonical
+// names ("grey" -> colour "gray", "balls" -> shape "sphere", "nineth" ->
+// ordinal "9") shared by all of els.
 // Immutable; thread-safe.
 #pragma once
 

@@ -266,13 +266,12 @@ class Reader {
           if (attribute == "material" && Is(n - 2, {"made", "of"})) b -= 2;
           return Query(attribute, a + 3, b);
         }
-        if ((F(a + 2) == "do" || F(a + 2) == "does") && LookUp(F(n - 1)) && LookUp(F(n - 1))->meaning == "have")
+        if (MeaningOf(F(a + 2)) == "do" && MeaningOf(F(n - 1)) == "have")
           return Query(attribute, a + 3, n - 1);
         return Error(Column(a + 2), "expected \"is\" (\"what " + attribute + " is the cube?\")");
       }
       if (IsCopula(F(a + 1))) {
         if (Is(a + 2, {"the", kAttr, "of"})) return Query(std::string(AttributeOf(F(a + 3))), a + 5, n);
-        if (Is(a + 2, {"its", kAttr}) && a + 4 == n) return QueryIts(std::string(AttributeOf(F(a + 3))), a + 2);
         if (n >= a + 4 && Is(n - 2, {"made", "of"})) return Query("material", a + 2, n - 2);
         return Query("shape", a + 2, n);
       }
@@ -287,14 +286,6 @@ class Reader {
         for (auto& [end, start] : cuts)
           if (Is(start, {"the", kAttr, "of"})) start += 3;
         return Split(a + 4, n, cuts, "\"the same as\"");
-      }
-      if (Is(a + 1, {"its", kAttr, "the", "same", "as"})) {
-        q_.kind = QuestionKind::kCompare;
-        q_.attribute = AttributeOf(F(a + 2));
-        size_t start = a + 6;
-        if (Is(start, {"the", kAttr, "of"})) start += 3;
-        w_[a + 1].form = "it";
-        return Split(a + 1, n, {{a + 2, start}}, "\"the same as\"");
       }
       if (F(a + 1) == "there") {
         if (F(a + 2) == "more" || F(a + 2) == "fewer") {
@@ -371,7 +362,7 @@ class Reader {
       q_.kind = QuestionKind::kExist;
       return One(a + 1, n);
     }
-    if (F(a) == "do" || F(a) == "does") {
+    if (MeaningOf(F(a)) == "do") {
       if (n >= a + 5 && Is(n - 4, {"have", "the", "same", kAttr})) {
         q_.kind = QuestionKind::kCompare;
         q_.attribute = AttributeOf(F(n - 1));
@@ -381,9 +372,7 @@ class Reader {
     }
     // "X is what color", "X has what size", "X is made of what material"
     for (size_t k = n; k-- > a + 1;) {
-      if (IsCopula(F(k)) && F(k + 1) == "what" && !AttributeOf(F(k + 2)).empty() && k + 3 == n)
-        return Query(std::string(AttributeOf(F(k + 2))), a, k);
-      if (LookUp(F(k)) && LookUp(F(k))->meaning == "have" && F(k + 1) == "what" && !AttributeOf(F(k + 2)).empty() &&
+      if ((IsCopula(F(k)) || MeaningOf(F(k)) == "have") && F(k + 1) == "what" && !AttributeOf(F(k + 2)).empty() &&
           k + 3 == n)
         return Query(std::string(AttributeOf(F(k + 2))), a, k);
       if (IsCopula(F(k)) && Is(k + 1, {"made", "of", "what"}) && (k + 4 == n || Is(k + 4, {"material"})))
@@ -397,11 +386,6 @@ class Reader {
     q_.kind = QuestionKind::kQuery;
     q_.attribute = std::move(attribute);
     return One(a, b);
-  }
-  // "what is its color": "it" is at `it`.
-  Status QueryIts(std::string attribute, size_t it) {
-    w_[it].form = "it";
-    return Query(std::move(attribute), it, it + 1);
   }
 
   std::string_view text_;
@@ -442,11 +426,17 @@ bool LooksLikeQuestion(std::string_view text) {
 
 StatusOr<Question> ParseQuestion(std::string_view text) {
   ELS_ASSIGN_OR_RETURN(typed, TokenizeUtterance(text));
-  // "another" is "an other"; "anything [else]" is "any [other] thing".
+  // "another" is "an other"; "anything [else]" is "any [other] thing"; "its
+  // color" is "the color of it".
   std::vector<TypedWord> words;
   for (size_t i = 0; i < typed.size(); ++i) {
     const TypedWord& w = typed[i];
-    if (w.form == "another") {
+    if (w.form == "its" && i + 1 < typed.size() && !AttributeOf(typed[i + 1].form).empty()) {
+      words.push_back({"the", w.column});
+      words.push_back(typed[++i]);
+      words.push_back({"of", w.column});
+      words.push_back({"it", w.column});
+    } else if (w.form == "another") {
       words.push_back({"an", w.column});
       words.push_back({"other", w.column});
     } else if (MeaningOf(w.form) == "anything") {  // "anything", "something"

@@ -9,16 +9,9 @@
 namespace els {
 namespace {
 
-nlohmann::json ProgramJson(const std::vector<ProgramStep>& program) {
-  nlohmann::json steps = nlohmann::json::array();
-  for (const ProgramStep& s : program) steps.push_back({{"function", s.function}, {"inputs", s.inputs}});
-  return steps;
-}
-
 Status AskQuestion(Session& session, const Question& question, Candidates from, Space space, bool why, Reply& reply) {
   bool outside = false;
-  for (const DependencyTree& part : question.parts)
-    for (const Mention& m : part.mentions) outside = outside || m.outside;
+  for (const DependencyTree& part : question.parts) outside = outside || SaysItFromBefore(part);
   ELS_ASSIGN_OR_RETURN(perceived, Perceive(session, from, space, outside));
   ELS_ASSIGN_OR_RETURN(answer, AnswerQuestion(question, perceived.read.boxes, perceived.read.features, *perceived.what,
                                               *perceived.where, perceived.options));

@@ -88,6 +88,8 @@ bool IsIncompleteUtterance(std::string_view text);
 
 /// An utterance, a written tree or CoNLL-U, parsed.
 StatusOr<DependencyTree> ReadTree(std::string_view text);
+/// A question's program as JSON: [{"function": ..., "inputs": [...]}, ...].
+nlohmann::json ProgramJson(const std::vector<ProgramStep>& program);
 /// What grounding and asking choose among: the candidates (the map's
 /// proposals or the scene's true boxes), what is read of them (crops of the
 /// map, or for the 2D baseline the last view's image rectangles), the

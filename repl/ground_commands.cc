@@ -97,9 +97,7 @@ Status GroundTree(Session& session, const DependencyTree& tree, Candidates from,
   const bool gt_boxes = from == Candidates::kTrueBoxes, flat = space == Space::k2d;
   if (tree.kind != UtteranceKind::kReferringExpression)
     return InvalidArgument("only a referring expression (\"the ... \") can be grounded");
-  bool outside = false;
-  for (const Mention& m : tree.mentions) outside = outside || m.outside;
-  ELS_ASSIGN_OR_RETURN(perceived, Perceive(session, from, space, outside));
+  ELS_ASSIGN_OR_RETURN(perceived, Perceive(session, from, space, SaysItFromBefore(tree)));
   const std::vector<Box>& candidates = perceived.candidates;
   const std::vector<Box>& rects = perceived.read.rects;
   StatusOr<Grounding> found = Ground(tree, perceived.read.boxes, perceived.read.features, *perceived.what,

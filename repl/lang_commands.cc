@@ -21,6 +21,12 @@ StatusOr<DependencyTree> ReadTree(std::string_view text) {
   return ParseUtterance(text);
 }
 
+nlohmann::json ProgramJson(const std::vector<ProgramStep>& program) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const ProgramStep& s : program) steps.push_back({{"function", s.function}, {"inputs", s.inputs}});
+  return steps;
+}
+
 namespace {
 
 void Lines(const std::string& text, Reply& reply) {
@@ -127,14 +133,12 @@ Status ShowQuestion(const Question& q, Session& session, Reply& reply) {
     for (const std::string& line : part.lines()) reply.Line((q.parts.size() > 1 ? Format("part %zu: ", i + 1) : "") + line);
     parts.push_back(part.data());
   }
-  nlohmann::json steps = nlohmann::json::array();
-  for (const ProgramStep& step : program) steps.push_back({{"function", step.function}, {"inputs", step.inputs}});
   reply.data()["kind"] = "question";
   reply.data()["question"] = Name(q.kind);
   if (!q.attribute.empty()) reply.data()["attribute"] = q.attribute;
   if (!q.value.empty()) reply.data()["value"] = q.value;
   if (!q.comparison.empty()) reply.data()["comparison"] = q.comparison;
-  reply.data()["program"] = std::move(steps);
+  reply.data()["program"] = ProgramJson(program);
   reply.data()["parts"] = std::move(parts);
   return Status::Ok();
 }

@@ -85,7 +85,8 @@ Status ReachCommand(Session& session, const Args& args, Reply& reply) {
   }
   ELS_ASSIGN_OR_RETURN(height, args.Number("--height", release, 0, 20));
   ELS_ASSIGN_OR_RETURN(step, args.Number("--step", 0.25, 0.05, 2));
-  ELS_ASSIGN_OR_RETURN(map, MeasureReach(session.chain(), world->setup(), height, step, world->JointPositions()));
+  ELS_ASSIGN_OR_RETURN(map, MeasureReach(session.chain(), world->setup(), height, step, world->JointPositions(),
+                                          [] { return Session::interrupted(); }));
   const ArmSetup& setup = world->setup();
   const double table_m2 = (setup.table_hi - setup.table_lo).prod() * setup.scale_m * setup.scale_m;
   const double covered = map.Covered(kWorkspaceLo, kWorkspaceHi);

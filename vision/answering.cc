@@ -38,15 +38,14 @@ class Answerer {
  public:
   Answerer(const Question& q, const std::vector<Box>& candidates, const std::vector<Eigen::VectorXf>& features,
            const WhatModel& what, const WhereModel& where)
-      : q_(q), candidates_(candidates), features_(features), what_(what), where_(where) {}
+      : q_(q), candidates_(candidates), features_(features), what_(what), where_(where), words_(what.Words()) {}
 
   StatusOr<ValueReading> Read(int j, std::string_view attribute) {
     const auto key = std::make_pair(j, std::string(attribute));
     if (const auto it = values_.find(key); it != values_.end()) return it->second;
     ValueReading r;
-    const auto& words = what_.Words();
     for (const std::string& value : ValueNames(attribute)) {
-      if (std::find(words.begin(), words.end(), value) == words.end()) continue;  // a value it was not trained on
+      if (std::find(words_.begin(), words_.end(), value) == words_.end()) continue;  // a value it was not trained on
       ELS_ASSIGN_OR_RETURN(p, what_.WordProbability(value, features_[j]));
       if (p > r.top) {
         r.second = r.top, r.top = p, r.value = value;
@@ -73,7 +72,7 @@ class Answerer {
     std::string text;            // the answer, "" when none
     bool cannot_tell = false;
     std::string problem, doubt;
-    std::string caveats;         // the phrases taken below D_A's threshold, or nearly tied
+    std::vector<std::string> caveats;  // phrases taken below D_A's threshold, or nearly tied
     double margin = 1;           // D_A's margin of the values the answer rests on
     std::vector<Grounding> groundings;
     std::vector<int> referents;  // per part, the candidate asked about (query, compare)
@@ -91,17 +90,15 @@ class Answerer {
         const Grounding::Kept& kept = g.unique[m];
         if (static_cast<int>(m) != part.target && NamesOne(part, static_cast<int>(m)) && kept.candidate < 0)
           w.problem = "nothing is " + Quote(PhraseText(part, static_cast<int>(m)));
+        const std::string phrase = Quote(PhraseText(part, static_cast<int>(m)));
         if (kept.rival >= 0 && static_cast<int>(m) != part.target) {
           w.margin *= 0.5;
-          w.caveats += Format("%s%s could be candidate %d or %d", w.caveats.empty() ? "" : "; ",
-                                  Quote(PhraseText(part, static_cast<int>(m))).c_str(), kept.candidate + 1,
-                                  kept.rival + 1);
+          w.caveats.push_back(Format("%s could be candidate %d or %d", phrase.c_str(), kept.candidate + 1, kept.rival + 1));
         }
         if (kept.presupposed) {
           w.margin *= 0.5;
-          w.caveats += Format("%snothing fits %s at D_A's threshold; taking candidate %d (score %.2f)",
-                                  w.caveats.empty() ? "" : "; ", Quote(PhraseText(part, static_cast<int>(m))).c_str(),
-                                  kept.candidate + 1, kept.score);
+          w.caveats.push_back(Format("nothing fits %s at D_A's threshold; taking candidate %d (score %.2f)",
+                                     phrase.c_str(), kept.candidate + 1, kept.score));
         }
       }
       w.groundings.push_back(std::move(g));
@@ -177,6 +174,7 @@ class Answerer {
   const std::vector<Eigen::VectorXf>& features_;
   const WhatModel& what_;
   const WhereModel& where_;
+  const std::vector<std::string> words_;  // D_A's words
   std::map<std::pair<int, std::string>, ValueReading> values_;
 };
 
@@ -213,17 +211,19 @@ StatusOr<Answer> AnswerQuestion(const Question& question, const std::vector<Box>
   if (!a.problem.empty() || a.cannot_tell) return a;
   ELS_ASSIGN_OR_RETURN(stricter, answerer.Work(Shifted(options, kThresholdShift)));
   ELS_ASSIGN_OR_RETURN(looser, answerer.Work(Shifted(options, -kThresholdShift)));
-  auto says = [](const Answerer::Worked& w) { return !w.text.empty() ? w.text : w.cannot_tell ? "it cannot tell" : "nothing fits"; };
-  const int agree = 1 + (stricter.text == a.text) + (looser.text == a.text);
-  a.confidence = agree / 3.0 * nominal.margin;
-  if (!nominal.caveats.empty()) a.doubt = nominal.caveats;
-  const std::string caveats = nominal.caveats.empty() ? "" : nominal.caveats + "; ";
-  if (stricter.text != a.text && looser.text != a.text)
-    a.doubt = caveats + Format("a stricter reading says %s, a looser one %s", says(stricter).c_str(), says(looser).c_str());
-  else if (stricter.text != a.text)
-    a.doubt = caveats + Format("a stricter reading says %s", says(stricter).c_str());
-  else if (looser.text != a.text)
-    a.doubt = caveats + Format("a looser reading says %s", says(looser).c_str());
+  auto says = [](const Answerer::Worked& w) {
+    return !w.text.empty() ? w.text : w.cannot_tell ? "it cannot tell" : "nothing fits";
+  };
+  const bool strict = stricter.text == a.text, loose = looser.text == a.text;
+  a.confidence = (1 + strict + loose) / 3.0 * nominal.margin;
+  std::vector<std::string> doubts = nominal.caveats;
+  if (!strict && !loose)
+    doubts.push_back(Format("a stricter reading says %s, a looser one %s", says(stricter).c_str(), says(looser).c_str()));
+  else if (!strict)
+    doubts.push_back("a stricter reading says " + says(stricter));
+  else if (!loose)
+    doubts.push_back("a looser reading says " + says(looser));
+  for (const std::string& d : doubts) a.doubt += (a.doubt.empty() ? "" : "; ") + d;
   return a;
 }
 

@@ -10,7 +10,6 @@
 #include "vision/detection_eval.h"
 #include "vision/flat_space.h"
 #include "vision/grounding.h"
-#include "vision/proposals.h"
 #include "vision/refexps.h"
 #include "vision/what_model.h"
 #include "world/intersection.h"
@@ -37,20 +36,10 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
   ELS_RETURN_IF_ERROR(FuseEachView(views, options.sensing, "eval ground", hooks,
                                    [&](const LoadedView& view, const FeatureMap& map) {
     ++out.views;
-    std::vector<Box> candidates;
-    if (options.candidates == Candidates::kTrueBoxes) {
-      for (const Object& o : view.scene.objects()) candidates.push_back(o.box);
-    } else {
-      for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
-    }
     // What grounding reads of the candidates, once for all of the view's expressions.
-    CandidateReadings read;
-    if (flat) {
-      ELS_ASSIGN_OR_RETURN(in_image, ReadInImage(candidates, view.camera.camera, view.rgb));
-      read = std::move(in_image);
-    } else {
-      read = ReadInMap(candidates, map);
-    }
+    ELS_ASSIGN_OR_RETURN(seen, ReadViewCandidates(view, map, options.candidates, options.space));
+    const std::vector<Box>& candidates = seen.boxes;
+    const CandidateReadings& read = seen.read;
     const std::vector<Box>& rects = read.rects;
     auto ground = [&](const DependencyTree& tree) { return Ground(tree, read.boxes, read.features, what, where, thresholds); };
     // A candidate's overlap with a scene object, in the space's own terms.
@@ -96,13 +85,7 @@ StatusOr<GroundingEval> EvaluateGrounding(const std::vector<ViewFiles>& views, c
       ++t.answered;
       t.right += overlap(static_cast<size_t>(grounding.ranked[0].boxes[grounding.referent]), refexp.target) >= 0.5;
     }
-    // The families: seeded by the scene and the camera (FNV-1a of them), so
-    // that each view has its own wherever the dataset lies.
-    uint64_t seed = 1469598103934665603ull;
-    auto mix = [&seed](double v) { seed = (seed ^ static_cast<uint64_t>(std::llround(v * 1e4))) * 1099511628211ull; };
-    for (const Object& o : view.scene.objects()) mix(o.box.center.x()), mix(o.box.center.y());
-    for (int k = 0; k < 3; ++k) mix(view.camera.camera.X_WC.translation()[k]);
-    for (const Refexp& refexp : MakeFamilyRefexps(view.scene, view.Visible(), seed)) {
+    for (const Refexp& refexp : MakeFamilyRefexps(view.scene, view.Visible(), ViewSeed(view))) {
       ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(refexp.text));
       ELS_ASSIGN_OR_RETURN(grounding, ground(tree));
       const size_t f = static_cast<size_t>(

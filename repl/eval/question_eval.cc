@@ -1,7 +1,6 @@
 #include "repl/eval/question_eval.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "lang/base/file.h"
 #include "lang/base/lines.h"
@@ -106,36 +105,18 @@ StatusOr<QuestionEval> EvaluateClevrQuestions(const std::string& file, Sensing s
 
 StatusOr<QuestionEval> EvaluateDatasetQuestions(const std::vector<ViewFiles>& views, const QuestionEvalOptions& options,
                                                 const WhatModel& what, const WhereModel& where, const EvalHooks& hooks) {
-  const bool flat = options.space == Space::k2d;
   QuestionEval out;
   for (const std::string& family : QuestionFamilies()) Tally(out.families, out.by_family, family);
   const GroundingOptions thresholds;
   ELS_RETURN_IF_ERROR(FuseEachView(views, options.sensing, "ask --eval", hooks,
                                    [&](const LoadedView& view, const FeatureMap& map) -> Status {
     ++out.views;
-    std::vector<Box> candidates;
-    if (options.candidates == Candidates::kTrueBoxes) {
-      for (const Object& o : view.scene.objects()) candidates.push_back(o.box);
-    } else {
-      for (const Proposal& p : ProposeBoxes(map)) candidates.push_back(p.box);
-    }
-    CandidateReadings read;
-    if (flat) {
-      ELS_ASSIGN_OR_RETURN(in_image, ReadInImage(candidates, view.camera.camera, view.rgb));
-      read = std::move(in_image);
-    } else {
-      read = ReadInMap(candidates, map);
-    }
-    // Seeded by the scene and the camera (FNV-1a), as the grounding evaluation's families.
-    uint64_t seed = 1469598103934665603ull;
-    auto mix = [&seed](double v) { seed = (seed ^ static_cast<uint64_t>(std::llround(v * 1e4))) * 1099511628211ull; };
-    for (const Object& o : view.scene.objects()) mix(o.box.center.x()), mix(o.box.center.y());
-    for (int k = 0; k < 3; ++k) mix(view.camera.camera.X_WC.translation()[k]);
+    ELS_ASSIGN_OR_RETURN(seen, ReadViewCandidates(view, map, options.candidates, options.space));
     const ViewFiles& files = views[static_cast<size_t>(out.views - 1)];
     const std::string where_text = files.scene_dir + "/" + files.stem;
-    for (const MadeQuestion& q : MakeQuestions(view.scene, view.Visible(), seed, options.per_family))
-      ELS_RETURN_IF_ERROR(Score(q.text, q.family, q.answer, where_text, read.boxes, read.features, what, where,
-                                thresholds, out));
+    for (const MadeQuestion& q : MakeQuestions(view.scene, view.Visible(), ViewSeed(view), options.per_family))
+      ELS_RETURN_IF_ERROR(Score(q.text, q.family, q.answer, where_text, seen.read.boxes, seen.read.features, what,
+                                where, thresholds, out));
     return Status::Ok();
   }));
   return out;

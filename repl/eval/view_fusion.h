@@ -11,7 +11,9 @@
 #include "repl/eval/hooks.h"
 #include "vision/dataset.h"
 #include "vision/feature_map.h"
+#include "vision/grounding.h"
 #include "vision/sensing.h"
+#include "world/space.h"
 
 namespace els {
 
@@ -25,5 +27,18 @@ Status FuseEachView(const std::vector<ViewFiles>& views, Sensing sensing, const 
 /// Fuses one view into `map` (cleared first) by `sensing`: its depth, or its
 /// colour lifted by the ground plane (then `depth` is not read and may be empty).
 Status FuseView(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, Sensing sensing, FeatureMap& map);
+
+/// A fused view's candidates (its proposals, or its scene's true boxes) and
+/// what grounding reads of them: crops of the map, or in 2D the view's image
+/// rectangles (ReadInImage).
+struct ViewCandidates {
+  std::vector<Box> boxes;
+  CandidateReadings read;
+};
+StatusOr<ViewCandidates> ReadViewCandidates(const LoadedView& view, const FeatureMap& map, Candidates from, Space space);
+
+/// A seed of the view's own, wherever the dataset lies: FNV-1a of its
+/// objects' ground positions and its camera's position.
+uint64_t ViewSeed(const LoadedView& view);
 
 }  // namespace els

@@ -249,25 +249,32 @@ void BM_ParseThreeHop(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseThreeHop)->Unit(benchmark::kMicrosecond);
 
-// Grounding the three-hop expression over ten boxes of a fused view: their
-// D_A crops, D_S for every pair of each relation, the ordinals (shipped models).
-void BM_GroundThreeHop(benchmark::State& state) {
-  const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 10}, 3).value();
-  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
-  Frame frame;
+// Ten objects (seed 3) seen from (0, 40) at 320x240, fused; their true
+// boxes; the shipped D_A and D_S.
+struct FusedTen {
+  FusedTen() {
+    const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 10}, 3).value();
+    Frame frame;
+    (void)CreateRenderer().value()->Render(scene, camera, frame);
+    (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
+    for (const Object& o : scene.objects()) boxes.push_back(o.box);
+  }
   const Camera camera = CameraForView({0, 40}, Eigen::Vector3d::Zero(), 12, 320, 240);
-  (void)renderer->Render(scene, camera, frame);
   FeatureMap map;
-  (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
   std::vector<Box> boxes;
-  for (const Object& o : scene.objects()) boxes.push_back(o.box);
   const std::string models = std::string(ELS_SOURCE_DIR) + "/models/";
   const WhatModel what = WhatModel::FromJson(ReadFile(models + "what.json").value(), "what.json").value();
   const WhereModel where = WhereModel::FromJson(ReadFile(models + "where.json").value(), "where.json").value();
+};
+
+// Grounding the three-hop expression over ten boxes of a fused view: their
+// D_A crops, D_S for every pair of each relation, the ordinals (shipped models).
+void BM_GroundThreeHop(benchmark::State& state) {
+  const FusedTen f;
   const DependencyTree tree = ParseUtterance(kThreeHop).value();
   GroundingOptions options;
-  options.view = camera;
-  for (auto _ : state) benchmark::DoNotOptimize(Ground(tree, boxes, map, what, where, options));
+  options.view = f.camera;
+  for (auto _ : state) benchmark::DoNotOptimize(Ground(tree, f.boxes, f.map, f.what, f.where, options));
 }
 BENCHMARK(BM_GroundThreeHop)->Unit(benchmark::kMillisecond);
 
@@ -280,24 +287,13 @@ constexpr char kThreeHopQuestion[] =
     "of the yellow cylinder?";
 
 void BM_AskThreeHop(benchmark::State& state) {
-  const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 10}, 3).value();
-  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
-  Frame frame;
-  const Camera camera = CameraForView({0, 40}, Eigen::Vector3d::Zero(), 12, 320, 240);
-  (void)renderer->Render(scene, camera, frame);
-  FeatureMap map;
-  (void)map.Fuse(frame.rgb, frame.depth, frame.camera);
-  std::vector<Box> boxes;
-  for (const Object& o : scene.objects()) boxes.push_back(o.box);
-  const std::string models = std::string(ELS_SOURCE_DIR) + "/models/";
-  const WhatModel what = WhatModel::FromJson(ReadFile(models + "what.json").value(), "what.json").value();
-  const WhereModel where = WhereModel::FromJson(ReadFile(models + "where.json").value(), "where.json").value();
+  const FusedTen f;
   GroundingOptions options;
-  options.view = camera;
+  options.view = f.camera;
   for (auto _ : state) {
     const Question question = ParseQuestion(kThreeHopQuestion).value();
-    const CandidateReadings read = ReadInMap(boxes, map);
-    benchmark::DoNotOptimize(AnswerQuestion(question, boxes, read.features, what, where, options));
+    const CandidateReadings read = ReadInMap(f.boxes, f.map);
+    benchmark::DoNotOptimize(AnswerQuestion(question, f.boxes, read.features, f.what, f.where, options));
   }
 }
 BENCHMARK(BM_AskThreeHop)->Unit(benchmark::kMillisecond);
