@@ -279,10 +279,17 @@ std::optional<std::pair<std::string_view, size_t>> MatchRelation(std::span<const
   // Most words start no relation phrase: only a relation word or "the" ("the same color as") can.
   const std::optional<Lexeme> first = LookUp(words[0]);
   if (!first || (first->word_class != W::kRelation && first->word_class != W::kDeterminer)) return best;
+  // A relation word by its meaning ("colour" is "color"), any other as typed.
+  std::array<std::string_view, 8> canonical;
+  const size_t m = std::min(words.size(), canonical.size());
+  for (size_t i = 0; i < m; ++i) {
+    const std::optional<Lexeme> l = LookUp(words[i]);
+    canonical[i] = l && l->word_class == W::kRelation ? l->meaning : std::string_view(words[i]);
+  }
   for (const SplitPattern& p : Patterns()) {
     const size_t n = p.words.size();
-    if (n > words.size() || (best && best->second >= n)) continue;
-    if (std::equal(p.words.begin(), p.words.end(), words.begin()))
+    if (n > m || (best && best->second >= n)) continue;
+    if (std::equal(p.words.begin(), p.words.end(), canonical.begin()))
       best = std::pair<std::string_view, size_t>(p.relation, n);
   }
   return best;

@@ -82,7 +82,8 @@ std::string_view SameAttribute(std::string_view name);
 /// Whether `name` is a superlative: "closest" or "farthest".
 bool IsSuperlative(std::string_view name);
 
-/// The longest relation phrase starting at `words[0]`: its canonical name and
+/// The longest relation phrase starting at `words[0]` (its first 8 words; a
+/// relation word read by its meaning, "colour" as "color"): its canonical name and
 /// how many words it takes ("to the left of" -> {"left", 4}), or nullopt.
 std::optional<std::pair<std::string_view, size_t>> MatchRelation(std::span<const std::string> words);
 

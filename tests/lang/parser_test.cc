@@ -122,6 +122,8 @@ INSTANTIATE_TEST_SUITE_P(
              "left))))"},
         Case{"Any other things of the same color as the seventh one of the object(s) from left",
              "(refexp (np 1 any other things (same-color (np 2 the seventh one of the object(s) from left))))"},
+        Case{"the cubes of the same colour as the ball",
+             "(refexp (np 1 the cubes (same-color (np 2 the ball))))"},
         Case{"the spheres made of the same material as the big cylinder",
              "(refexp (np 1 the spheres (same-material (np 2 the big cylinder))))"},
         Case{"The green objects that are either the fourth one of the thing(s) from front or metal cylinder(s)",

@@ -81,6 +81,8 @@ TEST(QuestionTest, WhatPeopleType) {
   EXPECT_EQ(Read("How many cubes are there left of the ball?"),
             "count | (refexp (np 1 cubes (left (np 2 the ball))))");
   EXPECT_EQ(Read("How many things are blue?"), "count | (refexp (np 1 blue things))");
+  EXPECT_EQ(Read("How many things are the same colour as the sphere?"),
+            "count | (refexp (np 1 things (same-color (np 2 the sphere))))");
   EXPECT_EQ(Read("what's the color of the sphere?"), "query color | (refexp (np 1 the sphere))");
   EXPECT_EQ(Read("is the small cube blue?"), "verify color blue | (refexp (np 1 the small cube))");
   EXPECT_EQ(Read("Is the ball made of metal?"), "verify material metal | (refexp (np 1 the ball))");
