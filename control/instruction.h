@@ -5,9 +5,10 @@
 // fused into a feature map; the held box is found under the tool and cut out
 // (control/table_perception.h); the instruction's two phrases are grounded
 // jointly over that box and the proposals (D_A, and D_S for any relation of
-// the phrases; the goal relation is left out, it does not hold yet). The
-// object must be the held box. The placement (control/placement.h) then
-// moves it, and the simulator's state gives the verdict. Not thread-safe:
+// the phrases; the goal relation is left out, it does not hold yet). An
+// object on the table is picked up first (control/grasp.h) when the hand is
+// empty. The placement (control/placement.h) then moves it, and the
+// simulator's state gives the verdict. Not thread-safe:
 // it drives `world`.
 #pragma once
 
@@ -17,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "control/grasp.h"
 #include "control/placement.h"
 #include "lang/base/status.h"
 #include "lang/dependency_tree.h"
@@ -58,7 +60,9 @@ struct InstructionReport {
   Camera camera;          // the robot camera's view that was perceived
   ImageRgb8 rgb;
   Box anchor;             // the grounded anchor's box, scene units
-  std::vector<std::string> steps;  // the placement's progress lines
+  bool picked = false;    // the object was picked up from the table first
+  GraspReport grasp;      // the last grasp, if it was
+  std::vector<std::string> steps;  // the grasps' and the placement's progress lines
   PlacementReport placement;
   PlacementCheck check;   // the simulator's verdict
   Eigen::Vector3d final_position = Eigen::Vector3d::Zero();    // the object's, scene units

@@ -17,6 +17,7 @@ namespace {
 
 constexpr double kClearance = 0.3;    // scene units between a goal (or the wrist) and what else is on the table
 constexpr double kCarryGap = 0.3;     // scene units of air under the carried object
+constexpr double kReleaseOpening = 0.006;  // m the fingers open beyond the object to let go
 
 // The height of the surface under `xy` (scene units): a bowl's floor within
 // its rim, another box's top, else the table.
@@ -76,7 +77,7 @@ StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_vie
     padded.half_extents += Eigen::Vector3d::Constant(kClearance);
     const double radius = options.wrist_radius_m / s + kClearance;
     wrist.half_extents.head<2>() = wrist.half_extents.head<2>().cwiseMax(Eigen::Vector2d(radius, radius));
-    const double wrist_bottom = goal.center.z() + kReleaseGap + grip[2] / s;
+    const double wrist_bottom = goal.center.z() + kReleaseGap + (grip[2] + tool.world().PalmGap()) / s;
     auto clear_of = [&](const Box& b) {
       return !Interpenetrate(padded, b) && (b.center.z() + b.half_extents.z() <= wrist_bottom || !Interpenetrate(wrist, b));
     };
@@ -297,7 +298,8 @@ StatusOr<PlacementReport> ExecutePlacement(ToolController& tool, const Placement
     if (options.interrupted && options.interrupted()) return Interrupted();
     ELS_RETURN_IF_ERROR(stepped(tool.Apply(step)));
   }
-  world.Release();
+  const Eigen::Vector3d& h = seen.object.half_extents;
+  world.SetFingers(2 * std::min(h.x(), h.y()) * s + kReleaseOpening);
   for (int k = 0; k < 10; ++k) ELS_RETURN_IF_ERROR(stepped((tool.Wait(1), Status::Ok())));
   Eigen::Vector4d lift = Eigen::Vector4d::Zero();
   lift[2] = 0.01;

@@ -4,15 +4,15 @@
 //
 // 3D: G_S draws the object's offset from the anchor's perceived box; a goal
 // is kept when the object's footprint lies inside the workspace, clears
-// every other perceived box by 0.3 scene units (2.1 cm) (and, if taller than where the wrist
-// comes down to, by the wrist's radius too), D_S is sure (0.9) the relation holds
+// every other perceived box by 0.3 scene units (2.1 cm) (and, if taller than where the palm
+// comes down to, by the palm's reach too), D_S is sure (0.9) the relation holds
 // there, and the tool can reach it: along the straight way there at
 // carrying height, and where it lets go. "in" aims at the bowl's
 // centre, within its rim. iLQR then minimises the squared distance of the
 // tool and the object to their goals at carrying height (metres; the tool
 // keeps its yaw) under the learned dynamics; the arm follows the plan, lowers
-// the object to 0.05 units (3.5 mm) above its support, opens and lets it
-// settle.
+// the object to 0.05 units (3.5 mm) above its support, opens the fingers
+// 6 mm wider than the object and lets it settle.
 //
 // 2D (the paper's baseline): the goal is drawn by the 2D G_S next to the
 // anchor's rectangle in the robot camera's image (the reference view of
@@ -53,7 +53,7 @@ struct PlacementOptions {
   int horizon = 30;         // control steps of 0.1 s
   int goal_tries = 1000;
   double min_where = 0.9;         // D_S's probability that the relation holds at a goal
-  double wrist_radius_m = 0.065;  // the last link's: nothing may stand this close to a goal
+  double wrist_radius_m = 0.075;  // the palm's half diagonal: nothing taller than it comes down to may stand this close
   Eigen::Vector2d workspace_lo = kWorkspaceLo, workspace_hi = kWorkspaceHi;  // scene units
   RolloutOptions rollouts;
   std::function<bool()> interrupted;

@@ -2,9 +2,9 @@
 // in the feature map just under the tool, and proposals for the rest.
 //
 // The held object hangs in the closed fingers, centred on the tool axis: its
-// box is the run of occupied voxel layers that starts within 3 cm under the
-// tool point and goes down until a layer within the fingers' opening is
-// empty; CLEVR's prior (as wide as tall) gives its width, the tool its yaw.
+// box is the run of occupied voxel layers that starts between the palm and
+// the tool point and goes down until a layer within the fingers' opening is empty;
+// CLEVR's prior (as wide as tall) gives its width, the tool its yaw.
 // Those voxels (and the fingers') are then cut out of the map, so that what
 // the arm holds is not proposed as something on the table; the held box's
 // crop features for D_A are taken first.
@@ -15,16 +15,31 @@
 #include "lang/base/status.h"
 #include "vision/feature_map.h"
 #include "vision/proposals.h"
+#include "world/arm_world.h"
 
 namespace els {
 
 struct TableSight {
+  bool holding = false;
   Box held;                         // scene units
   Eigen::VectorXf held_features;    // its D_A crop features, taken before the cut
   std::vector<Proposal> proposals;  // of everything else
 };
 
-/// `tool_point` and `opening` in scene units; forgets the held box in `map`.
-StatusOr<TableSight> SeeTable(FeatureMap& map, const Eigen::Vector3d& tool_point, double tool_yaw, double opening);
+/// Where the hand is, in scene units.
+struct HandView {
+  bool holding = false;  // the fingers feel something between them
+  Eigen::Vector3d tool_point = Eigen::Vector3d::Zero();
+  double yaw = 0;
+  double opening = 0;   // the fingers' widest gap
+  double palm_gap = 0;  // the palm's height over the tool point
+};
+
+/// The hand as the arm knows it: its joints and what its fingers feel.
+HandView HandOf(const ArmWorld& world);
+
+/// What the map shows; when the hand holds something, its box, which is
+/// then forgotten in `map`.
+StatusOr<TableSight> SeeTable(FeatureMap& map, const HandView& hand);
 
 }  // namespace els

@@ -1,7 +1,9 @@
 #include "control/table_world.h"
 
 #include <cmath>
+#include <functional>
 
+#include "control/grasp.h"
 #include "control/ik.h"
 #include "vision/flat_space.h"
 #include "world/intersection.h"
@@ -18,8 +20,8 @@ ArmSetup TableArmSetup() {
   ArmSetup setup;
   setup.scale_m = kTableScale;
   setup.table_lo = {-4, -3};
-  setup.table_hi = {4, 9};
-  setup.X_WB.translation() = Eigen::Vector3d(0, 7.7 * kTableScale, 0);
+  setup.table_hi = {4, 9.5};
+  setup.X_WB.translation() = Eigen::Vector3d(0, 8.5 * kTableScale, 0);
   setup.X_WB.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return setup;
 }
@@ -43,30 +45,54 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
   Object cube = MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, bowl.box.center.x(),
                            bowl.box.center.y(), 0);
   cube.box.center.z() = 2 * bowl.box.half_extents.z() + kHoldGap + cube.box.half_extents.z();
+  const Eigen::Vector3d hold = cube.box.center;
   scene.Add(cube);
   scene.Add(bowl);
   static constexpr Shape kShapes[] = {Shape::kCube, Shape::kSphere, Shape::kCylinder};
   static constexpr Color kColors[] = {Color::kGray, Color::kBlue, Color::kBrown, Color::kPurple, Color::kCyan,
                                       Color::kYellow};
-  for (int k = 0; k < options.distractors; ++k) {
-    for (int tries = 0;; ++tries) {
-      if (tries == 500) return FailedPrecondition("no room on the table for another distractor");
-      const SizeClass size = rng.Uniform() < 0.5 ? SizeClass::kSmall : SizeClass::kLarge;
-      const double r = size == SizeClass::kLarge ? 0.7 : 0.35;
-      Object o = MakeObject(kShapes[rng.Index(3)], kColors[rng.Index(6)], size,
-                            rng.Uniform() < 0.5 ? Material::kRubber : Material::kMetal,
-                            rng.Uniform(kWorkspaceLo.x() + r, kWorkspaceHi.x() - r),
-                            rng.Uniform(kWorkspaceLo.y() + r, kWorkspaceHi.y() - r), rng.Uniform(0, M_PI / 2));
+  // Distractors (and an unheld cube) anywhere in the workspace, clear of
+  // what stands on the table (not of the cube while it is in the air).
+  auto place = [&](const std::function<Object()>& draw, bool is_cube) -> Status {
+    for (int tries = 0; tries < 500; ++tries) {
+      Object o = draw();
       Box padded = o.box;
       padded.half_extents += Eigen::Vector3d::Constant(0.3);
       bool clear = true;
       for (size_t j = 1; j < scene.size(); ++j) clear = clear && !Interpenetrate(padded, scene.object(j).box);
-      if (clear) {
+      if (!clear) continue;
+      if (is_cube) {
+        scene.SetBox(0, o.box);
+      } else {
         scene.Add(o);
-        break;
       }
+      return Status::Ok();
     }
-  }
+    return FailedPrecondition("no room on the table for another object");
+  };
+  auto anywhere = [&](double r) {
+    return Eigen::Vector2d(rng.Uniform(kWorkspaceLo.x() + r, kWorkspaceHi.x() - r),
+                           rng.Uniform(kWorkspaceLo.y() + r, kWorkspaceHi.y() - r));
+  };
+  for (int k = 0; k < options.distractors; ++k)
+    ELS_RETURN_IF_ERROR(place(
+        [&] {
+          const SizeClass size = rng.Uniform() < 0.5 ? SizeClass::kSmall : SizeClass::kLarge;
+          const Shape shape = kShapes[rng.Index(3)];
+          const Color color = kColors[rng.Index(6)];
+          const Material material = rng.Uniform() < 0.5 ? Material::kRubber : Material::kMetal;
+          const Eigen::Vector2d at = anywhere(size == SizeClass::kLarge ? 0.7 : 0.35);
+          return MakeObject(shape, color, size, material, at.x(), at.y(), rng.Uniform(0, M_PI / 2));
+        },
+        false));
+  if (options.hand_empty)
+    ELS_RETURN_IF_ERROR(place(
+        [&] {
+          const Eigen::Vector2d at = anywhere(0.35);
+          return MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, at.x(), at.y(),
+                            rng.Uniform(0, M_PI / 2));
+        },
+        true));
   // The start: the tool right above the bowl, pointing down, holding the cube.
   ArmSetup setup = TableArmSetup();
   setup.q = Eigen::VectorXd(chain.dof());
@@ -75,14 +101,14 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
   X_WT.linear() = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) *
                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
                       .toRotationMatrix();
-  X_WT.translation() = cube.box.center * setup.scale_m +
-                       Eigen::Vector3d(0, 0, cube.box.half_extents.z() * setup.scale_m + 0.005);
+  X_WT.translation() = hold * setup.scale_m;
   IkOptions ik;
   ik.tolerance_m = 1e-3;
   ik.tolerance_rad = 0.01;
   ELS_ASSIGN_OR_RETURN(start, SolvePoseIk(chain, setup.X_WB.inverse() * X_WT, setup.q, ik));
   setup.q = start.q;
-  setup.held = 0;
+  setup.held = options.hand_empty ? -1 : 0;
+  setup.finger_force = GraspForce(cube.box, setup.scale_m);
   return ArmWorld::Create(robot, scene, setup);
 }
 

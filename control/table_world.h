@@ -4,12 +4,15 @@
 // seeded CLEVR objects as distractors; 7 cm per scene unit (a small cube is
 // 4.9 cm wide).
 //
-// The arm's base stands at scene (0, 7.7) facing -y (towards the reference
-// viewer); goals are kept within |x| <= 3.5, |y| <= 2.5 and checked by IK
-// (`robot reach`, control/reach.h, maps what the tool reaches). The
-// bowl is drawn within |x| <= 1.5, |y| <= 0.7; distractors (neither red nor green, so the
-// default instruction stays unambiguous) anywhere in the workspace, 3 cm
-// clear of each other and of the bowl. Object 0 is the cube, 1 the bowl.
+// With an empty hand the cube stands on the table like a distractor and
+// the open fingers wait where they would have held it. The arm's base
+// stands at scene (0, 8.5) facing -y (towards the reference viewer), where
+// the tool pointing down reaches all of the goal workspace, |x| <= 3.5,
+// |y| <= 2.5 (`robot reach`, control/reach.h, maps it); goals are still
+// checked by IK. The bowl is drawn within |x| <= 1.5, |y| <= 0.7;
+// distractors (neither red nor green, so the default instruction stays
+// unambiguous) anywhere in the workspace, 2.1 cm clear of each other and of
+// the bowl. Object 0 is the cube, 1 the bowl.
 #pragma once
 
 #include <memory>
@@ -24,7 +27,8 @@ namespace els {
 
 struct TableWorldOptions {
   uint64_t seed = 0;
-  int distractors = 0;  // 0 to 4
+  int distractors = 0;      // 0 to 4
+  bool hand_empty = false;  // the cube starts on the table too, the fingers open over the bowl
 };
 
 inline constexpr double kTableScale = 0.07;  // metres per scene unit

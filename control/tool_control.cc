@@ -1,5 +1,6 @@
 #include "control/tool_control.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -62,11 +63,15 @@ Status ToolController::Apply(const Eigen::Vector4d& u) {
   return Status::Ok();
 }
 
-Status ToolController::MoveTo(const Eigen::Vector4d& pose, double step_m) {
+Status ToolController::MoveTo(const Eigen::Vector4d& pose, double step_m, const std::function<Status()>& after_step) {
   const Eigen::Vector4d delta = pose - command_;
-  const int steps = std::max(1, static_cast<int>(std::ceil(delta.head<3>().norm() / step_m)));
+  const int steps = std::max({1, static_cast<int>(std::ceil(delta.head<3>().norm() / step_m)),
+                              static_cast<int>(std::ceil(std::abs(delta[3]) / 0.15))});
   const Eigen::Vector4d u = delta / steps;
-  for (int k = 0; k < steps; ++k) ELS_RETURN_IF_ERROR(Apply(u));
+  for (int k = 0; k < steps; ++k) {
+    ELS_RETURN_IF_ERROR(Apply(u));
+    if (after_step) ELS_RETURN_IF_ERROR(after_step());
+  }
   return Status::Ok();
 }
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
 
 #include "control/ik.h"
 #include "control/kinematic_chain.h"
@@ -37,8 +38,9 @@ class ToolController {
   /// (FailedPrecondition, naming the pose) and leaves the command and the
   /// motors' targets as they were; the world goes on holding its pose.
   Status Apply(const Eigen::Vector4d& u);
-  /// Straight-line moves of at most `step_m` per control step to `pose`.
-  Status MoveTo(const Eigen::Vector4d& pose, double step_m);
+  /// Straight-line moves to `pose` of at most `step_m` and 0.15 rad of yaw
+  /// per control step; `after_step` (may be empty) runs after each.
+  Status MoveTo(const Eigen::Vector4d& pose, double step_m, const std::function<Status()>& after_step = {});
   /// Control steps that only let the world run (holding the command).
   void Wait(int control_steps);
 

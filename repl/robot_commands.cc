@@ -77,7 +77,7 @@ void ShowStatus(const ArmWorld& world, Reply& reply) {
 Status ReachCommand(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(world, Table(session));
   const Scene scene = world->CurrentScene();
-  double release = 0.8;  // with nothing held: about a small cube's
+  double release = 0.4;  // with nothing held: a small cube's
   if (world->held() >= 0) {
     const Object& held = scene.object(world->held());
     release = InScene(*world, world->ToolPose().translation()).z() - held.box.center.z() + held.box.half_extents.z() +
@@ -119,14 +119,18 @@ Status ReachCommand(Session& session, const Args& args, Reply& reply) {
 Status Reset(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
   ELS_ASSIGN_OR_RETURN(distractors, args.Int("--distractors", 0, 0, 4));
+  ELS_ASSIGN_OR_RETURN(hand, args.Text("--hand", "cube"));
+  if (hand != "cube" && hand != "empty") return args.Error("--hand is \"cube\" or \"empty\", not \"" + hand + "\"");
   ELS_ASSIGN_OR_RETURN(robot, session.robot());
-  ELS_ASSIGN_OR_RETURN(world, MakeTableWorld(*robot, session.chain(), {seed, static_cast<int>(distractors)}));
+  ELS_ASSIGN_OR_RETURN(world,
+                       MakeTableWorld(*robot, session.chain(), {seed, static_cast<int>(distractors), hand == "empty"}));
   world->Step(24);
   session.ReplaceScene(world->CurrentScene(), "robot reset");
   session.set_referent(std::nullopt);
   session.set_discourse({});  // a new table: nothing on it was named
-  reply.Line(Format("the %s at a table with a small red cube held over a large green bowl and %s (seed %llu)",
-                    robot->name.c_str(), Count(static_cast<size_t>(distractors), "distractor").c_str(),
+  reply.Line(Format("the %s at a table with a small red cube %s a large green bowl and %s (seed %llu)",
+                    robot->name.c_str(), hand == "empty" ? "beside" : "held over",
+                    Count(static_cast<size_t>(distractors), "distractor").c_str(),
                     static_cast<unsigned long long>(seed)));
   ShowStatus(*world, reply);
   session.set_arm_world(std::move(world));
@@ -262,7 +266,8 @@ Status Do(Session& session, const Args& args, Reply& reply) {
 void AddRobotCommands(std::vector<Command>& t) {
   t.push_back({"robot reset", "", 0, 0,
                {{"--seed", "", "S", "where the bowl and distractors go (default: the session's seed)"},
-                {"--distractors", "", "N", "CLEVR objects besides the cube and bowl, 0 to 4 (default 0)"}},
+                {"--distractors", "", "N", "CLEVR objects besides the cube and bowl, 0 to 4 (default 0)"},
+                {"--hand", "", "cube|empty", "what the fingers hold at the start: the red cube (default) or nothing, the cube on the table"}},
                "set up the KUKA iiwa's table: the red cube held over the green bowl; it becomes the scene", Reset});
   t.push_back({"robot status", "", 0, 0, {}, "the arm's joints, tool pose, grip and the objects on the table",
                StatusCommand});

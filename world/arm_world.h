@@ -8,13 +8,12 @@
 // so "the world is an ordinary els scene" in scene units while the physics
 // runs in metres (the table frame W: the scene's axes, metres).
 //
-// The gripper is a documented grasp constraint, not fingers with friction:
-// Grip() engages a fixed constraint between the last link and an object only
-// when the open fingers can close on it (its top within 1 cm of the tool
-// point, its centre within 1.5 cm of the tool axis, its width within the
-// 12 cm opening); Release() drops it and physics takes over. While held, the
-// object does not collide with the arm. Deterministic: single-threaded,
-// fixed 1/240 s steps. Not thread-safe.
+// The hand's fingers (the URDF's prismatic joints) are links of the same
+// multibody, each driven by a motor whose force is limited: SetFingers()
+// closes them until they touch and then squeezes with that force, or opens
+// them to a gap. What they hold, they hold by contact and friction; nothing
+// welds an object to the hand. Deterministic: single-threaded, fixed 1/240 s
+// steps. Not thread-safe.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -27,16 +26,24 @@
 
 namespace els {
 
+/// One of the arm's collision shapes in W (metres).
+struct ArmShape {
+  RobotShape shape;  // its X_LS is the pose in W
+  bool finger = false;
+};
+
 struct ArmSetup {
   double scale_m = 0.1;                   // metres per scene unit
   Eigen::Vector2d table_lo = {-4, -3}, table_hi = {4, 7};  // the table top's corners, scene units
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // the arm's base in W (metres)
   Eigen::VectorXd q;                      // starting joint angles
-  int held = -1;                          // scene object held at the start, or -1
+  Eigen::VectorXd fingers;                // starting finger positions (metres; empty: wide open)
+  double finger_gap = -1;                 // the fingers' target gap (metres; < 0: wide open)
+  double finger_force = 0;                // their force limit (newtons; 0: the URDF's effort)
+  int held = -1;  // scene object moved between the fingers at the start, which close on it; or -1
 };
 
 inline constexpr double kArmStep = 1.0 / 240;  // seconds per physics step
-inline constexpr double kGripOpening = 0.12;    // metres between the open fingers
 
 class ArmWorld {
  public:
@@ -56,6 +63,8 @@ class ArmWorld {
   /// Every joint's origin in W, base to tip, then the tool point: the arm's
   /// links as segments (for drawing).
   std::vector<Eigen::Vector3d> JointOrigins() const;
+  /// The arm's collision shapes where they are, fingers included (for drawing).
+  std::vector<ArmShape> Shapes() const;
 
   /// The motors' position targets (clamped to the joint limits).
   void SetJointTargets(const Eigen::VectorXd& q);
@@ -70,16 +79,24 @@ class ArmWorld {
   double ObjectSpeed(int i) const;  // m/s
   double MaxObjectSpeed() const;
 
-  Status Grip(int object);
-  void Release();
-  int held() const { return held_; }
+  /// The fingers' motors drive them to `gap_m` between the pads (clamped to
+  /// their travel), each with at most `force_n` (0: the URDF's effort).
+  void SetFingers(double gap_m, double force_n = 0);
+  double FingerGap() const;      // metres between the pads now
+  double MaxFingerGap() const;   // metres between the pads wide open
+  double MaxFingerForce() const;  // newtons, each finger's motor at most
+  /// How far the tool point is above the fingertips, and how far below the
+  /// palm (metres).
+  double FingerReach() const;
+  double PalmGap() const;
+  /// The object that both fingers touch, or -1.
+  int held() const;
 
  private:
   struct Impl;
   explicit ArmWorld(std::unique_ptr<Impl> impl, const ArmSetup& setup);
   std::unique_ptr<Impl> impl_;
   ArmSetup setup_;
-  int held_ = -1;
 };
 
 }  // namespace els

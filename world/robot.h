@@ -3,7 +3,9 @@
 // The chain runs from the URDF's root link through one child joint per link
 // to the last link; revolute joints become RobotJoints, and fixed joints
 // fold into the next joint's origin, or into the tool frame after the last
-// one (the links they lead to are not kept). Each kept link has its mass,
+// one (the links they lead to fold into the link before: their shapes and
+// mass). Prismatic joints after the last revolute one are the hand's
+// fingers; they end the branch they are on. Each kept link has its mass,
 // inertia and collision boxes, cylinders and spheres, for building it in
 // Bullet. Metres, radians, kilograms. A value type.
 #pragma once
@@ -37,10 +39,21 @@ struct RobotLink {
   std::vector<RobotShape> shapes;
 };
 
+/// A finger: a link on a prismatic joint of the last link, moving along
+/// `axis` (away from the tool axis as its position grows).
+struct RobotFinger {
+  std::string name;
+  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // in the last link's frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double lower_m = 0, upper_m = 0, velocity_m_s = 0, effort_n = 0;
+  RobotLink link;
+};
+
 struct Robot {
   std::string name;
   std::vector<RobotLink> links;    // links[0] is the base; link i + 1 follows joint i
   std::vector<RobotJoint> joints;  // revolute joints, base to tip
+  std::vector<RobotFinger> fingers;
   Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();  // the tool frame in the last link's frame
 };
 

@@ -73,11 +73,11 @@ TEST(InstructionTest, SaysWhatItCannotDo) {
   Status s = FollowInstruction(*world, f.chain, *f.renderer, refexp, f.Models(), {}, map, report);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_TRUE(report.perceived.empty());
-  // The bowl is on the table: the arm places only what it holds.
+  // The bowl is on the table and the hand holds the cube.
   const DependencyTree wrong = ParseUtterance("put the green bowl left of the red cube").value();
   s = FollowInstruction(*world, f.chain, *f.renderer, wrong, f.Models(), {}, map, report);
   EXPECT_EQ(s.code(), StatusCode::kFailedPrecondition);
-  EXPECT_NE(s.message().find("not in the gripper"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("the hand is full"), std::string::npos) << s.message();
   EXPECT_EQ(map.views(), 1);  // it did look
   EXPECT_EQ(world->held(), 0);
 }

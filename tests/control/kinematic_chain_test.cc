@@ -55,7 +55,7 @@ TEST(KinematicChainTest, JacobianMatchesFiniteDifferences) {
 }
 
 // The iiwa's URDF against poses worked out by hand: joints 0.36 m (a2),
-// 0.78 m (a4) above the base, 1.306 m to the tool point when straight.
+// 0.78 m (a4) above the base, 1.386 m to the tool point between the fingers when straight.
 TEST(IiwaTest, ForwardKinematicsMatchesHandComputedPoses) {
   const KinematicChain chain = ChainOf(LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value());
   ASSERT_EQ(chain.dof(), 7);
@@ -65,10 +65,10 @@ TEST(IiwaTest, ForwardKinematicsMatchesHandComputedPoses) {
     for (auto [i, a] : angles) q[i] = a;
     return chain.ForwardKinematics(q);
   };
-  EXPECT_TRUE(tool({}).translation().isApprox(Eigen::Vector3d(0, 0, 1.306), 1e-12));
-  EXPECT_TRUE(tool({{1, quarter}}).translation().isApprox(Eigen::Vector3d(0.946, 0, 0.36), 1e-12));
-  EXPECT_TRUE(tool({{0, quarter}, {1, quarter}}).translation().isApprox(Eigen::Vector3d(0, 0.946, 0.36), 1e-12));
-  EXPECT_TRUE(tool({{3, quarter}}).translation().isApprox(Eigen::Vector3d(-0.526, 0, 0.78), 1e-12));
+  EXPECT_TRUE(tool({}).translation().isApprox(Eigen::Vector3d(0, 0, 1.386), 1e-12));
+  EXPECT_TRUE(tool({{1, quarter}}).translation().isApprox(Eigen::Vector3d(1.026, 0, 0.36), 1e-12));
+  EXPECT_TRUE(tool({{0, quarter}, {1, quarter}}).translation().isApprox(Eigen::Vector3d(0, 1.026, 0.36), 1e-12));
+  EXPECT_TRUE(tool({{3, quarter}}).translation().isApprox(Eigen::Vector3d(-0.606, 0, 0.78), 1e-12));
   // Bent at a2 by 90 degrees the tool points along +x.
   EXPECT_TRUE((tool({{1, quarter}}).linear() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
 }

@@ -23,9 +23,7 @@ TEST(TablePerceptionTest, TheHeldCubeIsFoundUnderTheToolAndTheRestProposed) {
   ASSERT_TRUE(renderer->Render(scene, RobotCamera(), frame).ok());
   FeatureMap map(RobotMapGrid());
   ASSERT_TRUE(map.Fuse(frame.rgb, frame.depth, frame.camera).ok());
-  const double s = world->setup().scale_m;
-  const Eigen::Isometry3d X_WT = world->ToolPose();
-  StatusOr<TableSight> sight = SeeTable(map, X_WT.translation() / s, ToolYaw(X_WT), kGripOpening / s);
+  StatusOr<TableSight> sight = SeeTable(map, HandOf(*world));
   ASSERT_TRUE(sight.ok()) << sight.status().message();
   const Box& cube = scene.object(0).box;
   EXPECT_LT((sight->held.center - cube.center).norm(), 0.2) << sight->held.center.transpose();
@@ -39,10 +37,17 @@ TEST(TablePerceptionTest, TheHeldCubeIsFoundUnderTheToolAndTheRestProposed) {
   for (const Proposal& p : sight->proposals) EXPECT_LT(Iou3d(p.box, cube), 0.1) << "the held cube was proposed";
 }
 
-// Nothing under the tool: an error, not a box.
+// Fingers that feel something the camera does not see: an error, not a box;
+// an empty hand needs no held box.
 TEST(TablePerceptionTest, AnEmptyMapHoldsNothing) {
   FeatureMap map(RobotMapGrid());
-  EXPECT_FALSE(SeeTable(map, Eigen::Vector3d(0, 0, 2), 0, 1.7).ok());
+  HandView hand{true, Eigen::Vector3d(0, 0, 2), 0, 1.7, 0.85};
+  EXPECT_FALSE(SeeTable(map, hand).ok());
+  hand.holding = false;
+  StatusOr<TableSight> sight = SeeTable(map, hand);
+  ASSERT_TRUE(sight.ok());
+  EXPECT_FALSE(sight->holding);
+  EXPECT_TRUE(sight->proposals.empty());
 }
 
 }  // namespace

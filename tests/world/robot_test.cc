@@ -21,7 +21,13 @@ TEST(RobotTest, ReadsTheIiwaChain) {
   EXPECT_EQ(robot.joints[3].axis, -Eigen::Vector3d::UnitY());
   EXPECT_NEAR(robot.joints[6].upper_rad, 175 * std::numbers::pi / 180, 1e-6);
   EXPECT_NEAR(robot.joints[0].effort_nm, 176, 1e-12);
-  EXPECT_NEAR(robot.X_LT.translation().z(), 0.045, 1e-12);  // the fixed flange-to-tool joint
+  EXPECT_NEAR(robot.X_LT.translation().z(), 0.125, 1e-12);  // the fixed joints to the hand and its tool point
+  ASSERT_EQ(robot.fingers.size(), 2u);
+  EXPECT_EQ(robot.fingers[1].axis, -robot.fingers[0].axis);
+  EXPECT_NEAR(robot.fingers[0].upper_m, 0.062, 1e-12);
+  EXPECT_NEAR(robot.fingers[0].effort_n, 140, 1e-12);
+  EXPECT_NEAR(robot.links[7].mass_kg, 0.7, 1e-12);  // the hand folded into link7
+  EXPECT_EQ(robot.links[7].shapes.size(), 2u);
   EXPECT_NEAR(robot.links[1].mass_kg, 4.0, 1e-12);
   ASSERT_EQ(robot.links[1].shapes.size(), 1u);
   EXPECT_EQ(robot.links[1].shapes[0].kind, RobotShape::kCylinder);

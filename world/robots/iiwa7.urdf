@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- KUKA LBR iiwa 7 R800, written for els from the arm's published kinematics: joint
      offsets along the arm (0.1575 + 0.2025 + 0.2045 + 0.2155 + 0.1845 + 0.2155 + 0.081 m to
-     the flange, then 0.045 m to the tool point), alternating z and y axes, joint limits
+     the flange, then 0.045 m to the hand), alternating z and y axes, joint limits
      (+-170, 120, 170, 120, 170, 120, 175 degrees), speeds and torques from the data sheet,
      link masses rounded. Collision shapes are cylinders along each link; no meshes. -->
 <robot name="iiwa7">
@@ -80,9 +80,42 @@
     <origin xyz="0 0 0.081" rpy="0 0 0"/><axis xyz="0 0 1"/>
     <limit lower="-3.054326" upper="3.054326" velocity="3.141593" effort="40"/>
   </joint>
-  <link name="tool"/>
-  <joint name="flange_to_tool" type="fixed">
-    <parent link="link7"/><child link="tool"/>
+  <!-- A parallel-jaw hand (not KUKA's): a palm on the flange and two fingers on prismatic
+       joints that open along the palm's x axis, each driven by a force-limited motor. A
+       finger's joint position is its pad's distance from the tool axis (0 to 62 mm, a gap
+       of up to 124 mm). The tool point is between the pads, 20 mm above their tips. -->
+  <link name="hand">
+    <inertial><origin xyz="0 0 0.01"/><mass value="0.4"/>
+      <inertia ixx="0.000067" ixy="0" ixz="0" iyy="0.000667" iyz="0" izz="0.000707"/></inertial>
+    <collision><origin xyz="0 0 0.01"/><geometry><box size="0.14 0.04 0.02"/></geometry></collision>
+  </link>
+  <joint name="flange_to_hand" type="fixed">
+    <parent link="link7"/><child link="hand"/>
     <origin xyz="0 0 0.045" rpy="0 0 0"/>
+  </joint>
+  <link name="finger_right">
+    <inertial><origin xyz="0.004 0 0.04"/><mass value="0.1"/>
+      <inertia ixx="0.000057" ixy="0" ixz="0" iyy="0.000054" iyz="0" izz="0.000004"/></inertial>
+    <collision><origin xyz="0.004 0 0.04"/><geometry><box size="0.008 0.02 0.08"/></geometry></collision>
+  </link>
+  <joint name="finger_right" type="prismatic">
+    <parent link="hand"/><child link="finger_right"/>
+    <origin xyz="0 0 0.02" rpy="0 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.062" velocity="0.15" effort="140"/>
+  </joint>
+  <link name="finger_left">
+    <inertial><origin xyz="-0.004 0 0.04"/><mass value="0.1"/>
+      <inertia ixx="0.000057" ixy="0" ixz="0" iyy="0.000054" iyz="0" izz="0.000004"/></inertial>
+    <collision><origin xyz="-0.004 0 0.04"/><geometry><box size="0.008 0.02 0.08"/></geometry></collision>
+  </link>
+  <joint name="finger_left" type="prismatic">
+    <parent link="hand"/><child link="finger_left"/>
+    <origin xyz="0 0 0.02" rpy="0 0 0"/><axis xyz="-1 0 0"/>
+    <limit lower="0" upper="0.062" velocity="0.15" effort="140"/>
+  </joint>
+  <link name="tool"/>
+  <joint name="hand_to_tool" type="fixed">
+    <parent link="hand"/><child link="tool"/>
+    <origin xyz="0 0 0.08" rpy="0 0 0"/>
   </joint>
 </robot>
