@@ -158,6 +158,7 @@ Status FollowInstruction(ArmWorld& world, const KinematicChain& chain, Renderer&
     grasp.after_step = options.after_step;
     std::vector<Box> around = grounded.seen.others;
     around.push_back(grounded.seen.anchor);
+    ++report.grasps;
     StatusOr<GraspReport> picked = Pick(picker, grounded.seen.object, around, grasp);
     if (!picked.ok())
       return Status(picked.status().code(),

@@ -60,6 +60,7 @@ struct InstructionReport {
   Camera camera;          // the robot camera's view that was perceived
   ImageRgb8 rgb;
   Box anchor;             // the grounded anchor's box, scene units
+  int grasps = 0;         // grasps tried
   bool picked = false;    // the object was picked up from the table first
   GraspReport grasp;      // the last grasp, if it was
   std::vector<std::string> steps;  // the grasps' and the placement's progress lines

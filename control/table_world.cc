@@ -38,11 +38,13 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
                                                    const TableWorldOptions& options) {
   if (options.distractors < 0 || options.distractors > 4)
     return InvalidArgument("a table holds 0 to 4 distractors, not " + std::to_string(options.distractors));
+  if (options.shape == Shape::kBowl || (options.shape != Shape::kCube && !options.hand_empty))
+    return InvalidArgument("the hand starts holding the red cube; other red objects start on the table");
   Rng rng(options.seed);
   Scene scene;
   const Object bowl = MakeObject(Shape::kBowl, Color::kGreen, SizeClass::kLarge, Material::kRubber,
                                  rng.Uniform(-1.5, 1.5), rng.Uniform(-0.7, 0.7), 0);
-  Object cube = MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, bowl.box.center.x(),
+  Object cube = MakeObject(options.shape, Color::kRed, SizeClass::kSmall, Material::kRubber, bowl.box.center.x(),
                            bowl.box.center.y(), 0);
   cube.box.center.z() = 2 * bowl.box.half_extents.z() + kHoldGap + cube.box.half_extents.z();
   const Eigen::Vector3d hold = cube.box.center;
@@ -89,7 +91,7 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
     ELS_RETURN_IF_ERROR(place(
         [&] {
           const Eigen::Vector2d at = anywhere(0.35);
-          return MakeObject(Shape::kCube, Color::kRed, SizeClass::kSmall, Material::kRubber, at.x(), at.y(),
+          return MakeObject(options.shape, Color::kRed, SizeClass::kSmall, Material::kRubber, at.x(), at.y(),
                             rng.Uniform(0, M_PI / 2));
         },
         true));

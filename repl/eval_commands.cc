@@ -185,6 +185,7 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
   options.distractors = static_cast<int>(distractors);
   options.seed = session.seed();
   options.camera_frame = session.camera_frame();
+  options.pick_and_place = args.Has("--pick");
   if (args.Has("--space")) {
     ELS_ASSIGN_OR_RETURN(space, SpaceFlag(args));
     options.spaces = {space};
@@ -195,7 +196,8 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(models2d, InstructionModelsFor(session, Space::k2d));
   StatusOr<Table3> run = RunTable3(*robot, session.chain(), *renderer, models3d, models2d, options, Hooks(session),
                                    [&](const Table3Trial& t) {
-    session.Say(Format("  %s %s trial %d: %s", Name(t.space), t.relation.c_str(), t.trial + 1, t.outcome.c_str()));
+    session.Say(Format("  %s%s%s %s trial %d: %s", t.group.c_str(), t.group.empty() ? "" : ", ", Name(t.space),
+                       t.relation.c_str(), t.trial + 1, t.outcome.c_str()));
   });
   ELS_RETURN_IF_ERROR(run.status());
   Table3& table = *run;
@@ -203,25 +205,52 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
     session.set_scene(table.last_world->CurrentScene());
     session.set_arm_world(std::move(table.last_world));
   }
-  std::string header = Format("%-13s", "relation"), sum = Format("%-13s", "all");
-  for (Space space : options.spaces) header += Format("     %s", Name(space));
+  std::string header = Format("%-18s", options.pick_and_place ? "moved / anchor" : "relation"),
+              sum = Format("%-18s", "all");
+  for (Space space : options.spaces) header += Format("       %s", Name(space));
   reply.Line(header);
   nlohmann::json rows = nlohmann::json::object();
-  for (const std::string& relation : options.relations) {
-    std::string row = Format("%-13s", relation.c_str());
+  auto add_row = [&](const std::string& name, const std::function<std::pair<int, int>(Space)>& count) {
+    std::string row = Format("%-18s", name.c_str());
     for (Space space : options.spaces) {
-      const int n = table.Successes(relation, space);
-      row += Format("  %5s", Format("%d/%d", n, options.trials).c_str());
-      rows[relation][space == Space::k2d ? "2d" : "3d"] = n;
+      const auto [n, of] = count(space);
+      row += Format("  %7s", Format("%d/%d", n, of).c_str());
+      rows[name][space == Space::k2d ? "2d" : "3d"] = n;
     }
     reply.Line(row);
+  };
+  if (options.pick_and_place) {
+    for (Shape shape : options.shapes)
+      for (const char* anchor : {" / bowl", " / object"}) {
+        const std::string group = std::string(Name(shape)) + anchor;
+        add_row(group, [&](Space space) {
+          return std::pair(table.GroupSuccesses(group, space), table.GroupTrials(group, space));
+        });
+      }
+  } else {
+    for (const std::string& relation : options.relations)
+      add_row(relation, [&](Space space) { return std::pair(table.Successes(relation, space), options.trials); });
   }
-  const int all = static_cast<int>(options.relations.size()) * options.trials;
-  for (Space space : options.spaces) sum += Format("  %5s", Format("%d/%d", table.Successes(space), all).c_str());
+  for (Space space : options.spaces) {
+    const int all = static_cast<int>(std::count_if(table.trials.begin(), table.trials.end(),
+                                                   [&](const Table3Trial& t) { return t.space == space; }));
+    sum += Format("  %7s", Format("%d/%d", table.Successes(space), all).c_str());
+  }
   reply.Line(sum);
-  reply.Line(Format("paper: 31/35 (3D) vs 11/35 (2D); seeds %llu..%llu, %d distractors",
-                    static_cast<unsigned long long>(options.seed),
-                    static_cast<unsigned long long>(options.seed + options.trials - 1), options.distractors));
+  if (options.pick_and_place) {
+    std::string failures = "grasp failures:";
+    for (Space space : options.spaces) {
+      failures += Format(" %s %d", Name(space), table.GraspFailures(space));
+      reply.data()["grasp_failures"][space == Space::k2d ? "2d" : "3d"] = table.GraspFailures(space);
+    }
+    reply.Line(failures + Format("; seeds %llu..%llu, %d distractors", static_cast<unsigned long long>(options.seed),
+                                 static_cast<unsigned long long>(options.seed + options.trials - 1),
+                                 options.distractors));
+  } else {
+    reply.Line(Format("paper: 31/35 (3D) vs 11/35 (2D); seeds %llu..%llu, %d distractors",
+                      static_cast<unsigned long long>(options.seed),
+                      static_cast<unsigned long long>(options.seed + options.trials - 1), options.distractors));
+  }
   reply.data()["slowest_seconds"] = table.slowest_seconds;
   reply.data()["table"] = std::move(rows);
   reply.data()["trials"] = options.trials;
@@ -259,6 +288,8 @@ void AddEvalCommands(std::vector<Command>& t) {
   t.push_back({"eval robot", "", 0, 0,
                {{"--trials", "", "N", "seeded tables per relation (default 5; seeds S..S+N-1)"},
                 {"--distractors", "", "N", "distractors on each table (default 2)"},
+                {"--pick", "", "", "the pick-and-place table instead: a red cube, sphere and cylinder on the table, "
+                                   "each picked up and put by each relation of the bowl and of another object"},
                 kSpaceFlag},
                "the paper's Table 3: seven placement relations x N trials, 3D and 2D planners", EvalRobot});
 }

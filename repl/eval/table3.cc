@@ -4,8 +4,10 @@
 #include <chrono>
 
 #include "control/table_world.h"
+#include "lang/base/format.h"
 #include "lang/lexicon.h"
 #include "lang/parser.h"
+#include "world/attributes.h"
 #include "world/arm_world.h"
 
 namespace els {
@@ -27,42 +29,80 @@ int Table3::Successes(Space space) const {
                                         [&](const Table3Trial& t) { return t.space == space && t.success; }));
 }
 
+int Table3::GroupSuccesses(const std::string& group, Space space) const {
+  return static_cast<int>(std::count_if(trials.begin(), trials.end(), [&](const Table3Trial& t) {
+    return t.group == group && t.space == space && t.success;
+  }));
+}
+
+int Table3::GroupTrials(const std::string& group, Space space) const {
+  return static_cast<int>(std::count_if(trials.begin(), trials.end(),
+                                        [&](const Table3Trial& t) { return t.group == group && t.space == space; }));
+}
+
+int Table3::GraspFailures(Space space) const {
+  return static_cast<int>(std::count_if(trials.begin(), trials.end(),
+                                        [&](const Table3Trial& t) { return t.space == space && t.grasp_failed; }));
+}
+
 StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Renderer& renderer,
                            const InstructionModels& models3d, const InstructionModels& models2d,
                            const Table3Options& options, const EvalHooks& hooks,
                            const std::function<void(const Table3Trial&)>& on_trial) {
   Table3 table;
   FeatureMap map(RobotMapGrid());
-  for (const std::string& relation : options.relations) {
-    const std::string text = "put the red cube " + std::string(RelationPhrase(relation)) + " the green bowl";
+  // One instruction on one seeded table.
+  auto run = [&](const std::string& group, const std::string& relation, Space space, int t,
+                 const TableWorldOptions& setup, const std::string& anchor_phrase) -> Status {
+    ELS_ASSIGN_OR_RETURN(world, MakeTableWorld(robot, chain, setup));
+    world->Step(24);
+    const Scene scene = world->CurrentScene();
+    const Object& other = scene.object(2);
+    const std::string anchor =
+        anchor_phrase.empty() ? Format("the %s %s %s", std::string(Name(other.size)).c_str(),
+                                       std::string(Name(other.color)).c_str(), std::string(Name(other.shape)).c_str())
+                              : anchor_phrase;
+    const std::string text = "put the red " + std::string(Name(setup.shape)) + " " +
+                             std::string(RelationPhrase(relation)) + " " + anchor;
     ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(text));
-    for (Space space : options.spaces) {
-      for (int t = 0; t < options.trials; ++t) {
-        if (hooks.Interrupted()) return Interrupted();
-        ELS_ASSIGN_OR_RETURN(world, MakeTableWorld(robot, chain, {options.seed + static_cast<uint64_t>(t),
-                                                                  options.distractors}));
-        world->Step(24);
-        InstructionOptions instruction;
-        instruction.space = space;
-        instruction.seed = options.seed;
-        instruction.camera_frame = options.camera_frame;
-        instruction.interrupted = hooks.interrupted;
-        InstructionReport report;
-        map.Clear();
-        const auto started = std::chrono::steady_clock::now();
-        Status s = FollowInstruction(*world, chain, renderer, tree, space == Space::k2d ? models2d : models3d,
-                                     instruction, map, report);
-        table.slowest_seconds =
-            std::max(table.slowest_seconds,
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
-        if (s.code() == StatusCode::kInterrupted) return s;
-        Table3Trial trial{relation, space, t, s.ok() && report.check.success, s.ok() ? report.check.verdict : s.message()};
-        if (on_trial) on_trial(trial);
-        table.trials.push_back(std::move(trial));
-        table.last_world = std::move(world);
+    InstructionOptions instruction;
+    instruction.space = space;
+    instruction.seed = options.seed;
+    instruction.camera_frame = options.camera_frame;
+    instruction.interrupted = hooks.interrupted;
+    InstructionReport report;
+    map.Clear();
+    const auto started = std::chrono::steady_clock::now();
+    Status s = FollowInstruction(*world, chain, renderer, tree, space == Space::k2d ? models2d : models3d, instruction,
+                                 map, report);
+    table.slowest_seconds =
+        std::max(table.slowest_seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    if (s.code() == StatusCode::kInterrupted) return s;
+    Table3Trial trial{group, relation, space, t, s.ok() && report.check.success,
+                      report.grasps > 0 && !report.picked, s.ok() ? report.check.verdict : s.message()};
+    if (on_trial) on_trial(trial);
+    table.trials.push_back(std::move(trial));
+    table.last_world = std::move(world);
+    return Status::Ok();
+  };
+  const std::vector<Shape> held{Shape::kCube};
+  for (Shape shape : options.pick_and_place ? options.shapes : held)
+    for (bool to_bowl : {true, false}) {
+      if (!to_bowl && !options.pick_and_place) continue;
+      const std::string group =
+          options.pick_and_place ? std::string(Name(shape)) + (to_bowl ? " / bowl" : " / object") : "";
+      for (const std::string& relation : options.relations) {
+        if (relation == "in" && !to_bowl) continue;
+        for (Space space : options.spaces)
+          for (int t = 0; t < options.trials; ++t) {
+            if (hooks.Interrupted()) return Interrupted();
+            TableWorldOptions setup{options.seed + static_cast<uint64_t>(t), options.distractors};
+            setup.hand_empty = options.pick_and_place;
+            setup.shape = shape;
+            ELS_RETURN_IF_ERROR(run(group, relation, space, t, setup, to_bowl ? "the green bowl" : ""));
+          }
       }
     }
-  }
   return table;
 }
 

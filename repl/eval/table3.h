@@ -1,6 +1,11 @@
 // The paper's Table 3: "put the red cube REL the green bowl" on seeded
 // tables (control/table_world.h), for each of seven relations, with the 3D
 // planner and the 2D baseline; success by the simulator's verdict.
+//
+// The pick-and-place table: every object starts on the table; a small red
+// cube, sphere or cylinder is picked up and put by each relation of the
+// bowl ("in" too) and of the table's first distractor (named by its size,
+// colour and shape; not "in").
 #pragma once
 
 #include <functional>
@@ -10,6 +15,7 @@
 
 #include "control/instruction.h"
 #include "repl/eval/hooks.h"
+#include "world/attributes.h"
 
 namespace els {
 
@@ -26,13 +32,17 @@ struct Table3Options {
   bool camera_frame = false;  // as InstructionOptions
   std::vector<Space> spaces{Space::k3d, Space::k2d};
   std::vector<std::string> relations = Table3Relations();
+  bool pick_and_place = false;
+  std::vector<Shape> shapes{Shape::kCube, Shape::kSphere, Shape::kCylinder};  // moved, when picking
 };
 
 struct Table3Trial {
+  std::string group;  // pick and place: "cube / bowl", "sphere / object", ...; else empty
   std::string relation;
   Space space = Space::k3d;
   int trial = 0;  // 0-based; its table's seed is Table3Options::seed + trial
   bool success = false;
+  bool grasp_failed = false;  // the object never came up in the fingers
   std::string outcome;  // the verdict, or why the instruction failed
 };
 
@@ -42,6 +52,10 @@ struct Table3 {
   std::unique_ptr<ArmWorld> last_world;  // the last trial's table, as it ended
   int Successes(const std::string& relation, Space space) const;
   int Successes(Space space) const;
+  /// Of one group (pick and place): successes and trials.
+  int GroupSuccesses(const std::string& group, Space space) const;
+  int GroupTrials(const std::string& group, Space space) const;
+  int GraspFailures(Space space) const;
 };
 
 /// `models3d` and `models2d` for the two planners; `on_trial` (may be

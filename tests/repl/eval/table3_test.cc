@@ -44,6 +44,28 @@ TEST(Table3Test, RunsEachRelationSpaceAndTrialOnce) {
   EXPECT_EQ(Table3Relations().size(), 7u);
 }
 
+// Pick and place: each shape to the bowl and to another object; "in" only
+// for the bowl.
+TEST(Table3Test, PickAndPlaceRunsEachGroup) {
+  const Robot robot = LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value();
+  const KinematicChain chain = ChainOf(robot);
+  std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+  const InstructionModels models{&ShippedWhat(), &ShippedWhere(), &ShippedWhere()};
+  Table3Options options;
+  options.trials = 1;
+  options.pick_and_place = true;
+  options.spaces = {Space::k3d};
+  options.shapes = {Shape::kCylinder};
+  options.relations = {"left", "in"};
+  StatusOr<Table3> table = RunTable3(robot, chain, *renderer, models, models, options, EvalHooks{}, {});
+  ASSERT_TRUE(table.ok()) << table.status().message();
+  ASSERT_EQ(table->trials.size(), 3u);  // left and in of the bowl, left of the object
+  EXPECT_EQ(table->GroupTrials("cylinder / bowl", Space::k3d), 2);
+  EXPECT_EQ(table->GroupTrials("cylinder / object", Space::k3d), 1);
+  for (const Table3Trial& t : table->trials) EXPECT_TRUE(t.success) << t.group << " " << t.relation << ": " << t.outcome;
+  EXPECT_EQ(table->GraspFailures(Space::k3d), 0);
+}
+
 TEST(Table3Test, StopsWhenInterrupted) {
   const Robot robot = LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value();
   const KinematicChain chain = ChainOf(robot);
