@@ -89,7 +89,6 @@ TEST(ArmWorldTest, FrictionHoldsEachSolidThroughAFullSpeedSwing) {
         }
         EXPECT_GT((world->JointPositions() - ArmAt(0).q).norm(), 0.6);  // it did move
         EXPECT_LT(worst, 0.005);
-        std::printf("%s worst %.4f\n", o.Description().c_str(), worst);
         EXPECT_EQ(world->held(), 0);
         world->SetFingers(world->MaxFingerGap());
         world->Step(480);
