@@ -15,12 +15,15 @@ TEST(ReachTest, TheToolReachesTheGoalWorkspaceButNotPastTheBase) {
   const KinematicChain chain = ChainOf(robot);
   auto world = MakeTableWorld(robot, chain, TableWorldOptions{0, 0}).value();
   // Where it lets go of a small cube on the table: its half-height, the gap,
-  // and the grip's offset above the cube's centre.
+  // and the grip's offset above the cube's centre. All of the workspace the
+  // goals are drawn in is reached, there and higher up.
   const Scene scene = world->CurrentScene();
   const double grip = world->ToolPose().translation().z() / world->setup().scale_m - scene.object(0).box.center.z();
   const ReachMap map = MeasureReach(chain, world->setup(), 0.35 + kReleaseGap + grip, 0.5, world->JointPositions()).value();
   EXPECT_EQ(map.nx, 17);
-  EXPECT_GE(map.Covered(kWorkspaceLo, kWorkspaceHi), 0.9);
+  EXPECT_EQ(map.Covered(kWorkspaceLo, kWorkspaceHi), 1.0);
+  EXPECT_EQ(MeasureReach(chain, world->setup(), 2.8, 0.5, world->JointPositions()).value().Covered(kWorkspaceLo, kWorkspaceHi),
+            1.0);
   // The table beyond the arm's base is out of reach; its edge nearest the
   // viewer is not.
   EXPECT_FALSE(map.At(map.nx / 2, map.ny - 1));
