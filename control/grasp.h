@@ -3,12 +3,12 @@
 // The grasp is planned from the box alone (scene units): the fingers close
 // across its narrower side at its yaw (a round box from any side; of the
 // equivalent yaws the one nearest the tool's), on its centre's height, but
-// no lower than keeps the fingertips 4 mm off the table. A box wider than the
+// no lower than keeps the fingertips off the table. A box wider than the
 // open fingers leave room for is refused before the arm moves. The arm lifts
 // the tool over everything on the table, goes over the box, opens, comes
 // down, closes with a force for the box's weight at the density of metal
-// (the heavier material; at least 20 N), waits for the fingers to stop, and
-// lifts. Whether it holds the object is judged as a hand can judge it, by
+// (the heavier material), waits for the fingers to stop, and lifts. The
+// numbers are in control/README.md. Whether it holds the object is judged as a hand can judge it, by
 // the fingers' gap: closed to nothing means they missed, and a gap that
 // shrinks while lifting means it slipped out. Not thread-safe: it drives the
 // arm.

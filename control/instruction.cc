@@ -165,7 +165,6 @@ Status FollowInstruction(ArmWorld& world, const KinematicChain& chain, Renderer&
                     "cannot pick up the " + tree.objects[tree.mentions[tree.target].object].attributes.Describe() +
                         ": " + picked.status().message());
     report.grasp = *picked;
-    report.picked = picked->held;
     progress(Format("grasp %d: %s (%.0f N)", attempt, picked->verdict.c_str(), picked->plan.force_n));
     if (picked->held) break;
     if (attempt == 2) return FailedPrecondition("the grasp failed twice: " + picked->verdict);

@@ -60,9 +60,8 @@ struct InstructionReport {
   Camera camera;          // the robot camera's view that was perceived
   ImageRgb8 rgb;
   Box anchor;             // the grounded anchor's box, scene units
-  int grasps = 0;         // grasps tried
-  bool picked = false;    // the object was picked up from the table first
-  GraspReport grasp;      // the last grasp, if it was
+  int grasps = 0;         // grasps tried (the object was on the table)
+  GraspReport grasp;      // the last one
   std::vector<std::string> steps;  // the grasps' and the placement's progress lines
   PlacementReport placement;
   PlacementCheck check;   // the simulator's verdict

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "control/tool_control.h"
 #include "vision/what_model.h"
 
 namespace els {
@@ -12,7 +13,7 @@ HandView HandOf(const ArmWorld& world) {
   HandView hand;
   hand.holding = world.held() >= 0;
   hand.tool_point = X_WT.translation() / s;
-  hand.yaw = std::atan2(X_WT.linear()(1, 0), X_WT.linear()(0, 0));
+  hand.yaw = ToolYaw(X_WT);
   hand.opening = world.MaxFingerGap() / s;
   hand.palm_gap = world.PalmGap() / s;
   return hand;

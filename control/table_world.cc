@@ -47,7 +47,6 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
   Object cube = MakeObject(options.shape, Color::kRed, SizeClass::kSmall, Material::kRubber, bowl.box.center.x(),
                            bowl.box.center.y(), 0);
   cube.box.center.z() = 2 * bowl.box.half_extents.z() + kHoldGap + cube.box.half_extents.z();
-  const Eigen::Vector3d hold = cube.box.center;
   scene.Add(cube);
   scene.Add(bowl);
   static constexpr Shape kShapes[] = {Shape::kCube, Shape::kSphere, Shape::kCylinder};
@@ -95,7 +94,8 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
                             rng.Uniform(0, M_PI / 2));
         },
         true));
-  // The start: the tool right above the bowl, pointing down, holding the cube.
+  // The start: the tool pointing down where it holds the cube over the bowl
+  // (`cube` is still there, whatever the scene says).
   ArmSetup setup = TableArmSetup();
   setup.q = Eigen::VectorXd(chain.dof());
   setup.q << 0, 0.8, 0, -1.6, 0, 0.7, 0;
@@ -103,7 +103,7 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
   X_WT.linear() = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) *
                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
                       .toRotationMatrix();
-  X_WT.translation() = hold * setup.scale_m;
+  X_WT.translation() = cube.box.center * setup.scale_m;
   IkOptions ik;
   ik.tolerance_m = 1e-3;
   ik.tolerance_rad = 0.01;

@@ -232,8 +232,7 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
       add_row(relation, [&](Space space) { return std::pair(table.Successes(relation, space), options.trials); });
   }
   for (Space space : options.spaces) {
-    const int all = static_cast<int>(std::count_if(table.trials.begin(), table.trials.end(),
-                                                   [&](const Table3Trial& t) { return t.space == space; }));
+    const int all = table.Count([&](const Table3Trial& t) { return t.space == space; });
     sum += Format("  %7s", Format("%d/%d", table.Successes(space), all).c_str());
   }
   reply.Line(sum);

@@ -62,7 +62,7 @@ struct ArmWorld::Impl {
   // centre of mass.
   Eigen::Isometry3d LinkFrame(int i) const {
     const btTransform com = i < 0 ? arm->getBaseWorldTransform() : arm->getLink(i).m_cachedWorldTransform;
-    return Eig(com) * X_LI[i + 1].inverse();
+    return Eig(com) * links[i + 1]->X_LI.inverse();
   }
 
   btDefaultCollisionConfiguration config;
@@ -77,12 +77,9 @@ struct ArmWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::unique_ptr<btMultiBodyGearConstraint> coupling;  // the fingers move as one, as a rack does
-  std::vector<Eigen::Isometry3d> X_LI;  // per multibody link (base first, then the chain, then the fingers)
-  std::vector<const RobotLink*> links;  // the same, in `robot`
+  std::vector<const RobotLink*> links;  // per multibody link, in `robot`: the base, the chain, the fingers
   std::vector<btMultiBodyLinkCollider*> finger_colliders;
   Robot robot;
-  std::vector<RobotJoint> joints;
-  Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();
   double finger_gap = 0, finger_force = 0;  // the fingers' command
   double finger_reach = 0, palm_gap = 0;
   std::vector<btRigidBody*> objects;
@@ -111,8 +108,6 @@ StatusOr<std::unique_ptr<ArmWorld>> ArmWorld::Create(const Robot& robot, const S
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
   m.robot = robot;
-  m.joints = robot.joints;
-  m.X_LT = robot.X_LT;
   m.scene = scene;
 
   // The table: its top at z = 0, 5 cm thick; the floor under it.
@@ -132,7 +127,6 @@ StatusOr<std::unique_ptr<ArmWorld>> ArmWorld::Create(const Robot& robot, const S
   // The arm: the chain's links, then the fingers on the last one.
   for (const RobotLink& link : m.robot.links) m.links.push_back(&link);
   for (const RobotFinger& finger : m.robot.fingers) m.links.push_back(&finger.link);
-  for (const RobotLink* link : m.links) m.X_LI.push_back(link->X_LI);
   auto inertia = [](const RobotLink& link) {
     return btVector3(std::max(link.inertia(0, 0), 1e-6), std::max(link.inertia(1, 1), 1e-6),
                      std::max(link.inertia(2, 2), 1e-6));
@@ -213,26 +207,22 @@ StatusOr<std::unique_ptr<ArmWorld>> ArmWorld::Create(const Robot& robot, const S
   }
   if (m.finger_colliders.size() != 2) return InvalidArgument("robot \"" + robot.name + "\" has fingers without shapes");
   // The fingertips are the finger shapes' farthest corners along the tool
-  // axis; the palm is the last link's nearest one beyond its joint.
-  auto along_tool = [&](const RobotShape& shape, const Eigen::Isometry3d& X_LS, bool farthest) {
-    double z = farthest ? -1e9 : 1e9;
+  // axis; the palm is the last link's.
+  auto deepest = [&](const RobotShape& shape, const Eigen::Isometry3d& X_LS) {
+    double z = -1e9;
     for (int c = 0; c < 8; ++c) {
       Eigen::Vector3d corner = shape.kind == RobotShape::kBox ? Eigen::Vector3d(shape.size / 2)
                                                                : Eigen::Vector3d::Constant(shape.size[0]);
       for (int a = 0; a < 3; ++a)
         if (c >> a & 1) corner[a] = -corner[a];
-      const double d = (robot.X_LT.inverse() * X_LS * corner).z();
-      z = farthest ? std::max(z, d) : std::min(z, d);
+      z = std::max(z, (robot.X_LT.inverse() * X_LS * corner).z());
     }
     return z;
   };
-  m.finger_reach = 0;
   for (const RobotFinger& finger : robot.fingers)
     for (const RobotShape& shape : finger.link.shapes)
-      m.finger_reach = std::max(m.finger_reach, along_tool(shape, finger.X_PJ * shape.X_LS, true));
-  m.palm_gap = 0;
-  for (const RobotShape& shape : robot.links.back().shapes)
-    m.palm_gap = std::max(m.palm_gap, -along_tool(shape, shape.X_LS, true));
+      m.finger_reach = std::max(m.finger_reach, deepest(shape, finger.X_PJ * shape.X_LS));
+  for (const RobotShape& shape : robot.links.back().shapes) m.palm_gap = std::max(m.palm_gap, -deepest(shape, shape.X_LS));
   m.arm->forwardKinematics(m.scratch_q, m.scratch_v);
   m.arm->updateCollisionObjectWorldTransforms(m.scratch_q, m.scratch_v);
 
@@ -284,7 +274,7 @@ StatusOr<std::unique_ptr<ArmWorld>> ArmWorld::Copy() const {
   return Create(impl_->robot, CurrentScene(), setup);
 }
 
-int ArmWorld::dof() const { return static_cast<int>(impl_->joints.size()); }
+int ArmWorld::dof() const { return static_cast<int>(impl_->robot.joints.size()); }
 
 Eigen::VectorXd ArmWorld::JointPositions() const {
   Eigen::VectorXd q(dof());
@@ -292,7 +282,7 @@ Eigen::VectorXd ArmWorld::JointPositions() const {
   return q;
 }
 
-Eigen::Isometry3d ArmWorld::ToolPose() const { return impl_->LinkFrame(dof() - 1) * impl_->X_LT; }
+Eigen::Isometry3d ArmWorld::ToolPose() const { return impl_->LinkFrame(dof() - 1) * impl_->robot.X_LT; }
 
 std::vector<Eigen::Vector3d> ArmWorld::JointOrigins() const {
   std::vector<Eigen::Vector3d> points;
@@ -316,7 +306,7 @@ std::vector<ArmShape> ArmWorld::Shapes() const {
 
 void ArmWorld::SetJointTargets(const Eigen::VectorXd& q) {
   for (int i = 0; i < dof(); ++i) {
-    const RobotJoint& j = impl_->joints[i];
+    const RobotJoint& j = impl_->robot.joints[i];
     impl_->motors[i]->setPositionTarget(std::clamp(q[i], j.lower_rad, j.upper_rad), kMotorGain);
     impl_->motors[i]->setVelocityTarget(0, 1.0);
     if (j.velocity_rad_s > 0) impl_->motors[i]->setRhsClamp(j.velocity_rad_s);
@@ -349,7 +339,7 @@ double ArmWorld::PalmGap() const { return impl_->palm_gap; }
 
 int ArmWorld::held() const {
   const Impl& m = *impl_;
-  btDispatcher& dispatcher = *const_cast<btCollisionDispatcher*>(&m.dispatcher);
+  const btCollisionDispatcher& dispatcher = m.dispatcher;
   std::vector<int> touched[2];
   for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
     const btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(i);

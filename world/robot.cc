@@ -57,7 +57,7 @@ RobotLink Link(const urdf::Link& l) {
 }
 
 // Adds `part`, fixed at X_LP in `link`'s frame, to `link`: its shapes, and
-// its mass and inertia about the joint centre of mass.
+// its mass and inertia about the two's common centre of mass.
 void FoldInto(RobotLink& link, const RobotLink& part, const Eigen::Isometry3d& X_LP) {
   for (RobotShape shape : part.shapes) {
     shape.X_LS = X_LP * shape.X_LS;

@@ -18,37 +18,36 @@ const std::vector<std::string>& Table3Relations() {
   return relations;
 }
 
+int Table3::Count(const std::function<bool(const Table3Trial&)>& which) const {
+  return static_cast<int>(std::count_if(trials.begin(), trials.end(), which));
+}
+
 int Table3::Successes(const std::string& relation, Space space) const {
-  return static_cast<int>(std::count_if(trials.begin(), trials.end(), [&](const Table3Trial& t) {
-    return t.relation == relation && t.space == space && t.success;
-  }));
+  return Count([&](const Table3Trial& t) { return t.relation == relation && t.space == space && t.success; });
 }
 
 int Table3::Successes(Space space) const {
-  return static_cast<int>(std::count_if(trials.begin(), trials.end(),
-                                        [&](const Table3Trial& t) { return t.space == space && t.success; }));
+  return Count([&](const Table3Trial& t) { return t.space == space && t.success; });
 }
 
 int Table3::GroupSuccesses(const std::string& group, Space space) const {
-  return static_cast<int>(std::count_if(trials.begin(), trials.end(), [&](const Table3Trial& t) {
-    return t.group == group && t.space == space && t.success;
-  }));
+  return Count([&](const Table3Trial& t) { return t.group == group && t.space == space && t.success; });
 }
 
 int Table3::GroupTrials(const std::string& group, Space space) const {
-  return static_cast<int>(std::count_if(trials.begin(), trials.end(),
-                                        [&](const Table3Trial& t) { return t.group == group && t.space == space; }));
+  return Count([&](const Table3Trial& t) { return t.group == group && t.space == space; });
 }
 
 int Table3::GraspFailures(Space space) const {
-  return static_cast<int>(std::count_if(trials.begin(), trials.end(),
-                                        [&](const Table3Trial& t) { return t.space == space && t.grasp_failed; }));
+  return Count([&](const Table3Trial& t) { return t.space == space && t.grasp_failed; });
 }
 
 StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Renderer& renderer,
                            const InstructionModels& models3d, const InstructionModels& models2d,
                            const Table3Options& options, const EvalHooks& hooks,
                            const std::function<void(const Table3Trial&)>& on_trial) {
+  if (options.pick_and_place && options.distractors < 1)
+    return InvalidArgument("the pick-and-place table moves things relative to a distractor too: it needs 1 or more");
   Table3 table;
   FeatureMap map(RobotMapGrid());
   // One instruction on one seeded table.
@@ -56,12 +55,12 @@ StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Rend
                  const TableWorldOptions& setup, const std::string& anchor_phrase) -> Status {
     ELS_ASSIGN_OR_RETURN(world, MakeTableWorld(robot, chain, setup));
     world->Step(24);
-    const Scene scene = world->CurrentScene();
-    const Object& other = scene.object(2);
-    const std::string anchor =
-        anchor_phrase.empty() ? Format("the %s %s %s", std::string(Name(other.size)).c_str(),
-                                       std::string(Name(other.color)).c_str(), std::string(Name(other.shape)).c_str())
-                              : anchor_phrase;
+    std::string anchor = anchor_phrase;
+    if (anchor.empty()) {
+      const Object& other = world->CurrentScene().object(2);
+      anchor = Format("the %s %s %s", std::string(Name(other.size)).c_str(), std::string(Name(other.color)).c_str(),
+                      std::string(Name(other.shape)).c_str());
+    }
     const std::string text = "put the red " + std::string(Name(setup.shape)) + " " +
                              std::string(RelationPhrase(relation)) + " " + anchor;
     ELS_ASSIGN_OR_RETURN(tree, ParseUtterance(text));
@@ -79,7 +78,7 @@ StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Rend
         std::max(table.slowest_seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     if (s.code() == StatusCode::kInterrupted) return s;
     Table3Trial trial{group, relation, space, t, s.ok() && report.check.success,
-                      report.grasps > 0 && !report.picked, s.ok() ? report.check.verdict : s.message()};
+                      report.grasps > 0 && !report.grasp.held, s.ok() ? report.check.verdict : s.message()};
     if (on_trial) on_trial(trial);
     table.trials.push_back(std::move(trial));
     table.last_world = std::move(world);

@@ -50,6 +50,7 @@ struct Table3 {
   std::vector<Table3Trial> trials;  // relation by relation, each space's trials in turn
   double slowest_seconds = 0;       // of one trial
   std::unique_ptr<ArmWorld> last_world;  // the last trial's table, as it ended
+  int Count(const std::function<bool(const Table3Trial&)>& which) const;
   int Successes(const std::string& relation, Space space) const;
   int Successes(Space space) const;
   /// Of one group (pick and place): successes and trials.

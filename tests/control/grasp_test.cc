@@ -51,7 +51,8 @@ TEST(GraspTest, PicksEachSolidAndHoldsItThroughAFastSwing) {
       EXPECT_GT(lifted.z(), o.box.center.z() * kTableScale + 0.04);  // it came up with the hand
       auto offset = [&] { return world->ToolPose().inverse() * world->ObjectPosition(0); };
       const Eigen::Vector3d held_at = offset();
-      Eigen::VectorXd q = world->JointPositions();
+      const Eigen::VectorXd before = world->JointPositions();
+      Eigen::VectorXd q = before;
       q[0] += 0.5;
       world->SetJointTargets(q);
       double worst = 0;
@@ -59,6 +60,7 @@ TEST(GraspTest, PicksEachSolidAndHoldsItThroughAFastSwing) {
         world->Step(1);
         worst = std::max(worst, (offset() - held_at).norm());
       }
+      EXPECT_GT((world->JointPositions() - before).norm(), 0.45);  // it did swing
       EXPECT_LT(worst, 0.005);
       EXPECT_EQ(world->held(), 0);
     }

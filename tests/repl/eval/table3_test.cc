@@ -64,6 +64,9 @@ TEST(Table3Test, PickAndPlaceRunsEachGroup) {
   EXPECT_EQ(table->GroupTrials("cylinder / object", Space::k3d), 1);
   for (const Table3Trial& t : table->trials) EXPECT_TRUE(t.success) << t.group << " " << t.relation << ": " << t.outcome;
   EXPECT_EQ(table->GraspFailures(Space::k3d), 0);
+  options.distractors = 0;  // nothing else to put things by
+  EXPECT_EQ(RunTable3(robot, chain, *renderer, models, models, options, EvalHooks{}, {}).status().code(),
+            StatusCode::kInvalidArgument);
 }
 
 TEST(Table3Test, StopsWhenInterrupted) {
