@@ -158,10 +158,11 @@ Status CheckWritable(const std::string& path) {
 Status WriteFile(const std::string& path, std::string_view contents) {
   // A device, a FIFO or a symbolic link is written as it is. Anything else
   // goes to an unnamed file in the same folder (O_TMPFILE; where the file
-  // system has none, a named one), on disk before it gets a temporary name
-  // and is renamed over the old file: a failure, a kill or a power cut
-  // leaves the old file or the whole new one, and a kill while writing
-  // leaves nothing beside it.
+  // system has none, a named one), on disk before it gets a name: `path`
+  // itself when there is no old file, else a temporary name renamed over
+  // the old file at once. A failure, a kill or a power cut leaves the old
+  // file or the whole new one, and a kill leaves nothing beside it but in
+  // the two system calls between naming and renaming.
   struct stat old;
   const bool exists = ::lstat(path.c_str(), &old) == 0;
   if (exists && !S_ISREG(old.st_mode)) {
@@ -183,12 +184,17 @@ Status WriteFile(const std::string& path, std::string_view contents) {
   }
   if (unnamed) {
     const std::string self = "/proc/self/fd/" + std::to_string(fd);
+    if (!exists && ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, path.c_str(), AT_SYMLINK_FOLLOW) == 0)
+      return ::close(fd) == 0 ? Status::Ok() : CannotWrite(path, errno);
     ::unlink(temp.c_str());  // a stale one of an earlier process with this pid
-    if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+    if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) != 0 ||
+        std::rename(temp.c_str(), path.c_str()) != 0) {
       const int err = errno;
+      ::unlink(temp.c_str());
       ::close(fd);
       return CannotWrite(path, err);
     }
+    return ::close(fd) == 0 ? Status::Ok() : CannotWrite(path, errno);
   }
   if (::close(fd) != 0) written = CannotWrite(path, errno);
   if (written.ok() && std::rename(temp.c_str(), path.c_str()) != 0) written = CannotWrite(path, errno);
