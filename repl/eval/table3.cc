@@ -57,7 +57,7 @@ StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Rend
     world->Step(24);
     std::string anchor = anchor_phrase;
     if (anchor.empty()) {
-      const Object& other = world->CurrentScene().object(2);
+      const Object other = world->CurrentScene().object(2);
       anchor = Format("the %s %s %s", std::string(Name(other.size)).c_str(), std::string(Name(other.color)).c_str(),
                       std::string(Name(other.shape)).c_str());
     }
