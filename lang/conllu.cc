@@ -253,8 +253,14 @@ class Builder {
     tree_.kind = UtteranceKind::kInstruction;
     tree_.verb = std::string(LookUp(rows_[verb].form)->meaning);
     const int obj = Child(verb, "obj"), obl = Child(verb, "obl");
+    const bool pick = PicksUp(tree_.verb);
+    if (pick && obj >= 0 && mention_of_.count(obj) && obl < 0) {
+      tree_.target = mention_of_[obj];
+      return Status::Ok();
+    }
     if (obj < 0 || obl < 0 || !mention_of_.count(obj) || !mention_of_.count(obl))
-      return Error(verb, "an instruction's verb needs a noun as obj and one as obl");
+      return Error(verb, pick ? "\"" + tree_.verb + "\" needs a noun as obj and no obl"
+                              : "an instruction's verb needs a noun as obj and one as obl");
     tree_.target = mention_of_[obj];
     ELS_ASSIGN_OR_RETURN(goal, Relate(tree_.target, mention_of_[obl], RelationRole::kGoal));
     tree_.goal = goal;

@@ -112,9 +112,9 @@ struct DependencyTree {
   std::vector<Relation> relations;
   std::vector<ObjectEntry> objects;
   std::vector<Clause> clauses;  // description: its clauses; refexp: topics, then the referent's, copula-free
-  std::string verb;             // instruction: put, place, move or set
+  std::string verb;             // instruction: put, place, move, set; or one that PicksUp
   int target = -1;              // instruction: the mention to move; refexp: the referent
-  int goal = -1;                // instruction: the goal relation
+  int goal = -1;                // instruction: the goal relation (-1 when the verb PicksUp)
 
   bool operator==(const DependencyTree&) const = default;
 };

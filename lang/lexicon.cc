@@ -77,6 +77,9 @@ constexpr Entry kEntries[] = {
     {"either", W::kEither, "either"},
     {"put", W::kVerb, "put"},         {"place", W::kVerb, "place"},
     {"move", W::kVerb, "move"},       {"set", W::kVerb, "set"},
+    {"pick", W::kVerb, "pick"},       {"grab", W::kVerb, "grab"},
+    {"grasp", W::kVerb, "grasp"},     {"lift", W::kVerb, "lift"},
+    {"up", W::kParticle, "up"},
     {"left", W::kRelation, "left"},   {"right", W::kRelation, "right"},
     {"front", W::kRelation, "front"}, {"behind", W::kRelation, "behind"},
     {"back", W::kRelation, "back"},
@@ -245,6 +248,8 @@ std::optional<Lexeme> LookUp(std::string_view word) {
   lexeme.plural = lexeme.plural || marked;
   return lexeme;
 }
+
+bool PicksUp(std::string_view verb) { return verb == "pick" || verb == "grab" || verb == "grasp" || verb == "lift"; }
 
 std::span<const std::string> KnownWords() {
   static const std::vector<std::string> words = [] {

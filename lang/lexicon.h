@@ -35,7 +35,8 @@ enum class WordClass {
   kLead,        // find, look, at ("Find X; the Y behind it")
   kFrom,        // from ("the second cube from the left")
   kEither,      // either ("either A or B")
-  kVerb,        // put, place, move, set
+  kVerb,        // put, place, move, set; pick, grab, grasp, lift (PicksUp)
+  kParticle,    // up ("pick up", "pick it up")
   kRelation,    // a word that only occurs inside relation phrases
   kAnd,
   kOr,
@@ -55,6 +56,10 @@ struct Lexeme {
 /// The lexeme of a lower-case word, or nullopt. A noun with "(s)" after it
 /// ("thing(s)", as CLEVR-Ref+ writes) is that noun's plural.
 std::optional<Lexeme> LookUp(std::string_view word);
+
+/// Whether an instruction's verb only picks its object up (pick, grab,
+/// grasp, lift): such an instruction has no goal relation.
+bool PicksUp(std::string_view verb);
 
 /// Every word of the lexicon, for suggestions.
 std::span<const std::string> KnownWords();

@@ -368,13 +368,23 @@ class Parser {
     return Status::Ok();
   }
 
-  // Instruction := verb NP modifiers; the last relation of the NP itself is the goal.
+  // Instruction := verb NP modifiers; the last relation of the NP itself is
+  // the goal. A verb that picks up ("pick up NP", "pick NP up") has none.
   Status Instruction() {
     tree_.kind = UtteranceKind::kInstruction;
     tree_.verb = tokens_[pos_++].lexeme.meaning;
+    const bool pick = PicksUp(tree_.verb);
+    if (pick && At(WordClass::kParticle)) ++pos_;
     ELS_ASSIGN_OR_RETURN(target, NounPhrase());
     ELS_RETURN_IF_ERROR(Modifiers(target, 0));
     Mention& m = tree_.mentions[target];
+    if (pick) {
+      if (At(WordClass::kParticle)) ++pos_;
+      tree_.target = target;
+      if (At(WordClass::kPeriod)) ++pos_;
+      if (!AtEnd()) return Error(Column(), "unexpected " + Quote(tokens_[pos_].form) + " after the instruction");
+      return Status::Ok();
+    }
     if (m.modifiers.empty() || !LearnedRelation(tree_.relations[m.modifiers.back()].name))
       return Expected("where to " + tree_.verb + " it: a relation such as \"left of\"");
     tree_.target = target;

@@ -99,15 +99,18 @@ class Reader {
       }
     } else if (kind == "instruction") {
       tree_.kind = UtteranceKind::kInstruction;
-      ELS_ASSIGN_OR_RETURN(verb, Atom("a verb: put, place, move or set"));
+      ELS_ASSIGN_OR_RETURN(verb, Atom("a verb: put, place, move, set or pick"));
       std::optional<Lexeme> lexeme = LookUp(verb);
-      if (!lexeme || lexeme->word_class != WordClass::kVerb) return AtomError("expected put, place, move or set, got " + Quote(verb));
+      if (!lexeme || lexeme->word_class != WordClass::kVerb)
+        return AtomError("expected put, place, move, set or pick, got " + Quote(verb));
       tree_.verb = verb;
       Emit(verb, column_of_last_);
       ELS_ASSIGN_OR_RETURN(target, Np());
       tree_.target = target;
-      ELS_ASSIGN_OR_RETURN(goal, Related(target, RelationRole::kGoal));
-      tree_.goal = goal;
+      if (!PicksUp(verb)) {
+        ELS_ASSIGN_OR_RETURN(goal, Related(target, RelationRole::kGoal));
+        tree_.goal = goal;
+      }
     } else {
       return AtomError("expected description, refexp or instruction, got " + Quote(kind));
     }
@@ -303,7 +306,7 @@ std::string TreeToText(const DependencyTree& t) {
     case UtteranceKind::kInstruction:
       out = "(instruction " + t.verb + " ";
       WriteNp(t, t.target, out);
-      WriteRelation(t, t.goal, out);
+      if (t.goal >= 0) WriteRelation(t, t.goal, out);
       return out + ")";
   }
   return out;
