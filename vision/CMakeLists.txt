@@ -11,7 +11,7 @@ target_link_libraries(els_vision
 # Everything that touches OpenCV or OSMesa (see media.h), compiled once and
 # used two ways: linked directly (els_media_static: tests, benchmarks) or as
 # the module libels_media.so that els loads on first use (els_media_loader).
-add_library(els_media_objects OBJECT contact_sheet.cc image_io.cc renderer.cc)
+add_library(els_media_objects OBJECT contact_sheet.cc image_io.cc renderer.cc video.cc)
 target_link_libraries(els_media_objects PUBLIC els_vision PRIVATE els_opencv PkgConfig::OSMESA)
 set_target_properties(els_media_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

@@ -15,10 +15,11 @@
 #include "vision/image.h"
 #include "vision/image_header.h"
 #include "vision/renderer.h"
+#include "vision/video.h"
 
 namespace els {
 
-inline constexpr int kMediaApiVersion = 4;
+inline constexpr int kMediaApiVersion = 5;
 
 struct MediaApi {
   int version;
@@ -33,6 +34,8 @@ struct MediaApi {
   StatusOr<ImageMask> (*read_mask_png)(const std::string&, ImageExtent, const std::string&);
   StatusOr<std::string> (*encode_rgb_png)(const ImageRgb8&);
   StatusOr<ImageRgb8> (*contact_sheet)(const std::vector<ImageRgb8>&, const std::vector<std::string>&);
+  StatusOr<std::unique_ptr<VideoSink>> (*open_video)(const std::string&, double);
+  StatusOr<VideoInfo> (*read_video_info)(const std::string&);
 };
 
 }  // namespace els

@@ -8,6 +8,7 @@
 #include "vision/image_io.h"
 #include "vision/media.h"
 #include "vision/snapshot.h"
+#include "vision/video.h"
 
 namespace els {
 namespace {
@@ -62,5 +63,7 @@ StatusOr<std::string> EncodeRgbPng(const ImageRgb8& image) { ELS_FORWARD(encode_
 StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels) {
   ELS_FORWARD(contact_sheet(tiles, labels));
 }
+StatusOr<std::unique_ptr<VideoSink>> OpenVideo(const std::string& path, double fps) { ELS_FORWARD(open_video(path, fps)); }
+StatusOr<VideoInfo> ReadVideoInfo(const std::string& path) { ELS_FORWARD(read_video_info(path)); }
 
 }  // namespace els

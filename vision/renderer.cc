@@ -295,7 +295,8 @@ Status Link(const char* vertex_source, const char* fragment_source, GLuint& prog
 class OsMesaRenderer final : public Renderer {
  public:
   Status Init();
-  Status Render(const Scene& scene, const Camera& camera, Frame& frame) override;
+  using Renderer::Render;
+  Status Render(const Scene& scene, const Stage& stage, const Camera& camera, Frame& frame) override;
   void SetStyle(const RenderStyle& style) override { this->style = style; }
   const std::string& name() const override { return renderer_name; }
   ~OsMesaRenderer() override;
@@ -303,8 +304,9 @@ class OsMesaRenderer final : public Renderer {
  private:
   Status Resize(int width, int height);
   Status InitShadowMap();
-  // Draws the objects' depth seen from the key light; false if nothing casts a shadow.
-  bool RenderShadowMap(const Scene& scene, Eigen::Matrix4f& light_from_world, Eigen::Vector3f& shadow);
+  // Draws the objects' (and props') depth seen from the key light; false if nothing casts a shadow.
+  bool RenderShadowMap(const Scene& scene, std::span<const Prop> props, Eigen::Matrix4f& light_from_world,
+                       Eigen::Vector3f& shadow);
   int BevelLevel() const {
     return static_cast<int>(std::lround(std::clamp(style.cube_bevel / kMaxCubeBevel, 0.0f, 1.0f) * kBevelLevels));
   }
@@ -448,8 +450,9 @@ Status OsMesaRenderer::InitShadowMap() {
     return complete ? Status::Ok() : Internal("OpenGL shadow framebuffer is incomplete");
 }
 
-bool OsMesaRenderer::RenderShadowMap(const Scene& scene, Eigen::Matrix4f& light_from_world, Eigen::Vector3f& shadow) {
-    if (style.shadow <= 0 || scene.size() == 0) return false;
+bool OsMesaRenderer::RenderShadowMap(const Scene& scene, std::span<const Prop> props,
+                                     Eigen::Matrix4f& light_from_world, Eigen::Vector3f& shadow) {
+    if (style.shadow <= 0 || (scene.size() == 0 && props.empty())) return false;
     // The light's axes: z towards the scene, along the key light's rays.
     const Eigen::Vector3d k = style.key.cast<double>().normalized();
     if (k.z() < 0.05) return false;  // a light at the horizon: no useful map
@@ -458,15 +461,18 @@ bool OsMesaRenderer::RenderShadowMap(const Scene& scene, Eigen::Matrix4f& light_
     const Eigen::Vector3d y = z.cross(x);
     // Bounds of the casters and of their shadows on the ground.
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (const Object& o : scene.objects()) {
-      for (const Eigen::Vector3d& corner : o.box.Corners()) {
-        for (const Eigen::Vector3d& p : {corner, Eigen::Vector3d(corner - (corner.z() / k.z()) * k)}) {
-          const Eigen::Vector3d l(x.dot(p), y.dot(p), z.dot(p));
-          lo = lo.cwiseMin(l);
-          hi = hi.cwiseMax(l);
-        }
+    auto bound = [&](const Eigen::Vector3d& corner) {
+      for (const Eigen::Vector3d& p : {corner, Eigen::Vector3d(corner - (corner.z() / k.z()) * k)}) {
+        const Eigen::Vector3d l(x.dot(p), y.dot(p), z.dot(p));
+        lo = lo.cwiseMin(l);
+        hi = hi.cwiseMax(l);
       }
-    }
+    };
+    for (const Object& o : scene.objects())
+      for (const Eigen::Vector3d& corner : o.box.Corners()) bound(corner);
+    for (const Prop& p : props)
+      for (int c = 0; c < 8; ++c)
+        bound(p.model * Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1));
     const double margin = 0.5, side = std::max(hi.x() - lo.x(), hi.y() - lo.y()) + 2 * margin;
     const Eigen::Vector2d mid = 0.5 * (lo.head<2>() + hi.head<2>());
     const double near = lo.z() - margin, far = hi.z() + margin;
@@ -499,6 +505,12 @@ bool OsMesaRenderer::RenderShadowMap(const Scene& scene, Eigen::Matrix4f& light_
       const Eigen::Matrix4f model = ModelMatrix(scene.object(i));
       glUniformMatrix4fv(u_shadow_model, 1, GL_FALSE, model.data());
       const Range& range = MeshOf(scene.object(i), bevel);
+      glDrawArrays(GL_TRIANGLES, range.first, range.count);
+    }
+    for (const Prop& p : props) {
+      const Eigen::Matrix4f model = p.model.matrix().cast<float>();
+      glUniformMatrix4fv(u_shadow_model, 1, GL_FALSE, model.data());
+      const Range& range = meshes[static_cast<int>(p.shape)];
       glDrawArrays(GL_TRIANGLES, range.first, range.count);
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -544,7 +556,7 @@ void OsMesaRenderer::Draw(const Range& range, const Eigen::Matrix4f& model, cons
     glDrawArrays(GL_TRIANGLES, range.first, range.count);
 }
 
-Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& frame) {
+Status OsMesaRenderer::Render(const Scene& scene, const Stage& stage, const Camera& camera, Frame& frame) {
   if (camera.width < 1 || camera.height < 1 || camera.width > kMaxRenderSide ||
       camera.height > kMaxRenderSide)
     return InvalidArgument("image size must be from 1x1 to " + std::to_string(kMaxRenderSide) + "x" +
@@ -557,7 +569,7 @@ Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& f
     return Internal("OSMesa could not make its context current");
   Eigen::Matrix4f light_from_world = Eigen::Matrix4f::Identity();
   Eigen::Vector3f shadow = Eigen::Vector3f::Zero();
-  const bool shadows = RenderShadowMap(scene, light_from_world, shadow);
+  const bool shadows = RenderShadowMap(scene, stage.props, light_from_world, shadow);
   ELS_RETURN_IF_ERROR(Resize(camera.width, camera.height));
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glViewport(0, 0, camera.width, camera.height);
@@ -587,13 +599,15 @@ Status OsMesaRenderer::Render(const Scene& scene, const Camera& camera, Frame& f
   glBindTexture(GL_TEXTURE_2D, shadow_texture);
   glUniform1i(active->shadow_map, 0);
 
-  Draw(ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f::Constant(style.ground), false, 0);
+  if (stage.ground) Draw(ground, Eigen::Matrix4f::Identity(), Eigen::Vector3f::Constant(style.ground), false, 0);
   const int bevel = BevelLevel();
   for (size_t i = 0; i < scene.size(); ++i) {
     const Object& o = scene.object(i);
     const Eigen::Vector3f color = Rgb(o.color).cast<float>() / 255.0f;
     Draw(MeshOf(o, bevel), ModelMatrix(o), color, o.material == Material::kMetal, static_cast<float>(i + 1) / 255.0f);
   }
+  for (const Prop& p : stage.props)
+    Draw(meshes[static_cast<int>(p.shape)], p.model.matrix().cast<float>(), p.color, p.metal, 0);
 
   const int w = camera.width, h = camera.height;
   const size_t n = static_cast<size_t>(w) * h;

@@ -10,7 +10,10 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "lang/base/status.h"
 #include "vision/camera.h"
@@ -29,12 +32,31 @@ struct Frame {
 
 inline constexpr int kMaxRenderSide = 4096;
 
+/// A solid drawn besides the scene's objects, such as an arm's link or a
+/// table: the unit cube, sphere or cylinder (spanning [-1, 1]^3, the
+/// cylinder's axis z) placed and scaled by `model` (scene units). Props are
+/// in the colour and depth images and cast shadows; the mask leaves them 0.
+struct Prop {
+  Shape shape = Shape::kCube;
+  Eigen::Affine3d model = Eigen::Affine3d::Identity();
+  Eigen::Vector3f color = Eigen::Vector3f::Constant(0.5f);  // linear RGB, 0 to 1
+  bool metal = false;
+};
+
+/// What is drawn around the scene's objects.
+struct Stage {
+  std::span<const Prop> props;
+  bool ground = true;  // the ground plane at z = 0
+};
+
 class Renderer {
  public:
   virtual ~Renderer() = default;
 
   /// Renders `scene` seen by `camera` into `frame`, reusing its buffers.
-  virtual Status Render(const Scene& scene, const Camera& camera, Frame& frame) = 0;
+  Status Render(const Scene& scene, const Camera& camera, Frame& frame) { return Render(scene, Stage{}, camera, frame); }
+  /// The same, with `stage` around the scene.
+  virtual Status Render(const Scene& scene, const Stage& stage, const Camera& camera, Frame& frame) = 0;
 
   /// The style of the following renders (until set again; default RenderStyle{}).
   virtual void SetStyle(const RenderStyle& style) = 0;

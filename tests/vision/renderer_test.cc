@@ -234,5 +234,36 @@ TEST(RendererTest, RejectsBadSizes) {
   EXPECT_EQ(s.message(), "image size must be from 1x1 to 4096x4096, got 0x0");
 }
 
+TEST(RendererTest, PropsAreDrawnWithDepthAndLeftOutOfTheMask) {
+  Scene scene;
+  scene.Add(MakeObject(Shape::kCube, Color::kRed, SizeClass::kLarge, Material::kRubber, 2, 0, 0));
+  const Camera camera = CameraForView(View{0, 30}, Eigen::Vector3d::Zero(), 9, 160, 120);
+  // A tall orange cylinder at the origin, 0.5 wide, 2 high.
+  Prop pillar;
+  pillar.shape = Shape::kCylinder;
+  pillar.model = Eigen::Translation3d(0, 0, 1) * Eigen::Scaling(Eigen::Vector3d(0.25, 0.25, 1));
+  pillar.color = Eigen::Vector3f(1, 0.3f, 0);
+  const std::vector<Prop> props = {pillar};
+  Frame plain, staged, bare;
+  ASSERT_TRUE(TheRenderer().Render(scene, camera, plain).ok());
+  ASSERT_TRUE(TheRenderer().Render(scene, Stage{props, true}, camera, staged).ok());
+  ASSERT_TRUE(TheRenderer().Render(scene, Stage{{}, false}, camera, bare).ok());
+  // The pillar's middle: nearer than the ground behind it, orange, mask 0.
+  const Eigen::Vector3d mid_C = camera.X_WC.inverse() * Eigen::Vector3d(0, 0, 1);
+  const int u = static_cast<int>(camera.fx * mid_C.x() / mid_C.z() + camera.cx);
+  const int v = static_cast<int>(camera.fy * mid_C.y() / mid_C.z() + camera.cy);
+  EXPECT_NEAR(staged.depth.at(u, v), mid_C.z() - 0.25, 0.05);
+  EXPECT_GT(plain.depth.at(u, v), staged.depth.at(u, v) + 1);
+  EXPECT_GT(staged.rgb.at(u, v, 0), 2 * staged.rgb.at(u, v, 2));
+  EXPECT_EQ(staged.mask.at(u, v), 0);
+  // The cube is in all three; without the ground the sky is behind it.
+  const Eigen::Vector3d cube_C = camera.X_WC.inverse() * scene.object(0).box.center;
+  const int cu = static_cast<int>(camera.fx * cube_C.x() / cube_C.z() + camera.cx);
+  const int cv = static_cast<int>(camera.fy * cube_C.y() / cube_C.z() + camera.cy);
+  for (const Frame* f : {&plain, &staged, &bare}) EXPECT_EQ(f->mask.at(cu, cv), 1);
+  EXPECT_EQ(bare.depth.at(u, v), 0);
+  EXPECT_GT(plain.depth.at(u, v), 0);
+}
+
 }  // namespace
 }  // namespace els
