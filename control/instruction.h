@@ -46,6 +46,7 @@ struct InstructionOptions {
   Space space = Space::k3d;  // the planner's: 2D is the paper's baseline
   uint64_t seed = 0;
   bool camera_frame = false;  // read the phrases' spatial words as seen from the robot camera
+  bool arm_in_view = false;   // render the arm in the camera's images (a real robot masks itself out)
   std::function<void(const std::string&)> say;  // each step's line as it happens; may be empty
   std::function<bool()> interrupted;            // may be empty
   std::function<Status()> after_step;           // after every control step (frames); may be empty
@@ -57,7 +58,7 @@ struct InstructionOptions {
 struct InstructionReport {
   std::string relation;   // the goal relation's canonical name
   std::string perceived;  // one line: the phrases' boxes and scores
-  Camera camera;          // the robot camera's view that was perceived
+  Camera camera;          // the robot camera's last view that was perceived
   ImageRgb8 rgb;
   Box anchor;             // the grounded anchor's box, scene units
   int grasps = 0;         // grasps tried (the object was on the table)
@@ -65,6 +66,7 @@ struct InstructionReport {
   std::vector<std::string> steps;  // the grasps' and the placement's progress lines
   PlacementReport placement;
   PlacementCheck check;   // the simulator's verdict
+  PlacementCheck seen;    // the verdict from perception after the placement (the hand's, after a pick)
   Eigen::Vector3d final_position = Eigen::Vector3d::Zero();    // the object's, scene units
   Box placed;                                                  // the object's box at the end, scene units
   Eigen::Vector3d final_position_m = Eigen::Vector3d::Zero();  // the table frame, metres

@@ -19,6 +19,51 @@ HandView HandOf(const ArmWorld& world) {
   return hand;
 }
 
+namespace {
+
+// Whether layer z of the map has an occupied voxel within `radius` of `xy`.
+bool LayerOccupied(const FeatureMap& map, const Eigen::Vector2d& xy, double radius, int z) {
+  const MapGrid& g = map.grid();
+  const int reach = static_cast<int>(std::ceil(radius / g.voxel_m));
+  const int cx = static_cast<int>(std::floor((xy.x() - g.min_corner.x()) / g.voxel_m));
+  const int cy = static_cast<int>(std::floor((xy.y() - g.min_corner.y()) / g.voxel_m));
+  for (int y = std::max(0, cy - reach); y <= std::min(g.ny - 1, cy + reach); ++y)
+    for (int x = std::max(0, cx - reach); x <= std::min(g.nx - 1, cx + reach); ++x) {
+      const Eigen::Vector3d c = map.Center(x, y, z);
+      if ((c.head<2>() - xy).norm() <= radius && map.occupied(map.Index(x, y, z))) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+TableSight SeeReleased(const FeatureMap& map, const Box& released) {
+  TableSight sight;
+  const MapGrid& g = map.grid();
+  const Eigen::Vector2d xy = released.center.head<2>();
+  const Eigen::Vector2d half = released.half_extents.head<2>();
+  int top = -1;
+  for (int z = g.nz - 1; z >= 1 && top < 0; --z)
+    if (LayerOccupied(map, xy, half.minCoeff(), z)) top = z;
+  std::vector<Proposal> proposals = ProposeBoxes(map);
+  if (top < 0) {
+    sight.proposals = std::move(proposals);
+    return sight;
+  }
+  sight.holding = true;
+  sight.held = released;
+  sight.held.center.z() = g.min_corner.z() + (top + 1) * g.voxel_m - released.half_extents.z();
+  sight.held_features = CropFeatures(map, sight.held);
+  // A proposal of about its size around that point is the same object; a
+  // larger one (a bowl it lies in) stays.
+  for (Proposal& p : proposals) {
+    const bool same = (p.box.center.head<2>() - xy).norm() < half.minCoeff() &&
+                      p.box.half_extents.head<2>().maxCoeff() < 1.5 * half.maxCoeff();
+    if (!same) sight.proposals.push_back(std::move(p));
+  }
+  return sight;
+}
+
 StatusOr<TableSight> SeeTable(FeatureMap& map, const HandView& hand) {
   TableSight sight;
   if (!hand.holding) {
@@ -28,19 +73,8 @@ StatusOr<TableSight> SeeTable(FeatureMap& map, const HandView& hand) {
   const MapGrid& g = map.grid();
   const double opening = hand.opening;
   const Eigen::Vector3d palm = hand.tool_point + Eigen::Vector3d(0, 0, hand.palm_gap);
-  const int reach = static_cast<int>(std::ceil(opening / 2 / g.voxel_m));
-  const int cx = static_cast<int>(std::floor((palm.x() - g.min_corner.x()) / g.voxel_m));
-  const int cy = static_cast<int>(std::floor((palm.y() - g.min_corner.y()) / g.voxel_m));
   const int top = std::min(g.nz - 1, static_cast<int>(std::floor((palm.z() - g.min_corner.z()) / g.voxel_m)));
-  auto layer_occupied = [&](int z) {
-    for (int y = std::max(0, cy - reach); y <= std::min(g.ny - 1, cy + reach); ++y)
-      for (int x = std::max(0, cx - reach); x <= std::min(g.nx - 1, cx + reach); ++x) {
-        const Eigen::Vector3d c = map.Center(x, y, z);
-        if ((c.head<2>() - palm.head<2>()).norm() <= opening / 2 && map.occupied(map.Index(x, y, z)))
-          return true;
-      }
-    return false;
-  };
+  auto layer_occupied = [&](int z) { return LayerOccupied(map, palm.head<2>(), opening / 2, z); };
   const int near = static_cast<int>(std::ceil(hand.palm_gap / g.voxel_m));
   int first = -1;
   for (int z = top; z >= std::max(1, top - near) && first < 0; --z)

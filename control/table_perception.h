@@ -8,6 +8,10 @@
 // Those voxels (and the fingers') are then cut out of the map, so that what
 // the arm holds is not proposed as something on the table; the held box's
 // crop features for D_A are taken first.
+//
+// After letting go, the arm looks where it did: the object it carried (its
+// size known) lies under that point on whatever held it up, so an object in
+// a bowl is not one proposal with the bowl.
 #pragma once
 
 #include <vector>
@@ -20,7 +24,7 @@
 namespace els {
 
 struct TableSight {
-  bool holding = false;
+  bool holding = false;             // `held` is what the hand holds (SeeReleased: what it let go)
   Box held;                         // scene units
   Eigen::VectorXf held_features;    // its D_A crop features, taken before the cut
   std::vector<Proposal> proposals;  // of everything else
@@ -41,5 +45,12 @@ HandView HandOf(const ArmWorld& world);
 /// What the map shows; when the hand holds something, its box, which is
 /// then forgotten in `map`.
 StatusOr<TableSight> SeeTable(FeatureMap& map, const HandView& hand);
+
+/// What the map shows after the hand let go of `released` (scene units: its
+/// size and yaw, the x, y where the hand opened): `held` is that box with its
+/// top at the highest occupied layer within its width there; a proposal of
+/// about its size there is left out as the same object (not a bowl it lies
+/// in, which is larger). holding is false when nothing is there.
+TableSight SeeReleased(const FeatureMap& map, const Box& released);
 
 }  // namespace els

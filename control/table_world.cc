@@ -52,7 +52,7 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
   static constexpr Shape kShapes[] = {Shape::kCube, Shape::kSphere, Shape::kCylinder};
   static constexpr Color kColors[] = {Color::kGray, Color::kBlue, Color::kBrown, Color::kPurple, Color::kCyan,
                                       Color::kYellow};
-  // Distractors (and an unheld cube) anywhere in the workspace, clear of
+  // Distractors (and an unheld cube) where objects are set out, clear of
   // what stands on the table (not of the cube while it is in the air).
   auto place = [&](const std::function<Object()>& draw, bool is_cube) -> Status {
     for (int tries = 0; tries < 500; ++tries) {
@@ -72,8 +72,8 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
     return FailedPrecondition("no room on the table for another object");
   };
   auto anywhere = [&](double r) {
-    return Eigen::Vector2d(rng.Uniform(kWorkspaceLo.x() + r, kWorkspaceHi.x() - r),
-                           rng.Uniform(kWorkspaceLo.y() + r, kWorkspaceHi.y() - r));
+    return Eigen::Vector2d(rng.Uniform(kSetOutLo.x() + r, kSetOutHi.x() - r),
+                           rng.Uniform(kSetOutLo.y() + r, kSetOutHi.y() - r));
   };
   for (int k = 0; k < options.distractors; ++k)
     ELS_RETURN_IF_ERROR(place(

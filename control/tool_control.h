@@ -19,7 +19,8 @@
 
 namespace els {
 
-inline constexpr int kStepsPerAction = 24;  // physics steps per control step (0.1 s)
+inline constexpr int kStepsPerAction = 24;  // physics steps per control step
+inline constexpr double kControlStep = kStepsPerAction * kArmStep;  // seconds (0.1)
 inline constexpr int kStateSize = 7;  // actions are 4: dx, dy, dz, dyaw
 
 class ToolController {

@@ -88,6 +88,9 @@ bool IsIncompleteUtterance(std::string_view text);
 
 /// An utterance, a written tree or CoNLL-U, parsed.
 StatusOr<DependencyTree> ReadTree(std::string_view text);
+/// The instructions of `text` (lang/steps.h), each read by ReadTree; an
+/// error names the step.
+StatusOr<std::vector<DependencyTree>> ReadSteps(std::string_view text);
 /// A question's program as JSON: [{"function": ..., "inputs": [...]}, ...].
 nlohmann::json ProgramJson(const std::vector<ProgramStep>& program);
 /// What grounding and asking choose among: the candidates (the map's
@@ -114,12 +117,16 @@ Status GroundUtterance(Session& session, const DependencyTree& tree, Reply& repl
 struct DoOptions {
   Space space = Space::k3d;
   std::string frames;  // a folder for a PNG per control step; empty: none
+  std::string video;   // an MP4 of the same pictures; empty: none
+  bool arm_in_view = false;  // as InstructionOptions
   bool quiet = false;  // no progress lines
 };
 /// The models an instruction needs, its planner in `space`.
 StatusOr<InstructionModels> InstructionModelsFor(Session& session, Space space);
-/// Carries out an instruction with the robot ("do").
-Status FollowInstruction(Session& session, const DependencyTree& tree, const DoOptions& options, Reply& reply);
+/// Carries out instructions with the robot, one after another ("do"); each
+/// perceives the table again.
+Status FollowInstructions(Session& session, std::span<const DependencyTree> steps, const DoOptions& options,
+                          Reply& reply);
 
 /// How canvases of `space` are drawn and judged, with the session's models.
 StatusOr<CanvasSpace> CanvasSpaceOf(Session& session, Space space, const AffordOptions& options);

@@ -196,8 +196,11 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(models2d, InstructionModelsFor(session, Space::k2d));
   StatusOr<Table3> run = RunTable3(*robot, session.chain(), *renderer, models3d, models2d, options, Hooks(session),
                                    [&](const Table3Trial& t) {
-    session.Say(Format("  %s%s%s %s trial %d: %s", t.group.c_str(), t.group.empty() ? "" : ", ", Name(t.space),
-                       t.relation.c_str(), t.trial + 1, t.outcome.c_str()));
+    session.Say(Format("  %s%s%s %s trial %d: %s%s", t.group.c_str(), t.group.empty() ? "" : ", ", Name(t.space),
+                       t.relation.c_str(), t.trial + 1, t.outcome.c_str(),
+                       t.judged && t.perceived_success != t.success
+                           ? Format(" [seen: %s: %s]", t.perceived_success ? "success" : "failure", t.perceived.c_str()).c_str()
+                           : ""));
   });
   ELS_RETURN_IF_ERROR(run.status());
   Table3& table = *run;
@@ -236,6 +239,19 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
     sum += Format("  %7s", Format("%d/%d", table.Successes(space), all).c_str());
   }
   reply.Line(sum);
+  std::string seen = "seen by perception:";
+  for (Space space : options.spaces) {
+    const int judged = table.Judged(space), agree = table.Agreements(space);
+    const int perceived = table.Count([&](const Table3Trial& t) { return t.space == space && t.perceived_success; });
+    seen += Format(" %s %d successes, agreeing with the simulator on %d of %d judged;", Name(space), perceived, agree,
+                   judged);
+    const char* key = space == Space::k2d ? "2d" : "3d";
+    reply.data()["perceived_successes"][key] = perceived;
+    reply.data()["agreements"][key] = agree;
+    reply.data()["judged"][key] = judged;
+  }
+  seen.pop_back();
+  reply.Line(seen);
   if (options.pick_and_place) {
     std::string failures = "grasp failures:";
     for (Space space : options.spaces) {

@@ -1,11 +1,13 @@
 // parse, and utterances typed without a command.
 #include <cctype>
+#include <cstdio>
 
 #include "lang/conllu.h"
 #include "lang/base/file.h"
 #include "lang/lexicon.h"
 #include "lang/parser.h"
 #include "lang/tree_text.h"
+#include "lang/steps.h"
 #include "repl/command.h"
 #include "vision/flat_space.h"
 #include "vision/what_generator.h"
@@ -19,6 +21,26 @@ StatusOr<DependencyTree> ReadTree(std::string_view text) {
   if (LooksLikeConllu(text)) return TreeFromConllu(text);
   if (LooksLikeTreeText(text)) return TreeFromText(text);
   return ParseUtterance(text);
+}
+
+StatusOr<std::vector<DependencyTree>> ReadSteps(std::string_view text) {
+  const std::vector<std::string> steps =
+      LooksLikeConllu(text) || LooksLikeTreeText(text) ? std::vector<std::string>{std::string(text)} : SplitSteps(text);
+  std::vector<DependencyTree> trees;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    StatusOr<DependencyTree> tree = ReadTree(steps[k]);
+    if (!tree.ok() && steps.size() > 1) {
+      // The step's columns are the utterance's: point into all of it.
+      std::string message = tree.status().message();
+      int column = 0, taken = 0;
+      if (std::sscanf(message.c_str(), "column %d: %n", &column, &taken) == 1 && taken > 0)
+        message = PointAt(text, column, message.substr(taken, message.find('\n') - taken));
+      return Status(tree.status().code(), Format("step %zu of %zu: ", k + 1, steps.size()) + message);
+    }
+    if (!tree.ok()) return tree.status();
+    trees.push_back(*std::move(tree));
+  }
+  return trees;
 }
 
 nlohmann::json ProgramJson(const std::vector<ProgramStep>& program) {
@@ -113,7 +135,7 @@ void Show(const DependencyTree& t, const Session& session, Reply& reply) {
   if (t.kind == UtteranceKind::kInstruction) {
     d["verb"] = t.verb;
     d["target"] = t.mentions[t.target].object + 1;
-    d["goal"] = t.relations[t.goal].name;
+    if (t.goal >= 0) d["goal"] = t.relations[t.goal].name;
   }
 }
 
@@ -357,6 +379,11 @@ Status Utterance(Session& session, const Args& args, Reply& reply) {
     if (question.ok()) return AskUtterance(session, *question, reply);
     if (!ReadTree(text).ok()) return Status(question.status().code(), "ask: " + question.status().message());
   }
+  if (SplitSteps(text).size() > 1) {
+    StatusOr<std::vector<DependencyTree>> steps = ReadSteps(text);
+    if (!steps.ok()) return Status(steps.status().code(), "utterance: " + steps.status().message());
+    return FollowInstructions(session, *steps, DoOptions{}, reply);
+  }
   StatusOr<DependencyTree> tree = ReadTree(text);
   if (!tree.ok()) return Status(tree.status().code(), "utterance: " + tree.status().message());
   if (tree->kind == UtteranceKind::kDescription) {  // imagined and judged
@@ -365,7 +392,7 @@ Status Utterance(Session& session, const Args& args, Reply& reply) {
     return JudgeTree(session, *tree, options, Space::k3d, reply);
   }
   if (tree->kind == UtteranceKind::kReferringExpression) return GroundUtterance(session, *tree, reply);
-  return FollowInstruction(session, *tree, DoOptions{}, reply);
+  return FollowInstructions(session, std::span(&*tree, 1), DoOptions{}, reply);
 }
 
 }  // namespace

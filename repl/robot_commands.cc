@@ -3,15 +3,18 @@
 #include <cmath>
 #include <filesystem>
 
+#include "control/arm_props.h"
 #include "control/instruction.h"
 #include "control/placement.h"
 #include "control/reach.h"
 #include "control/table_world.h"
+#include "control/tool_control.h"
 #include "repl/command.h"
 #include "vision/feature_map.h"
 #include "vision/image_io.h"
 #include "vision/renderer.h"
 #include "vision/snapshot.h"
+#include "vision/video.h"
 #include "world/arm_world.h"
 
 namespace els {
@@ -24,28 +27,12 @@ StatusOr<ArmWorld*> Table(Session& session) {
 
 Eigen::Vector3d InScene(const ArmWorld& world, const Eigen::Vector3d& p_W) { return p_W / world.setup().scale_m; }
 
-// The world drawn from `camera`, with the arm as orange segments over it.
+// The world drawn from `camera`, with the arm, its fingers and the table.
 StatusOr<ImageRgb8> Picture(Session& session, const ArmWorld& world, const Camera& camera) {
   ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
+  const std::vector<Prop> props = ArmProps(world);
   Frame frame;
-  ELS_RETURN_IF_ERROR(renderer->Render(world.CurrentScene(), camera, frame));
-  // Each link a 5 cm band at its distance from the camera (the iiwa is 13 cm
-  // wide; thinner, the table stays visible: the arm is drawn over it).
-  const std::vector<Eigen::Vector3d> joints = world.JointOrigins();
-  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
-  for (size_t i = 0; i + 1 < joints.size(); ++i) {
-    const Eigen::Vector3d a = InScene(world, joints[i]), b = InScene(world, joints[i + 1]);
-    const double depth = std::max(0.1, (X_CW * ((a + b) / 2)).z());
-    const int width = std::clamp(static_cast<int>(0.05 / world.setup().scale_m * camera.fx / depth), 2, 40);
-    DrawSegment(frame.rgb, a, b, camera, {255, 120, 0}, width);
-  }
-  // The fingers: two prongs either side of the tool point, across its x axis.
-  const Eigen::Isometry3d X_WT = world.ToolPose();
-  const Eigen::Vector3d tip = InScene(world, X_WT.translation());
-  const Eigen::Vector3d side = X_WT.linear().col(1) * (world.held() >= 0 ? 0.4 : 0.6);
-  for (double sign : {-1.0, 1.0})
-    DrawSegment(frame.rgb, tip + sign * side + Eigen::Vector3d(0, 0, 0.3), tip + sign * side - Eigen::Vector3d(0, 0, 0.5),
-                camera, {90, 90, 90}, 3);
+  ELS_RETURN_IF_ERROR(renderer->Render(world.CurrentScene(), Stage{props, false}, camera, frame));
   return frame.rgb;
 }
 
@@ -91,7 +78,7 @@ Status ReachCommand(Session& session, const Args& args, Reply& reply) {
   const double table_m2 = (setup.table_hi - setup.table_lo).prod() * setup.scale_m * setup.scale_m;
   const double covered = map.Covered(kWorkspaceLo, kWorkspaceHi);
   reply.Line(Format("the tool reaches, pointing down at %.2f units (%.1f cm) over the table: %.3f m^2 of its %.3f m^2; "
-                    "%.0f%% of the goal workspace (x %.1f to %.1f, y %.1f to %.1f)",
+                    "%.0f%% of the goal workspace (x %g to %g, y %g to %g)",
                     height, height * setup.scale_m * 100, map.AreaM2(), table_m2, 100 * covered, kWorkspaceLo.x(),
                     kWorkspaceHi.x(), kWorkspaceLo.y(), kWorkspaceHi.y()));
   reply.Line("  # reached, . not, in the goal workspace; + and ' ' outside it; +y (away from the viewer) up");
@@ -183,15 +170,12 @@ StatusOr<InstructionModels> InstructionModelsFor(Session& session, Space space) 
   return models;
 }
 
-Status FollowInstruction(Session& session, const DependencyTree& tree, const DoOptions& options, Reply& reply) {
-  ELS_RETURN_IF_ERROR(CheckInstruction(tree));
-  ELS_ASSIGN_OR_RETURN(world, Table(session));
+namespace {
+
+// One instruction of a "do": its verdict line and data.
+Status FollowStep(Session& session, ArmWorld& world, const DependencyTree& tree, const DoOptions& options,
+                  const std::function<Status()>& after_step, std::string& line, nlohmann::json& data) {
   ELS_ASSIGN_OR_RETURN(models, InstructionModelsFor(session, options.space));
-  if (!options.frames.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(options.frames, error);
-    if (error) return NotFound("cannot make the frames folder " + options.frames + ": " + error.message());
-  }
   ELS_ASSIGN_OR_RETURN(renderer, session.renderer());
   InstructionOptions follow;
   follow.space = options.space;
@@ -200,50 +184,114 @@ Status FollowInstruction(Session& session, const DependencyTree& tree, const DoO
   follow.interrupted = [] { return Session::interrupted(); };
   follow.discourse = session.discourse().boxes;
   const std::string before = session.discourse().phrase;
-  if (!options.quiet) follow.say = [&session](const std::string& line) { session.Say(line); };
-  int frame = 0;
-  const Camera camera = RobotCamera();
-  follow.after_step = [&]() -> Status {
-    if (options.frames.empty()) return Status::Ok();
-    ELS_ASSIGN_OR_RETURN(image, Picture(session, *world, camera));
-    return WriteRgbPng(image, Format("%s/frame_%04d.png", options.frames.c_str(), frame++));
-  };
+  if (!options.quiet) follow.say = [&session](const std::string& said) { session.Say(said); };
+  follow.after_step = after_step;
+  follow.arm_in_view = options.arm_in_view;
   FeatureMap map(RobotMapGrid());
   InstructionReport report;
-  const Status followed = FollowInstruction(*world, session.chain(), *renderer, tree, models, follow, map, report);
+  const Status followed = FollowInstruction(world, session.chain(), *renderer, tree, models, follow, map, report);
   // The session sees what was perceived and the world as it is, whatever happened.
   if (!report.rgb.pixels.empty()) {
     session.SetMap(std::move(map));
     session.set_last_view({report.camera, std::move(report.rgb)});
   }
   if (!report.perceived.empty()) {
-    session.set_referent(report.anchor);
-    session.set_scene(world->CurrentScene());
+    if (tree.goal >= 0) session.set_referent(report.anchor);
+    session.set_scene(world.CurrentScene());
   }
   ELS_RETURN_IF_ERROR(followed);
   // A next "it" is what was moved.
   session.set_discourse({{report.placed}, tree.mentions[tree.target].pronoun ? before : PhraseText(tree, tree.target)});
   const bool flat = options.space == Space::k2d;
-  reply.data()["perceived"] = report.perceived;
-  reply.data()["steps"] = report.steps;
-  reply.Line(Format("%s: %s (%s planner)", report.check.success ? "success" : "failure", report.check.verdict.c_str(),
-                    Name(options.space)));
-  reply.data()["success"] = report.check.success;
-  reply.data()["verdict"] = report.check.verdict;
-  reply.data()["relation"] = report.relation;
-  reply.data()["space"] = flat ? "2d" : "3d";
+  line = Format("%s: %s", report.check.success ? "success" : "failure", report.check.verdict.c_str());
+  if (tree.goal >= 0) line += Format(" (%s planner)", Name(options.space));
+  line += Format("; seen: %s (%s)", report.seen.success ? "success" : "failure", report.seen.verdict.c_str());
+  data["perceived"] = report.perceived;
+  data["steps"] = report.steps;
+  data["success"] = report.check.success;
+  data["verdict"] = report.check.verdict;
+  data["perceived_success"] = report.seen.success;
+  data["perceived_verdict"] = report.seen.verdict;
+  data["grasps"] = report.grasps;
   const Eigen::Vector3d& p = report.final_position;
-  reply.data()["final_position"] = {p.x(), p.y(), p.z()};  // scene units
+  data["final_position"] = {p.x(), p.y(), p.z()};  // scene units
   const Eigen::Vector3d& p_m = report.final_position_m;
-  reply.data()["final_position_m"] = {p_m.x(), p_m.y(), p_m.z()};  // the table frame, metres
+  data["final_position_m"] = {p_m.x(), p_m.y(), p_m.z()};  // the table frame, metres
+  data["seconds"] = report.seconds;  // wall times: JSON only, so text output stays the same
+  if (tree.goal < 0) return Status::Ok();
+  data["relation"] = report.relation;
+  data["space"] = flat ? "2d" : "3d";
   const Eigen::Vector3d& goal = report.placement.goal;
-  reply.data()["goal"] = {goal.x(), goal.y(), goal.z()};
-  reply.data()["plan_ms"] = report.placement.plan_seconds * 1000;  // wall times: JSON only, so text output stays the same
-  reply.data()["seconds"] = report.seconds;
-  reply.data()["costs"] = report.placement.costs;
+  data["goal"] = {goal.x(), goal.y(), goal.z()};
+  data["plan_ms"] = report.placement.plan_seconds * 1000;
+  data["costs"] = report.placement.costs;
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status FollowInstructions(Session& session, std::span<const DependencyTree> steps, const DoOptions& options,
+                          Reply& reply) {
+  const size_t n = steps.size();
+  auto step_error = [n](size_t k, const Status& s) {
+    return n == 1 ? s : Status(s.code(), Format("step %zu of %zu: ", k + 1, n) + s.message());
+  };
+  for (size_t k = 0; k < n; ++k)
+    if (Status s = CheckInstruction(steps[k]); !s.ok()) return step_error(k, s);
+  ELS_ASSIGN_OR_RETURN(world, Table(session));
+  if (!options.frames.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.frames, error);
+    if (error) return NotFound("cannot make the frames folder " + options.frames + ": " + error.message());
+  }
+  std::unique_ptr<VideoSink> video;
+  if (!options.video.empty()) {
+    ELS_ASSIGN_OR_RETURN(sink, OpenVideo(options.video, 1 / kControlStep));
+    video = std::move(sink);
+  }
+  // A picture from the robot camera, the arm in it, after every control step.
+  int frame = 0;
+  const Camera camera = RobotCamera();
+  std::function<Status()> after_step;
+  if (!options.frames.empty() || video)
+    after_step = [&]() -> Status {
+      ELS_ASSIGN_OR_RETURN(image, Picture(session, *world, camera));
+      if (video) ELS_RETURN_IF_ERROR(video->Add(image));
+      if (!options.frames.empty())
+        ELS_RETURN_IF_ERROR(WriteRgbPng(image, Format("%s/frame_%04d.png", options.frames.c_str(), frame)));
+      ++frame;
+      return Status::Ok();
+    };
+  if (n == 1) {
+    std::string line;
+    ELS_RETURN_IF_ERROR(FollowStep(session, *world, steps[0], options, after_step, line, reply.data()));
+    reply.Line(line);
+  } else {
+    // Each step's verdict is said as it comes: an error in a later step
+    // keeps what the earlier ones did.
+    nlohmann::json all = nlohmann::json::array();
+    size_t succeeded = 0;
+    for (size_t k = 0; k < n; ++k) {
+      std::string line;
+      nlohmann::json data = nlohmann::json::object();
+      if (Status s = FollowStep(session, *world, steps[k], options, after_step, line, data); !s.ok())
+        return step_error(k, s);
+      session.Say(Format("step %zu of %zu: ", k + 1, n) + line);
+      succeeded += data["success"].get<bool>();
+      all.push_back(std::move(data));
+    }
+    reply.Line(Format("%zu of %zu steps succeeded", succeeded, n));
+    reply.data()["success"] = succeeded == n;
+    reply.data()["instructions"] = std::move(all);
+  }
   if (!options.frames.empty()) {
     reply.Line(Format("wrote %d frames to %s", frame, options.frames.c_str()));
     reply.data()["frames"] = frame;
+  }
+  if (video) {
+    ELS_RETURN_IF_ERROR(video->Finish());
+    reply.Line(Format("wrote %s (%d frames, %.0f a second)", options.video.c_str(), video->frames(), 1 / kControlStep));
+    reply.data()["video_frames"] = video->frames();
   }
   return Status::Ok();
 }
@@ -256,9 +304,24 @@ Status Do(Session& session, const Args& args, Reply& reply) {
   options.space = space;
   ELS_ASSIGN_OR_RETURN(frames, args.Text("--frames", ""));
   options.frames = frames;
-  StatusOr<DependencyTree> tree = ReadTree(JoinedPositional(args));
-  if (!tree.ok()) return Status(tree.status().code(), tree.status().message());
-  return FollowInstruction(session, *tree, options, reply);
+  ELS_ASSIGN_OR_RETURN(video, args.Text("--video", ""));
+  options.video = video;
+  options.arm_in_view = args.Has("--arm-in-view");
+  ELS_ASSIGN_OR_RETURN(steps, ReadSteps(JoinedPositional(args)));
+  return FollowInstructions(session, steps, options, reply);
+}
+
+// Decodes a video back, frame by frame, as a check of what "do --video" wrote.
+Status VideoInfoCommand(Session&, const Args& args, Reply& reply) {
+  const std::string& path = args.positional()[0];
+  ELS_ASSIGN_OR_RETURN(info, ReadVideoInfo(path));
+  reply.Line(Format("%s: %d frames decode, %dx%d, %.0f a second", path.c_str(), info.frames, info.width, info.height,
+                    info.fps));
+  reply.data()["frames"] = info.frames;
+  reply.data()["width"] = info.width;
+  reply.data()["height"] = info.height;
+  reply.data()["fps"] = info.fps;
+  return Status::Ok();
 }
 
 }  // namespace
@@ -279,13 +342,18 @@ void AddRobotCommands(std::vector<Command>& t) {
   t.push_back({"robot snapshot", "FILE", 1, 1,
                {{"--view", "", "AZ,EL", "view the table from here (default: the robot's camera)"},
                 {"--size", "", "WxH", "image size (default 480x320)"}},
-               "write a PNG of the table and the arm (the arm drawn as its links)", Snapshot});
+               "write a PNG of the table, the arm and its fingers", Snapshot});
   const std::vector<FlagSpec> flags = {
-      kSpaceFlag, {"--frames", "", "DIR", "write a PNG of the robot camera's view after every control step"}};
+      kSpaceFlag,
+      {"--frames", "", "DIR", "write a PNG of the robot camera's view, the arm in it, after every control step"},
+      {"--video", "", "FILE", "write those views as an MP4 video, 10 frames a second"},
+      {"--arm-in-view", "", "", "perceive with the arm in the robot camera's image (off: the arm is masked out)"}};
   t.push_back({"do", "TEXT", 1, 1000, flags,
                "carry out an instruction with the arm: perceive, ground, draw a goal, plan by iLQR on learned dynamics, execute",
                Do});
   t.push_back({"place", "TEXT", 1, 1000, flags, "the same as do", Do});
+  t.push_back({"video info", "FILE", 1, 1, {}, "decode a video (do --video) frame by frame: its frames, size and rate",
+               VideoInfoCommand});
 }
 
 }  // namespace els

@@ -19,7 +19,7 @@ endfunction()
 els_test(lang_tests
   lang/base/file_test.cc lang/base/format_test.cc lang/base/json_reader_test.cc lang/base/json_text_test.cc lang/base/lines_test.cc lang/base/quote_test.cc lang/base/status_test.cc
   lang/base/suggest_test.cc
-  lang/conllu_test.cc lang/parser_test.cc lang/question_test.cc lang/tree_text_test.cc)
+  lang/conllu_test.cc lang/parser_test.cc lang/question_test.cc lang/steps_test.cc lang/tree_text_test.cc)
 target_link_libraries(lang_tests PRIVATE els_lang)
 
 els_test(world_tests
@@ -37,7 +37,7 @@ els_test(vision_tests
   vision/flat_space_test.cc vision/grounding_test.cc vision/refexps_test.cc vision/what_generator_test.cc vision/what_model_test.cc
   vision/image_header_test.cc vision/image_io_test.cc
   vision/renderer_test.cc
-  vision/snapshot_test.cc)
+  vision/snapshot_test.cc vision/video_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 
 els_test(control_tests control/grasp_test.cc control/ik_test.cc control/ilqr_test.cc control/instruction_test.cc control/reach_test.cc

@@ -42,6 +42,14 @@ int Table3::GraspFailures(Space space) const {
   return Count([&](const Table3Trial& t) { return t.space == space && t.grasp_failed; });
 }
 
+int Table3::Judged(Space space) const {
+  return Count([&](const Table3Trial& t) { return t.space == space && t.judged; });
+}
+
+int Table3::Agreements(Space space) const {
+  return Count([&](const Table3Trial& t) { return t.space == space && t.judged && t.success == t.perceived_success; });
+}
+
 StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Renderer& renderer,
                            const InstructionModels& models3d, const InstructionModels& models2d,
                            const Table3Options& options, const EvalHooks& hooks,
@@ -78,7 +86,8 @@ StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Rend
         std::max(table.slowest_seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     if (s.code() == StatusCode::kInterrupted) return s;
     Table3Trial trial{group, relation, space, t, s.ok() && report.check.success,
-                      report.grasps > 0 && !report.grasp.held, s.ok() ? report.check.verdict : s.message()};
+                      report.grasps > 0 && !report.grasp.held, s.ok() ? report.check.verdict : s.message(),
+                      s.ok(), s.ok() && report.seen.success, report.seen.verdict};
     if (on_trial) on_trial(trial);
     table.trials.push_back(std::move(trial));
     table.last_world = std::move(world);

@@ -1,6 +1,7 @@
 // The paper's Table 3: "put the red cube REL the green bowl" on seeded
 // tables (control/table_world.h), for each of seven relations, with the 3D
-// planner and the 2D baseline; success by the simulator's verdict.
+// planner and the 2D baseline; success by the simulator's verdict, and
+// again by perception's (control/instruction.h).
 //
 // The pick-and-place table: every object starts on the table; a small red
 // cube, sphere or cylinder is picked up and put by each relation of the
@@ -44,6 +45,9 @@ struct Table3Trial {
   bool success = false;
   bool grasp_failed = false;  // the object never came up in the fingers
   std::string outcome;  // the verdict, or why the instruction failed
+  bool judged = false;            // it ran to a verdict
+  bool perceived_success = false;  // the verdict from perception (InstructionReport::seen)
+  std::string perceived;           // its reason
 };
 
 struct Table3 {
@@ -57,6 +61,9 @@ struct Table3 {
   int GroupSuccesses(const std::string& group, Space space) const;
   int GroupTrials(const std::string& group, Space space) const;
   int GraspFailures(Space space) const;
+  /// Trials judged, and of them those whose two verdicts agree.
+  int Judged(Space space) const;
+  int Agreements(Space space) const;
 };
 
 /// `models3d` and `models2d` for the two planners; `on_trial` (may be

@@ -60,7 +60,69 @@ TEST(InstructionTest, PerceivesGroundsAndPlacesTheHeldCube) {
   const Box bowl = world->CurrentScene().object(1).box;
   EXPECT_LT((report.anchor.center - bowl.center).head<2>().norm(), 0.5);
   EXPECT_TRUE(report.check.success) << report.check.verdict;
+  EXPECT_TRUE(report.seen.success) << report.seen.verdict;
+  EXPECT_TRUE(report.seen.verdict.starts_with("D_S ")) << report.seen.verdict;
   EXPECT_LT(report.final_position.x(), bowl.center.x());
+}
+
+TEST(InstructionTest, PicksUpThenPutsWhatItHoldsInTheBowl) {
+  Fixture f;
+  auto world = MakeTableWorld(f.robot, f.chain, {0, 2, true}).value();
+  world->Step(24);
+  FeatureMap map(RobotMapGrid());
+  InstructionReport picked;
+  Status s = FollowInstruction(*world, f.chain, *f.renderer, ParseUtterance("pick up the red cube").value(), f.Models(),
+                               {}, map, picked);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(picked.relation, "");
+  EXPECT_EQ(picked.grasps, 1);
+  EXPECT_EQ(world->held(), 0);
+  EXPECT_TRUE(picked.check.success) << picked.check.verdict;
+  EXPECT_TRUE(picked.seen.success) << picked.seen.verdict;
+  InstructionReport again;
+  s = FollowInstruction(*world, f.chain, *f.renderer, ParseUtterance("grab the red cube").value(), f.Models(), {}, map,
+                        again);
+  EXPECT_EQ(s.message(), "\"the red cube\" is in the hand already");
+  // "it" is what was picked; in the bowl, perception finds it where the hand let go.
+  InstructionOptions options;
+  options.discourse = {picked.placed};
+  InstructionReport placed;
+  s = FollowInstruction(*world, f.chain, *f.renderer, ParseUtterance("put it in the bowl").value(), f.Models(), options,
+                        map, placed);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(placed.grasps, 0);
+  EXPECT_TRUE(placed.check.success) << placed.check.verdict;
+  EXPECT_TRUE(placed.seen.success) << placed.seen.verdict << placed.perceived;
+  EXPECT_EQ(world->held(), -1);
+}
+
+// A grasp that slips (the fingers squeeze with 0.2 N while `weak` says so)
+// is seen; the table is perceived again and the grasp tried once more.
+TEST(InstructionTest, RetriesAGraspThatSlipped) {
+  Fixture f;
+  for (const int weak_grasps : {1, 2}) {
+    auto world = MakeTableWorld(f.robot, f.chain, {0, 2, true}).value();
+    world->Step(24);
+    FeatureMap map(RobotMapGrid());
+    InstructionReport report;
+    InstructionOptions options;
+    options.after_step = [&] {
+      if (report.grasps <= weak_grasps && world->FingerGap() < 0.06) world->SetFingers(0, 0.2);
+      return Status::Ok();
+    };
+    const Status s = FollowInstruction(*world, f.chain, *f.renderer,
+                                       ParseUtterance("put the red cube left of the bowl").value(), f.Models(), options,
+                                       map, report);
+    EXPECT_EQ(report.grasps, 2);
+    if (weak_grasps == 1) {
+      ASSERT_TRUE(s.ok()) << s.message();
+      EXPECT_TRUE(report.check.success) << report.check.verdict;
+      ASSERT_GE(report.steps.size(), 2u);
+      EXPECT_EQ(report.steps[0], "grasp 1: it slipped out of the fingers (41 N)");
+    } else {
+      EXPECT_EQ(s.message(), "the grasp failed twice: it slipped out of the fingers");
+    }
+  }
 }
 
 TEST(InstructionTest, SaysWhatItCannotDo) {
