@@ -156,8 +156,8 @@ StatusOr<Grounded> Perceive(ArmWorld& world, Renderer& renderer, const Dependenc
   const Eigen::Vector3d& o = g.seen.object.center;
   report.perceived =
       in_hand ? Format("perceived: %s in the gripper (D_A %.3f)", phrase(object).c_str(), best.unary[object])
-                    : Format("perceived: %s at (%.2f, %.2f) (D_A %.3f)", phrase(object).c_str(), o.x(), o.y(),
-                             best.unary[object]);
+              : Format("perceived: %s at (%.2f, %.2f) (D_A %.3f)", phrase(object).c_str(), o.x(), o.y(),
+                       best.unary[object]);
   if (anchor >= 0) {
     const Eigen::Vector3d& a = g.seen.anchor.center;
     report.anchor = g.seen.anchor;
@@ -184,10 +184,10 @@ Status FindTruths(const ArmWorld& world, const DependencyTree& tree, Grounded& g
 
 // The verdict again from a new look at the table, as the paper uses its
 // detectors for a reward: the two phrases grounded over the proposals, D_S
-// on their boxes ("in" by the relation rule on the seen boxes; whether it
-// rests on the table is not judged). The arm looks where it let go
-// (SeeReleased); a pronoun for the moved object names that box.
-// Perception's own failures are a failed verdict.
+// on their boxes ("in" by the relation rule on the seen boxes, "on" as off
+// the table over the anchor; whether it rests on the table is not judged).
+// The arm looks where it let go (SeeReleased); a pronoun for the moved
+// object names that box. Perception's own failures are a failed verdict.
 PlacementCheck PerceiveOutcome(ArmWorld& world, Renderer& renderer, const DependencyTree& tree,
                                const InstructionModels& models, const InstructionOptions& options, const Box& carried,
                                FeatureMap& map, InstructionReport& report) {
@@ -215,12 +215,22 @@ PlacementCheck PerceiveOutcome(ArmWorld& world, Renderer& renderer, const Depend
   const std::string where = std::string(RelationPhrase(relation)) + " " + Phrase(tree, AnchorOf(tree));
   if (relation == "in") {
     const std::optional<Shape> shape = ParseShape(tree.objects[object].attributes.shape);
-    Object seen_object = MakeObject(shape.value_or(Shape::kCube), Color::kGray, SizeClass::kSmall, Material::kRubber, 0, 0, 0);
+    Object seen_object =
+        MakeObject(shape.value_or(Shape::kCube), Color::kGray, SizeClass::kSmall, Material::kRubber, 0, 0, 0);
     Object seen_anchor = MakeObject(Shape::kBowl, Color::kGray, SizeClass::kSmall, Material::kRubber, 0, 0, 0);
     seen_object.box = o;
     seen_anchor.box = a;
     check.success = g->seen.anchor_is_bowl && Holds("in", seen_object, seen_anchor);
     check.verdict = Format("%s is%s seen %s", Phrase(tree, object).c_str(), check.success ? "" : " not", where.c_str());
+    return check;
+  }
+  if (relation == "on") {
+    // The anchor's proposal may hold both; the object is off the table over it.
+    const Eigen::Vector2d d = Eigen::Rotation2Dd(-a.yaw_rad) * (o.center - a.center).head<2>();
+    const double bottom = o.center.z() - o.half_extents.z();
+    check.success = (d.array().abs() <= a.half_extents.head<2>().array()).all() && bottom > 0.2;
+    check.verdict = Format("%s is%s seen on %s, its bottom %.2f units over the table", Phrase(tree, object).c_str(),
+                           check.success ? "" : " not", Phrase(tree, AnchorOf(tree)).c_str(), bottom);
     return check;
   }
   StatusOr<double> p = models.where->TrustedProbability(relation, o, a);
@@ -249,7 +259,7 @@ Status FollowInstruction(ArmWorld& world, const KinematicChain& chain, Renderer&
   const bool pick_only = tree.goal < 0;
   if (!pick_only) report.relation = tree.relations[tree.goal].name;
   const std::string& relation = report.relation;
-  if (!pick_only && !models.placement->Knows(relation) && relation != "in")
+  if (!pick_only && !models.placement->Knows(relation) && relation != "in" && relation != "on")
     return FailedPrecondition(Format("the arm cannot put something \"%s\" another: the %s where model has not learned it",
                                      std::string(RelationPhrase(relation)).c_str(), Name(options.space)));
   const auto started = std::chrono::steady_clock::now();

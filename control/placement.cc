@@ -52,20 +52,23 @@ StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_vie
   const Box& anchor = seen.anchor;
   const Eigen::Vector3d& h = seen.object.half_extents;
   const double s = tool.world().setup().scale_m;
-  const bool in = relation == "in";
+  const bool in = relation == "in", on = relation == "on";
   double room = 0;
   if (in) {
     if (!seen.anchor_is_bowl) return FailedPrecondition("only a bowl can have something put in it");
     room = anchor.half_extents.x() * (1 - kBowlWall) - h.head<2>().norm() - 0.05;
     if (room < 0) return FailedPrecondition("the object is too large for the bowl's rim");
   }
+  if (on && seen.anchor_is_bowl) return FailedPrecondition("a bowl takes things in it, not on it");
+  if (on) room = anchor.half_extents.head<2>().minCoeff() / 2;  // its centre over the top's middle
   const Eigen::Vector3d start = tool.State().tail<3>();  // the object now, metres
   for (samples = 1; samples <= options.goal_tries; ++samples) {
     Box goal = seen.object;
-    if (in) {
+    if (in || on) {
       const double r = room * std::sqrt(rng.Uniform()), a = rng.Uniform(0, 2 * M_PI);
-      goal.center << anchor.center.x() + r * std::cos(a), anchor.center.y() + r * std::sin(a),
-          anchor.center.z() - anchor.half_extents.z() + kBowlWall * anchor.half_extents.x() + h.z();
+      const double support = in ? anchor.center.z() - anchor.half_extents.z() + kBowlWall * anchor.half_extents.x()
+                                : anchor.center.z() + anchor.half_extents.z();
+      goal.center << anchor.center.x() + r * std::cos(a), anchor.center.y() + r * std::sin(a), support + h.z();
     } else {
       ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(relation, rng));
       goal.center << anchor.center.head<2>() + offset.head<2>(), h.z();
@@ -81,10 +84,10 @@ StatusOr<Eigen::Vector3d> SampleGoal(const ToolController& tool, std::string_vie
     auto clear_of = [&](const Box& b) {
       return !Interpenetrate(padded, b) && (b.center.z() + b.half_extents.z() <= wrist_bottom || !Interpenetrate(wrist, b));
     };
-    bool clear = in || clear_of(anchor);
+    bool clear = in || on || clear_of(anchor);
     for (const Box& b : seen.others) clear = clear && clear_of(b);
     if (!clear) continue;
-    if (!in) {
+    if (!in && !on) {
       ELS_ASSIGN_OR_RETURN(p, where.Probability(relation, goal, anchor));
       if (p < options.min_where) continue;
     }
@@ -123,8 +126,8 @@ StatusOr<Eigen::Vector2d> SampleFlatGoal(std::string_view relation, const TableV
   const Box bounds = FlatBox(ground);
   for (samples = 1; samples <= options.goal_tries; ++samples) {
     Box goal = FlatBox(seen.object);
-    if (relation == "in") {
-      goal.center.head<2>() = anchor.center.head<2>();  // 2D D_S knows no "in": the anchor's centre
+    if (relation == "in" || relation == "on") {
+      goal.center.head<2>() = anchor.center.head<2>();  // 2D D_S knows neither: the anchor's centre
       return Eigen::Vector2d(goal.center.head<2>());
     }
     ELS_ASSIGN_OR_RETURN(offset, where.SampleOffset(relation, rng));
@@ -150,7 +153,7 @@ Eigen::VectorXd Flatten(const Eigen::VectorXd& x, double s) {
 StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_view relation, const TableView& seen,
                                       const WhereModel& where, const PlacementOptions& options) {
   const bool flat = options.space == Space::k2d;  // the image plane of the reference view
-  if (!where.Knows(relation) && relation != "in")
+  if (!where.Knows(relation) && relation != "in" && relation != "on")
     return FailedPrecondition("the where model has not learned \"" + std::string(relation) + "\"");
   const auto started = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {
@@ -240,10 +243,11 @@ StatusOr<PlacementPlan> PlanPlacement(const ToolController& tool, std::string_vi
                                        kPlans, std::string(relation).c_str()));
   }
   const Eigen::Vector3d& g = report.goal;
+  const char* from = relation == "in" || relation == "on" ? "over the anchor" : "from G_S";  // no G_S for those
   if (flat) {
-    say(Format("2D goal from G_S in the image: (%.2f, %.2f) (%d draws)", g.x(), g.y(), report.goal_samples));
+    say(Format("2D goal %s in the image: (%.2f, %.2f) (%d draws)", from, g.x(), g.y(), report.goal_samples));
   } else {
-    say(Format("goal from G_S: (%.2f, %.2f, %.2f) in scene units (%d draws)", g.x(), g.y(), g.z(),
+    say(Format("goal %s: (%.2f, %.2f, %.2f) in scene units (%d draws)", from, g.x(), g.y(), g.z(),
                report.goal_samples));
   }
   const IlqrResult& plan = result.ilqr;
@@ -336,7 +340,8 @@ PlacementCheck CheckPlacement(const ArmWorld& world, int object, int anchor, std
   const Object& a = scene.object(anchor);
   const std::string what = "the " + o.Description(),
                     where_to = std::string(RelationPhrase(relation)) + " the " + a.Description();
-  if (relation != "in" && std::abs(o.box.center.z() - o.box.half_extents.z()) > 0.15) {
+  const bool supported = relation == "in" || relation == "on";  // by the anchor, not the table
+  if (!supported && std::abs(o.box.center.z() - o.box.half_extents.z()) > 0.15) {
     check.verdict = what + " does not rest on the table";
     return check;
   }
@@ -345,7 +350,7 @@ PlacementCheck CheckPlacement(const ArmWorld& world, int object, int anchor, std
     return check;
   }
   check.success = true;
-  check.verdict = what + " is " + where_to + (relation == "in" ? "" : ", on the table");
+  check.verdict = what + " is " + where_to + (supported ? "" : ", on the table");
   return check;
 }
 

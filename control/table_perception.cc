@@ -37,7 +37,7 @@ bool LayerOccupied(const FeatureMap& map, const Eigen::Vector2d& xy, double radi
 
 }  // namespace
 
-TableSight SeeReleased(const FeatureMap& map, const Box& released) {
+TableSight SeeReleased(FeatureMap& map, const Box& released) {
   TableSight sight;
   const MapGrid& g = map.grid();
   const Eigen::Vector2d xy = released.center.head<2>();
@@ -45,21 +45,23 @@ TableSight SeeReleased(const FeatureMap& map, const Box& released) {
   int top = -1;
   for (int z = g.nz - 1; z >= 1 && top < 0; --z)
     if (LayerOccupied(map, xy, half.minCoeff(), z)) top = z;
-  std::vector<Proposal> proposals = ProposeBoxes(map);
   if (top < 0) {
-    sight.proposals = std::move(proposals);
+    sight.proposals = ProposeBoxes(map);
     return sight;
   }
   sight.holding = true;
   sight.held = released;
   sight.held.center.z() = g.min_corner.z() + (top + 1) * g.voxel_m - released.half_extents.z();
   sight.held_features = CropFeatures(map, sight.held);
-  // A proposal of about its size around that point is the same object; a
-  // larger one (a bowl it lies in) stays.
-  for (Proposal& p : proposals) {
-    const bool same = (p.box.center.head<2>() - xy).norm() < half.minCoeff() &&
-                      p.box.half_extents.head<2>().maxCoeff() < 1.5 * half.maxCoeff();
-    if (!same) sight.proposals.push_back(std::move(p));
+  // Its voxels go, with no margin, so that what holds it up (a bowl's floor
+  // under it, a cube's top) stays; a proposal of about its size left around
+  // that point is a remnant of it.
+  map.Forget(sight.held);
+  for (Proposal& p : ProposeBoxes(map)) {
+    const bool remnant = (p.box.center.head<2>() - xy).norm() < half.minCoeff() &&
+                         p.box.half_extents.head<2>().maxCoeff() < 1.5 * half.maxCoeff() &&
+                         p.box.half_extents.z() < 1.5 * released.half_extents.z();
+    if (!remnant) sight.proposals.push_back(std::move(p));
   }
   return sight;
 }

@@ -48,9 +48,9 @@ StatusOr<TableSight> SeeTable(FeatureMap& map, const HandView& hand);
 
 /// What the map shows after the hand let go of `released` (scene units: its
 /// size and yaw, the x, y where the hand opened): `held` is that box with its
-/// top at the highest occupied layer within its width there; a proposal of
-/// about its size there is left out as the same object (not a bowl it lies
-/// in, which is larger). holding is false when nothing is there.
-TableSight SeeReleased(const FeatureMap& map, const Box& released);
+/// top at the highest occupied layer within its width there, then forgotten
+/// in `map` (remnants of it are not proposed). holding is false when nothing
+/// is there.
+TableSight SeeReleased(FeatureMap& map, const Box& released);
 
 }  // namespace els

@@ -79,7 +79,8 @@ StatusOr<std::unique_ptr<ArmWorld>> MakeTableWorld(const Robot& robot, const Kin
     ELS_RETURN_IF_ERROR(place(
         [&] {
           const SizeClass size = rng.Uniform() < 0.5 ? SizeClass::kSmall : SizeClass::kLarge;
-          const Shape shape = kShapes[rng.Index(3)];
+          const Shape drawn = kShapes[rng.Index(3)];
+          const Shape shape = k == 0 && options.cube_first ? Shape::kCube : drawn;
           const Color color = kColors[rng.Index(6)];
           const Material material = rng.Uniform() < 0.5 ? Material::kRubber : Material::kMetal;
           const Eigen::Vector2d at = anywhere(size == SizeClass::kLarge ? 0.7 : 0.35);

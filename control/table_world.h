@@ -32,6 +32,7 @@ struct TableWorldOptions {
   int distractors = 0;      // 0 to 4
   bool hand_empty = false;  // the cube starts on the table too, the fingers open over the bowl
   Shape shape = Shape::kCube;  // the small red object's (a sphere or cylinder only with an empty hand)
+  bool cube_first = false;     // the first distractor is a cube (its other draws as without)
 };
 
 inline constexpr double kTableScale = 0.07;  // metres per scene unit

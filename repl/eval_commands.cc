@@ -224,7 +224,7 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
   };
   if (options.pick_and_place) {
     for (Shape shape : options.shapes)
-      for (const char* anchor : {" / bowl", " / object"}) {
+      for (const char* anchor : {" / bowl", " / object", " / on a cube"}) {
         const std::string group = std::string(Name(shape)) + anchor;
         add_row(group, [&](Space space) {
           return std::pair(table.GroupSuccesses(group, space), table.GroupTrials(group, space));

@@ -93,21 +93,29 @@ StatusOr<Table3> RunTable3(const Robot& robot, const KinematicChain& chain, Rend
     table.last_world = std::move(world);
     return Status::Ok();
   };
+  // The anchors: the bowl, the first distractor, and (picking) that
+  // distractor drawn as a cube for "on".
+  enum class Anchor { kBowl, kObject, kCube };
   const std::vector<Shape> held{Shape::kCube};
   for (Shape shape : options.pick_and_place ? options.shapes : held)
-    for (bool to_bowl : {true, false}) {
-      if (!to_bowl && !options.pick_and_place) continue;
+    for (Anchor anchor : {Anchor::kBowl, Anchor::kObject, Anchor::kCube}) {
+      if (anchor != Anchor::kBowl && !options.pick_and_place) continue;
       const std::string group =
-          options.pick_and_place ? std::string(Name(shape)) + (to_bowl ? " / bowl" : " / object") : "";
-      for (const std::string& relation : options.relations) {
-        if (relation == "in" && !to_bowl) continue;
+          options.pick_and_place ? std::string(Name(shape)) + (anchor == Anchor::kBowl     ? " / bowl"
+                                                               : anchor == Anchor::kObject ? " / object"
+                                                                                           : " / on a cube")
+                                 : "";
+      const std::vector<std::string> on{"on"};
+      for (const std::string& relation : anchor == Anchor::kCube ? on : options.relations) {
+        if (relation == "in" && anchor != Anchor::kBowl) continue;
         for (Space space : options.spaces)
           for (int t = 0; t < options.trials; ++t) {
             if (hooks.Interrupted()) return Interrupted();
             TableWorldOptions setup{options.seed + static_cast<uint64_t>(t), options.distractors};
             setup.hand_empty = options.pick_and_place;
             setup.shape = shape;
-            ELS_RETURN_IF_ERROR(run(group, relation, space, t, setup, to_bowl ? "the green bowl" : ""));
+            setup.cube_first = anchor == Anchor::kCube;
+            ELS_RETURN_IF_ERROR(run(group, relation, space, t, setup, anchor == Anchor::kBowl ? "the green bowl" : ""));
           }
       }
     }

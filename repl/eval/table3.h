@@ -6,7 +6,8 @@
 // The pick-and-place table: every object starts on the table; a small red
 // cube, sphere or cylinder is picked up and put by each relation of the
 // bowl ("in" too) and of the table's first distractor (named by its size,
-// colour and shape; not "in").
+// colour and shape; not "in"), and "on" that distractor drawn as a cube
+// (where physics decides whether it stays).
 #pragma once
 
 #include <functional>

@@ -216,6 +216,19 @@ void BM_SessionInstruction(benchmark::State& state) {
 }
 BENCHMARK(BM_SessionInstruction)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
+// The same with the cube on the table: perceive, ground, grasp and lift,
+// then plan, carry, release, settle, and the verdict seen again.
+void BM_SessionPickAndPlace(benchmark::State& state) {
+  Session session(InSourceTree());
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (!session.Run("robot reset --seed 3 --distractors 2 --hand empty").ok()) state.SkipWithError("robot reset failed");
+    state.ResumeTiming();
+    if (!session.Run("put the red cube left of the green bowl").ok()) state.SkipWithError("the instruction failed");
+  }
+}
+BENCHMARK(BM_SessionPickAndPlace)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
 // The whole "load rgbd" command on a 320x240 view into the session's map:
 // reading two PNGs and the camera file, fusing, counting for the reply.
 void BM_SessionLoadRgbd(benchmark::State& state) {

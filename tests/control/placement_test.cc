@@ -59,7 +59,9 @@ TEST(PlacementTest, WhatCannotBeDoneIsSaidAndTheCubeStaysHeld) {
   ToolController tool(*world, f.chain, 0);
   TableView seen = TrueView(*world);
   StatusOr<PlacementReport> on = PlaceHeldObject(tool, "on", seen, f.where, PlacementOptions{});
-  EXPECT_EQ(on.status().message(), "the where model has not learned \"on\"");
+  EXPECT_EQ(on.status().message(), "a bowl takes things in it, not on it");
+  StatusOr<PlacementReport> near = PlaceHeldObject(tool, "near", seen, f.where, PlacementOptions{});
+  EXPECT_EQ(near.status().code(), StatusCode::kFailedPrecondition);
   seen.anchor_is_bowl = false;
   StatusOr<PlacementReport> in = PlaceHeldObject(tool, "in", seen, f.where, PlacementOptions{});
   EXPECT_EQ(in.status().message(), "only a bowl can have something put in it");

@@ -44,8 +44,8 @@ TEST(Table3Test, RunsEachRelationSpaceAndTrialOnce) {
   EXPECT_EQ(Table3Relations().size(), 7u);
 }
 
-// Pick and place: each shape to the bowl and to another object; "in" only
-// for the bowl.
+// Pick and place: each shape to the bowl, to another object and on a cube;
+// "in" only for the bowl.
 TEST(Table3Test, PickAndPlaceRunsEachGroup) {
   const Robot robot = LoadUrdf(std::string(ELS_SOURCE_DIR) + "/world/robots/iiwa7.urdf").value();
   const KinematicChain chain = ChainOf(robot);
@@ -59,10 +59,17 @@ TEST(Table3Test, PickAndPlaceRunsEachGroup) {
   options.relations = {"left", "in"};
   StatusOr<Table3> table = RunTable3(robot, chain, *renderer, models, models, options, EvalHooks{}, {});
   ASSERT_TRUE(table.ok()) << table.status().message();
-  ASSERT_EQ(table->trials.size(), 3u);  // left and in of the bowl, left of the object
+  ASSERT_EQ(table->trials.size(), 4u);  // left and in of the bowl, left of the object, on the cube
   EXPECT_EQ(table->GroupTrials("cylinder / bowl", Space::k3d), 2);
   EXPECT_EQ(table->GroupTrials("cylinder / object", Space::k3d), 1);
-  for (const Table3Trial& t : table->trials) EXPECT_TRUE(t.success) << t.group << " " << t.relation << ": " << t.outcome;
+  EXPECT_EQ(table->GroupTrials("cylinder / on a cube", Space::k3d), 1);
+  EXPECT_EQ(table->trials[3].relation, "on");
+  for (const Table3Trial& t : table->trials) {
+    EXPECT_TRUE(t.success) << t.group << " " << t.relation << ": " << t.outcome;
+    EXPECT_TRUE(t.judged);
+  }
+  EXPECT_GE(table->Agreements(Space::k3d), 2);
+  EXPECT_EQ(table->Judged(Space::k3d), 4);
   EXPECT_EQ(table->GraspFailures(Space::k3d), 0);
   options.distractors = 0;  // nothing else to put things by
   EXPECT_EQ(RunTable3(robot, chain, *renderer, models, models, options, EvalHooks{}, {}).status().code(),
