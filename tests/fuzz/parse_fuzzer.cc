@@ -1,8 +1,9 @@
 // libFuzzer target for the readers of lang/: typed utterances, questions,
 // the canonical tree text and CoNLL-U. Besides crashes, leaks and hangs it
 // checks the round trips (a parsed tree written as canonical text or
-// CoNLL-U reads back to the same canonical text) and that a question's
-// program reads only earlier steps.
+// CoNLL-U reads back to the same canonical text), that a question's
+// program reads only earlier steps, and that the steps of an utterance of
+// several instructions keep its length in characters and parse on their own.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -10,6 +11,7 @@
 #include "lang/conllu.h"
 #include "lang/parser.h"
 #include "lang/question.h"
+#include "lang/steps.h"
 #include "lang/tree_text.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -33,6 +35,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (const els::DependencyTree& part : question->parts)
       if (part.target < 0 || part.target >= static_cast<int>(part.mentions.size())) __builtin_trap();
   }
+  auto characters = [](std::string_view s) {
+    size_t n = 0;
+    for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    return n;
+  };
+  const std::vector<std::string> steps = els::SplitSteps(text);
+  if (steps.empty()) __builtin_trap();
+  if (steps.size() > 1)
+    for (const std::string& step : steps) {
+      if (characters(step) != characters(text)) __builtin_trap();
+      (void)els::ParseUtterance(step);
+    }
   (void)els::TreeFromText(text);
   (void)els::TreeFromConllu(text);
   return 0;
