@@ -152,7 +152,8 @@ void AssignDependencies(DependencyTree& t) {
       Set(t, noun(t.target), root, "obj", t.mentions[t.target].pronoun ? "PRON" : "NOUN");
       if (t.goal >= 0) Set(t, noun(t.relations[t.goal].object), root, "obl", "NOUN");
       for (size_t w = 0; w < t.words.size(); ++w)
-        if (t.words[w].head == kUnset && t.words[w].form == "up") Set(t, static_cast<int>(w), root, "compound:prt", "ADP");
+        if (t.words[w].head == kUnset && (t.words[w].form == "up" || t.words[w].form == "down"))
+          Set(t, static_cast<int>(w), root, "compound:prt", "ADP");
     }
   } else {
     for (const Clause& c : t.clauses) {

@@ -79,7 +79,7 @@ constexpr Entry kEntries[] = {
     {"move", W::kVerb, "move"},       {"set", W::kVerb, "set"},
     {"pick", W::kVerb, "pick"},       {"grab", W::kVerb, "grab"},
     {"grasp", W::kVerb, "grasp"},     {"lift", W::kVerb, "lift"},
-    {"up", W::kParticle, "up"},
+    {"up", W::kParticle, "up"},       {"down", W::kParticle, "down"},
     {"left", W::kRelation, "left"},   {"right", W::kRelation, "right"},
     {"front", W::kRelation, "front"}, {"behind", W::kRelation, "behind"},
     {"back", W::kRelation, "back"},

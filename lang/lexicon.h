@@ -36,7 +36,7 @@ enum class WordClass {
   kFrom,        // from ("the second cube from the left")
   kEither,      // either ("either A or B")
   kVerb,        // put, place, move, set; pick, grab, grasp, lift (PicksUp)
-  kParticle,    // up ("pick up", "pick it up")
+  kParticle,    // up, down ("pick up", "pick it up", "set it down left of ...")
   kRelation,    // a word that only occurs inside relation phrases
   kAnd,
   kOr,

@@ -369,17 +369,22 @@ class Parser {
   }
 
   // Instruction := verb NP modifiers; the last relation of the NP itself is
-  // the goal. A verb that picks up ("pick up NP", "pick NP up") has none.
+  // the goal. A verb that picks up ("pick up NP", "pick NP up") has none;
+  // another may have "down" after its NP ("set it down left of ...").
   Status Instruction() {
     tree_.kind = UtteranceKind::kInstruction;
     tree_.verb = tokens_[pos_++].lexeme.meaning;
     const bool pick = PicksUp(tree_.verb);
-    if (pick && At(WordClass::kParticle)) ++pos_;
+    auto particle = [&](std::string_view word) {
+      if (At(WordClass::kParticle) && tokens_[pos_].lexeme.meaning == word) ++pos_;
+    };
+    if (pick) particle("up");
     ELS_ASSIGN_OR_RETURN(target, NounPhrase());
+    if (!pick) particle("down");
     ELS_RETURN_IF_ERROR(Modifiers(target, 0));
     Mention& m = tree_.mentions[target];
     if (pick) {
-      if (At(WordClass::kParticle)) ++pos_;
+      particle("up");
       tree_.target = target;
       if (At(WordClass::kPeriod)) ++pos_;
       if (!AtEnd()) return Error(Column(), "unexpected " + Quote(tokens_[pos_].form) + " after the instruction");

@@ -111,6 +111,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"pick up the blue cylinder", "(instruction pick (np 1 the blue cylinder))"},
         Case{"Pick the cube left of the bowl up.", "(instruction pick (np 1 the cube (left (np 2 the bowl))))"},
         Case{"grab it", "(instruction grab (np 1 it))"},
+        Case{"set it down left of the ball", "(instruction set (np 1 it) (left (np 2 the ball)))"},
         Case{"put the second cube from the left in the bowl",
              "(instruction put (np 1 the second cube from the left) (in (np 2 the bowl)))"},
         // Topics, "there is", same-as, either/or, diagonals, above and under.
@@ -190,7 +191,7 @@ TEST(ParserTest, NewFormsRoundTripThroughCanonicalTextAndConllu) {
                            "Find the cube; the balls that are either red things or the second one of the cube(s) from left",
                            "any other things that have the same shape as the cube",
                            "the cubes that are both left of the ball and behind it", "put that one left of the ball",
-                           "pick up the cube behind the bowl", "lift the ball up",
+                           "pick up the cube behind the bowl", "lift the ball up", "put the cube down in the bowl",
                            "a cube is left of the ball that is behind a cylinder and it is in front of a bowl"}) {
     StatusOr<DependencyTree> tree = ParseUtterance(text);
     ASSERT_TRUE(tree.ok()) << text << ": " << tree.status().message();
