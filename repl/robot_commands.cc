@@ -16,6 +16,7 @@
 #include "vision/snapshot.h"
 #include "vision/video.h"
 #include "world/arm_world.h"
+#include "world/attributes.h"
 
 namespace els {
 namespace {
@@ -108,15 +109,21 @@ Status Reset(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(distractors, args.Int("--distractors", 0, 0, 4));
   ELS_ASSIGN_OR_RETURN(hand, args.Text("--hand", "cube"));
   if (hand != "cube" && hand != "empty") return args.Error("--hand is \"cube\" or \"empty\", not \"" + hand + "\"");
+  ELS_ASSIGN_OR_RETURN(shape_name, args.Text("--shape", "cube"));
+  const std::optional<Shape> shape = ParseShape(shape_name);
+  if (!shape || *shape == Shape::kBowl)
+    return args.Error("--shape is cube, sphere or cylinder, not \"" + shape_name + "\"");
+  if (*shape != Shape::kCube && hand != "empty")
+    return args.Error("the hand holds a cube; a red " + shape_name + " starts on the table (--hand empty)");
   ELS_ASSIGN_OR_RETURN(robot, session.robot());
-  ELS_ASSIGN_OR_RETURN(world,
-                       MakeTableWorld(*robot, session.chain(), {seed, static_cast<int>(distractors), hand == "empty"}));
+  TableWorldOptions table{seed, static_cast<int>(distractors), hand == "empty", *shape};
+  ELS_ASSIGN_OR_RETURN(world, MakeTableWorld(*robot, session.chain(), table));
   world->Step(24);
   session.ReplaceScene(world->CurrentScene(), "robot reset");
   session.set_referent(std::nullopt);
   session.set_discourse({});  // a new table: nothing on it was named
-  reply.Line(Format("the %s at a table with a small red cube %s a large green bowl and %s (seed %llu)",
-                    robot->name.c_str(), hand == "empty" ? "beside" : "held over",
+  reply.Line(Format("the %s at a table with a small red %s %s a large green bowl and %s (seed %llu)",
+                    robot->name.c_str(), std::string(Name(*shape)).c_str(), hand == "empty" ? "beside" : "held over",
                     Count(static_cast<size_t>(distractors), "distractor").c_str(),
                     static_cast<unsigned long long>(seed)));
   ShowStatus(*world, reply);
@@ -330,7 +337,8 @@ void AddRobotCommands(std::vector<Command>& t) {
   t.push_back({"robot reset", "", 0, 0,
                {{"--seed", "", "S", "where the bowl and distractors go (default: the session's seed)"},
                 {"--distractors", "", "N", "CLEVR objects besides the cube and bowl, 0 to 4 (default 0)"},
-                {"--hand", "", "cube|empty", "what the fingers hold at the start: the red cube (default) or nothing, the cube on the table"}},
+                {"--hand", "", "cube|empty", "what the fingers hold at the start: the red cube (default) or nothing, the cube on the table"},
+                {"--shape", "", "cube|sphere|cylinder", "the small red object's shape (default cube; another only with --hand empty)"}},
                "set up the KUKA iiwa's table: the red cube held over the green bowl; it becomes the scene", Reset});
   t.push_back({"robot status", "", 0, 0, {}, "the arm's joints, tool pose, grip and the objects on the table",
                StatusCommand});
