@@ -40,6 +40,11 @@ els_test(vision_tests
   vision/snapshot_test.cc vision/video_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 
+if(ELS_TORCH)
+  els_test(grnn_tests vision/grnn_test.cc)
+  target_link_libraries(grnn_tests PRIVATE els_grnn "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
+endif()
+
 els_test(control_tests control/grasp_test.cc control/ik_test.cc control/ilqr_test.cc control/instruction_test.cc control/reach_test.cc
   control/learned_dynamics_test.cc control/table_perception_test.cc control/tool_control_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
 target_link_libraries(control_tests PRIVATE els_control "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")

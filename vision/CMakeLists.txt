@@ -29,3 +29,11 @@ target_link_options(els_media PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,
 add_library(els_media_loader STATIC media_loader.cc)
 target_link_libraries(els_media_loader PUBLIC els_vision PRIVATE ${CMAKE_DL_LIBS})
 add_dependencies(els_media_loader els_media)
+
+# The learned lifting (issue 37, in progress): libtorch, off by default.
+option(ELS_TORCH "build the GRNN with libtorch (libtorch-dev)" OFF)
+if(ELS_TORCH)
+  find_package(Torch REQUIRED)
+  add_library(els_grnn STATIC grnn.cc)
+  target_link_libraries(els_grnn PUBLIC els_vision PRIVATE ${TORCH_LIBRARIES})
+endif()
