@@ -1,6 +1,6 @@
 add_subdirectory(eval)
 add_library(els_repl STATIC
-  args.cc ask_commands.cc dataset_commands.cc eval_commands.cc ground_commands.cc history_file.cc lang_commands.cc line_editor.cc map_commands.cc render_commands.cc robot_commands.cc scene_commands.cc session.cc session_commands.cc where_commands.cc)
+  args.cc ask_commands.cc dataset_commands.cc eval_commands.cc grnn_commands.cc ground_commands.cc history_file.cc lang_commands.cc line_editor.cc map_commands.cc render_commands.cc robot_commands.cc scene_commands.cc session.cc session_commands.cc where_commands.cc)
 els_includes(els_repl repl)
 target_link_libraries(els_repl
   PUBLIC els_eval els_control els_vision els_world els_lang
@@ -8,6 +8,6 @@ target_link_libraries(els_repl
 
 add_executable(els main.cc)
 # OpenCV and OSMesa come in libels_media.so, loaded on first use.
-target_link_libraries(els PRIVATE els_repl els_media_loader)
+target_link_libraries(els PRIVATE els_repl els_media_loader els_grnn_loader)
 target_compile_definitions(els PRIVATE ELS_VERSION="${PROJECT_VERSION}")
 set_target_properties(els PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

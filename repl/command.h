@@ -61,6 +61,7 @@ std::string Usage(const Command& command);
 
 // Rows contributed by each file of handlers.
 void AddDatasetCommands(std::vector<Command>& table);
+void AddGrnnCommands(std::vector<Command>& table);
 void AddEvalCommands(std::vector<Command>& table);
 void AddGroundCommands(std::vector<Command>& table);
 void AddLangCommands(std::vector<Command>& table);

@@ -41,6 +41,7 @@ std::span<const Command> Commands() {
     add("perception", AddAskCommands);
     add("robot", AddRobotCommands);
     add("training", AddDatasetCommands);
+    add("training", AddGrnnCommands);
     add("training", AddWhereCommands);
     add("evaluation", AddEvalCommands);
     // Grouped for help: rows of a topic together, in the order added.

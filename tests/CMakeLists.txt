@@ -40,10 +40,8 @@ els_test(vision_tests
   vision/snapshot_test.cc vision/video_test.cc)
 target_link_libraries(vision_tests PRIVATE els_media_static nlohmann_json::nlohmann_json)
 
-if(ELS_TORCH)
-  els_test(grnn_tests vision/grnn_test.cc)
-  target_link_libraries(grnn_tests PRIVATE els_grnn "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
-endif()
+els_test(grnn_tests vision/grnn_test.cc)
+target_link_libraries(grnn_tests PRIVATE els_grnn_static "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 
 els_test(control_tests control/grasp_test.cc control/ik_test.cc control/ilqr_test.cc control/instruction_test.cc control/reach_test.cc
   control/learned_dynamics_test.cc control/table_perception_test.cc control/tool_control_test.cc control/kinematic_chain_test.cc control/placement_test.cc)
@@ -54,7 +52,7 @@ els_test(eval_tests repl/eval/afford_eval_test.cc repl/eval/afford_sets_test.cc 
 target_link_libraries(eval_tests PRIVATE els_eval "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 
 els_test(repl_tests repl/args_test.cc repl/history_file_test.cc repl/session_test.cc)
-target_link_libraries(repl_tests PRIVATE els_repl els_media_static nlohmann_json::nlohmann_json)
+target_link_libraries(repl_tests PRIVATE els_repl els_media_static els_grnn_static nlohmann_json::nlohmann_json)
 
 # Transcript tests: .els scripts carrying their expected output as FileCheck
 # lines, run by LLVM's lit.
@@ -85,13 +83,13 @@ if(ELS_FUZZ)
   els_fuzzer(camera els_vision)
   els_fuzzer(model els_vision)
   els_fuzzer(image els_media_static)
-  els_fuzzer(command els_repl "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
+  els_fuzzer(command els_repl els_grnn_loader "$<LINK_GROUP:RESCAN,els_vision,els_media_static>")
 endif()
 
 if(ELS_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(els_bench bench/els_bench.cc)
-  target_link_libraries(els_bench PRIVATE els_repl els_media_static benchmark::benchmark)
+  target_link_libraries(els_bench PRIVATE els_repl els_media_static els_grnn_static benchmark::benchmark)
   target_include_directories(els_bench PRIVATE ${PROJECT_SOURCE_DIR})
   els_source_dir(els_bench)
 endif()

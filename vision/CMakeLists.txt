@@ -30,10 +30,21 @@ add_library(els_media_loader STATIC media_loader.cc)
 target_link_libraries(els_media_loader PUBLIC els_vision PRIVATE ${CMAKE_DL_LIBS})
 add_dependencies(els_media_loader els_media)
 
-# The learned lifting (issue 37, in progress): libtorch, off by default.
-option(ELS_TORCH "build the GRNN with libtorch (libtorch-dev)" OFF)
-if(ELS_TORCH)
-  find_package(Torch REQUIRED)
-  add_library(els_grnn STATIC grnn.cc)
-  target_link_libraries(els_grnn PUBLIC els_vision PRIVATE ${TORCH_LIBRARIES})
-endif()
+# The GRNN (libtorch; see grnn_api.h), built as the media code is: linked
+# directly (els_grnn_static: tests) or as the module libels_grnn.so that els
+# loads on first use (els_grnn_loader).
+find_package(Torch REQUIRED)
+add_library(els_grnn_objects OBJECT grnn.cc)
+target_link_libraries(els_grnn_objects PUBLIC els_vision PRIVATE ${TORCH_LIBRARIES})
+set_target_properties(els_grnn_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_library(els_grnn_static STATIC $<TARGET_OBJECTS:els_grnn_objects>)
+target_link_libraries(els_grnn_static PUBLIC els_vision PRIVATE ${TORCH_LIBRARIES})
+add_library(els_grnn MODULE grnn_module.cc $<TARGET_OBJECTS:els_grnn_objects>)
+target_link_libraries(els_grnn PRIVATE els_vision ${TORCH_LIBRARIES})
+set_target_properties(els_grnn PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(els_grnn PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+add_library(els_grnn_loader STATIC grnn_loader.cc)
+target_link_libraries(els_grnn_loader PUBLIC els_vision PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(els_grnn_loader els_grnn)

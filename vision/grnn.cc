@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -101,6 +102,43 @@ class TorchGrnn final : public Grnn {
     ImageRgb8 image(o_.image, o_.image, 3);
     std::copy(rgb.data_ptr<uint8_t>(), rgb.data_ptr<uint8_t>() + image.pixels.size(), image.pixels.begin());
     return image;
+  }
+
+  Status Save(const std::string& path) override {
+    const std::string temp = path + ".partial";
+    try {
+      torch::serialize::OutputArchive archive;
+      model_->save(archive);
+      archive.save_to(temp);
+    } catch (const c10::Error& e) {
+      std::remove(temp.c_str());
+      return IoError(path + ": cannot save the GRNN: " + e.what_without_backtrace());
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+      std::remove(temp.c_str());
+      return IoError(path + ": cannot rename the saved GRNN into place");
+    }
+    return Status::Ok();
+  }
+
+  // Into a new model first: libtorch takes a saved tensor of another shape
+  // as it is.
+  Status Load(const std::string& path) override {
+    auto loaded = std::make_shared<Model>(o_);
+    try {
+      torch::serialize::InputArchive archive;
+      archive.load_from(path);
+      loaded->load(archive);
+    } catch (const c10::Error& e) {
+      return Corrupt(path + ": not a GRNN's weights: " + e.what_without_backtrace());
+    }
+    const auto want = model_->named_parameters(), got = loaded->named_parameters();
+    for (const auto& p : want)
+      if (!got.contains(p.key()) || got[p.key()].sizes() != p.value().sizes())
+        return Corrupt(path + ": its " + p.key() + " does not fit these options (another image, grid or channels)");
+    model_ = loaded;
+    optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(o_.learning_rate));
+    return Status::Ok();
   }
 
   int64_t Parameters() const override {

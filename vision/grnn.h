@@ -4,9 +4,9 @@
 // was not given (the 3D features projected into the target camera, composited
 // along each ray and decoded to RGB). libtorch (CPU) stays inside grnn.cc.
 //
-// Work in progress (issue 37): the model, a training step and a held-out
-// loss; the shell command, the map from its features and the lazily loaded
-// module are not built yet.
+// Work in progress (issue 37): the model, training and a held-out loss, in
+// the module libels_grnn.so that els loads on first use (grnn_loader.cc), as
+// it does the media module; the map from its features is not built yet.
 #pragma once
 
 #include <memory>
@@ -56,6 +56,10 @@ class Grnn {
   /// The target view predicted from the inputs, image x image.
   virtual StatusOr<ImageRgb8> Predict(const GrnnExample& example) = 0;
   virtual int64_t Parameters() const = 0;
+  /// Its weights, through a temporary file and a rename; and back (the
+  /// same options as when saved).
+  virtual Status Save(const std::string& path) = 0;
+  virtual Status Load(const std::string& path) = 0;
 };
 
 }  // namespace els

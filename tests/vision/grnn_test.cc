@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/temp_path.h"
 #include "tests/vision/render_helpers.h"
 #include "world/generator.h"
 #include "world/random.h"
@@ -83,6 +84,24 @@ TEST(GrnnTest, TheSameSeedGivesTheSamePrediction) {
   EXPECT_EQ(pa.width, 32);
   EXPECT_EQ(pa.pixels, pb.pixels);
   EXPECT_FALSE(Grnn::Create(GrnnOptions{.image = 7}).ok());
+}
+
+TEST(GrnnTest, SavedWeightsPredictTheSameAfterLoading) {
+  const std::vector<GrnnExample> examples = Examples(Scenes(1, 8));
+  auto a = Grnn::Create(Tiny()).value();
+  ASSERT_TRUE(a->Train(std::span(examples).subspan(0, 2)).ok());
+  const std::string path = TempPath("grnn.pt").string();
+  ASSERT_TRUE(a->Save(path).ok());
+  GrnnOptions other = Tiny();
+  other.seed = 99;  // different first weights, replaced by the loaded ones
+  auto b = Grnn::Create(other).value();
+  EXPECT_NE(a->Predict(examples[1]).value().pixels, b->Predict(examples[1]).value().pixels);
+  ASSERT_TRUE(b->Load(path).ok());
+  EXPECT_EQ(a->Predict(examples[1]).value().pixels, b->Predict(examples[1]).value().pixels);
+  EXPECT_EQ(b->Load(TempPath("none.pt").string()).code(), StatusCode::kCorrupt);
+  GrnnOptions wider = Tiny();
+  wider.channels = 4;
+  EXPECT_EQ(Grnn::Create(wider).value()->Load(path).code(), StatusCode::kCorrupt);
 }
 
 }  // namespace
