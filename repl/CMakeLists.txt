@@ -9,5 +9,6 @@ target_link_libraries(els_repl
 add_executable(els main.cc)
 # OpenCV and OSMesa come in libels_media.so, loaded on first use.
 target_link_libraries(els PRIVATE els_repl els_media_loader els_grnn_loader)
+add_dependencies(els els_grnn)
 target_compile_definitions(els PRIVATE ELS_VERSION="${PROJECT_VERSION}")
 set_target_properties(els PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -45,6 +45,8 @@ set_target_properties(els_grnn PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_options(els_grnn PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+# The module is built with els (repl/CMakeLists.txt), not with everything
+# that links the loader: libtorch 1.13's headers do not compile with clang 14
+# (the fuzzers' compiler), and the fuzzers need no module.
 add_library(els_grnn_loader STATIC grnn_loader.cc)
 target_link_libraries(els_grnn_loader PUBLIC els_vision PRIVATE ${CMAKE_DL_LIBS})
-add_dependencies(els_grnn_loader els_grnn)
