@@ -2,11 +2,11 @@
 add_library(els_vision STATIC answering.cc assignment.cc camera.cc compare.cc dataset.cc detection_eval.cc feature_map.cc flat_space.cc ground_lifting.cc grounding.cc image_header.cc
   lifting/camouflage.cc lifting/cuts.cc lifting/ground.cc lifting/joins.cc lifting/lifter.cc lifting/regions.cc
   lifting/shape_fit.cc lifting/surface.cc
-  render_style.cc refexps.cc proposals.cc snapshot.cc what_generator.cc what_model.cc)
+  module_loader.cc render_style.cc refexps.cc proposals.cc snapshot.cc what_generator.cc what_model.cc)
 els_includes(els_vision vision)
 target_link_libraries(els_vision
   PUBLIC els_world els_lang Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # Everything that touches OpenCV or OSMesa (see media.h), compiled once and
 # used two ways: linked directly (els_media_static: tests, benchmarks) or as
@@ -27,7 +27,7 @@ set_target_properties(els_media PROPERTIES
 target_link_options(els_media PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 
 add_library(els_media_loader STATIC media_loader.cc)
-target_link_libraries(els_media_loader PUBLIC els_vision PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(els_media_loader PUBLIC els_vision)
 add_dependencies(els_media_loader els_media)
 
 # The GRNN (libtorch; see grnn_api.h), built as the media code is: linked
@@ -49,4 +49,4 @@ target_link_options(els_grnn PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL -Wl,-
 # that links the loader: libtorch 1.13's headers do not compile with clang 14
 # (the fuzzers' compiler), and the fuzzers need no module.
 add_library(els_grnn_loader STATIC grnn_loader.cc)
-target_link_libraries(els_grnn_loader PUBLIC els_vision PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(els_grnn_loader PUBLIC els_vision)

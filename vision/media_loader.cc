@@ -1,12 +1,8 @@
 // The OpenCV and OSMesa functions of vision/, forwarded to libels_media.so,
 // which is loaded beside the executable on first use (see media.h).
-#include <dlfcn.h>
-#include <unistd.h>
-
-#include <climits>
-
 #include "vision/image_io.h"
 #include "vision/media.h"
+#include "vision/module_loader.h"
 #include "vision/snapshot.h"
 #include "vision/video.h"
 
@@ -14,19 +10,10 @@ namespace els {
 namespace {
 
 StatusOr<const MediaApi*> Load() {
-  char exe[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n <= 0) return Internal("cannot find the running executable (/proc/self/exe)");
-  std::string path(exe, static_cast<size_t>(n));
-  path = path.substr(0, path.rfind('/') + 1) + "libels_media.so";
-  void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (module == nullptr)
-    return Internal("cannot load the rendering and image module: " + std::string(dlerror()));
-  auto entry = reinterpret_cast<const MediaApi* (*)()>(dlsym(module, "els_media_api"));
-  if (entry == nullptr) return Internal(path + " has no els_media_api: " + std::string(dlerror()));
-  const MediaApi* api = entry();
+  ELS_ASSIGN_OR_RETURN(entry, OpenBesideExecutable("libels_media.so", "els_media_api", "rendering and image module"));
+  const MediaApi* api = reinterpret_cast<const MediaApi* (*)()>(entry)();
   if (api->version != kMediaApiVersion || api->size != sizeof(MediaApi))
-    return Internal(path + " was built from other sources than this els; rebuild both");
+    return Internal("libels_media.so was built from other sources than this els; rebuild both");
   return api;  // never unloaded: renderers it made live until exit
 }
 
