@@ -7,10 +7,10 @@
 // open fingers leave room for is refused before the arm moves. The arm lifts
 // the tool over everything on the table, goes over the box, opens, comes
 // down, closes with a force for the box's weight at the density of metal
-// (the heavier material), waits for the fingers to stop, and lifts. The
-// numbers are in control/README.md. Whether it holds the object is judged as a hand can judge it, by
-// the fingers' gap: closed to nothing means they missed, and a gap that
-// shrinks while lifting means it slipped out. Not thread-safe: it drives the
+// (the heavier material), waits for the fingers to stop, and lifts (the
+// numbers are in control/README.md). Whether it holds the object is judged
+// as a hand can judge it, by the fingers' gap: closed to nothing means they
+// missed, and a gap that shrinks while lifting means it slipped out. Not thread-safe: it drives the
 // arm.
 #pragma once
 

@@ -7,14 +7,13 @@
 // With an empty hand the cube stands on the table like a distractor and
 // the open fingers wait where they would have held it. The arm's base
 // stands at scene (0, 8.5) facing -y (towards the reference viewer), where
-// the tool pointing down reaches all of the goal workspace, |x| <= 3.75,
-// |y| <= 2.5 (`robot reach`, control/reach.h, maps it); goals are still
-// checked by IK. Objects are set out in its middle, a unit or more from its
-// edges, so that a relation to any of them has room: the bowl
-// within |x| <= 1.5, |y| <= 0.7; distractors (neither red nor green, so the
-// default instruction stays unambiguous) and an unheld cube within
-// |x| <= 3, |y| <= 1.5, 2.1 cm clear of each other and of the bowl. Object
-// 0 is the cube, 1 the bowl.
+// the tool pointing down reaches all of the goal workspace (kWorkspaceLo,
+// kWorkspaceHi; `robot reach`, control/reach.h, maps it); goals are still
+// checked by IK. Objects are set out in its middle (kSetOutLo, kSetOutHi),
+// a unit or more from its edges, so that a relation to any of them has
+// room: the bowl nearer the centre; distractors (neither red nor green, so
+// the default instruction stays unambiguous) and an unheld cube clear of
+// each other and of the bowl. Object 0 is the cube, 1 the bowl.
 #pragma once
 
 #include <memory>
