@@ -5,37 +5,114 @@
 
 #include "lang/base/file.h"
 #include "lang/base/format.h"
+#include "lang/base/number.h"
 #include "repl/command.h"
 #include "vision/dataset.h"
+#include "vision/feature_map.h"
 #include "vision/grnn.h"
 #include "world/random.h"
 
 namespace els {
 namespace {
 
-// The views of each scene of a split, loaded (colour and camera).
-StatusOr<std::vector<std::vector<GrnnView>>> LoadScenes(const std::string& split_dir, int max_scenes) {
+struct SceneViews {
+  Scene scene;
+  std::vector<GrnnView> views;
+};
+
+// The views of the scenes of a split that belong to `rank` of `ranks`
+// (scene number s with s % ranks == rank, as `dataset generate --shard`
+// writes them), loaded with colour, depth and camera.
+StatusOr<std::vector<SceneViews>> LoadScenes(const std::string& split_dir, int max_scenes, const GrnnGroup& group) {
   ELS_ASSIGN_OR_RETURN(files, ListViews(split_dir, {}, max_scenes));
-  std::map<std::string, std::vector<GrnnView>> by_scene;
+  std::map<std::string, SceneViews> by_scene;
   for (const ViewFiles& f : files) {
+    const std::optional<long long> number = ParseInt(std::filesystem::path(f.scene_dir).filename().string());
+    if (!number || *number % group.ranks != group.rank) continue;
     if (Session::interrupted()) return Interrupted();
     ELS_ASSIGN_OR_RETURN(view, LoadView(f));
-    by_scene[f.scene_dir].push_back({std::move(view.rgb), view.camera.camera});
+    SceneViews& scene = by_scene[f.scene_dir];
+    scene.scene = std::move(view.scene);
+    scene.views.push_back({std::move(view.rgb), std::move(view.depth), view.camera.camera});
   }
-  std::vector<std::vector<GrnnView>> scenes;
-  for (auto& [dir, views] : by_scene)
-    if (views.size() >= 3) scenes.push_back(std::move(views));
-  if (scenes.empty()) return FailedPrecondition(split_dir + ": no scene with 3 views or more (\"dataset generate\" makes them)");
+  std::vector<SceneViews> scenes;
+  for (auto& [dir, scene] : by_scene)
+    if (scene.views.size() >= 3) scenes.push_back(std::move(scene));
+  if (scenes.empty())
+    return FailedPrecondition(split_dir + ": no scene with 3 views or more" +
+                              (group.ranks > 1 ? Format(" in shard %d/%d", group.rank, group.ranks) : std::string()) +
+                              " (\"dataset generate\" makes them)");
   return scenes;
 }
 
-// Two views of a scene in, a third out, drawn by `rng`.
-GrnnExample Draw(const std::vector<std::vector<GrnnView>>& scenes, Rng& rng) {
-  const std::vector<GrnnView>& views = scenes[rng.Index(scenes.size())];
+// Two views of a scene in, a third out, drawn by `rng`; the scene's index.
+std::pair<GrnnExample, size_t> Draw(const std::vector<SceneViews>& scenes, Rng& rng) {
+  const size_t scene = rng.Index(scenes.size());
+  const std::vector<GrnnView>& views = scenes[scene].views;
   const size_t n = views.size(), t = rng.Index(n), a = (t + 1 + rng.Index(n - 1)) % n;
   size_t b = (t + 1 + rng.Index(n - 1)) % n;
   if (b == a) b = (a + 1) % n == t ? (a + 2) % n : (a + 1) % n;
-  return {{views[a], views[b]}, views[t]};
+  return {{{views[a], views[b]}, views[t]}, scene};
+}
+
+// Which voxels of the GRNN's grid lie inside the scene's objects.
+std::vector<bool> TrueOccupancy(const GrnnOptions& o, const Scene& scene) {
+  std::vector<bool> occupied;
+  for (int z = 0; z < o.grid_z; ++z)
+    for (int y = 0; y < o.grid_xy; ++y)
+      for (int x = 0; x < o.grid_xy; ++x) {
+        const Eigen::Vector3d p = GrnnVoxelCentre(o, x, y, z);
+        bool in = false;
+        for (const Object& object : scene.objects()) in = in || Solid{object.shape, object.box}.Holds(p);
+        occupied.push_back(in);
+      }
+  return occupied;
+}
+
+// The held-out examples and what is true of them.
+struct HeldOut {
+  std::vector<GrnnExample> examples;
+  std::vector<std::vector<bool>> occupied;
+};
+
+struct Measured {
+  GrnnLoss loss;
+  double iou = 0;  // voxels over 0.5 against those inside objects, pooled
+};
+
+StatusOr<Measured> Measure(Grnn& grnn, const HeldOut& held) {
+  Measured m;
+  ELS_ASSIGN_OR_RETURN(loss, grnn.Loss(held.examples));
+  m.loss = loss;
+  size_t both = 0, either = 0;
+  for (size_t k = 0; k < held.examples.size(); ++k) {
+    ELS_ASSIGN_OR_RETURN(p, grnn.Occupancy(held.examples[k].inputs));
+    for (size_t i = 0; i < p.size(); ++i) {
+      const bool a = p[i] > 0.5f, b = held.occupied[k][i];
+      both += a && b;
+      either += a || b;
+    }
+  }
+  m.iou = either ? static_cast<double>(both) / static_cast<double>(either) : 0;
+  return m;
+}
+
+StatusOr<GrnnGroup> GroupFlags(const Args& args) {
+  GrnnGroup g;
+  ELS_ASSIGN_OR_RETURN(ranks, args.Int("--ranks", 1, 1, 1024));
+  ELS_ASSIGN_OR_RETURN(rank, args.Int("--rank", 0, 0, 1023));
+  ELS_ASSIGN_OR_RETURN(master, args.Text("--master", "127.0.0.1:29500"));
+  if (rank >= ranks) return args.Error(Format("--rank is from 0 to --ranks - 1 (%lld), got %lld", ranks - 1, rank));
+  const size_t colon = master.rfind(':');
+  const std::optional<long long> port =
+      colon == std::string::npos ? std::nullopt : ParseInt(std::string_view(master).substr(colon + 1));
+  if (colon == 0 || !port || *port < 1 || *port > 65535)
+    return args.Error("--master expects HOST:PORT (rank 0's address, and a free port), got \"" + master + "\"");
+  g.rank = static_cast<int>(rank);
+  g.ranks = static_cast<int>(ranks);
+  g.host = master.substr(0, colon);
+  g.port = static_cast<int>(*port);
+  return g;
 }
 
 Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
@@ -46,44 +123,81 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(batch, args.Int("--batch", 2, 1, 64));
   ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
   ELS_ASSIGN_OR_RETURN(every, args.Int("--every", 50, 1, 1000000));
+  ELS_ASSIGN_OR_RETURN(threads, args.Int("--threads", 1, 1, 64));
   ELS_ASSIGN_OR_RETURN(out, args.Text("--out", "grnn.pt"));
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
-  ELS_RETURN_IF_ERROR(CheckWritable(out));
+  ELS_ASSIGN_OR_RETURN(group, GroupFlags(args));
+  if (args.Has("--rgb") && args.Has("--rgbd")) return args.Error("--rgb and --rgbd are the two kinds of input: give one");
+  const bool resume = args.Has("--resume");
+  if (resume && group.ranks > 1) return args.Error("--resume goes on in one process (a group cannot resume yet)");
+  const bool writes = group.rank == 0;
+  if (writes) ELS_RETURN_IF_ERROR(CheckWritable(out));
+  if (resume && !std::filesystem::is_regular_file(out))
+    return NotFound(out + ": no weights to resume (train without --resume first, or name them with --out)");
   if (!std::filesystem::is_regular_file(data + "/dataset.json"))
     return NotFound(data + ": not a dataset (no dataset.json; \"dataset generate DIR\" makes one)");
-  ELS_ASSIGN_OR_RETURN(train, LoadScenes(data + "/train", static_cast<int>(scenes)));
-  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes)));
+  ELS_ASSIGN_OR_RETURN(train, LoadScenes(data + "/train", static_cast<int>(scenes), group));
+  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), group));
   GrnnOptions options;
   options.seed = seed;
+  options.threads = static_cast<int>(threads);
+  options.depth_input = args.Has("--rgbd");
   ELS_ASSIGN_OR_RETURN(grnn, Grnn::Create(options));
-  Rng rng(seed), held_rng(seed + 1);
-  std::vector<GrnnExample> held_out;
-  for (int k = 0; k < 8; ++k) held_out.push_back(Draw(test, held_rng));
-  ELS_ASSIGN_OR_RETURN(first, grnn->Loss(held_out));
-  session.Say(Format("%lld parameters; %zu training scenes, %zu test scenes; held-out view L1 %.4f before training",
-                     static_cast<long long>(grnn->Parameters()), train.size(), test.size(), first));
+  if (resume) ELS_RETURN_IF_ERROR(grnn->Load(out));
+  const std::string who = group.ranks > 1 ? Format("rank %d of %d: ", group.rank, group.ranks) : "";
+  if (group.ranks > 1) {
+    session.Say(Format("%swaiting for %d ranks at %s:%d", who.c_str(), group.ranks, group.host.c_str(), group.port));
+    ELS_RETURN_IF_ERROR(grnn->Join(group));
+  }
+  const long long done_before = grnn->steps();
+  if (done_before >= steps)
+    return FailedPrecondition(Format("%s has trained %lld steps already (--steps is the total)", out.c_str(), done_before));
+  Rng rng(seed + 1000003 * static_cast<uint64_t>(group.rank)), held_rng(seed + 1);
+  // A resumed run draws on where the first left off.
+  for (long long k = 0; k < done_before * batch; ++k) Draw(train, rng);
+  HeldOut held;
+  for (int k = 0; k < 8; ++k) {
+    auto [example, scene] = Draw(test, held_rng);
+    held.examples.push_back(std::move(example));
+    held.occupied.push_back(TrueOccupancy(options, test[scene].scene));
+  }
+  ELS_ASSIGN_OR_RETURN(first, Measure(*grnn, held));
+  session.Say(Format("%s%lld parameters; %zu training scenes, %zu test scenes; held-out view L1 %.4f, depth %.3f m, "
+                     "occupancy IoU %.3f %s",
+                     who.c_str(), static_cast<long long>(grnn->Parameters()), train.size(), test.size(), first.loss.rgb,
+                     first.loss.depth, first.iou, resume ? Format("after %lld steps", done_before).c_str() : "before training"));
   const auto started = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
-  double last = first;
-  long long done = 0;
-  while (done < steps && (minutes <= 0 || elapsed() < minutes * 60) && !Session::interrupted()) {
+  Measured last = first;
+  long long done = done_before;
+  for (;;) {
+    const bool mine = done >= steps || (minutes > 0 && elapsed() >= minutes * 60) || Session::interrupted();
+    ELS_ASSIGN_OR_RETURN(stop, grnn->AnyStops(mine));
+    if (stop) break;
     std::vector<GrnnExample> examples;
-    for (long long b = 0; b < batch; ++b) examples.push_back(Draw(train, rng));
+    for (long long b = 0; b < batch; ++b) examples.push_back(Draw(train, rng).first);
     ELS_ASSIGN_OR_RETURN(loss, grnn->Train(examples));
     ++done;
     session.Progress("training steps", static_cast<int>(done), static_cast<int>(steps));
     if (done % every == 0 || done == steps) {
-      ELS_ASSIGN_OR_RETURN(held, grnn->Loss(held_out));
-      last = held;
-      session.Say(Format("step %lld: train L1 %.4f, held-out L1 %.4f", done, loss, held));
+      ELS_ASSIGN_OR_RETURN(m, Measure(*grnn, held));
+      last = m;
+      session.Say(Format("%sstep %lld: train L1 %.4f, depth %.3f m; held-out L1 %.4f, depth %.3f m, occupancy IoU %.3f",
+                         who.c_str(), done, loss.rgb, loss.depth, m.loss.rgb, m.loss.depth, m.iou));
+      if (writes) ELS_RETURN_IF_ERROR(grnn->Save(out));
     }
   }
-  ELS_RETURN_IF_ERROR(grnn->Save(out));
-  reply.Line(Format("%s %lld steps: held-out view L1 %.4f, before them L1 %.4f; wrote %s",
-                    done < steps ? "stopped after" : "trained", done, last, first, out.c_str()));
+  if (writes) ELS_RETURN_IF_ERROR(grnn->Save(out));
+  reply.Line(Format("%s%s %lld steps: held-out view L1 %.4f, depth %.3f m, occupancy IoU %.3f (before them L1 %.4f, "
+                    "depth %.3f m, IoU %.3f); %s",
+                    who.c_str(), done < steps ? "stopped after" : "trained", done - done_before, last.loss.rgb,
+                    last.loss.depth, last.iou, first.loss.rgb, first.loss.depth, first.iou,
+                    writes ? ("wrote " + out).c_str() : "rank 0 writes the weights"));
   reply.data()["steps"] = done;
-  reply.data()["held_out_l1"] = last;
-  reply.data()["held_out_l1_before"] = first;
+  reply.data()["held_out_l1"] = last.loss.rgb;
+  reply.data()["held_out_depth_l1"] = last.loss.depth;
+  reply.data()["held_out_occupancy_iou"] = last.iou;
+  reply.data()["held_out_l1_before"] = first.loss.rgb;
   reply.data()["seconds"] = elapsed();
   return Status::Ok();
 }
@@ -93,12 +207,19 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
 void AddGrnnCommands(std::vector<Command>& t) {
   t.push_back({"train grnn", "", 0, 0,
                {{"--data", "", "DIR", "a dataset (dataset generate): its train/ and test/ scenes"},
-                {"--steps", "", "N", "optimiser steps (default 200)"},
+                {"--rgb", "", "", "lift colour alone (the default)"},
+                {"--rgbd", "", "", "lift colour and depth"},
+                {"--steps", "", "N", "optimiser steps in all (default 200)"},
                 {"--minutes", "", "M", "stop after M minutes too (default: no limit)"},
-                {"--batch", "", "B", "examples a step, each two views in and a third out (default 2)"},
+                {"--batch", "", "B", "examples a step (a rank), each two views in and a third out (default 2)"},
                 {"--scenes", "", "N", "only the first N scenes of each split"},
-                {"--every", "", "N", "report the held-out loss every N steps (default 50)"},
+                {"--every", "", "N", "measure on held-out views and write the weights every N steps (default 50)"},
                 {"--out", "", "FILE", "the weights (default grnn.pt), written through a temporary file"},
+                {"--resume", "", "", "go on from the weights in --out, to --steps in all"},
+                {"--threads", "", "N", "libtorch's threads (default 1)"},
+                {"--ranks", "", "N", "train as one of N processes that average their gradients (default 1)"},
+                {"--rank", "", "R", "this process's rank, 0 to N-1; it trains on scenes s with s % N == R"},
+                {"--master", "", "HOST:PORT", "where rank 0 meets the others (default 127.0.0.1:29500)"},
                 {"--seed", "", "S", "random seed (default: the session's)"}},
                "train the GRNN (the learned lifting, in progress) by predicting held-out views", TrainGrnn});
 }

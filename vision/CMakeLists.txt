@@ -34,8 +34,13 @@ add_dependencies(els_media_loader els_media)
 # directly (els_grnn_static: tests) or as the module libels_grnn.so that els
 # loads on first use (els_grnn_loader).
 find_package(Torch REQUIRED)
+# Training across processes uses c10d's Gloo group, in libtorch_cpu; its
+# headers need Gloo's (libgloo-dev).
+find_library(GLOO_LIBRARY gloo REQUIRED)
+list(APPEND TORCH_LIBRARIES ${GLOO_LIBRARY})
 add_library(els_grnn_objects OBJECT grnn.cc)
 target_link_libraries(els_grnn_objects PUBLIC els_vision PRIVATE ${TORCH_LIBRARIES})
+target_compile_definitions(els_grnn_objects PRIVATE USE_C10D_GLOO)
 set_target_properties(els_grnn_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_library(els_grnn_static STATIC $<TARGET_OBJECTS:els_grnn_objects>)
 target_link_libraries(els_grnn_static PUBLIC els_vision PRIVATE ${TORCH_LIBRARIES})

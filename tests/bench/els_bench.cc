@@ -14,6 +14,7 @@
 #include "vision/answering.h"
 #include "vision/feature_map.h"
 #include "vision/ground_lifting.h"
+#include "vision/grnn.h"
 #include "vision/grounding.h"
 #include "vision/image_io.h"
 #include "vision/proposals.h"
@@ -157,6 +158,32 @@ void BM_LiftRgb320Blocks(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(DepthFromGround(frame.rgb, frame.camera));
 }
 BENCHMARK(BM_LiftRgb320Blocks)->Unit(benchmark::kMillisecond);
+
+// The GRNN's inference of one 320x240 colour view (resized to the model's
+// 64x64) into its 32x32x16 grid's occupancy, untrained weights; 2 threads.
+void BM_GrnnLift320(benchmark::State& state) {
+  const Frame frame = SixObjectsView();
+  auto grnn = Grnn::Create(GrnnOptions{.threads = 2}).value();
+  const GrnnView view{frame.rgb, frame.depth, frame.camera};
+  for (auto _ : state) benchmark::DoNotOptimize(grnn->Occupancy(std::span(&view, 1)));
+}
+BENCHMARK(BM_GrnnLift320)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One training step of the GRNN at batch 4, each two 320x240 views in and a
+// third out; 1 thread, as `train grnn` runs by default.
+void BM_GrnnTrainStep(benchmark::State& state) {
+  std::vector<GrnnView> views;
+  for (double az : {0.0, 120.0, 240.0}) {
+    std::unique_ptr<Renderer> renderer = CreateRenderer().value();
+    Frame frame;
+    (void)renderer->Render(SixObjects(), CameraForView({az, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
+    views.push_back({frame.rgb, frame.depth, frame.camera});
+  }
+  const std::vector<GrnnExample> batch(4, GrnnExample{{views[0], views[1]}, views[2]});
+  auto grnn = Grnn::Create(GrnnOptions{}).value();
+  for (auto _ : state) benchmark::DoNotOptimize(grnn->Train(batch));
+}
+BENCHMARK(BM_GrnnTrainStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Propose(benchmark::State& state) {
   const Frame frame = SixObjectsView();

@@ -1,6 +1,9 @@
 #include "vision/grnn.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <thread>
 
 #include "tests/temp_path.h"
 #include "tests/vision/render_helpers.h"
@@ -22,7 +25,7 @@ std::vector<std::vector<GrnnView>> Scenes(int n, uint64_t seed) {
       const Camera camera = CameraForView(View{az, 35}, Eigen::Vector3d::Zero(), 10, 64, 64);
       Frame frame;
       EXPECT_TRUE(TheRenderer().Render(scene, camera, frame).ok());
-      views.push_back({frame.rgb, camera});
+      views.push_back({frame.rgb, frame.depth, camera});
     }
     scenes.push_back(std::move(views));
   }
@@ -52,13 +55,16 @@ TEST(GrnnTest, LearningLowersTheHeldOutViewPredictionLoss) {
   const std::vector<GrnnExample> train = Examples(Scenes(6, 100)), test = Examples(Scenes(2, 900));
   auto grnn = Grnn::Create(Tiny()).value();
   EXPECT_GT(grnn->Parameters(), 1000);
-  const double before = grnn->Loss(test).value();
-  for (int step = 0; step < 60; ++step) {
+  const GrnnLoss before = grnn->Loss(test).value();
+  for (int step = 0; step < 150; ++step) {
     const size_t i = static_cast<size_t>(2 * step) % train.size();
     ASSERT_TRUE(grnn->Train(std::span(train).subspan(i, 2)).ok());
   }
-  const double after = grnn->Loss(test).value();
-  EXPECT_LT(after, 0.8 * before) << before << " -> " << after;
+  EXPECT_EQ(grnn->steps(), 150);
+  const GrnnLoss after = grnn->Loss(test).value();
+  EXPECT_LT(after.rgb, 0.9 * before.rgb) << before.rgb << " -> " << after.rgb;
+  EXPECT_LT(after.depth, 0.8 * before.depth) << before.depth << " -> " << after.depth;
+  EXPECT_LT(after.occupancy, 0.9 * before.occupancy) << before.occupancy << " -> " << after.occupancy;
   // Against predicting the mean training target for every test target.
   auto tensor_mean = [](const std::vector<GrnnExample>& examples) {
     std::vector<double> mean(examples[0].target.rgb.pixels.size(), 0);
@@ -71,7 +77,10 @@ TEST(GrnnTest, LearningLowersTheHeldOutViewPredictionLoss) {
   for (const GrnnExample& e : test)
     for (size_t i = 0; i < mean.size(); ++i) baseline += std::abs(e.target.rgb.pixels[i] / 255.0 - mean[i]);
   baseline /= static_cast<double>(test.size() * mean.size());
-  std::printf("held-out L1 %.4f -> %.4f; the mean training view %.4f (at 64 x 64)\n", before, after, baseline);
+  EXPECT_LT(after.rgb, 0.95 * baseline);
+  std::printf("held-out L1 %.4f -> %.4f, depth %.3f -> %.3f m, occupancy cross-entropy %.3f -> %.3f; the mean training "
+              "view %.4f (at 64 x 64)\n",
+              before.rgb, after.rgb, before.depth, after.depth, before.occupancy, after.occupancy, baseline);
 }
 
 TEST(GrnnTest, TheSameSeedGivesTheSamePrediction) {
@@ -98,10 +107,95 @@ TEST(GrnnTest, SavedWeightsPredictTheSameAfterLoading) {
   EXPECT_NE(a->Predict(examples[1]).value().pixels, b->Predict(examples[1]).value().pixels);
   ASSERT_TRUE(b->Load(path).ok());
   EXPECT_EQ(a->Predict(examples[1]).value().pixels, b->Predict(examples[1]).value().pixels);
+  EXPECT_EQ(b->steps(), 1);
   EXPECT_EQ(b->Load(TempPath("none.pt").string()).code(), StatusCode::kCorrupt);
   GrnnOptions wider = Tiny();
   wider.channels = 4;
   EXPECT_EQ(Grnn::Create(wider).value()->Load(path).code(), StatusCode::kCorrupt);
+}
+
+// Saving after 3 steps and going on from the file gives the weights of 6
+// steps in one go, bit for bit: the optimiser's state is saved too.
+TEST(GrnnTest, ResumingFromSavedWeightsEqualsTrainingOnce) {
+  const std::vector<GrnnExample> examples = Examples(Scenes(2, 11));
+  auto once = Grnn::Create(Tiny()).value();
+  for (int k = 0; k < 6; ++k) ASSERT_TRUE(once->Train(std::span(examples).subspan(k, 2)).ok());
+  auto first = Grnn::Create(Tiny()).value();
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(first->Train(std::span(examples).subspan(k, 2)).ok());
+  const std::string path = TempPath("half.pt").string();
+  ASSERT_TRUE(first->Save(path).ok());
+  auto resumed = Grnn::Create(Tiny()).value();
+  ASSERT_TRUE(resumed->Load(path).ok());
+  for (int k = 3; k < 6; ++k) ASSERT_TRUE(resumed->Train(std::span(examples).subspan(k, 2)).ok());
+  EXPECT_EQ(resumed->steps(), 6);
+  EXPECT_EQ(resumed->Weights(), once->Weights());
+}
+
+TEST(GrnnTest, OccupancyIsOneValueAVoxelInZeroToOne) {
+  const std::vector<std::vector<GrnnView>> scenes = Scenes(1, 12);
+  auto grnn = Grnn::Create(Tiny()).value();
+  const std::vector<float> p = grnn->Occupancy(std::span(scenes[0]).subspan(0, 2)).value();
+  ASSERT_EQ(p.size(), 16u * 16u * 8u);
+  for (float v : p) ASSERT_TRUE(v >= 0 && v <= 1) << v;
+  GrnnOptions rgbd = Tiny();
+  rgbd.depth_input = true;
+  auto with_depth = Grnn::Create(rgbd).value();
+  EXPECT_TRUE(with_depth->Occupancy(std::span(scenes[0]).subspan(0, 2)).ok());
+  GrnnView no_depth = scenes[0][0];
+  no_depth.depth = ImageDepth();
+  EXPECT_EQ(with_depth->Occupancy(std::span(&no_depth, 1)).status().code(), StatusCode::kInvalidArgument);
+  GrnnView wrong = scenes[0][0];
+  wrong.depth = ImageDepth(10, 10, 1);
+  EXPECT_EQ(grnn->Occupancy(std::span(&wrong, 1)).status().code(), StatusCode::kInvalidArgument);
+}
+
+// Two ranks on loopback, each a half of the batch, stay equal to each other
+// and to one process trained on the whole batch.
+TEST(GrnnTest, TwoRanksTrainAsOneProcessOnTheirJointBatch) {
+  const std::vector<GrnnExample> examples = Examples(Scenes(2, 13));
+  constexpr int kSteps = 4;
+  auto one = Grnn::Create(Tiny()).value();
+  const std::vector<float> start = one->Weights();
+  std::vector<GrnnLoss> one_losses;
+  for (int k = 0; k < kSteps; ++k) one_losses.push_back(one->Train(std::span(examples).subspan(2 * k, 2)).value());
+  GrnnOptions other = Tiny();
+  other.seed = 5;  // rank 1's own first weights are replaced by rank 0's
+  std::unique_ptr<Grnn> ranks[2] = {Grnn::Create(Tiny()).value(), Grnn::Create(other).value()};
+  std::vector<GrnnLoss> rank_losses[2];
+  const int port = 29400 + static_cast<int>(::getpid() % 500);
+  auto run = [&](int r) {
+    GrnnGroup g{.rank = r, .ranks = 2, .port = port, .timeout_s = 60};
+    ASSERT_TRUE(ranks[r]->Join(g).ok());
+    for (int k = 0; k < kSteps; ++k) {
+      ASSERT_FALSE(ranks[r]->AnyStops(false).value());
+      rank_losses[r].push_back(ranks[r]->Train(std::span(examples).subspan(2 * k + r, 1)).value());
+    }
+    EXPECT_EQ(ranks[r]->AnyStops(r == 1).value(), true);  // one rank stopping stops both
+  };
+  std::thread t1(run, 1);
+  run(0);
+  t1.join();
+  const std::vector<float> a = ranks[0]->Weights(), b = ranks[1]->Weights(), c = one->Weights();
+  EXPECT_EQ(a, b);
+  ASSERT_EQ(a.size(), c.size());
+  double moved = 0, apart = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    moved = std::max(moved, static_cast<double>(std::abs(c[i] - start[i])));
+    apart = std::max(apart, static_cast<double>(std::abs(a[i] - c[i])));
+  }
+  EXPECT_LT(apart, 0.01 * moved) << "the group's weights are " << apart << " from one process's, which moved " << moved;
+  for (int k = 0; k < kSteps; ++k) {
+    EXPECT_NEAR(rank_losses[0][k].rgb, one_losses[k].rgb, 1e-4);
+    EXPECT_EQ(rank_losses[0][k].rgb, rank_losses[1][k].rgb);
+  }
+  std::printf("two ranks against one process after %d steps: weights %.2g apart (moved %.2g)\n", kSteps, apart, moved);
+}
+
+TEST(GrnnTest, JoiningAGroupNobodyServesTimesOut) {
+  auto grnn = Grnn::Create(Tiny()).value();
+  GrnnGroup g{.rank = 1, .ranks = 2, .port = 29399, .timeout_s = 1};
+  EXPECT_EQ(grnn->Join(g).code(), StatusCode::kIoError);
+  EXPECT_EQ(grnn->Join(GrnnGroup{.rank = 2, .ranks = 2}).code(), StatusCode::kInvalidArgument);
 }
 
 }  // namespace
