@@ -10,6 +10,9 @@
 #include "vision/dataset.h"
 #include "vision/feature_map.h"
 #include "vision/grnn.h"
+#include "vision/ground_lifting.h"
+#include "vision/image_io.h"
+#include "vision/snapshot.h"
 #include "world/random.h"
 
 namespace els {
@@ -189,7 +192,7 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
   }
   if (writes) ELS_RETURN_IF_ERROR(grnn->Save(out));
   reply.Line(Format("%s%s %lld steps: held-out view L1 %.4f, depth %.3f m, occupancy IoU %.3f (before them L1 %.4f, "
-                    "depth %.3f m, IoU %.3f); %s",
+                    "depth %.3f m, occupancy IoU %.3f); %s",
                     who.c_str(), done < steps ? "stopped after" : "trained", done - done_before, last.loss.rgb,
                     last.loss.depth, last.iou, first.loss.rgb, first.loss.depth, first.iou,
                     writes ? ("wrote " + out).c_str() : "rank 0 writes the weights"));
@@ -199,6 +202,121 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
   reply.data()["held_out_occupancy_iou"] = last.iou;
   reply.data()["held_out_l1_before"] = first.loss.rgb;
   reply.data()["seconds"] = elapsed();
+  return Status::Ok();
+}
+
+// The voxels of the GRNN's grid whose centre `map` holds occupied, or
+// inside a shape it lifted.
+std::vector<bool> MapOccupancy(const GrnnOptions& o, const FeatureMap& map) {
+  const MapGrid& g = map.grid();
+  std::vector<bool> occupied;
+  for (int z = 0; z < o.grid_z; ++z)
+    for (int y = 0; y < o.grid_xy; ++y)
+      for (int x = 0; x < o.grid_xy; ++x) {
+        const Eigen::Vector3d q = (GrnnVoxelCentre(o, x, y, z) - g.min_corner) / g.voxel_m;
+        const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y()), k = static_cast<int>(q.z());
+        bool in = false;
+        if (i >= 0 && j >= 0 && k >= 0 && i < g.nx && j < g.ny && k < g.nz) {
+          const size_t v = map.Index(i, j, k);
+          in = map.occupied(v) || map.inside(v) > 0;
+        }
+        occupied.push_back(in);
+      }
+  return occupied;
+}
+
+struct Overlap {
+  size_t both = 0, either = 0;
+  void Add(const std::vector<bool>& a, const std::vector<bool>& b) {
+    for (size_t i = 0; i < a.size(); ++i) {
+      both += a[i] && b[i];
+      either += a[i] || b[i];
+    }
+  }
+  double Iou() const { return either ? static_cast<double>(both) / static_cast<double>(either) : 0; }
+};
+
+// The learned lifting beside the rules and RGB-D fusion, on a dataset's
+// test scenes: the same two views in, occupancy against the true objects.
+Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
+  ELS_ASSIGN_OR_RETURN(data, args.Text("--data", ""));
+  if (data.empty()) return args.Error("--data DIR names a dataset (\"dataset generate DIR\")");
+  ELS_ASSIGN_OR_RETURN(weights, args.Text("--weights", ""));
+  if (weights.empty()) return args.Error("--weights FILE names a GRNN's weights (\"train grnn\" writes them)");
+  ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
+  ELS_ASSIGN_OR_RETURN(per_scene, args.Int("--examples", 4, 1, 1000));
+  ELS_ASSIGN_OR_RETURN(threads, args.Int("--threads", 2, 1, 64));
+  ELS_ASSIGN_OR_RETURN(pictures_dir, args.Text("--pictures", ""));
+  ELS_ASSIGN_OR_RETURN(pictures, args.Int("--picture-count", 8, 0, 1000000));
+  ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
+  if (!std::filesystem::is_regular_file(data + "/dataset.json"))
+    return NotFound(data + ": not a dataset (no dataset.json; \"dataset generate DIR\" makes one)");
+  if (!std::filesystem::is_regular_file(weights)) return NotFound(weights + ": no such file");
+  if (!pictures_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(pictures_dir, error);
+    if (error) return IoError(pictures_dir + ": cannot make the folder: " + error.message());
+  }
+  GrnnOptions options;
+  options.threads = static_cast<int>(threads);
+  options.depth_input = args.Has("--rgbd");
+  ELS_ASSIGN_OR_RETURN(grnn, Grnn::Create(options));
+  ELS_RETURN_IF_ERROR(grnn->Load(weights));
+  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), GrnnGroup{}));
+  Rng rng(seed);
+  Overlap learned, rules, geometric;
+  GrnnLoss loss;
+  const size_t total = test.size() * static_cast<size_t>(per_scene);
+  size_t done = 0;
+  for (const SceneViews& scene : test) {
+    const std::vector<bool> truth = TrueOccupancy(options, scene.scene);
+    for (long long k = 0; k < per_scene; ++k) {
+      if (Session::interrupted()) return Interrupted();
+      const std::vector<SceneViews> one{scene};
+      GrnnExample example = Draw(one, rng).first;
+      ELS_ASSIGN_OR_RETURN(l, grnn->Loss(std::span(&example, 1)));
+      loss.rgb += l.rgb / static_cast<double>(total);
+      loss.depth += l.depth / static_cast<double>(total);
+      ELS_ASSIGN_OR_RETURN(p, grnn->Occupancy(example.inputs));
+      std::vector<bool> mine(p.size());
+      for (size_t i = 0; i < p.size(); ++i) mine[i] = p[i] > 0.5f;
+      learned.Add(mine, truth);
+      if (!pictures_dir.empty() && done < static_cast<size_t>(pictures)) {
+        ELS_ASSIGN_OR_RETURN(predicted, grnn->Predict(example.inputs, example.target.camera));
+        std::vector<ImageRgb8> tiles;
+        for (const GrnnView& v : example.inputs) tiles.push_back(ScaledNearest(v.rgb, 128, 128));
+        tiles.push_back(ScaledNearest(predicted, 128, 128));
+        tiles.push_back(ScaledNearest(example.target.rgb, 128, 128));
+        ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, {"in", "in", "predicted", "true"}));
+        ELS_RETURN_IF_ERROR(WriteRgbPng(sheet, Format("%s/example%03zu.png", pictures_dir.c_str(), done)));
+      }
+      FeatureMap lifted, fused;
+      for (const GrnnView& view : example.inputs) {
+        ELS_ASSIGN_OR_RETURN(depth, FuseFromGround(lifted, view.rgb, view.camera));
+        (void)depth;
+        ELS_RETURN_IF_ERROR(fused.Fuse(view.rgb, view.depth, view.camera));
+      }
+      rules.Add(MapOccupancy(options, lifted), truth);
+      geometric.Add(MapOccupancy(options, fused), truth);
+      session.Progress("examples", static_cast<int>(++done), static_cast<int>(total));
+    }
+  }
+  reply.Line(Format("%zu test scenes, %zu examples (two views in, a third predicted), against the objects:",
+                    test.size(), total));
+  reply.Line(Format("  %-24s occupancy IoU %.3f; held-out view L1 %.4f, depth %.3f m",
+                    options.depth_input ? "learned (GRNN, RGB-D)" : "learned (GRNN, colour)", learned.Iou(), loss.rgb,
+                    loss.depth));
+  reply.Line(Format("  %-24s occupancy IoU %.3f", "rules (load rgb)", rules.Iou()));
+  reply.Line(Format("  %-24s occupancy IoU %.3f (surfaces only: it fills no insides)", "geometric (RGB-D)", geometric.Iou()));
+  if (!pictures_dir.empty())
+    reply.Line(Format("wrote %zu pictures to %s: the two views in, the view predicted, the true view",
+                      std::min(total, static_cast<size_t>(pictures)), pictures_dir.c_str()));
+  reply.data()["examples"] = total;
+  reply.data()["learned_iou"] = learned.Iou();
+  reply.data()["rules_iou"] = rules.Iou();
+  reply.data()["geometric_iou"] = geometric.Iou();
+  reply.data()["held_out_l1"] = loss.rgb;
+  reply.data()["held_out_depth_l1"] = loss.depth;
   return Status::Ok();
 }
 
@@ -222,6 +340,17 @@ void AddGrnnCommands(std::vector<Command>& t) {
                 {"--master", "", "HOST:PORT", "where rank 0 meets the others (default 127.0.0.1:29500)"},
                 {"--seed", "", "S", "random seed (default: the session's)"}},
                "train the GRNN (the learned lifting, in progress) by predicting held-out views", TrainGrnn});
+  t.push_back({"eval grnn", "", 0, 0,
+               {{"--data", "", "DIR", "a dataset (dataset generate): its test/ scenes"},
+                {"--weights", "", "FILE", "the GRNN's weights (train grnn)"},
+                {"--rgbd", "", "", "the weights lift colour and depth"},
+                {"--scenes", "", "N", "only the first N test scenes"},
+                {"--examples", "", "K", "examples a scene, each two views in and a third out (default 4)"},
+                {"--threads", "", "N", "libtorch's threads (default 2)"},
+                {"--pictures", "", "DIR", "write the first examples as pictures: the views in, the prediction, the truth"},
+                {"--picture-count", "", "N", "how many pictures (default 8)"},
+                {"--seed", "", "S", "random seed (default: the session's)"}},
+               "the GRNN's occupancy beside the rules' (load rgb) and RGB-D fusion's, on held-out scenes", EvalGrnn});
 }
 
 }  // namespace els

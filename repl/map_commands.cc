@@ -7,10 +7,54 @@
 #include "vision/feature_map.h"
 #include "vision/ground_lifting.h"
 #include "vision/image_io.h"
+#include "vision/learned_map.h"
 #include "vision/proposals.h"
 
 namespace els {
 namespace {
+
+// The --lifting flag: `other` (the rules or geometric fusion) or "learned";
+// the map takes views of one kind.
+StatusOr<bool> LearnedLifting(Session& session, const Args& args, const std::string& other) {
+  ELS_ASSIGN_OR_RETURN(lifting, args.Text("--lifting", other));
+  if (lifting != other && lifting != "learned")
+    return args.Error("--lifting expects " + other + " or learned, got \"" + lifting + "\"");
+  const bool learned = lifting == "learned";
+  if (!learned && args.Has("--weights")) return args.Error("--weights is for --lifting learned");
+  const bool has_learned = !session.learned_views().empty(), has_other = session.map().views() > 0 && !has_learned;
+  if (learned && has_other)
+    return FailedPrecondition("the map holds views fused without the GRNN; \"map clear\" first, or load this one with --lifting " + other);
+  if (!learned && has_learned)
+    return FailedPrecondition("the map holds views the GRNN lifted; \"map clear\" first, or load this one with --lifting learned");
+  return learned;
+}
+
+// Lifts every view so far with this one by the GRNN and paints the map.
+Status LiftLearned(Session& session, const Args& args, GrnnView view, const std::string& what, Reply& reply) {
+  const bool rgbd = !view.depth.pixels.empty();
+  const int width = view.rgb.width, height = view.rgb.height;
+  ELS_ASSIGN_OR_RETURN(weights, args.Text("--weights", session.ModelPath(rgbd ? "grnn_rgbd.pt" : "grnn_rgb.pt")));
+  ELS_ASSIGN_OR_RETURN(grnn, session.grnn(weights, rgbd));
+  std::vector<GrnnView> views = session.learned_views();
+  views.push_back(std::move(view));
+  ELS_ASSIGN_OR_RETURN(occupancy, grnn->Occupancy(views));
+  GrnnOptions options;
+  options.depth_input = rgbd;
+  PaintFromGrnn(session.map(), options, occupancy, views);
+  session.set_last_view({views.back().camera, views.back().rgb});
+  session.learned_views() = std::move(views);
+  const FeatureMap& map = session.map();
+  const FeatureMap::Counts counts = map.Count();
+  reply.Line(Format("lifted %s (%dx%d) by the GRNN (%s)%s: the map has %s, %zu voxels occupied, %zu seen free",
+                    what.c_str(), width, height, weights.c_str(),
+                    map.views() > 1 ? ", every view of the map together" : "", Count(map.views(), "view").c_str(),
+                    counts.occupied, counts.free));
+  reply.data()["views"] = map.views();
+  reply.data()["occupied"] = counts.occupied;
+  reply.data()["free"] = counts.free;
+  reply.data()["lifting"] = "learned";
+  return Status::Ok();
+}
 
 Status LoadRgbd(Session& session, const Args& args, Reply& reply) {
   const std::vector<std::string>& p = args.positional();
@@ -20,6 +64,8 @@ Status LoadRgbd(Session& session, const Args& args, Reply& reply) {
   const ImageExtent extent{camera.camera.width, camera.camera.height};
   ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path, extent, camera_path));
   ELS_ASSIGN_OR_RETURN(depth, ReadDepth(depth_path, camera.depth_scale, extent, camera_path));
+  ELS_ASSIGN_OR_RETURN(learned, LearnedLifting(session, args, "geometric"));
+  if (learned) return LiftLearned(session, args, {rgb, depth, camera.camera}, rgb_path, reply);
   FeatureMap& map = session.map();
   Status fused = map.Fuse(rgb, depth, camera.camera);
   if (!fused.ok())
@@ -40,6 +86,8 @@ Status LoadRgb(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(camera_text, ReadFile(camera_path));
   ELS_ASSIGN_OR_RETURN(camera, CameraFromJson(camera_text, camera_path));
   ELS_ASSIGN_OR_RETURN(rgb, ReadRgbPng(rgb_path, {camera.camera.width, camera.camera.height}, camera_path));
+  ELS_ASSIGN_OR_RETURN(learned, LearnedLifting(session, args, "rules"));
+  if (learned) return LiftLearned(session, args, {rgb, ImageDepth(), camera.camera}, rgb_path, reply);
   FeatureMap& map = session.map();
   ELS_ASSIGN_OR_RETURN(depth, FuseFromGround(map, rgb, camera.camera));
   session.set_last_view({camera.camera, rgb});
@@ -118,10 +166,14 @@ Status Propose(Session& session, const Args& args, Reply& reply) {
 }  // namespace
 
 void AddMapCommands(std::vector<Command>& t) {
-  t.push_back({"load rgbd", "RGB DEPTH CAMERA", 3, 3, {},
+  t.push_back({"load rgbd", "RGB DEPTH CAMERA", 3, 3,
+               {{"--lifting", "", "geometric|learned", "fuse the depth as measured (default), or lift every view by the GRNN"},
+                {"--weights", "", "FILE", "the GRNN's weights (default models/grnn_rgbd.pt)"}},
                "fuse an RGB-D view (8-bit RGB PNG, 16-bit PNG or float EXR depth, camera JSON as \"render\" writes) into the map",
                LoadRgbd});
-  t.push_back({"load rgb", "RGB CAMERA", 2, 2, {},
+  t.push_back({"load rgb", "RGB CAMERA", 2, 2,
+               {{"--lifting", "", "rules|learned", "lift by the ground plane and shape fits (default), or by the GRNN"},
+                {"--weights", "", "FILE", "the GRNN's weights (default models/grnn_rgb.pt)"}},
                "fuse a colour image alone into the map, lifted by the camera and the ground plane (objects rest on z = 0)",
                LoadRgb});
   t.push_back({"map show", "", 0, 0, {}, "the 3D feature map: grid, views fused, occupied/free/unknown voxels", MapShow});

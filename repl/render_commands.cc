@@ -77,7 +77,17 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     return args.Error(Format("%zu views of %dx%d make a %dx%d sheet, past %lld pixels (4096x4096); use a smaller --size",
                              views.size(), size.first, size.second, sheet_extent.width, sheet_extent.height,
                              kMaxImagePixels));
-  if (args.Has("--map") && args.Has("--imagined")) return args.Error("--map and --imagined: choose one");
+  const bool predicted = args.Has("--predicted");
+  if (static_cast<int>(args.Has("--map")) + args.Has("--imagined") + predicted > 1)
+    return args.Error("--map, --imagined and --predicted: choose one");
+  Grnn* grnn = nullptr;
+  if (predicted) {
+    grnn = session.lifting_grnn();
+    if (!grnn) return FailedPrecondition("the GRNN has lifted no view: \"load rgb RGB CAMERA --lifting learned\" first");
+    if (2 * views.size() > static_cast<size_t>(kMaxSheetViews))
+      return args.Error(Format("--views: %zu views, each predicted and true; a sheet holds at most %d", views.size(),
+                               kMaxSheetViews));
+  }
   const FeatureMap* voxels = nullptr;  // drawn instead of the scene
   if (args.Has("--map")) {
     ELS_ASSIGN_OR_RETURN(loaded, LoadedMap(session));
@@ -88,9 +98,10 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
   }
   const bool of_map = voxels != nullptr;
   const double aspect = static_cast<double>(size.first) / size.second;
-  const Framing framing = of_map ? FrameMap(*voxels, aspect) : FrameScene(session.scene(), aspect);
+  const Framing framing = of_map || (predicted && session.scene().empty()) ? FrameMap(voxels ? *voxels : session.map(), aspect)
+                                                                        : FrameScene(session.scene(), aspect);
   Renderer* renderer = nullptr;
-  if (!of_map) {
+  if (!of_map && !(predicted && session.scene().empty())) {
     ELS_ASSIGN_OR_RETURN(created, session.renderer());
     renderer = created;
   }
@@ -100,6 +111,17 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
   for (const View& view : views) {
     if (Session::interrupted()) return Interrupted();
     const Camera camera = CameraForView(view, framing.target, framing.distance_m, size.first, size.second);
+    const std::string label = Format("az %g el %g", view.azimuth_deg, view.elevation_deg);
+    if (predicted) {
+      ELS_ASSIGN_OR_RETURN(image, grnn->Predict(session.learned_views(), camera));
+      tiles.push_back(ScaledNearest(image, size.first, size.second));
+      labels.push_back("predicted " + label);
+      if (session.scene().empty()) continue;
+      labels.push_back("true " + label);
+      ELS_RETURN_IF_ERROR(renderer->Render(session.scene(), camera, frame));
+      tiles.push_back(frame.rgb);
+      continue;
+    }
     if (of_map) {
       tiles.push_back(RenderMap(*voxels, camera));
     } else {
@@ -108,11 +130,14 @@ Status Snapshot(Session& session, const Args& args, Reply& reply) {
     }
     // The grounded box is in the loaded cameras' world, not the imagined canvas.
     if (session.referent() && !args.Has("--imagined")) DrawBox(tiles.back(), *session.referent(), camera, {40, 255, 40});
-    labels.push_back(Format("az %g el %g", view.azimuth_deg, view.elevation_deg));
+    labels.push_back(label);
   }
   ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, labels));
   ELS_RETURN_IF_ERROR(WriteRgbPng(sheet, path));
-  reply.Line(Format("wrote %s (%zu view%s, %dx%d)", path.c_str(), views.size(), views.size() == 1 ? "" : "s",
+  reply.Line(Format("wrote %s (%zu view%s%s, %dx%d)", path.c_str(), views.size(), views.size() == 1 ? "" : "s",
+                    !predicted                ? ""
+                    : session.scene().empty() ? " predicted by the GRNN"
+                                              : " predicted by the GRNN, each beside the scene's true render",
                     sheet.width, sheet.height));
   reply.data()["path"] = path;
   reply.data()["views"] = texts;
@@ -142,7 +167,8 @@ void AddRenderCommands(std::vector<Command>& t) {
                {{"--views", "", "AZ,EL ...", "views to show (default 0,30 90,30 180,30 270,30)"},
                 {"--size", "", "WxH", "size of each view (default 320x240)"},
                 {"--map", "", "", "show the 3D feature map's occupied voxels instead of the scene"},
-                {"--imagined", "", "", "show the last imagined scene's canvas: G_A's appearance painted into voxels"}},
+                {"--imagined", "", "", "show the last imagined scene's canvas: G_A's appearance painted into voxels"},
+                {"--predicted", "", "", "show what the GRNN predicts from each view (load rgb --lifting learned), beside the scene's render"}},
                "write one PNG with several labelled views of the scene (or of the map), the last grounded box in green",
                Snapshot});
 }

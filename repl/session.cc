@@ -1,6 +1,7 @@
 #include "repl/session.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "lang/base/file.h"
 #include "lang/base/json_text.h"
@@ -146,6 +147,7 @@ void Session::SetMap(FeatureMap map) {
 
 void Session::clear_map() {
   map_.reset();
+  learned_views_.clear();
   last_view_.reset();
   referent_.reset();
   discourse_ = {};
@@ -161,11 +163,15 @@ StatusOr<Renderer*> Session::renderer() {
 
 namespace {
 
+std::string ModelsDir(const std::string& home) {
+  const char* env = std::getenv("ELS_MODELS");
+  return env ? std::string(env) : home + "/models";
+}
+
 template <typename Model>
 StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string& home, const std::string& name) {
   if (!slot) {
-    const char* env = std::getenv("ELS_MODELS");
-    const std::string path = (env ? std::string(env) : home + "/models") + "/" + name;
+    const std::string path = ModelsDir(home) + "/" + name;
     StatusOr<std::string> text = ReadFile(path);
     if (!text.ok())
       return Status(text.status().code(), text.status().message() + " (scripts/train-models builds it)");
@@ -176,6 +182,24 @@ StatusOr<const Model*> LoadModel(std::unique_ptr<Model>& slot, const std::string
 }
 
 }  // namespace
+
+std::string Session::ModelPath(const std::string& name) const { return ModelsDir(options_.home) + "/" + name; }
+
+StatusOr<Grnn*> Session::grnn(const std::string& weights, bool depth_input) {
+  if (!grnn_ || grnn_weights_ != weights || grnn_depth_input_ != depth_input) {
+    if (!std::filesystem::is_regular_file(weights))
+      return NotFound(weights + ": no GRNN weights there (\"train grnn --out FILE\" writes them; name them with --weights)");
+    GrnnOptions options;
+    options.depth_input = depth_input;
+    options.threads = 2;
+    ELS_ASSIGN_OR_RETURN(created, Grnn::Create(options));
+    ELS_RETURN_IF_ERROR(created->Load(weights));
+    grnn_ = std::move(created);
+    grnn_weights_ = weights;
+    grnn_depth_input_ = depth_input;
+  }
+  return grnn_.get();
+}
 
 StatusOr<const WhereModel*> Session::where_model(Space space) {
   const bool flat = space == Space::k2d;

@@ -22,6 +22,7 @@
 #include "lang/base/status.h"
 #include "repl/args.h"
 #include "vision/camera.h"
+#include "vision/grnn.h"
 #include "vision/image.h"
 #include "vision/sensing.h"
 #include "world/scene.h"
@@ -144,6 +145,15 @@ class Session {
   StatusOr<const WhatModel*> what_model(Space space = Space::k3d, Sensing sensing = Sensing::kRgbd);
   /// D_A for `map`: what_rgb.json's if every view of it was lifted ("load rgb").
   StatusOr<const WhatModel*> what_model_for(const FeatureMap& map, Space space = Space::k3d);
+  /// The GRNN of the learned lifting, with the weights of `weights` (read
+  /// on first use and when another file or input is asked for), and the
+  /// views it has lifted into the map (cleared with the map).
+  StatusOr<Grnn*> grnn(const std::string& weights, bool depth_input);
+  std::vector<GrnnView>& learned_views() { return learned_views_; }
+  /// The GRNN that lifted the map's views, or null when it lifted none.
+  Grnn* lifting_grnn() { return learned_views_.empty() ? nullptr : grnn_.get(); }
+  /// Where a shipped model lives: $ELS_MODELS or the home's models/.
+  std::string ModelPath(const std::string& name) const;
   /// The what generator G_A, from what_generator.json.
   StatusOr<const WhatGenerator*> what_generator();
   /// The appearance G_A drew for each object of the last imagined scene,
@@ -192,6 +202,10 @@ class Session {
   int source_depth_ = 0;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<FeatureMap> map_;
+  std::unique_ptr<Grnn> grnn_;
+  std::string grnn_weights_;
+  bool grnn_depth_input_ = false;
+  std::vector<GrnnView> learned_views_;
   std::optional<LastView> last_view_;
   std::optional<Box> referent_;
   Discourse discourse_;

@@ -31,7 +31,7 @@ target_link_libraries(world_tests PRIVATE els_world)
 
 els_test(vision_tests
   vision/answering_test.cc vision/assignment_test.cc vision/camera_test.cc vision/clevr_public_test.cc vision/compare_test.cc vision/dataset_test.cc vision/detection_eval_test.cc vision/feature_map_test.cc
-  vision/ground_lifting_test.cc vision/lifting/camouflage_test.cc vision/lifting/cuts_test.cc vision/lifting/ground_test.cc
+  vision/ground_lifting_test.cc vision/learned_map_test.cc vision/lifting/camouflage_test.cc vision/lifting/cuts_test.cc vision/lifting/ground_test.cc
   vision/lifting/joins_test.cc vision/lifting/regions_test.cc vision/lifting/shape_fit_test.cc vision/lifting/surface_test.cc
   vision/proposals_test.cc
   vision/flat_space_test.cc vision/grounding_test.cc vision/refexps_test.cc vision/what_generator_test.cc vision/what_model_test.cc

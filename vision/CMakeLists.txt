@@ -1,5 +1,5 @@
 # Cameras and framing: no third-party library beyond Eigen.
-add_library(els_vision STATIC answering.cc assignment.cc camera.cc compare.cc dataset.cc detection_eval.cc feature_map.cc flat_space.cc ground_lifting.cc grounding.cc image_header.cc
+add_library(els_vision STATIC answering.cc assignment.cc camera.cc compare.cc dataset.cc detection_eval.cc feature_map.cc flat_space.cc ground_lifting.cc grounding.cc image_header.cc learned_map.cc
   lifting/camouflage.cc lifting/cuts.cc lifting/ground.cc lifting/joins.cc lifting/lifter.cc lifting/regions.cc
   lifting/shape_fit.cc lifting/surface.cc
   module_loader.cc render_style.cc refexps.cc proposals.cc snapshot.cc what_generator.cc what_model.cc)

@@ -85,6 +85,13 @@ class FeatureMap {
   /// Sets voxel i's evidence outright: weighted surface and free counts
   /// and its colour (an imagined canvas is painted, not fused).
   void Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour);
+  /// Counts the views a painted map came from (the learned lifting paints
+  /// it from its views), `measured` of them with depth.
+  void PaintedFrom(int views, int measured) {
+    views_ = views;
+    measured_views_ = measured;
+    shaped_views_ = 0;
+  }
 
   const MapGrid& grid() const { return grid_; }
   int views() const { return views_; }

@@ -161,12 +161,13 @@ class TorchGrnn final : public Grnn {
     });
   }
 
-  StatusOr<ImageRgb8> Predict(const GrnnExample& example) override {
-    ELS_RETURN_IF_ERROR(Check(std::span(&example, 1)));
+  StatusOr<ImageRgb8> Predict(std::span<const GrnnView> inputs, const Camera& camera) override {
+    for (const GrnnView& v : inputs) ELS_RETURN_IF_ERROR(CheckView(v, o_.depth_input));
+    if (camera.width < 1 || camera.height < 1) return InvalidArgument("a camera of no pixels");
     return Guarded([&] {
       torch::NoGradGuard no_grad;
       model_->eval();
-      torch::Tensor rgb = View(Lift({example.inputs}), {Rays(example.target.camera)})[0][0];  // 3 x S x S
+      torch::Tensor rgb = View(Lift({inputs}), {Rays(camera)})[0][0];  // 3 x S x S
       rgb = rgb.clamp(0, 1).mul(255).round().to(torch::kUInt8).permute({1, 2, 0}).contiguous();
       ImageRgb8 image(o_.image, o_.image, 3);
       std::copy(rgb.data_ptr<uint8_t>(), rgb.data_ptr<uint8_t>() + image.pixels.size(), image.pixels.begin());

@@ -86,8 +86,8 @@ class Grnn {
   virtual StatusOr<GrnnLoss> Train(std::span<const GrnnExample> batch) = 0;
   /// The mean losses of predicting each example's target, without learning.
   virtual StatusOr<GrnnLoss> Loss(std::span<const GrnnExample> examples) = 0;
-  /// The target view predicted from the inputs, image x image.
-  virtual StatusOr<ImageRgb8> Predict(const GrnnExample& example) = 0;
+  /// The view from `camera` predicted from `inputs`, image x image.
+  virtual StatusOr<ImageRgb8> Predict(std::span<const GrnnView> inputs, const Camera& camera) = 0;
   /// Each voxel's occupancy in [0, 1] after lifting `views`: grid_xy^2 *
   /// grid_z values, x fastest, then y, then z.
   virtual StatusOr<std::vector<float>> Occupancy(std::span<const GrnnView> views) = 0;

@@ -84,4 +84,16 @@ void DrawBox(ImageRgb8& image, const Box& box, const Camera& camera, const Eigen
       if ((i | bit) != i) DrawSegment(image, corners[i], corners[i | bit], camera, rgb, 2);
 }
 
+ImageRgb8 ScaledNearest(const ImageRgb8& image, int width, int height) {
+  ImageRgb8 scaled(width, height, image.channels);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t from = (static_cast<size_t>(y) * image.height / height * image.width +
+                           static_cast<size_t>(x) * image.width / width) * image.channels;
+      std::copy_n(image.pixels.begin() + static_cast<std::ptrdiff_t>(from), image.channels,
+                  scaled.pixels.begin() + (static_cast<std::ptrdiff_t>(y) * width + x) * image.channels);
+    }
+  return scaled;
+}
+
 }  // namespace els

@@ -39,6 +39,9 @@ inline constexpr int kMaxSheetViews = 64;
 /// columns and as many rows as it takes.
 ImageExtent SheetExtent(int n, ImageExtent tile);
 
+/// `image` at width x height, each pixel the nearest of the original's.
+ImageRgb8 ScaledNearest(const ImageRgb8& image, int width, int height);
+
 /// Tiles of equal size laid out as SheetExtent says, each with its label
 /// written in its top-left corner (OpenCV).
 StatusOr<ImageRgb8> ContactSheet(const std::vector<ImageRgb8>& tiles, const std::vector<std::string>& labels);

@@ -89,7 +89,7 @@ TEST(GrnnTest, TheSameSeedGivesTheSamePrediction) {
   auto b = Grnn::Create(Tiny()).value();
   ASSERT_TRUE(a->Train(std::span(examples).subspan(0, 2)).ok());
   ASSERT_TRUE(b->Train(std::span(examples).subspan(0, 2)).ok());
-  const ImageRgb8 pa = a->Predict(examples[3]).value(), pb = b->Predict(examples[3]).value();
+  const ImageRgb8 pa = a->Predict(examples[3].inputs, examples[3].target.camera).value(), pb = b->Predict(examples[3].inputs, examples[3].target.camera).value();
   EXPECT_EQ(pa.width, 32);
   EXPECT_EQ(pa.pixels, pb.pixels);
   EXPECT_FALSE(Grnn::Create(GrnnOptions{.image = 7}).ok());
@@ -104,9 +104,9 @@ TEST(GrnnTest, SavedWeightsPredictTheSameAfterLoading) {
   GrnnOptions other = Tiny();
   other.seed = 99;  // different first weights, replaced by the loaded ones
   auto b = Grnn::Create(other).value();
-  EXPECT_NE(a->Predict(examples[1]).value().pixels, b->Predict(examples[1]).value().pixels);
+  EXPECT_NE(a->Predict(examples[1].inputs, examples[1].target.camera).value().pixels, b->Predict(examples[1].inputs, examples[1].target.camera).value().pixels);
   ASSERT_TRUE(b->Load(path).ok());
-  EXPECT_EQ(a->Predict(examples[1]).value().pixels, b->Predict(examples[1]).value().pixels);
+  EXPECT_EQ(a->Predict(examples[1].inputs, examples[1].target.camera).value().pixels, b->Predict(examples[1].inputs, examples[1].target.camera).value().pixels);
   EXPECT_EQ(b->steps(), 1);
   EXPECT_EQ(b->Load(TempPath("none.pt").string()).code(), StatusCode::kCorrupt);
   GrnnOptions wider = Tiny();

@@ -1,0 +1,22 @@
+// The feature map of the learned lifting: a GRNN's occupancy (vision/grnn.h)
+// painted into the map's finer grid, so that proposals, D_A and grounding
+// read it as they read a fused map.
+#pragma once
+
+#include <span>
+
+#include "vision/feature_map.h"
+#include "vision/grnn.h"
+
+namespace els {
+
+/// Repaints `map` from `occupancy` (a GRNN's, of grid `o`, lifted from
+/// `views`): each voxel's occupancy is interpolated trilinearly between the
+/// GRNN's voxel centres; over 0.5 it is occupied (a measurement's weight),
+/// coloured by the first view that sees its centre in the picture; else,
+/// where a view sees it, free; else unknown. The map then counts the views,
+/// as measured when `o.depth_input` and as lifted from colour otherwise.
+void PaintFromGrnn(FeatureMap& map, const GrnnOptions& o, std::span<const float> occupancy,
+                   std::span<const GrnnView> views);
+
+}  // namespace els
