@@ -7,6 +7,7 @@
 #include "repl/eval/table3.h"
 #include "world/arm_world.h"
 #include "vision/grounding.h"
+#include "vision/learned_map.h"
 #include "vision/refexps.h"
 
 namespace els {
@@ -14,7 +15,33 @@ namespace {
 
 Sensing SensingFlag(const Args& args) { return args.Has("--rgb") ? Sensing::kRgb : Sensing::kRgbd; }
 
-const char* ViewKind(Sensing sensing) {
+// --lifting learned [--weights FILE]: the hooks lift each view by the GRNN.
+StatusOr<EvalHooks> LiftingHooks(Session& session, const Args& args, Sensing sensing) {
+  EvalHooks hooks = Hooks(session);
+  const bool rgbd = sensing == Sensing::kRgbd;
+  const std::string rules = rgbd ? "geometric" : "rules";
+  ELS_ASSIGN_OR_RETURN(lifting, args.Text("--lifting", rules));
+  if (lifting != rules && lifting != "learned")
+    return args.Error("--lifting expects " + rules + " or learned, got \"" + lifting + "\"");
+  if (lifting == rules) {
+    if (args.Has("--weights")) return args.Error("--weights is for --lifting learned");
+    return hooks;
+  }
+  ELS_ASSIGN_OR_RETURN(weights, args.Text("--weights", session.ModelPath(rgbd ? "grnn_rgbd.pt" : "grnn_rgb.pt")));
+  ELS_ASSIGN_OR_RETURN(grnn, session.grnn(weights, rgbd));
+  hooks.lift = [grnn, rgbd](const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, FeatureMap& map) -> Status {
+    const GrnnView view{rgb, depth, camera};
+    ELS_ASSIGN_OR_RETURN(occupancy, grnn->Occupancy(std::span(&view, 1)));
+    GrnnOptions options;
+    options.depth_input = rgbd;
+    PaintFromGrnn(map, options, occupancy, std::span(&view, 1));
+    return Status::Ok();
+  };
+  return hooks;
+}
+
+const char* ViewKind(Sensing sensing, const EvalHooks& hooks) {
+  if (hooks.lift) return sensing == Sensing::kRgb ? "RGB view lifted by the GRNN" : "RGB-D view lifted by the GRNN";
   return sensing == Sensing::kRgb ? "RGB view lifted by the ground plane" : "RGB-D view";
 }
 
@@ -69,9 +96,10 @@ Status EvalProposals(Session& session, const Args& args, Reply& reply) {
   ProposalEvalOptions options;
   options.sensing = SensingFlag(args);
   options.list_misses = args.Has("--misses");
-  ELS_ASSIGN_OR_RETURN(result, EvaluateProposals(views, options, Hooks(session)));
+  ELS_ASSIGN_OR_RETURN(hooks, LiftingHooks(session, args, options.sensing));
+  ELS_ASSIGN_OR_RETURN(result, EvaluateProposals(views, options, hooks));
   reply.Line(Format("proposals from one %s: AP@0.5 %.3f in 3D, %.3f projected to 2D (recall %.3f, %.3f)",
-                    ViewKind(options.sensing), result.ap_3d, result.ap_2d, result.recall_3d, result.recall_2d));
+                    ViewKind(options.sensing, hooks), result.ap_3d, result.ap_2d, result.recall_3d, result.recall_2d));
   reply.Line(Format("over %d views of %s: %d objects in view, %zu proposals", result.views,
                     args.positional()[0].c_str(), result.objects, result.proposals));
   reply.data()["ap_3d"] = result.ap_3d;
@@ -110,7 +138,9 @@ Status EvalGround(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(what, session.what_model(space, options.sensing));
   ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
   ELS_ASSIGN_OR_RETURN(views, SplitViews(args));
-  ELS_ASSIGN_OR_RETURN(result, EvaluateGrounding(views, options, *what, *where, Hooks(session)));
+  ELS_ASSIGN_OR_RETURN(hooks, LiftingHooks(session, args, options.sensing));
+  if (hooks.lift && space == Space::k2d) return args.Error("--lifting learned lifts into the 3D map; the 2D baseline reads images");
+  ELS_ASSIGN_OR_RETURN(result, EvaluateGrounding(views, options, *what, *where, hooks));
   const GroundingTally all = result.All();
   const struct {
     const char* name;
@@ -140,10 +170,10 @@ Status EvalGround(Session& session, const Args& args, Reply& reply) {
                                      {"anchor_phrase", why[3]}, {"relation", why[4]}};
   reply.Line(Format("referential detection in %s from %s, one %s each: %zu views of %s",
                     space == Space::k2d ? "2D (the baseline; right: 2D IoU of 0.5)" : "3D",
-                    options.candidates == Candidates::kTrueBoxes ? "true boxes" : "proposals", ViewKind(options.sensing),
+                    options.candidates == Candidates::kTrueBoxes ? "true boxes" : "proposals", ViewKind(options.sensing, hooks),
                     views.size(), args.positional()[0].c_str()));
   if (space == Space::k2d) return Status::Ok();
-  ELS_ASSIGN_OR_RETURN(invariance, MeasureViewInvariance(views, options.sensing, *what, Hooks(session)));
+  ELS_ASSIGN_OR_RETURN(invariance, MeasureViewInvariance(views, options.sensing, *what, hooks));
   if (!invariance) return Status::Ok();
   const ViewInvariance& v = *invariance;
   reply.Line(Format("  view invariance, views 180 degrees apart: cosine of crop features %.3f for the same object, "
@@ -160,7 +190,8 @@ Status EvalClevr(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(where, session.where_model());
   const std::string& dir = args.positional()[0];
   ELS_ASSIGN_OR_RETURN(expressions, args.Text("--expressions", "refexps.tsv"));
-  ELS_ASSIGN_OR_RETURN(result, EvaluateClevr(dir, expressions, sensing, *what, *where, Hooks(session)));
+  ELS_ASSIGN_OR_RETURN(hooks, LiftingHooks(session, args, sensing));
+  ELS_ASSIGN_OR_RETURN(result, EvaluateClevr(dir, expressions, sensing, *what, *where, hooks));
   for (const std::string& line : result.wrong) reply.Line(line);
   auto percent = [](int right, int total) { return total ? 100.0 * right / total : 0.0; };
   for (size_t f = 0; f < result.families.size(); ++f) {
@@ -170,7 +201,10 @@ Status EvalClevr(Session& session, const Args& args, Reply& reply) {
   }
   reply.Line(Format("grounding %s in %s: %d of %d right (%.1f%%), from proposals%s, words as seen from each camera",
                     expressions.c_str(), dir.c_str(), result.right, result.total, percent(result.right, result.total),
-                    sensing == Sensing::kRgb ? " of the colour images lifted by the ground plane" : ""));
+                    hooks.lift                  ? (sensing == Sensing::kRgb ? " of the colour images lifted by the GRNN"
+                                                                            : " of the RGB-D images lifted by the GRNN")
+                    : sensing == Sensing::kRgb ? " of the colour images lifted by the ground plane"
+                                               : ""));
   reply.data()["right"] = result.right;
   reply.data()["total"] = result.total;
   return Status::Ok();
@@ -275,6 +309,9 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
 constexpr FlagSpec kViewsFlag{"--views", "", "STEM ...", "only these views (e.g. az030_el40)"};
 constexpr FlagSpec kScenesFlag{"--scenes", "", "N", "only the first N scenes"};
 constexpr FlagSpec kRgbFlag{"--rgb", "", "", "lift each view from its colour image alone (as load rgb)"};
+constexpr FlagSpec kLiftingFlag{"--lifting", "", "rules|geometric|learned",
+                                "learned: lift each view by the GRNN (default: the rules with --rgb, else its depth)"};
+constexpr FlagSpec kWeightsFlag{"--weights", "", "FILE", "the GRNN's weights (default models/grnn_rgb.pt, with RGB-D grnn_rgbd.pt)"};
 
 }  // namespace
 
@@ -287,17 +324,17 @@ void AddEvalCommands(std::vector<Command>& t) {
                "affordability accuracy on \"label<TAB>description\" lines (affordable|impossible), 3D and 2D",
                EvalAfford});
   t.push_back({"eval proposals", "DIR", 1, 1,
-               {kViewsFlag, kScenesFlag, kRgbFlag,
+               {kViewsFlag, kScenesFlag, kRgbFlag, kLiftingFlag, kWeightsFlag,
                 {"--misses", "", "", "count by elevation and list the objects no proposal overlaps at IoU 0.5 (numbered as \"scene show\" does)"}},
                "AP@0.5 of the 3D proposals (and projected to 2D) from each view of a dataset split alone",
                EvalProposals});
   t.push_back({"eval ground", "DIR", 1, 1,
                {{"--boxes", "", "proposals|gt", "candidates: proposals from each view (default) or the scene's true boxes"},
-                kViewsFlag, kScenesFlag, kRgbFlag, kSpaceFlag},
+                kViewsFlag, kScenesFlag, kRgbFlag, kLiftingFlag, kWeightsFlag, kSpaceFlag},
                "referential detection F1 on expressions made from each view of a dataset split; view invariance",
                EvalGround});
   t.push_back({"eval clevr", "DIR", 1, 1,
-               {kRgbFlag, {"--expressions", "", "FILE", "the expressions, in DIR or a path (default refexps.tsv; CLEVR-Ref+'s: refplus.tsv)"}},
+               {kRgbFlag, kLiftingFlag, kWeightsFlag, {"--expressions", "", "FILE", "the expressions, in DIR or a path (default refexps.tsv; CLEVR-Ref+'s: refplus.tsv)"}},
                "grounding accuracy on official CLEVR renders (scenes.json, expressions, images and cameras), per family",
                EvalClevr});
   t.push_back({"eval robot", "", 0, 0,

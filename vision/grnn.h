@@ -9,7 +9,7 @@
 // Work in progress (issue 37): the model, training (alone or data-parallel
 // over c10d's Gloo), held-out losses and occupancy, in the module
 // libels_grnn.so that els loads on first use (grnn_loader.cc), as it does the
-// media module; the map is not built from its features yet.
+// media module. learned_map.h paints the feature map from its occupancy.
 #pragma once
 
 #include <memory>

@@ -74,11 +74,15 @@ bool Arcs(const std::vector<Voxel>& a, const std::vector<Voxel>& b) {
   const double height = std::max(atop, btop) + 1;
   if (extent.minCoeff() <= kWideRatio * height || extent.maxCoeff() > 1.4 * extent.minCoeff()) return false;
   if (((blo - ahi).max(alo - bhi) > kArcGap).any()) return false;  // their rectangles are too far apart
-  std::vector<Eigen::Array2i> cells;
-  for (const Voxel& v : b) cells.emplace_back(v[0], v[1]);
+  // Whether a cell of `a` lies within kArcGap cells of one of `b`'s: b's
+  // footprint as a bitmap, so a large component costs linear time.
+  const Eigen::Array2i size = bhi - blo + 1;
+  std::vector<uint8_t> in_b(static_cast<size_t>(size.x()) * size.y(), 0);
+  for (const Voxel& v : b) in_b[static_cast<size_t>(v[1] - blo.y()) * size.x() + (v[0] - blo.x())] = 1;
   for (const Voxel& v : a)
-    for (const Eigen::Array2i& c : cells)
-      if ((c - Eigen::Array2i(v[0], v[1])).abs().maxCoeff() <= kArcGap) return true;
+    for (int y = std::max(v[1] - kArcGap, blo.y()); y <= std::min(v[1] + kArcGap, bhi.y()); ++y)
+      for (int x = std::max(v[0] - kArcGap, blo.x()); x <= std::min(v[0] + kArcGap, bhi.x()); ++x)
+        if (in_b[static_cast<size_t>(y - blo.y()) * size.x() + (x - blo.x())]) return true;
   return false;
 }
 

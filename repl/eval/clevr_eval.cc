@@ -25,7 +25,8 @@ std::vector<std::string> TabFields(const std::string& line) {
   return fields;
 }
 
-StatusOr<Camera> LoadClevrImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map) {
+StatusOr<Camera> LoadClevrImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map,
+                                const EvalHooks& hooks) {
   char stem[32];
   std::snprintf(stem, sizeof stem, "/%06lld", image);
   const std::string base = dir + stem;
@@ -39,7 +40,7 @@ StatusOr<Camera> LoadClevrImage(const std::string& dir, long long image, Sensing
     ELS_ASSIGN_OR_RETURN(read, ReadDepth(base + "_depth.png", file.depth_scale, extent, base + "_camera.json"));
     depth = std::move(read);
   }
-  ELS_RETURN_IF_ERROR(FuseView(rgb, depth, file.camera, sensing, map));
+  ELS_RETURN_IF_ERROR(FuseView(rgb, depth, file.camera, sensing, map, hooks));
   return file.camera;
 }
 
@@ -71,7 +72,7 @@ StatusOr<ClevrEval> EvaluateClevr(const std::string& dir, const std::string& exp
     const nlohmann::json& objects = scenes["scenes"][*image]["objects"];
     if (*target < 0 || *target >= static_cast<long long>(objects.size())) return Corrupt(where_text + ": bad target");
     if (loaded != *image) {
-      ELS_ASSIGN_OR_RETURN(fused, LoadClevrImage(dir, *image, sensing, map));
+      ELS_ASSIGN_OR_RETURN(fused, LoadClevrImage(dir, *image, sensing, map, hooks));
       camera = fused;
       loaded = *image;
       candidates.clear();

@@ -28,7 +28,8 @@ struct ClevrEval {
 
 /// Fuses image `image` (NNNNNN_rgb.png, _depth.png, _camera.json) of `dir`
 /// into `map` (cleared first); its camera, in els's pixel convention.
-StatusOr<Camera> LoadClevrImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map);
+StatusOr<Camera> LoadClevrImage(const std::string& dir, long long image, Sensing sensing, FeatureMap& map,
+                                const EvalHooks& hooks);
 
 /// A line's fields between tabs.
 std::vector<std::string> TabFields(const std::string& line);

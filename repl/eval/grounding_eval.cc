@@ -133,8 +133,8 @@ StatusOr<std::optional<ViewInvariance>> MeasureViewInvariance(const std::vector<
     if (!std::filesystem::exists(b.scene_dir + "/" + b.stem + "_camera.json")) continue;
     ELS_ASSIGN_OR_RETURN(va, LoadView(a));
     ELS_ASSIGN_OR_RETURN(vb, LoadView(b));
-    ELS_RETURN_IF_ERROR(FuseView(va.rgb, va.depth, va.camera.camera, sensing, a_map));
-    ELS_RETURN_IF_ERROR(FuseView(vb.rgb, vb.depth, vb.camera.camera, sensing, b_map));
+    ELS_RETURN_IF_ERROR(FuseView(va.rgb, va.depth, va.camera.camera, sensing, a_map, hooks));
+    ELS_RETURN_IF_ERROR(FuseView(vb.rgb, vb.depth, vb.camera.camera, sensing, b_map, hooks));
     const std::vector<int> in_a = va.Visible(), in_b = vb.Visible();
     std::vector<int> both;
     for (int i : in_a)

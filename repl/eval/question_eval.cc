@@ -89,7 +89,7 @@ StatusOr<QuestionEval> EvaluateClevrQuestions(const std::string& file, Sensing s
     const std::optional<long long> image = ParseInt(fields[0]);
     if (!image || *image < 0) return Corrupt(where_text + ": bad image index " + fields[0]);
     if (loaded != *image) {
-      ELS_ASSIGN_OR_RETURN(camera, LoadClevrImage(dir, *image, sensing, map));
+      ELS_ASSIGN_OR_RETURN(camera, LoadClevrImage(dir, *image, sensing, map, hooks));
       options.view = camera;
       loaded = *image;
       ++out.views;

@@ -7,8 +7,10 @@
 
 namespace els {
 
-Status FuseView(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, Sensing sensing, FeatureMap& map) {
+Status FuseView(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, Sensing sensing, FeatureMap& map,
+                const EvalHooks& hooks) {
   map.Clear();
+  if (hooks.lift) return hooks.lift(rgb, sensing == Sensing::kRgb ? ImageDepth() : depth, camera, map);
   if (sensing == Sensing::kRgb) return FuseFromGround(map, rgb, camera).status();
   return map.Fuse(rgb, depth, camera);
 }
@@ -20,7 +22,7 @@ Status FuseEachView(const std::vector<ViewFiles>& views, Sensing sensing, const 
     if (hooks.Interrupted()) return Interrupted();
     if (hooks.progress) hooks.progress(label, static_cast<int>(v), static_cast<int>(views.size()));
     ELS_ASSIGN_OR_RETURN(view, LoadView(views[v]));
-    ELS_RETURN_IF_ERROR(FuseView(view.rgb, view.depth, view.camera.camera, sensing, map));
+    ELS_RETURN_IF_ERROR(FuseView(view.rgb, view.depth, view.camera.camera, sensing, map, hooks));
     ELS_RETURN_IF_ERROR(visit(view, map));
   }
   return Status::Ok();

@@ -17,16 +17,18 @@
 
 namespace els {
 
-/// Loads each view in order, fuses it alone into a fresh map (its depth, or
-/// its colour lifted by the ground plane) and hands both to `visit`.
+/// Loads each view in order, fuses it alone into a fresh map (as FuseView)
+/// and hands both to `visit`.
 /// Interrupted when the hooks say so; the first error of a view or of
 /// `visit` stops the loop.
 Status FuseEachView(const std::vector<ViewFiles>& views, Sensing sensing, const std::string& label,
                     const EvalHooks& hooks, const std::function<Status(const LoadedView&, const FeatureMap&)>& visit);
 
 /// Fuses one view into `map` (cleared first) by `sensing`: its depth, or its
-/// colour lifted by the ground plane (then `depth` is not read and may be empty).
-Status FuseView(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, Sensing sensing, FeatureMap& map);
+/// colour lifted by the ground plane (then `depth` is not read and may be
+/// empty); by `hooks.lift` when set.
+Status FuseView(const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, Sensing sensing, FeatureMap& map,
+                const EvalHooks& hooks);
 
 /// A fused view's candidates (its proposals, or its scene's true boxes) and
 /// what grounding reads of them: crops of the map, or in 2D the view's image

@@ -51,6 +51,31 @@ TEST(ProposalEvalTest, ColourAloneIsEvaluatedToo) {
   EXPECT_TRUE(result->misses.empty());  // not asked for
 }
 
+// A lifting hook replaces the fusion: one that fuses the depth it is given
+// scores colour-alone views as RGB-D fusion does, and one that paints
+// nothing finds nothing; with colour alone it is given no depth.
+TEST(ProposalEvalTest, ALiftingHookLiftsEachViewInsteadOfTheRules) {
+  const StatusOr<ProposalEval> rgbd = EvaluateProposals(EvalTestViews(), {}, EvalHooks{});
+  ASSERT_TRUE(rgbd.ok());
+  ProposalEvalOptions rgb;
+  rgb.sensing = Sensing::kRgb;
+  EvalHooks hooks;
+  int lifted = 0;
+  hooks.lift = [&](const ImageRgb8& image, const ImageDepth& depth, const Camera& camera, FeatureMap& map) {
+    ++lifted;
+    EXPECT_TRUE(depth.pixels.empty());
+    EXPECT_EQ(map.views(), 0);
+    return map.Fuse(image, LoadView(EvalTestViews()[static_cast<size_t>(lifted - 1)]).value().depth, camera);
+  };
+  const StatusOr<ProposalEval> hooked = EvaluateProposals(EvalTestViews(), rgb, hooks);
+  ASSERT_TRUE(hooked.ok()) << hooked.status().message();
+  EXPECT_EQ(lifted, 8);
+  EXPECT_EQ(hooked->ap_3d, rgbd->ap_3d);
+  EXPECT_EQ(hooked->proposals, rgbd->proposals);
+  hooks.lift = [](const ImageRgb8&, const ImageDepth&, const Camera&, FeatureMap&) { return Status::Ok(); };
+  EXPECT_EQ(EvaluateProposals(EvalTestViews(), rgb, hooks)->proposals, 0u);
+}
+
 TEST(ProposalEvalTest, StopsWhenInterruptedAndReportsAMissingView) {
   EvalHooks hooks;
   hooks.interrupted = [] { return true; };
