@@ -2,6 +2,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <span>
 
 #include "lang/base/file.h"
 #include "lang/base/format.h"
@@ -49,7 +50,7 @@ StatusOr<std::vector<SceneViews>> LoadScenes(const std::string& split_dir, int m
 }
 
 // Two views of a scene in, a third out, drawn by `rng`; the scene's index.
-std::pair<GrnnExample, size_t> Draw(const std::vector<SceneViews>& scenes, Rng& rng) {
+std::pair<GrnnExample, size_t> Draw(std::span<const SceneViews> scenes, Rng& rng) {
   const size_t scene = rng.Index(scenes.size());
   const std::vector<GrnnView>& views = scenes[scene].views;
   const size_t n = views.size(), t = rng.Index(n), a = (t + 1 + rng.Index(n - 1)) % n;
@@ -78,26 +79,44 @@ struct HeldOut {
   std::vector<std::vector<bool>> occupied;
 };
 
+// Which of `p` are over `threshold`.
+std::vector<bool> Over(const std::vector<float>& p, float threshold) {
+  std::vector<bool> over(p.size());
+  for (size_t i = 0; i < p.size(); ++i) over[i] = p[i] > threshold;
+  return over;
+}
+
+// Voxels set in both and in either, pooled over examples.
+struct Overlap {
+  size_t both = 0, either = 0;
+  void Add(const std::vector<bool>& a, const std::vector<bool>& b) {
+    for (size_t i = 0; i < a.size(); ++i) {
+      both += a[i] && b[i];
+      either += a[i] || b[i];
+    }
+  }
+  double Iou() const { return either ? static_cast<double>(both) / static_cast<double>(either) : 0; }
+};
+
 struct Measured {
   GrnnLoss loss;
   double iou = 0;  // voxels over 0.5 against those inside objects, pooled
 };
 
 StatusOr<Measured> Measure(Grnn& grnn, const HeldOut& held) {
-  Measured m;
   ELS_ASSIGN_OR_RETURN(loss, grnn.Loss(held.examples));
-  m.loss = loss;
-  size_t both = 0, either = 0;
+  Overlap overlap;
   for (size_t k = 0; k < held.examples.size(); ++k) {
     ELS_ASSIGN_OR_RETURN(p, grnn.Occupancy(held.examples[k].inputs));
-    for (size_t i = 0; i < p.size(); ++i) {
-      const bool a = p[i] > 0.5f, b = held.occupied[k][i];
-      both += a && b;
-      either += a || b;
-    }
+    overlap.Add(Over(p, 0.5f), held.occupied[k]);
   }
-  m.iou = either ? static_cast<double>(both) / static_cast<double>(either) : 0;
-  return m;
+  return Measured{loss, overlap.Iou()};
+}
+
+Status CheckDataset(const std::string& data) {
+  if (!std::filesystem::is_regular_file(data + "/dataset.json"))
+    return NotFound(data + ": not a dataset (no dataset.json; \"dataset generate DIR\" makes one)");
+  return Status::Ok();
 }
 
 StatusOr<GrnnGroup> GroupFlags(const Args& args) {
@@ -137,8 +156,7 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
   if (writes) ELS_RETURN_IF_ERROR(CheckWritable(out));
   if (resume && !std::filesystem::is_regular_file(out))
     return NotFound(out + ": no weights to resume (train without --resume first, or name them with --out)");
-  if (!std::filesystem::is_regular_file(data + "/dataset.json"))
-    return NotFound(data + ": not a dataset (no dataset.json; \"dataset generate DIR\" makes one)");
+  ELS_RETURN_IF_ERROR(CheckDataset(data));
   ELS_ASSIGN_OR_RETURN(train, LoadScenes(data + "/train", static_cast<int>(scenes), group));
   ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), group));
   GrnnOptions options;
@@ -225,16 +243,6 @@ std::vector<bool> MapOccupancy(const GrnnOptions& o, const FeatureMap& map) {
   return occupied;
 }
 
-struct Overlap {
-  size_t both = 0, either = 0;
-  void Add(const std::vector<bool>& a, const std::vector<bool>& b) {
-    for (size_t i = 0; i < a.size(); ++i) {
-      both += a[i] && b[i];
-      either += a[i] || b[i];
-    }
-  }
-  double Iou() const { return either ? static_cast<double>(both) / static_cast<double>(either) : 0; }
-};
 
 // The learned lifting beside the rules and RGB-D fusion, on a dataset's
 // test scenes: the same two views in, occupancy against the true objects.
@@ -249,8 +257,7 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(pictures_dir, args.Text("--pictures", ""));
   ELS_ASSIGN_OR_RETURN(pictures, args.Int("--picture-count", 8, 0, 1000000));
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
-  if (!std::filesystem::is_regular_file(data + "/dataset.json"))
-    return NotFound(data + ": not a dataset (no dataset.json; \"dataset generate DIR\" makes one)");
+  ELS_RETURN_IF_ERROR(CheckDataset(data));
   if (!std::filesystem::is_regular_file(weights)) return NotFound(weights + ": no such file");
   if (!pictures_dir.empty()) {
     std::error_code error;
@@ -272,15 +279,12 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
     const std::vector<bool> truth = TrueOccupancy(options, scene.scene);
     for (long long k = 0; k < per_scene; ++k) {
       if (Session::interrupted()) return Interrupted();
-      const std::vector<SceneViews> one{scene};
-      GrnnExample example = Draw(one, rng).first;
+      GrnnExample example = Draw(std::span(&scene, 1), rng).first;
       ELS_ASSIGN_OR_RETURN(l, grnn->Loss(std::span(&example, 1)));
       loss.rgb += l.rgb / static_cast<double>(total);
       loss.depth += l.depth / static_cast<double>(total);
       ELS_ASSIGN_OR_RETURN(p, grnn->Occupancy(example.inputs));
-      std::vector<bool> mine(p.size());
-      for (size_t i = 0; i < p.size(); ++i) mine[i] = p[i] > 0.5f;
-      learned.Add(mine, truth);
+      learned.Add(Over(p, 0.5f), truth);
       if (!pictures_dir.empty() && done < static_cast<size_t>(pictures)) {
         ELS_ASSIGN_OR_RETURN(predicted, grnn->Predict(example.inputs, example.target.camera));
         std::vector<ImageRgb8> tiles;

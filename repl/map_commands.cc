@@ -35,14 +35,18 @@ Status LiftLearned(Session& session, const Args& args, GrnnView view, const std:
   const int width = view.rgb.width, height = view.rgb.height;
   ELS_ASSIGN_OR_RETURN(weights, args.Text("--weights", session.ModelPath(rgbd ? "grnn_rgbd.pt" : "grnn_rgb.pt")));
   ELS_ASSIGN_OR_RETURN(grnn, session.grnn(weights, rgbd));
-  std::vector<GrnnView> views = session.learned_views();
+  // The view joins the others only once it lifts; a failure leaves the map's.
+  std::vector<GrnnView>& views = session.learned_views();
   views.push_back(std::move(view));
-  ELS_ASSIGN_OR_RETURN(occupancy, grnn->Occupancy(views));
+  StatusOr<std::vector<float>> occupancy = grnn->Occupancy(views);
+  if (!occupancy.ok()) {
+    views.pop_back();
+    return occupancy.status();
+  }
   GrnnOptions options;
   options.depth_input = rgbd;
-  PaintFromGrnn(session.map(), options, occupancy, views);
+  PaintFromGrnn(session.map(), options, *occupancy, views);
   session.set_last_view({views.back().camera, views.back().rgb});
-  session.learned_views() = std::move(views);
   const FeatureMap& map = session.map();
   const FeatureMap::Counts counts = map.Count();
   reply.Line(Format("lifted %s (%dx%d) by the GRNN (%s)%s: the map has %s, %zu voxels occupied, %zu seen free",

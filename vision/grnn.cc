@@ -44,10 +44,10 @@ torch::Tensor ImageTensor(const ImageRgb8& image, int side) {
 }
 
 // The layers. Without gradients, their convolutions call oneDNN directly:
-// libtorch sends a small batch-1 convolution to the reference BLAS, twenty
-// times slower here. With them, libtorch's own convolution, whose oneDNN
-// backward is fast (mkldnn_convolution's is not): train at batch 2 or more.
-// Upsampling is nearest, then a convolution.
+// libtorch sends a small batch-1 convolution to the reference BLAS, which is
+// far slower (vision/README.md). With them, libtorch's own convolution,
+// whose oneDNN backward is fast (mkldnn_convolution's is not): train at
+// batch 2 or more. Upsampling is nearest, then a convolution.
 struct Model : torch::nn::Module {
   Model(const GrnnOptions& o) {
     const int c = o.channels;
