@@ -5,6 +5,7 @@
 // mean", completion and argument checking all read this table.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <span>
@@ -133,6 +134,12 @@ Status FollowInstructions(Session& session, std::span<const DependencyTree> step
 StatusOr<CanvasSpace> CanvasSpaceOf(Session& session, Space space, const AffordOptions& options);
 /// --seed S, or the session's seed ("set seed").
 StatusOr<uint64_t> SeedFlag(const Session& session, const Args& args);
+
+/// What a trained model carries of how it was made: the command, the
+/// dataset's options (DATA/dataset.json), the source commit
+/// ($ELS_SOURCE_COMMIT, as scripts/train-models sets it) and the wall time
+/// since `started`.
+nlohmann::json Recipe(const Args& args, const std::string& data, std::chrono::steady_clock::time_point started);
 /// --size WxH (each side 1..4096), or `fallback`.
 StatusOr<std::pair<int, int>> SizeFlag(const Args& args, const char* fallback);
 /// --space 3d|2d (default 3d).

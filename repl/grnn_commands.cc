@@ -13,6 +13,7 @@
 #include "vision/grnn.h"
 #include "vision/ground_lifting.h"
 #include "vision/image_io.h"
+#include "vision/learned_map.h"
 #include "vision/snapshot.h"
 #include "world/random.h"
 
@@ -22,12 +23,15 @@ namespace {
 struct SceneViews {
   Scene scene;
   std::vector<GrnnView> views;
+  std::vector<float> solid;  // GrnnExample::solid, where training reads the objects' solids
 };
 
 // The views of the scenes of a split that belong to `rank` of `ranks`
 // (scene number s with s % ranks == rank, as `dataset generate --shard`
-// writes them), loaded with colour, depth and camera.
-StatusOr<std::vector<SceneViews>> LoadScenes(const std::string& split_dir, int max_scenes, const GrnnGroup& group) {
+// writes them), loaded with colour, depth and camera; those of fewer than
+// `min_views` views are left out.
+StatusOr<std::vector<SceneViews>> LoadScenes(const std::string& split_dir, int max_scenes, const GrnnGroup& group,
+                                             size_t min_views) {
   ELS_ASSIGN_OR_RETURN(files, ListViews(split_dir, {}, max_scenes));
   std::map<std::string, SceneViews> by_scene;
   for (const ViewFiles& f : files) {
@@ -41,36 +45,39 @@ StatusOr<std::vector<SceneViews>> LoadScenes(const std::string& split_dir, int m
   }
   std::vector<SceneViews> scenes;
   for (auto& [dir, scene] : by_scene)
-    if (scene.views.size() >= 3) scenes.push_back(std::move(scene));
+    if (scene.views.size() >= min_views) scenes.push_back(std::move(scene));
   if (scenes.empty())
-    return FailedPrecondition(split_dir + ": no scene with 3 views or more" +
+    return FailedPrecondition(split_dir + Format(": no scene with %zu views or more", min_views) +
                               (group.ranks > 1 ? Format(" in shard %d/%d", group.rank, group.ranks) : std::string()) +
                               " (\"dataset generate\" makes them)");
   return scenes;
 }
 
-// Two views of a scene in, a third out, drawn by `rng`; the scene's index.
-std::pair<GrnnExample, size_t> Draw(std::span<const SceneViews> scenes, Rng& rng) {
+// Training draws one view in to this many.
+constexpr size_t kMaxInputs = 3;
+
+// `inputs` views of a scene in (fewer than its views), another out, drawn by
+// `rng`; the scene's index.
+std::pair<GrnnExample, size_t> Draw(std::span<const SceneViews> scenes, size_t inputs, Rng& rng) {
   const size_t scene = rng.Index(scenes.size());
   const std::vector<GrnnView>& views = scenes[scene].views;
-  const size_t n = views.size(), t = rng.Index(n), a = (t + 1 + rng.Index(n - 1)) % n;
-  size_t b = (t + 1 + rng.Index(n - 1)) % n;
-  if (b == a) b = (a + 1) % n == t ? (a + 2) % n : (a + 1) % n;
-  return {{{views[a], views[b]}, views[t]}, scene};
+  const size_t n = views.size(), t = rng.Index(n);
+  std::vector<size_t> chosen{t};
+  GrnnExample example{{}, views[t], scenes[scene].solid};
+  for (size_t k = 0; k < inputs; ++k) {
+    size_t v = (t + 1 + rng.Index(n - 1)) % n;
+    while (std::find(chosen.begin(), chosen.end(), v) != chosen.end()) v = (v + 1) % n;
+    chosen.push_back(v);
+    example.inputs.push_back(views[v]);
+  }
+  return {std::move(example), scene};
 }
 
 // Which voxels of the GRNN's grid lie inside the scene's objects.
 std::vector<bool> TrueOccupancy(const GrnnOptions& o, const Scene& scene) {
-  std::vector<bool> occupied;
-  for (int z = 0; z < o.grid_z; ++z)
-    for (int y = 0; y < o.grid_xy; ++y)
-      for (int x = 0; x < o.grid_xy; ++x) {
-        const Eigen::Vector3d p = GrnnVoxelCentre(o, x, y, z);
-        bool in = false;
-        for (const Object& object : scene.objects()) in = in || Solid{object.shape, object.box}.Holds(p);
-        occupied.push_back(in);
-      }
-  return occupied;
+  std::vector<Solid> solids;
+  for (const Object& object : scene.objects()) solids.push_back({object.shape, object.box});
+  return SolidVoxels(o, solids);
 }
 
 // The held-out examples and what is true of them.
@@ -138,6 +145,7 @@ StatusOr<GrnnGroup> GroupFlags(const Args& args) {
 }
 
 Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
+  const auto started = std::chrono::steady_clock::now();
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", ""));
   if (data.empty()) return args.Error("--data DIR names a dataset (\"dataset generate DIR\")");
   ELS_ASSIGN_OR_RETURN(steps, args.Int("--steps", 200, 1, 10000000));
@@ -157,12 +165,15 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
   if (resume && !std::filesystem::is_regular_file(out))
     return NotFound(out + ": no weights to resume (train without --resume first, or name them with --out)");
   ELS_RETURN_IF_ERROR(CheckDataset(data));
-  ELS_ASSIGN_OR_RETURN(train, LoadScenes(data + "/train", static_cast<int>(scenes), group));
-  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), group));
+  ELS_ASSIGN_OR_RETURN(train, LoadScenes(data + "/train", static_cast<int>(scenes), group, kMaxInputs + 1));
+  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), group, 3));
   GrnnOptions options;
   options.seed = seed;
   options.threads = static_cast<int>(threads);
   options.depth_input = args.Has("--rgbd");
+  if (!args.Has("--views-only"))
+    for (SceneViews& scene : train)
+      for (bool in : TrueOccupancy(options, scene.scene)) scene.solid.push_back(in ? 1.0f : 0.0f);
   ELS_ASSIGN_OR_RETURN(grnn, Grnn::Create(options));
   if (resume) ELS_RETURN_IF_ERROR(grnn->Load(out));
   const std::string who = group.ranks > 1 ? Format("rank %d of %d: ", group.rank, group.ranks) : "";
@@ -170,15 +181,27 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
     session.Say(Format("%swaiting for %d ranks at %s:%d", who.c_str(), group.ranks, group.host.c_str(), group.port));
     ELS_RETURN_IF_ERROR(grnn->Join(group));
   }
+  const nlohmann::json earlier = nlohmann::json::parse(grnn->recipe(), nullptr, false);
+  // The recipe of the weights written: this run's, after the one resumed.
+  auto save = [&]() -> Status {
+    if (!writes) return Status::Ok();
+    nlohmann::json recipe = Recipe(args, data, started);
+    if (resume && earlier.is_object()) recipe["before"] = earlier;
+    grnn->set_recipe(recipe.dump());
+    return grnn->Save(out);
+  };
   const long long done_before = grnn->steps();
   if (done_before >= steps)
     return FailedPrecondition(Format("%s has trained %lld steps already (--steps is the total)", out.c_str(), done_before));
   Rng rng(seed + 1000003 * static_cast<uint64_t>(group.rank)), held_rng(seed + 1);
   // A resumed run draws on where the first left off.
-  for (long long k = 0; k < done_before * batch; ++k) Draw(train, rng);
+  // One to three views in, so that the model lifts a single view (as the
+  // evaluations do) and joins several (as load does).
+  auto draw = [&] { return Draw(train, 1 + rng.Index(kMaxInputs), rng).first; };
+  for (long long k = 0; k < done_before * batch; ++k) draw();
   HeldOut held;
   for (int k = 0; k < 8; ++k) {
-    auto [example, scene] = Draw(test, held_rng);
+    auto [example, scene] = Draw(test, 2, held_rng);
     held.examples.push_back(std::move(example));
     held.occupied.push_back(TrueOccupancy(options, test[scene].scene));
   }
@@ -187,8 +210,8 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
                      "occupancy IoU %.3f %s",
                      who.c_str(), static_cast<long long>(grnn->Parameters()), train.size(), test.size(), first.loss.rgb,
                      first.loss.depth, first.iou, resume ? Format("after %lld steps", done_before).c_str() : "before training"));
-  const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  const auto loop_started = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_started).count(); };
   Measured last = first;
   long long done = done_before;
   for (;;) {
@@ -196,7 +219,7 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
     ELS_ASSIGN_OR_RETURN(stop, grnn->AnyStops(mine));
     if (stop) break;
     std::vector<GrnnExample> examples;
-    for (long long b = 0; b < batch; ++b) examples.push_back(Draw(train, rng).first);
+    for (long long b = 0; b < batch; ++b) examples.push_back(draw());
     ELS_ASSIGN_OR_RETURN(loss, grnn->Train(examples));
     ++done;
     session.Progress("training steps", static_cast<int>(done), static_cast<int>(steps));
@@ -205,10 +228,10 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
       last = m;
       session.Say(Format("%sstep %lld: train L1 %.4f, depth %.3f m; held-out L1 %.4f, depth %.3f m, occupancy IoU %.3f",
                          who.c_str(), done, loss.rgb, loss.depth, m.loss.rgb, m.loss.depth, m.iou));
-      if (writes) ELS_RETURN_IF_ERROR(grnn->Save(out));
+      ELS_RETURN_IF_ERROR(save());
     }
   }
-  if (writes) ELS_RETURN_IF_ERROR(grnn->Save(out));
+  ELS_RETURN_IF_ERROR(save());
   reply.Line(Format("%s%s %lld steps: held-out view L1 %.4f, depth %.3f m, occupancy IoU %.3f (before them L1 %.4f, "
                     "depth %.3f m, occupancy IoU %.3f); %s",
                     who.c_str(), done < steps ? "stopped after" : "trained", done - done_before, last.loss.rgb,
@@ -245,7 +268,7 @@ std::vector<bool> MapOccupancy(const GrnnOptions& o, const FeatureMap& map) {
 
 
 // The learned lifting beside the rules and RGB-D fusion, on a dataset's
-// test scenes: the same two views in, occupancy against the true objects.
+// test scenes: the same views in, occupancy against the true objects.
 Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", ""));
   if (data.empty()) return args.Error("--data DIR names a dataset (\"dataset generate DIR\")");
@@ -253,6 +276,7 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
   if (weights.empty()) return args.Error("--weights FILE names a GRNN's weights (\"train grnn\" writes them)");
   ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
   ELS_ASSIGN_OR_RETURN(per_scene, args.Int("--examples", 4, 1, 1000));
+  ELS_ASSIGN_OR_RETURN(inputs, args.Int("--inputs", 2, 1, 15));
   ELS_ASSIGN_OR_RETURN(threads, args.Int("--threads", 2, 1, 64));
   ELS_ASSIGN_OR_RETURN(pictures_dir, args.Text("--pictures", ""));
   ELS_ASSIGN_OR_RETURN(pictures, args.Int("--picture-count", 8, 0, 1000000));
@@ -269,7 +293,7 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
   options.depth_input = args.Has("--rgbd");
   ELS_ASSIGN_OR_RETURN(grnn, Grnn::Create(options));
   ELS_RETURN_IF_ERROR(grnn->Load(weights));
-  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), GrnnGroup{}));
+  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), GrnnGroup{}, static_cast<size_t>(inputs) + 1));
   Rng rng(seed);
   Overlap learned, rules, geometric;
   GrnnLoss loss;
@@ -279,7 +303,7 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
     const std::vector<bool> truth = TrueOccupancy(options, scene.scene);
     for (long long k = 0; k < per_scene; ++k) {
       if (Session::interrupted()) return Interrupted();
-      GrnnExample example = Draw(std::span(&scene, 1), rng).first;
+      GrnnExample example = Draw(std::span(&scene, 1), static_cast<size_t>(inputs), rng).first;
       ELS_ASSIGN_OR_RETURN(l, grnn->Loss(std::span(&example, 1)));
       loss.rgb += l.rgb / static_cast<double>(total);
       loss.depth += l.depth / static_cast<double>(total);
@@ -291,7 +315,9 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
         for (const GrnnView& v : example.inputs) tiles.push_back(ScaledNearest(v.rgb, 128, 128));
         tiles.push_back(ScaledNearest(predicted, 128, 128));
         tiles.push_back(ScaledNearest(example.target.rgb, 128, 128));
-        ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, {"in", "in", "predicted", "true"}));
+        std::vector<std::string> labels(example.inputs.size(), "in");
+        labels.insert(labels.end(), {"predicted", "true"});
+        ELS_ASSIGN_OR_RETURN(sheet, ContactSheet(tiles, labels));
         ELS_RETURN_IF_ERROR(WriteRgbPng(sheet, Format("%s/example%03zu.png", pictures_dir.c_str(), done)));
       }
       FeatureMap lifted, fused;
@@ -305,15 +331,15 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
       session.Progress("examples", static_cast<int>(++done), static_cast<int>(total));
     }
   }
-  reply.Line(Format("%zu test scenes, %zu examples (two views in, a third predicted), against the objects:",
-                    test.size(), total));
+  reply.Line(Format("%zu test scenes, %zu examples (%s in, another predicted), against the objects:", test.size(),
+                    total, Count(static_cast<size_t>(inputs), "view").c_str()));
   reply.Line(Format("  %-24s occupancy IoU %.3f; held-out view L1 %.4f, depth %.3f m",
                     options.depth_input ? "learned (GRNN, RGB-D)" : "learned (GRNN, colour)", learned.Iou(), loss.rgb,
                     loss.depth));
   reply.Line(Format("  %-24s occupancy IoU %.3f", "rules (load rgb)", rules.Iou()));
   reply.Line(Format("  %-24s occupancy IoU %.3f (surfaces only: it fills no insides)", "geometric (RGB-D)", geometric.Iou()));
   if (!pictures_dir.empty())
-    reply.Line(Format("wrote %zu pictures to %s: the two views in, the view predicted, the true view",
+    reply.Line(Format("wrote %zu pictures to %s: the views in, the view predicted, the true view",
                       std::min(total, static_cast<size_t>(pictures)), pictures_dir.c_str()));
   reply.data()["examples"] = total;
   reply.data()["learned_iou"] = learned.Iou();
@@ -333,11 +359,12 @@ void AddGrnnCommands(std::vector<Command>& t) {
                 {"--rgbd", "", "", "lift colour and depth"},
                 {"--steps", "", "N", "optimiser steps in all (default 200)"},
                 {"--minutes", "", "M", "stop after M minutes too (default: no limit)"},
-                {"--batch", "", "B", "examples a step (a rank), each two views in and a third out (default 2)"},
+                {"--batch", "", "B", "examples a step (a rank), each one to three views in and another out (default 2)"},
                 {"--scenes", "", "N", "only the first N scenes of each split"},
                 {"--every", "", "N", "measure on held-out views and write the weights every N steps (default 50)"},
                 {"--out", "", "FILE", "the weights (default grnn.pt), written through a temporary file"},
                 {"--resume", "", "", "go on from the weights in --out, to --steps in all"},
+                {"--views-only", "", "", "learn occupancy from the views alone, not from the training scenes' solids"},
                 {"--threads", "", "N", "libtorch's threads (default 1)"},
                 {"--ranks", "", "N", "train as one of N processes that average their gradients (default 1)"},
                 {"--rank", "", "R", "this process's rank, 0 to N-1; it trains on scenes s with s % N == R"},
@@ -349,7 +376,8 @@ void AddGrnnCommands(std::vector<Command>& t) {
                 {"--weights", "", "FILE", "the GRNN's weights (train grnn)"},
                 {"--rgbd", "", "", "the weights lift colour and depth"},
                 {"--scenes", "", "N", "only the first N test scenes"},
-                {"--examples", "", "K", "examples a scene, each two views in and a third out (default 4)"},
+                {"--examples", "", "K", "examples a scene (default 4)"},
+                {"--inputs", "", "N", "views in an example, beside the one predicted (default 2)"},
                 {"--threads", "", "N", "libtorch's threads (default 2)"},
                 {"--pictures", "", "DIR", "write the first examples as pictures: the views in, the prediction, the truth"},
                 {"--picture-count", "", "N", "how many pictures (default 8)"},

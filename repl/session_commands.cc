@@ -144,7 +144,8 @@ StatusOr<const FeatureMap*> ImaginedMap(Session& session) {
 
 EvalHooks Hooks(Session& session) {
   return {[&session](std::string_view label, int done, int total) { session.Progress(label, done, total); },
-          [] { return Session::interrupted(); }};
+          [] { return Session::interrupted(); },
+          {}};
 }
 
 nlohmann::json BoxJson(const Box& b) {

@@ -64,19 +64,24 @@ StatusOr<std::vector<SizeExample>> SizeExamplesOf(const std::string& split_dir, 
   return examples;
 }
 
-// Writes a model's JSON to `path` with its recipe inside: the command that
-// trained it, the dataset's options (DATA/dataset.json), the source commit
-// ($ELS_SOURCE_COMMIT, as scripts/train-models sets it) and the training's
-// wall time.
-Status WriteModel(const Args& args, const std::string& data, const std::string& path, const std::string& model,
-                  std::chrono::steady_clock::time_point started) {
-  nlohmann::json doc = nlohmann::json::parse(model);
+}  // namespace
+
+nlohmann::json Recipe(const Args& args, const std::string& data, std::chrono::steady_clock::time_point started) {
   nlohmann::json recipe = {{"command", args.Line()}};
   StatusOr<std::string> dataset = ReadFile(data + "/dataset.json");
   if (dataset.ok()) recipe["dataset"] = nlohmann::json::parse(*dataset, nullptr, false);
   if (const char* commit = std::getenv("ELS_SOURCE_COMMIT")) recipe["source_commit"] = commit;
   recipe["seconds"] = std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() * 10) / 10;
-  doc["recipe"] = std::move(recipe);
+  return recipe;
+}
+
+namespace {
+
+// Writes a model's JSON to `path` with its Recipe inside.
+Status WriteModel(const Args& args, const std::string& data, const std::string& path, const std::string& model,
+                  std::chrono::steady_clock::time_point started) {
+  nlohmann::json doc = nlohmann::json::parse(model);
+  doc["recipe"] = Recipe(args, data, started);
   if (const std::string bad = NonFinitePath(doc); !bad.empty())  // dump() would write null
     return Internal(InFile(path, "not written: the trained model's " + bad + " is not finite"));
   return WriteFile(path, JsonText(doc));

@@ -60,7 +60,7 @@ struct Model : torch::nn::Module {
     enc1 = conv2("enc1", o.depth_input ? 4 : 3, c);
     enc2 = conv2("enc2", c, c);
     enc3 = conv2("enc3", c, c);
-    in3 = conv3("in3", c + 1, c);
+    in3 = conv3("in3", 2 * c + 2, c);
     down = conv3("down", c, 2 * c);
     mid = conv3("mid", 2 * c, 2 * c);
     up = conv3("up", 2 * c, c);
@@ -134,9 +134,9 @@ class TorchGrnn final : public Grnn {
     return Guarded([&]() -> GrnnLoss {
       model_->train();
       optimizer_->zero_grad();
-      const auto [rgb, depth, occupancy] = BatchLoss(batch);
-      (rgb + o_.depth_weight * depth + o_.occupancy_weight * occupancy).backward();
-      GrnnLoss loss{rgb.item<double>(), depth.item<double>(), occupancy.item<double>()};
+      const auto [rgb, depth, occupancy, solid] = BatchLoss(batch);
+      (rgb + o_.depth_weight * depth + o_.occupancy_weight * occupancy + o_.solid_weight * solid).backward();
+      GrnnLoss loss{rgb.item<double>(), depth.item<double>(), occupancy.item<double>(), solid.item<double>()};
       if (group_) AverageOverGroup(loss);
       optimizer_->step();
       ++steps_;
@@ -151,13 +151,14 @@ class TorchGrnn final : public Grnn {
       model_->eval();
       GrnnLoss sum;
       for (const GrnnExample& e : examples) {
-        const auto [rgb, depth, occupancy] = BatchLoss(std::span(&e, 1));
+        const auto [rgb, depth, occupancy, solid] = BatchLoss(std::span(&e, 1));
         sum.rgb += rgb.item<double>();
         sum.depth += depth.item<double>();
         sum.occupancy += occupancy.item<double>();
+        sum.solid += solid.item<double>();
       }
       const double n = std::max<double>(1, static_cast<double>(examples.size()));
-      return GrnnLoss{sum.rgb / n, sum.depth / n, sum.occupancy / n};
+      return GrnnLoss{sum.rgb / n, sum.depth / n, sum.occupancy / n, sum.solid / n};
     });
   }
 
@@ -233,6 +234,7 @@ class TorchGrnn final : public Grnn {
       archive.write("model", model);
       archive.write("optimizer", optimizer);
       archive.write("steps", torch::tensor(steps_, torch::kInt64));
+      archive.write("recipe", c10::IValue(recipe_));
       archive.save_to(temp);
     } catch (const std::exception& e) {
       std::remove(temp.c_str());
@@ -251,6 +253,7 @@ class TorchGrnn final : public Grnn {
     auto loaded = std::make_shared<Model>(o_);
     std::unique_ptr<torch::optim::Adam> optimizer;
     torch::Tensor steps;
+    c10::IValue recipe;
     try {
       torch::serialize::InputArchive archive, model, state;
       archive.load_from(path);
@@ -264,12 +267,14 @@ class TorchGrnn final : public Grnn {
       archive.read("optimizer", state);
       optimizer->load(state);
       archive.read("steps", steps);
+      if (!archive.try_read("recipe", recipe) || !recipe.isString()) recipe = std::string();
     } catch (const std::exception& e) {
       return Corrupt(path + ": not a GRNN's weights: " + FirstLine(e.what()));
     }
     model_ = loaded;
     optimizer_ = std::move(optimizer);
     steps_ = steps.item<int64_t>();
+    recipe_ = recipe.toStringRef();
     return Status::Ok();
   }
 
@@ -286,6 +291,8 @@ class TorchGrnn final : public Grnn {
   }
 
   int64_t steps() const override { return steps_; }
+  void set_recipe(std::string recipe) override { recipe_ = std::move(recipe); }
+  const std::string& recipe() const override { return recipe_; }
 
  private:
   std::unique_ptr<torch::optim::Adam> NewOptimizer(Model& model) const {
@@ -319,6 +326,8 @@ class TorchGrnn final : public Grnn {
     for (const GrnnExample& e : examples) {
       for (const GrnnView& v : e.inputs) ELS_RETURN_IF_ERROR(CheckView(v, o_.depth_input));
       ELS_RETURN_IF_ERROR(CheckView(e.target, false));
+      if (!e.solid.empty() && e.solid.size() != centres_.size())
+        return InvalidArgument(Format("an example's solids have %zu voxels, the grid %zu", e.solid.size(), centres_.size()));
     }
     return Status::Ok();
   }
@@ -344,12 +353,13 @@ class TorchGrnn final : public Grnn {
     for (const torch::Tensor& p : model_->parameters()) grads.push_back(p.grad());
     std::vector<torch::Tensor> flat{
         torch::cat({Flat(grads), torch::tensor({static_cast<float>(loss.rgb), static_cast<float>(loss.depth),
-                                                static_cast<float>(loss.occupancy)})})};
+                                                static_cast<float>(loss.occupancy), static_cast<float>(loss.solid)})})};
     group_->allreduce(flat)->wait();
     flat[0].div_(ranks_);
     Unflat(flat[0], grads);
     const int64_t n = flat[0].numel();
-    loss = {flat[0][n - 3].item<double>(), flat[0][n - 2].item<double>(), flat[0][n - 1].item<double>()};
+    loss = {flat[0][n - 4].item<double>(), flat[0][n - 3].item<double>(), flat[0][n - 2].item<double>(),
+            flat[0][n - 1].item<double>()};
   }
 
   // For each voxel centre, the index of the encoder cell it projects into
@@ -451,14 +461,21 @@ class TorchGrnn final : public Grnn {
     std::vector<torch::Tensor> grids;
     int64_t at = 0;
     for (std::span<const GrnnView> views : scenes) {
-      torch::Tensor sum = torch::zeros({c, voxels}), seen = torch::zeros({1, voxels});
+      torch::Tensor sum = torch::zeros({c, voxels}), squares = torch::zeros({c, voxels}), seen = torch::zeros({1, voxels});
       for (const GrnnView& view : views) {
         const torch::Tensor index = Unprojection(view.camera);
-        sum = sum + f[at++].index_select(1, index);
+        const torch::Tensor unprojected = f[at++].index_select(1, index);
+        sum = sum + unprojected;
+        squares = squares + unprojected * unprojected;
         seen = seen + (index < cells).to(torch::kFloat32).unsqueeze(0);
       }
-      grids.push_back(torch::cat({sum / seen.clamp_min(1), (seen > 0).to(torch::kFloat32)}, 0)
-                          .reshape({c + 1, o_.grid_z, o_.grid_xy, o_.grid_xy}));
+      // The views' mean and variance (where they agree, a surface is
+      // likely), whether any view sees the voxel and the share that do.
+      const torch::Tensor n = seen.clamp_min(1), mean = sum / n;
+      grids.push_back(torch::cat({mean, (squares / n - mean * mean).clamp_min(0), (seen > 0).to(torch::kFloat32),
+                                  seen / static_cast<double>(views.size())},
+                                 0)
+                          .reshape({2 * c + 2, o_.grid_z, o_.grid_xy, o_.grid_xy}));
     }
     const torch::Tensor g = torch::stack(grids);
     const torch::Tensor a = torch::relu(Conv(model_->in3, g));
@@ -532,9 +549,11 @@ class TorchGrnn final : public Grnn {
   }
 
   // The batch's losses: mean RGB L1, mean depth L1 (metres, where it
-  // counts), and the opacity's cross-entropy against the judged samples (the
-  // mean of the occupied ones' and the free ones', as surfaces are thin).
-  std::array<torch::Tensor, 3> BatchLoss(std::span<const GrnnExample> batch) {
+  // counts), the opacity's cross-entropy against the judged samples (the
+  // mean of the occupied ones' and the free ones', as surfaces are thin),
+  // and every voxel's against the examples' solids (unweighted, so that
+  // 0.5 stays the likelier side).
+  std::array<torch::Tensor, 4> BatchLoss(std::span<const GrnnExample> batch) {
     std::vector<std::span<const GrnnView>> scenes;
     std::vector<RaySamples> rays;
     std::vector<torch::Tensor> rgb, depth, counted, occupied, judged;
@@ -548,7 +567,8 @@ class TorchGrnn final : public Grnn {
       occupied.push_back(t.occupied);
       judged.push_back(t.judged);
     }
-    const auto [image, seen_depth, alpha] = View(Lift(scenes), rays);
+    const torch::Tensor features = Lift(scenes);
+    const auto [image, seen_depth, alpha] = View(features, rays);
     // Each example's mean, then the batch's: a group's mean over its ranks
     // is then the mean over its whole batch.
     const torch::Tensor c = torch::stack(counted), y = torch::stack(occupied).flatten(1), j = torch::stack(judged).flatten(1);
@@ -556,8 +576,17 @@ class TorchGrnn final : public Grnn {
     const torch::Tensor on = j * y, off = j * (1 - y);
     auto mean = [](const torch::Tensor& sum, const torch::Tensor& n) { return (sum / n.clamp_min(1)).mean(); };
     const torch::Tensor cross = mean(-(on * torch::log(a)).sum(1), on.sum(1)) + mean(-(off * torch::log(1 - a)).sum(1), off.sum(1));
+    torch::Tensor solid = torch::zeros({});
+    for (size_t i = 0; i < batch.size(); ++i) {
+      const std::vector<float>& truth = batch[i].solid;
+      if (truth.empty()) continue;
+      const torch::Tensor p = Opacity(model_->alpha, features[static_cast<int64_t>(i)].reshape({o_.channels, -1}))
+                                  .clamp(1e-6, 1 - 1e-6);
+      const torch::Tensor in = torch::from_blob(const_cast<float*>(truth.data()), {p.size(0)}, torch::kFloat32);
+      solid = solid - (in * torch::log(p) + (1 - in) * torch::log(1 - p)).mean();
+    }
     return {(image - torch::stack(rgb)).abs().mean(), mean(((seen_depth - torch::stack(depth)).abs() * c).sum(1), c.sum(1)),
-            cross / 2};
+            cross / 2, solid / static_cast<double>(batch.size())};
   }
 
   GrnnOptions o_;
@@ -565,6 +594,7 @@ class TorchGrnn final : public Grnn {
   std::unique_ptr<torch::optim::Adam> optimizer_;
   std::vector<Eigen::Vector3d> centres_;
   int64_t steps_ = 0;
+  std::string recipe_;
   c10::intrusive_ptr<c10d::ProcessGroupGloo> group_;
   int ranks_ = 1;
 };

@@ -34,6 +34,7 @@ struct GrnnOptions {
   double learning_rate = 2e-3;
   double depth_weight = 0.1;      // the depth L1 (metres) beside the RGB L1 in the loss
   double occupancy_weight = 1.0;  // the opacity's cross-entropy against the target's free and occupied samples
+  double solid_weight = 1.0;      // the opacity's cross-entropy against an example's solids, where it has them
   bool depth_input = false;  // the inputs' depth is a fourth channel (RGB-D); else colour alone
   uint64_t seed = 0;
   int threads = 1;
@@ -58,6 +59,7 @@ struct GrnnView {
 /// depth shows free or on a surface other than the ground.
 struct GrnnLoss {
   double rgb = 0, depth = 0, occupancy = 0;
+  double solid = 0;  // every voxel's opacity against which lie inside objects (0 without them)
 };
 
 /// A data-parallel training group: `ranks` processes, each training on its
@@ -70,10 +72,13 @@ struct GrnnGroup {
   double timeout_s = 120;  // to wait for the others, at joining and at each step
 };
 
-/// One training example: views in, one view to predict.
+/// One training example: views in, one view to predict, and optionally
+/// which voxels of the grid lie inside the scene's objects (1) or not (0),
+/// in Occupancy's order.
 struct GrnnExample {
   std::vector<GrnnView> inputs;
   GrnnView target;
+  std::vector<float> solid;
 };
 
 class Grnn {
@@ -104,6 +109,10 @@ class Grnn {
   virtual std::vector<float> Weights() const = 0;
   /// Optimiser steps taken, counting those of loaded weights.
   virtual int64_t steps() const = 0;
+  /// How the weights were made (train grnn writes its recipe, JSON), kept
+  /// by Save and Load; empty if unknown.
+  virtual void set_recipe(std::string recipe) = 0;
+  virtual const std::string& recipe() const = 0;
   /// Its weights and the optimiser's state, through a temporary file and a
   /// rename; and back (the same options as when saved), to go on training.
   virtual Status Save(const std::string& path) = 0;

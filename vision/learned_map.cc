@@ -64,4 +64,16 @@ void PaintFromGrnn(FeatureMap& map, const GrnnOptions& o, std::span<const float>
   map.PaintedFrom(n, o.depth_input ? n : 0);
 }
 
+std::vector<bool> SolidVoxels(const GrnnOptions& o, std::span<const Solid> solids) {
+  std::vector<bool> in;
+  in.reserve(static_cast<size_t>(o.grid_xy) * o.grid_xy * o.grid_z);
+  for (int z = 0; z < o.grid_z; ++z)
+    for (int y = 0; y < o.grid_xy; ++y)
+      for (int x = 0; x < o.grid_xy; ++x) {
+        const Eigen::Vector3d p = GrnnVoxelCentre(o, x, y, z);
+        in.push_back(std::any_of(solids.begin(), solids.end(), [&](const Solid& s) { return s.Holds(p); }));
+      }
+  return in;
+}
+
 }  // namespace els

@@ -1,9 +1,10 @@
 // The feature map of the learned lifting: a GRNN's occupancy (vision/grnn.h)
 // painted into the map's finer grid, so that proposals, D_A and grounding
-// read it as they read a fused map.
+// read it as they read a fused map; and the occupancy a GRNN learns from.
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "vision/feature_map.h"
 #include "vision/grnn.h"
@@ -18,5 +19,9 @@ namespace els {
 /// as measured when `o.depth_input` and as lifted from colour otherwise.
 void PaintFromGrnn(FeatureMap& map, const GrnnOptions& o, std::span<const float> occupancy,
                    std::span<const GrnnView> views);
+
+/// Which voxels of grid `o` have their centre inside one of `solids`, in
+/// Grnn::Occupancy's order.
+std::vector<bool> SolidVoxels(const GrnnOptions& o, std::span<const Solid> solids);
 
 }  // namespace els

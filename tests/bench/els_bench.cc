@@ -179,7 +179,7 @@ void BM_GrnnTrainStep(benchmark::State& state) {
     (void)renderer->Render(SixObjects(), CameraForView({az, 40}, Eigen::Vector3d::Zero(), 12, 320, 240), frame);
     views.push_back({frame.rgb, frame.depth, frame.camera});
   }
-  const std::vector<GrnnExample> batch(4, GrnnExample{{views[0], views[1]}, views[2]});
+  const std::vector<GrnnExample> batch(4, GrnnExample{{views[0], views[1]}, views[2], {}});
   auto grnn = Grnn::Create(GrnnOptions{}).value();
   for (auto _ : state) benchmark::DoNotOptimize(grnn->Train(batch));
 }

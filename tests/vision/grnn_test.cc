@@ -7,6 +7,7 @@
 
 #include "tests/temp_path.h"
 #include "tests/vision/render_helpers.h"
+#include "vision/learned_map.h"
 #include "world/generator.h"
 #include "world/random.h"
 
@@ -36,7 +37,7 @@ std::vector<std::vector<GrnnView>> Scenes(int n, uint64_t seed) {
 std::vector<GrnnExample> Examples(const std::vector<std::vector<GrnnView>>& scenes) {
   std::vector<GrnnExample> examples;
   for (const auto& v : scenes)
-    for (int k = 0; k < 4; ++k) examples.push_back({{v[k], v[(k + 2) % 4]}, v[(k + 1) % 4]});
+    for (int k = 0; k < 4; ++k) examples.push_back({{v[k], v[(k + 2) % 4]}, v[(k + 1) % 4], {}});
   return examples;
 }
 
@@ -83,6 +84,53 @@ TEST(GrnnTest, LearningLowersTheHeldOutViewPredictionLoss) {
               before.rgb, after.rgb, before.depth, after.depth, before.occupancy, after.occupancy, baseline);
 }
 
+// Examples(Scenes(n, seed)) with which voxels of Tiny()'s grid lie inside
+// each scene's objects.
+std::vector<GrnnExample> WithSolids(int n, uint64_t seed) {
+  std::vector<GrnnExample> examples = Examples(Scenes(n, seed));
+  for (int s = 0; s < n; ++s) {
+    GeneratorOptions g;
+    g.num_objects = 3 + s % 3;
+    std::vector<Solid> solids;
+    const Scene scene = GenerateScene(g, seed + static_cast<uint64_t>(s)).value();
+    for (const Object& o : scene.objects()) solids.push_back({o.shape, o.box});
+    std::vector<float> truth;
+    for (bool in : SolidVoxels(Tiny(), solids)) truth.push_back(in ? 1.0f : 0.0f);
+    for (int k = 0; k < 4; ++k) examples[static_cast<size_t>(4 * s + k)].solid = truth;
+  }
+  return examples;
+}
+
+TEST(GrnnTest, LearningFromSolidsFindsTheHeldOutObjects) {
+  const std::vector<GrnnExample> train = WithSolids(6, 100), test = WithSolids(2, 900);
+  auto grnn = Grnn::Create(Tiny()).value();
+  const GrnnLoss before = grnn->Loss(test).value();
+  for (int step = 0; step < 300; ++step) {
+    const size_t i = static_cast<size_t>(2 * step) % train.size();
+    ASSERT_TRUE(grnn->Train(std::span(train).subspan(i, 2)).ok());
+  }
+  const GrnnLoss after = grnn->Loss(test).value();
+  EXPECT_LT(after.solid, 0.5 * before.solid) << before.solid << " -> " << after.solid;
+  // Held out, the voxels inside objects score well above the others.
+  double inside = 0, outside = 0, n_in = 0, n_out = 0;
+  for (const GrnnExample& e : test) {
+    const std::vector<float> p = grnn->Occupancy(e.inputs).value();
+    for (size_t v = 0; v < p.size(); ++v) {
+      (e.solid[v] > 0 ? inside : outside) += p[v];
+      (e.solid[v] > 0 ? n_in : n_out) += 1;
+    }
+  }
+  inside /= n_in;
+  outside /= n_out;
+  EXPECT_GT(inside, 2 * outside);
+  std::printf("mean occupancy inside objects %.3f, outside %.3f\n", inside, outside);
+  EXPECT_EQ(grnn->Loss(Examples(Scenes(1, 900))).value().solid, 0);  // none without solids
+  GrnnExample wrong = test[0];
+  wrong.solid.pop_back();
+  EXPECT_EQ(grnn->Train(std::span(&wrong, 1)).status().code(), StatusCode::kInvalidArgument);
+  std::printf("held-out solid cross-entropy %.3f -> %.3f\n", before.solid, after.solid);
+}
+
 TEST(GrnnTest, TheSameSeedGivesTheSamePrediction) {
   const std::vector<GrnnExample> examples = Examples(Scenes(1, 7));
   auto a = Grnn::Create(Tiny()).value();
@@ -100,6 +148,7 @@ TEST(GrnnTest, SavedWeightsPredictTheSameAfterLoading) {
   auto a = Grnn::Create(Tiny()).value();
   ASSERT_TRUE(a->Train(std::span(examples).subspan(0, 2)).ok());
   const std::string path = TempPath("grnn.pt").string();
+  a->set_recipe(R"({"command": "train grnn"})");
   ASSERT_TRUE(a->Save(path).ok());
   GrnnOptions other = Tiny();
   other.seed = 99;  // different first weights, replaced by the loaded ones
@@ -108,6 +157,7 @@ TEST(GrnnTest, SavedWeightsPredictTheSameAfterLoading) {
   ASSERT_TRUE(b->Load(path).ok());
   EXPECT_EQ(a->Predict(examples[1].inputs, examples[1].target.camera).value().pixels, b->Predict(examples[1].inputs, examples[1].target.camera).value().pixels);
   EXPECT_EQ(b->steps(), 1);
+  EXPECT_EQ(b->recipe(), a->recipe());
   EXPECT_EQ(b->Load(TempPath("none.pt").string()).code(), StatusCode::kCorrupt);
   GrnnOptions wider = Tiny();
   wider.channels = 4;
