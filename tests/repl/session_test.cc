@@ -69,6 +69,7 @@ TEST(SessionTest, CtrlCDuringACommandThatDoesNotPollStopsTheScript) {
     EXPECT_EQ(err, (std::vector<std::string>{"t.els:1: interrupted (Ctrl-C) before \"set seed 4\""}));
     EXPECT_TRUE(session.Run("set").ok()) << "a typed line after the script runs";
   }
+  Session::ClearInterrupt();  // its output interrupted again; the next test starts clear
 }
 
 TEST(SessionTest, ScriptsReadLinesAsTheyArriveAndSkipAByteOrderMark) {
@@ -77,7 +78,9 @@ TEST(SessionTest, ScriptsReadLinesAsTheyArriveAndSkipAByteOrderMark) {
   size_t next = 0;
   const Status s = c.session.RunScript(
       [&]() -> std::optional<std::string_view> {
-        if (next == 1) EXPECT_EQ(c.out.size(), 1u) << "line 1 ran before line 2 was read";
+        if (next == 1) {
+          EXPECT_EQ(c.out.size(), 1u) << "line 1 ran before line 2 was read";
+        }
         if (next == lines.size()) return std::nullopt;
         return lines[next++];
       },
