@@ -60,7 +60,7 @@ struct Model : torch::nn::Module {
     enc1 = conv2("enc1", o.depth_input ? 4 : 3, c);
     enc2 = conv2("enc2", c, c);
     enc3 = conv2("enc3", c, c);
-    in3 = conv3("in3", 2 * c + 2, c);
+    in3 = conv3("in3", 3 * c + 2, c);
     down = conv3("down", c, 2 * c);
     mid = conv3("mid", 2 * c, 2 * c);
     up = conv3("up", 2 * c, c);
@@ -470,12 +470,16 @@ class TorchGrnn final : public Grnn {
         seen = seen + (index < cells).to(torch::kFloat32).unsqueeze(0);
       }
       // The views' mean and variance (where they agree, a surface is
-      // likely), whether any view sees the voxel and the share that do.
+      // likely), whether any view sees the voxel and the share that do, and
+      // the mean of the ground layer below it (where an object standing
+      // there meets the ground).
       const torch::Tensor n = seen.clamp_min(1), mean = sum / n;
+      const torch::Tensor ground =
+          mean.reshape({c, o_.grid_z, -1}).select(1, 0).unsqueeze(1).expand({c, o_.grid_z, voxels / o_.grid_z});
       grids.push_back(torch::cat({mean, (squares / n - mean * mean).clamp_min(0), (seen > 0).to(torch::kFloat32),
-                                  seen / static_cast<double>(views.size())},
+                                  seen / static_cast<double>(views.size()), ground.reshape({c, voxels})},
                                  0)
-                          .reshape({2 * c + 2, o_.grid_z, o_.grid_xy, o_.grid_xy}));
+                          .reshape({3 * c + 2, o_.grid_z, o_.grid_xy, o_.grid_xy}));
     }
     const torch::Tensor g = torch::stack(grids);
     const torch::Tensor a = torch::relu(Conv(model_->in3, g));
