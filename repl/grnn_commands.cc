@@ -331,6 +331,11 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
       session.Progress("examples", static_cast<int>(++done), static_cast<int>(total));
     }
   }
+  const nlohmann::json recipe = nlohmann::json::parse(grnn->recipe(), nullptr, false);
+  reply.Line(Format("%s: %lld steps%s", weights.c_str(), static_cast<long long>(grnn->steps()),
+                    recipe.is_object() && recipe.contains("command")
+                        ? (", the last by \"" + recipe["command"].get<std::string>() + "\"").c_str()
+                        : ""));
   reply.Line(Format("%zu test scenes, %zu examples (%s in, another predicted), against the objects:", test.size(),
                     total, Count(static_cast<size_t>(inputs), "view").c_str()));
   reply.Line(Format("  %-24s occupancy IoU %.3f; held-out view L1 %.4f, depth %.3f m",
@@ -342,6 +347,8 @@ Status EvalGrnn(Session& session, const Args& args, Reply& reply) {
     reply.Line(Format("wrote %zu pictures to %s: the views in, the view predicted, the true view",
                       std::min(total, static_cast<size_t>(pictures)), pictures_dir.c_str()));
   reply.data()["examples"] = total;
+  reply.data()["steps"] = grnn->steps();
+  if (recipe.is_object()) reply.data()["recipe"] = recipe;
   reply.data()["learned_iou"] = learned.Iou();
   reply.data()["rules_iou"] = rules.Iou();
   reply.data()["geometric_iou"] = geometric.Iou();

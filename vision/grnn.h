@@ -1,10 +1,11 @@
 // The GRNN of the paper (after Tung et al.): each 2D view encoded by a CNN,
-// unprojected by its known camera into a world-frame voxel grid, averaged
-// over the views, refined by a 3D U-Net, and trained by predicting a view it
-// was not given (the 3D features sampled along each target ray, composited
-// front to back by a learned opacity, and decoded to RGB; the same weights
-// give the ray's depth). The opacity of a voxel's features is the map's
-// occupancy. libtorch (CPU) stays inside grnn.cc.
+// unprojected by its known camera into a world-frame voxel grid, pooled over
+// the views (mean and variance), refined by a 3D U-Net, and trained by
+// predicting a view it was not given (the 3D features sampled along each
+// target ray, composited front to back by a learned opacity, and decoded to
+// RGB; the same weights give the ray's depth), and, where an example has
+// them, by the scene's solids. The opacity of a voxel's features is the
+// map's occupancy. libtorch (CPU) stays inside grnn.cc.
 //
 // Work in progress (issue 37): the model, training (alone or data-parallel
 // over c10d's Gloo), held-out losses and occupancy, in the module
