@@ -246,7 +246,11 @@ TEST(SessionTest, InterruptStopsALongCommandAndKeepsTheScene) {
   const Scene before = c.session.scene();
   std::atomic<bool> done{false};
   std::thread presser([&] {
-    while (!done) {  // like a user holding Ctrl-C until the command gives up
+    // Once the command (some 40 ms of simulation) has begun, as a press
+    // before it is reported before it; then like a user holding Ctrl-C
+    // until the command gives up.
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    while (!done) {
       Session::Interrupt();
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
