@@ -377,7 +377,7 @@ void AddGrnnCommands(std::vector<Command>& t) {
                 {"--rank", "", "R", "this process's rank, 0 to N-1; it trains on scenes s with s % N == R"},
                 {"--master", "", "HOST:PORT", "where rank 0 meets the others (default 127.0.0.1:29500)"},
                 {"--seed", "", "S", "random seed (default: the session's)"}},
-               "train the GRNN (the learned lifting, in progress) by predicting held-out views", TrainGrnn});
+               "train the GRNN (the learned lifting, in progress) by predicting held-out views, and from the training scenes' solids", TrainGrnn});
   t.push_back({"eval grnn", "", 0, 0,
                {{"--data", "", "DIR", "a dataset (dataset generate): its test/ scenes"},
                 {"--weights", "", "FILE", "the GRNN's weights (train grnn)"},
