@@ -53,8 +53,8 @@ StatusOr<std::vector<SceneViews>> LoadScenes(const std::string& split_dir, int m
   return scenes;
 }
 
-// Training draws one view in to this many.
-constexpr size_t kMaxInputs = 3;
+// Training draws one view in to this many; its held-out examples have two.
+constexpr size_t kMaxInputs = 3, kHeldOutInputs = 2;
 
 // `inputs` views of a scene in (fewer than its views), another out, drawn by
 // `rng`; the scene's index.
@@ -166,7 +166,7 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
     return NotFound(out + ": no weights to resume (train without --resume first, or name them with --out)");
   ELS_RETURN_IF_ERROR(CheckDataset(data));
   ELS_ASSIGN_OR_RETURN(train, LoadScenes(data + "/train", static_cast<int>(scenes), group, kMaxInputs + 1));
-  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), group, 3));
+  ELS_ASSIGN_OR_RETURN(test, LoadScenes(data + "/test", static_cast<int>(scenes), group, kHeldOutInputs + 1));
   GrnnOptions options;
   options.seed = seed;
   options.threads = static_cast<int>(threads);
@@ -201,7 +201,7 @@ Status TrainGrnn(Session& session, const Args& args, Reply& reply) {
   for (long long k = 0; k < done_before * batch; ++k) draw();
   HeldOut held;
   for (int k = 0; k < 8; ++k) {
-    auto [example, scene] = Draw(test, 2, held_rng);
+    auto [example, scene] = Draw(test, kHeldOutInputs, held_rng);
     held.examples.push_back(std::move(example));
     held.occupied.push_back(TrueOccupancy(options, test[scene].scene));
   }

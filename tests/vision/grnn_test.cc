@@ -14,13 +14,18 @@
 namespace els {
 namespace {
 
-// Scenes of a few objects seen from four azimuths at 64 x 64.
+// Scene s of a set made from `seed`: three to five objects.
+Scene TestScene(int s, uint64_t seed) {
+  GeneratorOptions g;
+  g.num_objects = 3 + s % 3;
+  return GenerateScene(g, seed + static_cast<uint64_t>(s)).value();
+}
+
+// TestScenes seen from four azimuths at 64 x 64.
 std::vector<std::vector<GrnnView>> Scenes(int n, uint64_t seed) {
   std::vector<std::vector<GrnnView>> scenes;
   for (int s = 0; s < n; ++s) {
-    GeneratorOptions g;
-    g.num_objects = 3 + s % 3;
-    const Scene scene = GenerateScene(g, seed + static_cast<uint64_t>(s)).value();
+    const Scene scene = TestScene(s, seed);
     std::vector<GrnnView> views;
     for (double az : {0.0, 90.0, 180.0, 270.0}) {
       const Camera camera = CameraForView(View{az, 35}, Eigen::Vector3d::Zero(), 10, 64, 64);
@@ -89,10 +94,8 @@ TEST(GrnnTest, LearningLowersTheHeldOutViewPredictionLoss) {
 std::vector<GrnnExample> WithSolids(int n, uint64_t seed) {
   std::vector<GrnnExample> examples = Examples(Scenes(n, seed));
   for (int s = 0; s < n; ++s) {
-    GeneratorOptions g;
-    g.num_objects = 3 + s % 3;
+    const Scene scene = TestScene(s, seed);
     std::vector<Solid> solids;
-    const Scene scene = GenerateScene(g, seed + static_cast<uint64_t>(s)).value();
     for (const Object& o : scene.objects()) solids.push_back({o.shape, o.box});
     std::vector<float> truth;
     for (bool in : SolidVoxels(Tiny(), solids)) truth.push_back(in ? 1.0f : 0.0f);
