@@ -152,6 +152,13 @@ StatusOr<const FeatureMap*> LoadedMap(Session& session);
 StatusOr<const FeatureMap*> ImaginedMap(Session& session);
 /// The evaluation harnesses' progress (the session's) and Ctrl-C.
 EvalHooks Hooks(Session& session);
+/// Hooks(session), and with --lifting learned [--weights FILE] a `lift`
+/// that lifts each view by the GRNN (the default weights by `sensing`).
+StatusOr<EvalHooks> LiftingHooks(Session& session, const Args& args, Sensing sensing);
+inline constexpr FlagSpec kLiftingFlag{"--lifting", "", "rules|geometric|learned",
+                                       "learned: lift each view by the GRNN (default: the rules with --rgb, else its depth)"};
+inline constexpr FlagSpec kWeightsFlag{"--weights", "", "FILE",
+                                       "the GRNN's weights (default models/grnn_rgb.pt, with RGB-D grnn_rgbd.pt)"};
 /// {"center": [x, y, z], "size": [sx, sy, sz], "yaw": rad}.
 nlohmann::json BoxJson(const Box& box);
 /// "1 object", "3 objects".

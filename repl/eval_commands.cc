@@ -15,31 +15,6 @@ namespace {
 
 Sensing SensingFlag(const Args& args) { return args.Has("--rgb") ? Sensing::kRgb : Sensing::kRgbd; }
 
-// --lifting learned [--weights FILE]: the hooks lift each view by the GRNN.
-StatusOr<EvalHooks> LiftingHooks(Session& session, const Args& args, Sensing sensing) {
-  EvalHooks hooks = Hooks(session);
-  const bool rgbd = sensing == Sensing::kRgbd;
-  const std::string rules = rgbd ? "geometric" : "rules";
-  ELS_ASSIGN_OR_RETURN(lifting, args.Text("--lifting", rules));
-  if (lifting != rules && lifting != "learned")
-    return args.Error("--lifting expects " + rules + " or learned, got \"" + lifting + "\"");
-  if (lifting == rules) {
-    if (args.Has("--weights")) return args.Error("--weights is for --lifting learned");
-    return hooks;
-  }
-  ELS_ASSIGN_OR_RETURN(weights, args.Text("--weights", session.ModelPath(rgbd ? "grnn_rgbd.pt" : "grnn_rgb.pt")));
-  ELS_ASSIGN_OR_RETURN(grnn, session.grnn(weights, rgbd));
-  hooks.lift = [grnn, rgbd](const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, FeatureMap& map) -> Status {
-    const GrnnView view{rgb, depth, camera};
-    ELS_ASSIGN_OR_RETURN(occupancy, grnn->Occupancy(std::span(&view, 1)));
-    GrnnOptions options;
-    options.depth_input = rgbd;
-    PaintFromGrnn(map, options, occupancy, std::span(&view, 1));
-    return Status::Ok();
-  };
-  return hooks;
-}
-
 const char* ViewKind(Sensing sensing, const EvalHooks& hooks) {
   if (hooks.lift) return sensing == Sensing::kRgb ? "RGB view lifted by the GRNN" : "RGB-D view lifted by the GRNN";
   return sensing == Sensing::kRgb ? "RGB view lifted by the ground plane" : "RGB-D view";
@@ -135,11 +110,11 @@ Status EvalGround(Session& session, const Args& args, Reply& reply) {
   ELS_ASSIGN_OR_RETURN(boxes, args.Text("--boxes", "proposals"));
   if (boxes != "proposals" && boxes != "gt") return args.Error("--boxes is \"proposals\" or \"gt\", got \"" + boxes + "\"");
   options.candidates = boxes == "gt" ? Candidates::kTrueBoxes : Candidates::kProposals;
-  ELS_ASSIGN_OR_RETURN(what, session.what_model(space, options.sensing));
-  ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
-  ELS_ASSIGN_OR_RETURN(views, SplitViews(args));
   ELS_ASSIGN_OR_RETURN(hooks, LiftingHooks(session, args, options.sensing));
   if (hooks.lift && space == Space::k2d) return args.Error("--lifting learned lifts into the 3D map; the 2D baseline reads images");
+  ELS_ASSIGN_OR_RETURN(what, session.what_model(space, options.sensing, static_cast<bool>(hooks.lift)));
+  ELS_ASSIGN_OR_RETURN(where, session.where_model(space));
+  ELS_ASSIGN_OR_RETURN(views, SplitViews(args));
   ELS_ASSIGN_OR_RETURN(result, EvaluateGrounding(views, options, *what, *where, hooks));
   const GroundingTally all = result.All();
   const struct {
@@ -186,11 +161,11 @@ Status EvalGround(Session& session, const Args& args, Reply& reply) {
 
 Status EvalClevr(Session& session, const Args& args, Reply& reply) {
   const Sensing sensing = SensingFlag(args);
-  ELS_ASSIGN_OR_RETURN(what, session.what_model(Space::k3d, sensing));
+  ELS_ASSIGN_OR_RETURN(hooks, LiftingHooks(session, args, sensing));
+  ELS_ASSIGN_OR_RETURN(what, session.what_model(Space::k3d, sensing, static_cast<bool>(hooks.lift)));
   ELS_ASSIGN_OR_RETURN(where, session.where_model());
   const std::string& dir = args.positional()[0];
   ELS_ASSIGN_OR_RETURN(expressions, args.Text("--expressions", "refexps.tsv"));
-  ELS_ASSIGN_OR_RETURN(hooks, LiftingHooks(session, args, sensing));
   ELS_ASSIGN_OR_RETURN(result, EvaluateClevr(dir, expressions, sensing, *what, *where, hooks));
   for (const std::string& line : result.wrong) reply.Line(line);
   auto percent = [](int right, int total) { return total ? 100.0 * right / total : 0.0; };
@@ -309,11 +284,32 @@ Status EvalRobot(Session& session, const Args& args, Reply& reply) {
 constexpr FlagSpec kViewsFlag{"--views", "", "STEM ...", "only these views (e.g. az030_el40)"};
 constexpr FlagSpec kScenesFlag{"--scenes", "", "N", "only the first N scenes"};
 constexpr FlagSpec kRgbFlag{"--rgb", "", "", "lift each view from its colour image alone (as load rgb)"};
-constexpr FlagSpec kLiftingFlag{"--lifting", "", "rules|geometric|learned",
-                                "learned: lift each view by the GRNN (default: the rules with --rgb, else its depth)"};
-constexpr FlagSpec kWeightsFlag{"--weights", "", "FILE", "the GRNN's weights (default models/grnn_rgb.pt, with RGB-D grnn_rgbd.pt)"};
 
 }  // namespace
+
+StatusOr<EvalHooks> LiftingHooks(Session& session, const Args& args, Sensing sensing) {
+  EvalHooks hooks = Hooks(session);
+  const bool rgbd = sensing == Sensing::kRgbd;
+  const std::string rules = rgbd ? "geometric" : "rules";
+  ELS_ASSIGN_OR_RETURN(lifting, args.Text("--lifting", rules));
+  if (lifting != rules && lifting != "learned")
+    return args.Error("--lifting expects " + rules + " or learned, got \"" + lifting + "\"");
+  if (lifting == rules) {
+    if (args.Has("--weights")) return args.Error("--weights is for --lifting learned");
+    return hooks;
+  }
+  ELS_ASSIGN_OR_RETURN(weights, args.Text("--weights", session.ModelPath(rgbd ? "grnn_rgbd.pt" : "grnn_rgb.pt")));
+  ELS_ASSIGN_OR_RETURN(grnn, session.grnn(weights, rgbd));
+  hooks.lift = [grnn, rgbd](const ImageRgb8& rgb, const ImageDepth& depth, const Camera& camera, FeatureMap& map) -> Status {
+    const GrnnView view{rgb, depth, camera};
+    ELS_ASSIGN_OR_RETURN(occupancy, grnn->Occupancy(std::span(&view, 1)));
+    GrnnOptions options;
+    options.depth_input = rgbd;
+    PaintFromGrnn(map, options, occupancy, std::span(&view, 1));
+    return Status::Ok();
+  };
+  return hooks;
+}
 
 void AddEvalCommands(std::vector<Command>& t) {
   t.push_back({"eval afford", "FILE", 1, 1,

@@ -206,14 +206,16 @@ StatusOr<const WhereModel*> Session::where_model(Space space) {
   return LoadModel(where_models_[flat], options_.home, flat ? "where2d.json" : "where.json");
 }
 
-StatusOr<const WhatModel*> Session::what_model(Space space, Sensing sensing) {
+StatusOr<const WhatModel*> Session::what_model(Space space, Sensing sensing, bool learned) {
   if (space == Space::k2d) return LoadModel(what_models_[2], options_.home, "what2d.json");
+  if (learned && sensing == Sensing::kRgb) return LoadModel(what_models_[4], options_.home, "what_grnn_rgb.json");
+  if (learned) return LoadModel(what_models_[3], options_.home, "what_grnn.json");
   if (sensing == Sensing::kRgb) return LoadModel(what_models_[1], options_.home, "what_rgb.json");
   return LoadModel(what_models_[0], options_.home, "what.json");
 }
 
 StatusOr<const WhatModel*> Session::what_model_for(const FeatureMap& map, Space space) {
-  return what_model(space, map.lifted_only() ? Sensing::kRgb : Sensing::kRgbd);
+  return what_model(space, map.lifted_only() ? Sensing::kRgb : Sensing::kRgbd, map.learned());
 }
 
 StatusOr<const WhatGenerator*> Session::what_generator() {

@@ -140,10 +140,12 @@ class Session {
   StatusOr<const WhereModel*> where_model(Space space = Space::k3d);
   StatusOr<const SizeModel*> size_model(Space space = Space::k3d);
   /// The what detector D_A: what.json for maps of RGB-D views, what_rgb.json
-  /// for maps lifted from colour alone; in 2D, what2d.json (it reads the
+  /// for maps lifted from colour alone; of maps the GRNN lifted (`learned`),
+  /// what_grnn.json and what_grnn_rgb.json; in 2D, what2d.json (it reads the
   /// image, whatever the sensing).
-  StatusOr<const WhatModel*> what_model(Space space = Space::k3d, Sensing sensing = Sensing::kRgbd);
-  /// D_A for `map`: what_rgb.json's if every view of it was lifted ("load rgb").
+  StatusOr<const WhatModel*> what_model(Space space = Space::k3d, Sensing sensing = Sensing::kRgbd,
+                                        bool learned = false);
+  /// D_A for `map`: by how its views were lifted.
   StatusOr<const WhatModel*> what_model_for(const FeatureMap& map, Space space = Space::k3d);
   /// The GRNN of the learned lifting, with the weights of `weights` (read
   /// on first use and when another file or input is asked for), and the
@@ -211,7 +213,7 @@ class Session {
   Discourse discourse_;
   std::unique_ptr<WhereModel> where_models_[2];  // 3D, 2D
   std::unique_ptr<SizeModel> size_models_[2];
-  std::unique_ptr<WhatModel> what_models_[3];  // RGB-D, colour alone, 2D
+  std::unique_ptr<WhatModel> what_models_[5];  // RGB-D, colour alone, 2D, learned RGB-D, learned colour
   std::unique_ptr<WhatGenerator> what_generator_;
   Imagined imagined_;
   std::unique_ptr<FeatureMap> imagined_map_;

@@ -145,13 +145,13 @@ Status TrainSize(Session& session, const Args& args, Reply& reply) {
   return Status::Ok();
 }
 
-StatusOr<std::vector<WhatExample>> SplitExamples(Session& session, const std::string& split,
+StatusOr<std::vector<WhatExample>> SplitExamples(const EvalHooks& hooks, const std::string& split,
                                                  const std::vector<std::string>& stems, int scenes, uint64_t seed,
                                                  Space space, Sensing sensing) {
   ELS_ASSIGN_OR_RETURN(views, ListViews(split, stems, scenes));
   Rng rng(seed);
   std::vector<WhatExample> examples;
-  ELS_RETURN_IF_ERROR(FuseEachView(views, sensing, "crops of " + split, Hooks(session), [&](const LoadedView& view, const FeatureMap& map) {
+  ELS_RETURN_IF_ERROR(FuseEachView(views, sensing, "crops of " + split, hooks, [&](const LoadedView& view, const FeatureMap& map) {
     if (space == Space::k2d) {
       AddImageExamples(view.scene, view.Visible(), map, view.rgb, view.camera.camera, rng, examples);
     } else {
@@ -168,18 +168,32 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   const bool flat = space == Space::k2d, lifted = args.Has("--rgb");
   const Sensing sensing = lifted ? Sensing::kRgb : Sensing::kRgbd;
   if (flat && lifted) return args.Error("--rgb trains the 3D D_A (the 2D one reads the image, not the map)");
-  if (lifted && args.Has("--generator")) return args.Error("--generator: G_A is fitted to RGB-D crops; train it without --rgb");
+  if (flat && args.Has("--lifting")) return args.Error("--lifting: the 2D D_A reads the image, not the map");
+  EvalHooks hooks = Hooks(session);
+  if (!flat) {
+    ELS_ASSIGN_OR_RETURN(lifting, LiftingHooks(session, args, sensing));
+    hooks = std::move(lifting);
+  }
+  const bool learned = static_cast<bool>(hooks.lift);
+  if ((lifted || learned) && args.Has("--generator"))
+    return args.Error("--generator: G_A is fitted to RGB-D crops fused by their depth; train it without --rgb or --lifting");
   ELS_ASSIGN_OR_RETURN(data, args.Text("--data", "data"));
-  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", flat ? "what2d.json" : lifted ? "what_rgb.json" : "what.json"));
+  const char* fallback = flat      ? "what2d.json"
+                         : learned ? (lifted ? "what_grnn_rgb.json" : "what_grnn.json")
+                         : lifted  ? "what_rgb.json"
+                                   : "what.json";
+  ELS_ASSIGN_OR_RETURN(output, args.Text("--output", fallback));
   ELS_ASSIGN_OR_RETURN(seed, SeedFlag(session, args));
   ELS_ASSIGN_OR_RETURN(scenes, args.Int("--scenes", 1000000, 1, 1000000));
   const std::vector<std::string> stems = args.Values("--views");
-  ELS_ASSIGN_OR_RETURN(train, SplitExamples(session, data + "/train", stems, static_cast<int>(scenes), seed, space, sensing));
+  ELS_ASSIGN_OR_RETURN(train, SplitExamples(hooks, data + "/train", stems, static_cast<int>(scenes), seed, space, sensing));
   ELS_ASSIGN_OR_RETURN(model, WhatModel::Train(train, WhatTrainingOptions{}));
-  reply.Line(Format("trained %s D_A on %zu crops of %s/train%s", Name(space), train.size(), data.c_str(),
-                    lifted ? ", each view lifted from its colour image" : ""));
+  const char* how = learned ? (lifted ? ", each view lifted from its colour image by the GRNN" : ", each view lifted by the GRNN")
+                    : lifted ? ", each view lifted from its colour image"
+                             : "";
+  reply.Line(Format("trained %s D_A on %zu crops of %s/train%s", Name(space), train.size(), data.c_str(), how));
   StatusOr<std::vector<WhatExample>> test =
-      SplitExamples(session, data + "/test", stems, static_cast<int>(scenes), seed + 1, space, sensing);
+      SplitExamples(hooks, data + "/test", stems, static_cast<int>(scenes), seed + 1, space, sensing);
   nlohmann::json accuracy = nlohmann::json::object();
   if (test.ok()) {
     for (const std::string& word : model.Words()) {
@@ -202,7 +216,7 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   ELS_RETURN_IF_ERROR(WriteModel(args, data, output, model.ToJson(), started));
   reply.Line("wrote " + output);
   reply.data()["output"] = output;
-  if (!flat && !lifted) {  // G_A, from the same crops
+  if (!flat && !lifted && !learned) {  // G_A, from the same crops
     ELS_ASSIGN_OR_RETURN(generator_path, args.Text("--generator", "what_generator.json"));
     ELS_ASSIGN_OR_RETURN(generator, WhatGenerator::Train(train));
     ELS_RETURN_IF_ERROR(WriteModel(args, data, generator_path, generator.ToJson(), started));
@@ -256,9 +270,10 @@ void AddWhereCommands(std::vector<Command>& t) {
                "train the where classifier and generator; print their accuracy per relation", TrainWhere});
   t.push_back({"train what", "", 0, 0,
                {{"--data", "", "DIR", "a dataset with rendered views: trains on DIR/train, tests on DIR/test"},
-                {"--output", "-o", "FILE", "where to write the model (default what.json)"},
+                {"--output", "-o", "FILE", "where to write the model (default what.json; what_grnn.json, what_grnn_rgb.json learned)"},
                 {"--generator", "", "FILE", "3D: where to write G_A, fitted to the same crops (default what_generator.json)"},
                 {"--rgb", "", "", "train on maps lifted from each view's colour image alone (as load rgb; default output what_rgb.json)"},
+                kLiftingFlag, kWeightsFlag,
                 {"--views", "", "STEM ...", "only these views (e.g. az030_el40)"},
                 {"--scenes", "", "N", "only the first N scenes of each split"},
                 {"--seed", "", "S", "random seed of the empty boxes (default: the session's)"},

@@ -20,6 +20,7 @@ void FeatureMap::Clear() {
   views_ = 0;
   measured_views_ = 0;
   shaped_views_ = 0;
+  learned_ = false;
   solids_.clear();
   std::fill(surface_.begin(), surface_.end(), 0);
   std::fill(free_.begin(), free_.end(), 0);
@@ -195,6 +196,7 @@ Status FeatureMap::Fuse(const ImageRgb8& rgb, const ImageDepth& depth, const Cam
     ++shaped_views_;
   }
   ++views_;
+  learned_ = false;
   measured_views_ += guessed == nullptr;
   return Status::Ok();
 }

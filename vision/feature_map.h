@@ -91,6 +91,7 @@ class FeatureMap {
     views_ = views;
     measured_views_ = measured;
     shaped_views_ = 0;
+    learned_ = true;
   }
 
   const MapGrid& grid() const { return grid_; }
@@ -99,6 +100,9 @@ class FeatureMap {
   int measured_views() const { return measured_views_; }
   /// Whether every view fused was lifted from colour alone ("load rgb").
   bool lifted_only() const { return views_ > 0 && measured_views_ == 0; }
+  /// Whether the learned lifting painted the map (PaintedFrom) and no view
+  /// was fused since.
+  bool learned() const { return learned_; }
   /// Whether every view fused came with the shapes it was lifted into.
   bool shaped_only() const { return views_ > 0 && shaped_views_ == views_; }
   /// The shapes of every view fused with solids, in the order fused.
@@ -130,6 +134,7 @@ class FeatureMap {
  private:
   MapGrid grid_;
   int views_ = 0, measured_views_ = 0, shaped_views_ = 0;
+  bool learned_ = false;
   std::vector<uint16_t> surface_, free_, inside_;
   std::vector<float> rgb_sum_;  // 3 per voxel
   std::vector<Solid> solids_;

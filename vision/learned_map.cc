@@ -51,7 +51,7 @@ void PaintFromGrnn(FeatureMap& map, const GrnnOptions& o, std::span<const float>
         }
         if (!seen_by) continue;
         const size_t i = map.Index(x, y, z);
-        if (Occupancy(o, occupancy, p) <= 0.5f) {
+        if (Occupancy(o, occupancy, p) <= kLearnedOccupied) {
           map.Paint(i, 0, FeatureMap::kMeasured, Eigen::Vector3f::Zero());
           continue;
         }

@@ -11,9 +11,15 @@
 
 namespace els {
 
+/// The occupancy over which a painted voxel is occupied. The GRNN's blobs
+/// are wider than the objects, so that neighbours touch at 0.5; their cores
+/// part them. Chosen for the shipped weights by the 3D proposals' AP
+/// (vision/README.md).
+inline constexpr float kLearnedOccupied = 0.96f;
+
 /// Repaints `map` from `occupancy` (a GRNN's, of grid `o`, lifted from
 /// `views`): each voxel's occupancy is interpolated trilinearly between the
-/// GRNN's voxel centres; over 0.5 it is occupied (a measurement's weight),
+/// GRNN's voxel centres; over kLearnedOccupied it is occupied (a measurement's weight),
 /// coloured by the first view that sees its centre in the picture; else,
 /// where a view sees it, free; else unknown. The map then counts the views,
 /// as measured when `o.depth_input` and as lifted from colour otherwise.

@@ -293,7 +293,9 @@ BENCHMARK(BM_ParseThreeHop)->Unit(benchmark::kMicrosecond);
 // boxes; the shipped D_A and D_S.
 struct FusedTen {
   FusedTen() {
-    const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 10}, 3).value();
+    GeneratorOptions options;
+    options.num_objects = 10;
+    const Scene scene = GenerateScene(options, 3).value();
     Frame frame;
     (void)CreateRenderer().value()->Render(scene, camera, frame);
     (void)map.Fuse(frame.rgb, frame.depth, frame.camera);

@@ -30,6 +30,7 @@ TEST(LearnedMapTest, PaintsTheOccupancyAsOneObjectWhereItIsColouredByTheView) {
   PaintFromGrnn(map, o, occupancy, std::span(&view, 1));
   EXPECT_EQ(map.views(), 1);
   EXPECT_TRUE(map.lifted_only());
+  EXPECT_TRUE(map.learned());  // so that grounding reads it with the D_A trained on learned maps
   const FeatureMap::Counts counts = map.Count();
   EXPECT_GT(counts.occupied, 1000u);
   EXPECT_GT(counts.free, counts.occupied);
@@ -44,6 +45,21 @@ TEST(LearnedMapTest, PaintsTheOccupancyAsOneObjectWhereItIsColouredByTheView) {
   // Painting again replaces the map; nothing occupied is left of the first.
   PaintFromGrnn(map, o, Blocky(o, {9, 9, 9}, {9, 9, 9}), std::span(&view, 1));
   EXPECT_EQ(map.Count().occupied, 0u);
+  map.Clear();
+  EXPECT_FALSE(map.learned());
+}
+
+TEST(LearnedMapTest, AViewFusedAfterThePaintMakesTheMapNoLongerLearned) {
+  const GrnnOptions o;
+  const Camera camera = CameraForView(View{0, 40}, Eigen::Vector3d::Zero(), 12, 64, 48);
+  GrnnView view{ImageRgb8(64, 48, 3), ImageDepth(), camera};
+  FeatureMap map;
+  PaintFromGrnn(map, o, Blocky(o, {0.5, -0.5, 0}, {1.5, 0.5, 0.7}), std::span(&view, 1));
+  ASSERT_TRUE(map.learned());
+  const ImageDepth depth(64, 48, 1, 10.0f);
+  ASSERT_TRUE(map.Fuse(view.rgb, depth, camera).ok());
+  EXPECT_FALSE(map.learned());
+  EXPECT_EQ(map.views(), 2);
 }
 
 }  // namespace
