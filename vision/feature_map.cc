@@ -62,10 +62,10 @@ void FeatureMap::Forget(const Box& box) {
   });
 }
 
-void FeatureMap::Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour) {
+void FeatureMap::Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour, int inside) {
   surface_[i] = static_cast<uint16_t>(std::clamp(surface, 0, 65535));
   free_[i] = static_cast<uint16_t>(std::clamp(free, 0, 65535));
-  inside_[i] = 0;
+  inside_[i] = static_cast<uint16_t>(std::clamp(inside, 0, 65535));
   for (int k = 0; k < 3; ++k) rgb_sum_[3 * i + k] = surface_[i] * colour[k];
 }
 

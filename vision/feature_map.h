@@ -82,9 +82,9 @@ class FeatureMap {
   void Forget(const Box& box);
   /// Calls f(i) for each voxel i whose centre lies in `box`.
   void ForEachVoxelIn(const Box& box, const std::function<void(size_t)>& f) const;
-  /// Sets voxel i's evidence outright: weighted surface and free counts
-  /// and its colour (an imagined canvas is painted, not fused).
-  void Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour);
+  /// Sets voxel i's evidence outright: weighted surface, free and inside
+  /// counts and its colour (an imagined canvas is painted, not fused).
+  void Paint(size_t i, int surface, int free, const Eigen::Vector3f& colour, int inside = 0);
   /// Counts the views a painted map came from (the learned lifting paints
   /// it from its views), `measured` of them with depth.
   void PaintedFrom(int views, int measured) {

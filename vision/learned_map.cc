@@ -51,8 +51,13 @@ void PaintFromGrnn(FeatureMap& map, const GrnnOptions& o, std::span<const float>
         }
         if (!seen_by) continue;
         const size_t i = map.Index(x, y, z);
-        if (Occupancy(o, occupancy, p) <= kLearnedOccupied) {
+        const float occupied = Occupancy(o, occupancy, p);
+        if (occupied <= 0.5f) {
           map.Paint(i, 0, FeatureMap::kMeasured, Eigen::Vector3f::Zero());
+          continue;
+        }
+        if (occupied <= kLearnedOccupied) {
+          map.Paint(i, 0, 0, Eigen::Vector3f::Zero(), FeatureMap::kMeasured);
           continue;
         }
         const size_t at = (static_cast<size_t>(pixel.y()) * seen_by->rgb.width + static_cast<size_t>(pixel.x())) * 3;

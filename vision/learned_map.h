@@ -19,10 +19,12 @@ inline constexpr float kLearnedOccupied = 0.96f;
 
 /// Repaints `map` from `occupancy` (a GRNN's, of grid `o`, lifted from
 /// `views`): each voxel's occupancy is interpolated trilinearly between the
-/// GRNN's voxel centres; over kLearnedOccupied it is occupied (a measurement's weight),
-/// coloured by the first view that sees its centre in the picture; else,
-/// where a view sees it, free; else unknown. The map then counts the views,
-/// as measured when `o.depth_input` and as lifted from colour otherwise.
+/// GRNN's voxel centres. Where a view sees the voxel's centre in its picture,
+/// over kLearnedOccupied it is occupied (a measurement's weight), coloured by
+/// the first such view; over 0.5 inside (as a lifted shape's hidden inside:
+/// unknown to proposals, occupied to the crops of a colour-alone map); else
+/// free. Elsewhere it is unknown. The map then counts the views, as measured
+/// when `o.depth_input` and as lifted from colour otherwise.
 void PaintFromGrnn(FeatureMap& map, const GrnnOptions& o, std::span<const float> occupancy,
                    std::span<const GrnnView> views);
 
