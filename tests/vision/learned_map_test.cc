@@ -49,6 +49,22 @@ TEST(LearnedMapTest, PaintsTheOccupancyAsOneObjectWhereItIsColouredByTheView) {
   EXPECT_FALSE(map.learned());
 }
 
+TEST(LearnedMapTest, LikelyButUnsureOccupancyIsPaintedInsideNotOccupied) {
+  const GrnnOptions o;
+  std::vector<float> occupancy = Blocky(o, {0.5, -0.5, 0}, {1.5, 0.5, 0.7});
+  for (float& p : occupancy) p = p > 0 ? (kLearnedOccupied + 0.5f) / 2 : 0.1f;
+  const Camera camera = CameraForView(View{0, 40}, Eigen::Vector3d::Zero(), 12, 64, 48);
+  GrnnView view{ImageRgb8(64, 48, 3), ImageDepth(), camera};
+  FeatureMap map;
+  PaintFromGrnn(map, o, occupancy, std::span(&view, 1));
+  EXPECT_EQ(map.Count().occupied, 0u);
+  EXPECT_TRUE(ProposeBoxes(map).empty());
+  const size_t centre = map.Index(100, 80, 6);
+  EXPECT_GT(map.inside(centre), 0);
+  EXPECT_EQ(map.free(centre), 0);
+  EXPECT_GT(map.free(map.Index(20, 20, 6)), 0);  // (-2.975, -2.975, 0.325): unlikely, seen
+}
+
 TEST(LearnedMapTest, AViewFusedAfterThePaintMakesTheMapNoLongerLearned) {
   const GrnnOptions o;
   const Camera camera = CameraForView(View{0, 40}, Eigen::Vector3d::Zero(), 12, 64, 48);
