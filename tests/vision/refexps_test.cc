@@ -15,6 +15,12 @@
 namespace els {
 namespace {
 
+GeneratorOptions EightObjects() {
+  GeneratorOptions options;
+  options.num_objects = 8;
+  return options;
+}
+
 TEST(RefexpsTest, EachNamesExactlyItsTarget) {
   int relational = 0, total = 0;
   for (uint64_t seed = 0; seed < 10; ++seed) {
@@ -84,7 +90,7 @@ TEST(RefexpsTest, TrueReferentsFollowTheRuleAndTheAttributes) {
 TEST(RefexpsTest, EveryFamilyIsMadeInItsOwnShape) {
   std::map<std::string, int> made;
   for (uint64_t seed = 0; seed < 10; ++seed) {
-    const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 8}, 500 + seed).value();
+    const Scene scene = GenerateScene(EightObjects(), 500 + seed).value();
     std::vector<int> all;
     for (size_t i = 0; i < scene.size(); ++i) all.push_back(static_cast<int>(i));
     const std::vector<Refexp> refexps = MakeFamilyRefexps(scene, all, seed, 2);
@@ -97,13 +103,27 @@ TEST(RefexpsTest, EveryFamilyIsMadeInItsOwnShape) {
       for (const Mention& m : tree.mentions) ordinals += m.ordinal > 0;
       for (const Relation& rel : tree.relations) same += !SameAttribute(rel.name).empty(), alternatives += rel.alternative;
       const size_t spatial = tree.relations.size() - static_cast<size_t>(same);
-      if (r.family == "zero_hop") EXPECT_TRUE(ordinals == 1 && tree.relations.empty()) << r.text;
-      if (r.family == "one_hop") EXPECT_GE(spatial, 1u) << r.text;
-      if (r.family == "two_hop") EXPECT_GE(spatial, 2u) << r.text;
-      if (r.family == "three_hop") EXPECT_GE(spatial, 3u) << r.text;
-      if (r.family == "same_relate") EXPECT_TRUE(same == 1 && tree.mentions[tree.target].other) << r.text;
-      if (r.family == "single_and") EXPECT_GE(tree.mentions[tree.target].modifiers.size(), 2u) << r.text;
-      if (r.family == "single_or") EXPECT_EQ(alternatives, 1) << r.text;
+      if (r.family == "zero_hop") {
+        EXPECT_TRUE(ordinals == 1 && tree.relations.empty()) << r.text;
+      }
+      if (r.family == "one_hop") {
+        EXPECT_GE(spatial, 1u) << r.text;
+      }
+      if (r.family == "two_hop") {
+        EXPECT_GE(spatial, 2u) << r.text;
+      }
+      if (r.family == "three_hop") {
+        EXPECT_GE(spatial, 3u) << r.text;
+      }
+      if (r.family == "same_relate") {
+        EXPECT_TRUE(same == 1 && tree.mentions[tree.target].other) << r.text;
+      }
+      if (r.family == "single_and") {
+        EXPECT_GE(tree.mentions[tree.target].modifiers.size(), 2u) << r.text;
+      }
+      if (r.family == "single_or") {
+        EXPECT_EQ(alternatives, 1) << r.text;
+      }
     }
   }
   for (const std::string& family : RefexpFamilies()) EXPECT_GE(made[family], 10) << family;
@@ -113,7 +133,7 @@ TEST(RefexpsTest, QuestionsOfEveryFamilyWithTheirTrueAnswers) {
   std::map<std::string, int> made;
   std::map<std::string, std::set<std::string>> answers;
   for (uint64_t seed = 0; seed < 10; ++seed) {
-    const Scene scene = GenerateScene(GeneratorOptions{.num_objects = 8}, 700 + seed).value();
+    const Scene scene = GenerateScene(EightObjects(), 700 + seed).value();
     std::vector<int> all;
     for (size_t i = 0; i < scene.size(); ++i) all.push_back(static_cast<int>(i));
     const std::vector<MadeQuestion> questions = MakeQuestions(scene, all, seed, 3);
