@@ -169,11 +169,7 @@ Status TrainWhat(Session& session, const Args& args, Reply& reply) {
   const Sensing sensing = lifted ? Sensing::kRgb : Sensing::kRgbd;
   if (flat && lifted) return args.Error("--rgb trains the 3D D_A (the 2D one reads the image, not the map)");
   if (flat && args.Has("--lifting")) return args.Error("--lifting: the 2D D_A reads the image, not the map");
-  EvalHooks hooks = Hooks(session);
-  if (!flat) {
-    ELS_ASSIGN_OR_RETURN(lifting, LiftingHooks(session, args, sensing));
-    hooks = std::move(lifting);
-  }
+  ELS_ASSIGN_OR_RETURN(hooks, LiftingHooks(session, args, sensing));
   const bool learned = static_cast<bool>(hooks.lift);
   if ((lifted || learned) && args.Has("--generator"))
     return args.Error("--generator: G_A is fitted to RGB-D crops fused by their depth; train it without --rgb or --lifting");
